@@ -7,15 +7,9 @@ add_executable(rubicon
   src/plan_commands.cpp
   src/generate_command.cpp
   src/progress_bar.cpp
+  src/render_command.cpp
 )
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::robots rubicon::behaviours rubicon::scenes CLI11::CLI11 rubicon_warnings)
+target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 rubicon_warnings)
 # generate-building names the shipped robots and behaviours relative to the plan it writes.
 target_compile_definitions(rubicon PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
-# TEMPORARY while the renderer is being written (issue 5): the render command joins when it links.
-option(RUBICON_CLI_RENDER "build the render command" OFF)
-if(RUBICON_CLI_RENDER)
-  target_sources(rubicon PRIVATE src/render_command.cpp)
-  target_link_libraries(rubicon PRIVATE rubicon::render)
-  target_compile_definitions(rubicon PRIVATE RUBICON_CLI_RENDER=1)
-endif()

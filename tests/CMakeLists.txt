@@ -39,6 +39,15 @@ rubicon_test(scenes_tests
   scenes/replay_test.cpp
 )
 
+rubicon_test(render_tests
+  render/renderer_test.cpp
+  render/video_test.cpp
+  render/sequence_test.cpp
+  render/gltf_test.cpp
+  render/run_fixture.cpp
+)
+target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp)
+
 rubicon_test(building_tests
   scenes/building_test.cpp
 )

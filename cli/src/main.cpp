@@ -10,9 +10,7 @@
 #include "generate_command.hpp"
 #include "output_folder.hpp"
 #include "plan_commands.hpp"
-#if RUBICON_CLI_RENDER
 #include "render_command.hpp"
-#endif
 #include "rubicon/engine/diagnostics.hpp"
 #include "steps_command.hpp"
 #include "validate_command.hpp"
@@ -78,7 +76,6 @@ int main(int argc, char** argv) {
         ->transform(CLI::CheckedTransformer(orders, CLI::ignore_case))
         ->default_str("farthest-first");
 
-#if RUBICON_CLI_RENDER
     RenderCommandOptions renderOptions;
     CLI::App* renderCommand = app.add_subcommand("render", "pictures of a simulated run: MP4 video, stills of a task's phases, an overview");
     renderCommand->add_option("run", renderOptions.run, "the folder `rubicon simulate` wrote (report.json, replay.rbr)")
@@ -115,10 +112,17 @@ int main(int argc, char** argv) {
     renderCommand->add_option("--preset", renderOptions.preset, "libx264 speed preset")->capture_default_str();
     renderCommand->add_option("--crf", renderOptions.crf, "libx264 quality (lower: better, bigger)")->capture_default_str();
 
+    ExportCommandOptions exportOptions;
+    bool exportFast = false;
+    CLI::App* exportCommand = app.add_subcommand("export", "export a simulated run as glTF 2.0 (.glb) with its animation");
+    exportCommand->add_option("run", exportOptions.run, "the folder `rubicon simulate` wrote")->required()->check(CLI::ExistingDirectory);
+    exportCommand->add_option("--gltf", exportOptions.gltf, "the .glb file to write")->required();
+    exportCommand->add_option("--speed", exportOptions.gltfOptions.speed, "simulated seconds a second of animation")->capture_default_str();
+    exportCommand->add_flag("--fast", exportFast, "without the robots");
+
     simulate->add_option("--video", simulateOptions.video, "also render the run as MP4 to this file (as `rubicon render OUTDIR --video`)");
     simulate->add_option("--speed", simulateOptions.videoSpeed, "with --video: simulated seconds a second of video")->capture_default_str();
 
-#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -134,7 +138,6 @@ int main(int argc, char** argv) {
         if (*simulate) {
             simulateOptions.quiet = quiet;
             simulateOptions.replay = !noReplay;
-#if RUBICON_CLI_RENDER
             if (!simulateOptions.video.empty() && noReplay) {
                 fmt::print(stderr, "rubicon simulate: --video needs the replay; drop --no-replay\n");
                 return kExitBadInput;
@@ -153,10 +156,11 @@ int main(int argc, char** argv) {
             renderOptions.quiet = quiet;
             return runRender(renderOptions);
         }
-#else
-            return runSimulate(simulateOptions);
+        if (*exportCommand) {
+            exportOptions.gltfOptions.robots = !exportFast;
+            exportOptions.quiet = quiet;
+            return runExport(exportOptions);
         }
-#endif
         if (*generate) {
             generateOptions.quiet = quiet;
             return runGenerateBuilding(generateOptions);
@@ -172,11 +176,9 @@ int main(int argc, char** argv) {
     } catch (const rubicon::InputError& e) {
         std::fputs(e.diagnostics().formatAll().c_str(), stderr);
         return kExitBadInput;
-#if RUBICON_CLI_RENDER
     } catch (const rubicon::render::RenderError& e) {
         fmt::print(stderr, "rubicon: {}\n", e.what());
         return kExitBadInput;
-#endif
     } catch (const OutputError& e) {
         fmt::print(stderr, "rubicon: {}\n", e.what());
         return kExitBadInput;

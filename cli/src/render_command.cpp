@@ -47,4 +47,12 @@ int runRender(const RenderCommandOptions& options) {
     return kExitOk;
 }
 
+int runExport(const ExportCommandOptions& options) {
+    const render::GltfSummary summary = render::exportGltf(options.run, options.gltf, options.gltfOptions);
+    if (!options.quiet)
+        fmt::print("wrote {}: {} nodes, {} meshes, {} animated with {} keyframes, {:.1f} s of animation\n", options.gltf.string(),
+                   summary.nodes, summary.meshes, summary.channels, summary.keys, summary.duration);
+    return kExitOk;
+}
+
 }  // namespace rubicon::cli

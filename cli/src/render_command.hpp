@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "rubicon/render/gltf_export.hpp"
 #include "rubicon/render/sequence.hpp"
 
 namespace rubicon::cli {
@@ -23,5 +24,15 @@ struct RenderCommandOptions {
 
 // rubicon render RUN --video FILE.mp4 | --stills TASK | --overview (docs/rendering.md).
 int runRender(const RenderCommandOptions& options);
+
+struct ExportCommandOptions {
+    std::filesystem::path run;   // the folder `rubicon simulate` wrote
+    std::filesystem::path gltf;  // --gltf FILE.glb
+    render::GltfOptions gltfOptions;
+    bool quiet = false;
+};
+
+// rubicon export RUN --gltf FILE.glb (docs/rendering.md).
+int runExport(const ExportCommandOptions& options);
 
 }  // namespace rubicon::cli

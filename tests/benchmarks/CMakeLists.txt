@@ -7,3 +7,7 @@ target_link_libraries(step_validation_bench PRIVATE rubicon::engine rubicon::rob
 add_executable(behaviour_bench behaviour_bench.cpp)
 target_compile_definitions(behaviour_bench PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 target_link_libraries(behaviour_bench PRIVATE rubicon::behaviours rubicon::robots benchmark::benchmark rubicon_warnings)
+
+# VideoWriter's frames a second at 1280x720 per libx264 preset and thread count (docs/rendering.md).
+add_executable(encode_bench encode_bench.cpp)
+target_link_libraries(encode_bench PRIVATE rubicon::render benchmark::benchmark rubicon_warnings)

@@ -1,0 +1,45 @@
+#pragma once
+// Draws a replay's bodies as they are at one moment (a ReplayState): the ground and site, the
+// building as built so far, the robots and the carried load, with ambient and diffuse light, a
+// ground grid, and an overlay of text lines.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rubicon/render/camera.hpp"
+#include "rubicon/render/gl_context.hpp"
+#include "rubicon/render/image.hpp"
+#include "rubicon/scenes/replay.hpp"
+
+namespace rubicon::render {
+
+struct RenderOptions {
+    bool robots = true;          // false: the paper's fast play, without the robots (and their ropes)
+    bool grid = true;            // lines on the ground
+    double gridSpacing = 5.0;    // metres
+    Eigen::Vector3f sky{0.78f, 0.85f, 0.93f};
+    std::vector<std::string> overlay;  // lines of text, drawn at the top left (empty: none)
+};
+
+// A component's colour when its body has none: by its kind (wall_panel, floor_slab, ...).
+engine::Colour kindColour(const std::string& componentKind);
+
+class Renderer {
+public:
+    // Builds the GPU meshes of every body of the header (boxes, cylinders, hulls) once.
+    Renderer(GlContext& context, const scenes::ReplayHeader& header);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Draws the visible bodies at their poses in `state` and reads the picture into `out`
+    // (resized to the context's size).
+    void render(const scenes::ReplayState& state, const Camera& camera, const RenderOptions& options, Image& out);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rubicon::render

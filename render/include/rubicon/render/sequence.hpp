@@ -1,0 +1,105 @@
+#pragma once
+// Pictures of a simulation run: a video of the construction sequence, stills of a task's phases
+// and an overview of the finished building, made from a run's output folder (replay.rbr and
+// report.json, written by `rubicon simulate`).
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rubicon/render/camera.hpp"
+#include "rubicon/render/gl_context.hpp"
+#include "rubicon/render/renderer.hpp"
+#include "rubicon/render/video_writer.hpp"
+#include "rubicon/scenes/replay.hpp"
+
+namespace rubicon::render {
+
+// A task as report.json gives it.
+struct ReportedTask {
+    std::string id, agent, crew, component;
+    bool feasible = true;
+    double start = 0.0, end = 0.0;
+    struct Phase {
+        std::string name;
+        double start = 0.0, end = 0.0;
+    };
+    std::vector<Phase> phases;
+};
+struct ReportedRun {
+    std::string plan;
+    double makespan = 0.0;
+    std::vector<ReportedTask> tasks;  // the plan's order: replay events' task indices point here
+};
+// Throws InputError (file:line:column) for a report that is not rubicon's.
+ReportedRun readReport(const std::filesystem::path& reportJson);
+
+// Plays a replay file forward in time, one frame at a time as needed, keeping what a picture
+// needs: every body's pose, the tasks running, and the components being carried.
+class ReplayPlayer {
+public:
+    explicit ReplayPlayer(const std::filesystem::path& replay);
+    ~ReplayPlayer();
+    ReplayPlayer(const ReplayPlayer&) = delete;
+    ReplayPlayer& operator=(const ReplayPlayer&) = delete;
+
+    const scenes::ReplayHeader& header() const;
+    // Applies every frame up to and including `time` (never backwards).
+    void advanceTo(double time);
+    const scenes::ReplayState& state() const;
+    double time() const;  // of the last frame applied
+    const std::vector<std::uint32_t>& runningTasks() const;       // by start
+    const std::vector<std::uint32_t>& carriedComponents() const;  // attached to a robot now
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+enum class CameraPreset : unsigned char { overview, crane_operator, follow_load };
+
+struct PictureOptions {
+    int width = 1280, height = 720;
+    CameraPreset camera = CameraPreset::overview;
+    bool fast = false;        // without the robots: the paper's fast play
+    bool grid = true;
+    double gridSpacing = 5.0;  // metres
+    bool overlay = true;       // process time, tasks and agents
+    GlBackend backend = GlBackend::automatic;
+};
+
+struct VideoJob {
+    std::filesystem::path run;    // the folder `rubicon simulate` wrote
+    std::filesystem::path video;  // the MP4 to write
+    PictureOptions picture;
+    int fps = 30;
+    double speed = 3600.0;  // simulated seconds per second of video
+    std::optional<std::string> fromTask, toTask;  // play from the first's start to the second's end
+    VideoOptions encoder;  // width, height and fps are taken from above
+    std::function<void(std::int64_t done, std::int64_t total)> progress;
+};
+struct VideoResult {
+    std::int64_t frames = 0;
+    double from = 0.0, to = 0.0;  // the process times it shows
+};
+// Throws InputError for a missing or bad run folder or an unknown task, RenderError when no
+// picture or video can be made. The video is written beside its name and renamed at the end.
+VideoResult renderVideo(const VideoJob& job);
+
+struct StillsJob {
+    std::filesystem::path run;
+    std::filesystem::path folder;   // where the PNGs go
+    std::optional<std::string> task;  // one PNG at its start and at the end of each of its phases
+    bool overview = true;             // overview.png: the finished building
+    PictureOptions picture;
+};
+// The files written, in order.
+std::vector<std::filesystem::path> renderStills(const StillsJob& job);
+
+// "12:03:07" for 43387 s (hours may exceed 24).
+std::string clockText(double seconds);
+
+}  // namespace rubicon::render

@@ -1,0 +1,389 @@
+// Pictures of a run: the replay played forward, a camera per frame, the overlay, and the video or
+// the stills they make.
+#include "rubicon/render/sequence.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <system_error>
+#include <variant>
+
+#include "rubicon/engine/diagnostics.hpp"
+
+namespace rubicon::render {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::shared_ptr<const SourceText> readText(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        Diagnostics d;
+        d.error(SourceLocation{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1},
+                "cannot read this file; a run folder holds the report.json and replay.rbr that `rubicon simulate` writes");
+        throw InputError(std::move(d));
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return std::make_shared<SourceText>(SourceText{path.string(), text.str()});
+}
+
+[[noreturn]] void reportFault(const std::shared_ptr<const SourceText>& source, std::size_t byte, const std::string& message) {
+    std::uint32_t line = 1, column = 1;
+    for (std::size_t i = 0; i < byte && i < source->text.size(); ++i) {
+        if (source->text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else if ((static_cast<unsigned char>(source->text[i]) & 0xC0) != 0x80) {
+            ++column;
+        }
+    }
+    Diagnostics d;
+    d.error(SourceLocation{source, line, column, 1}, message);
+    throw InputError(std::move(d));
+}
+
+}  // namespace
+
+ReportedRun readReport(const fs::path& reportJson) {
+    const auto source = readText(reportJson);
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(source->text);
+    } catch (const nlohmann::json::parse_error& e) {
+        reportFault(source, e.byte > 0 ? e.byte - 1 : 0, "this is not JSON: a report.json written by `rubicon simulate` was expected");
+    }
+    try {
+        if (!j.is_object() || j.value("format", "") != "rubicon report 1")
+            reportFault(source, 0, "not a rubicon report: expected \"format\": \"rubicon report 1\"");
+        if (j.at("mode") != "simulate")
+            reportFault(source, 0, "this report is from `rubicon check`, which moves nothing: pictures need a `rubicon simulate` run");
+        ReportedRun run;
+        run.plan = j.at("plan").get<std::string>();
+        run.makespan = j.at("totals").at("makespan_s").get<double>();
+        for (const auto& t : j.at("tasks")) {
+            ReportedTask task;
+            task.id = t.at("id").get<std::string>();
+            if (!t.at("agent").is_null()) task.agent = t.at("agent").get<std::string>();
+            if (!t.at("crew").is_null()) task.crew = t.at("crew").get<std::string>();
+            if (!t.at("component").is_null()) task.component = t.at("component").get<std::string>();
+            task.feasible = t.at("feasible").get<bool>();
+            task.start = t.at("start_s").is_null() ? 0.0 : t.at("start_s").get<double>();
+            task.end = t.at("end_s").is_null() ? task.start : t.at("end_s").get<double>();
+            for (const auto& p : t.at("phases"))
+                task.phases.push_back({p.at("phase").get<std::string>(), p.at("start_s").get<double>(), p.at("end_s").get<double>()});
+            run.tasks.push_back(std::move(task));
+        }
+        return run;
+    } catch (const nlohmann::json::exception& e) {
+        reportFault(source, 0, fmt::format("not a rubicon report: {}", e.what()));
+    }
+}
+
+// ---- ReplayPlayer -------------------------------------------------------------------------------
+
+struct ReplayPlayer::Impl {
+    std::ifstream file;
+    scenes::ReplayReader reader;
+    scenes::ReplayState state;
+    std::optional<scenes::ReplayFrame> next;  // read but not applied: it is later than asked
+    bool ended = false;
+    double time = 0.0;
+    std::vector<std::uint32_t> running, carried;
+
+    explicit Impl(const fs::path& path)
+        : file(open(path)), reader(file, path.string()), state(reader.header()) {}
+
+    static std::ifstream open(const fs::path& path) {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) {
+            Diagnostics d;
+            d.error(SourceLocation{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1},
+                    "cannot read this replay; `rubicon simulate` writes replay.rbr into its output folder");
+            throw InputError(std::move(d));
+        }
+        return in;
+    }
+
+    void apply(const scenes::ReplayFrame& frame) {
+        state.apply(frame);
+        time = frame.time;
+        for (const scenes::ReplayEvent& e : frame.events) {
+            using K = scenes::ReplayEventKind;
+            auto drop = [](std::vector<std::uint32_t>& v, std::uint32_t x) { v.erase(std::remove(v.begin(), v.end(), x), v.end()); };
+            switch (e.kind) {
+                case K::task_started: running.push_back(e.task); break;
+                case K::task_ended:
+                case K::task_rejected: drop(running, e.task); break;
+                case K::component_attached: carried.push_back(e.body); break;
+                case K::component_released:
+                case K::component_placed: drop(carried, e.body); break;
+                case K::component_appeared: break;
+            }
+        }
+    }
+};
+
+ReplayPlayer::ReplayPlayer(const fs::path& replay) : impl_(std::make_unique<Impl>(replay)) {}
+ReplayPlayer::~ReplayPlayer() = default;
+const scenes::ReplayHeader& ReplayPlayer::header() const { return impl_->reader.header(); }
+const scenes::ReplayState& ReplayPlayer::state() const { return impl_->state; }
+double ReplayPlayer::time() const { return impl_->time; }
+const std::vector<std::uint32_t>& ReplayPlayer::runningTasks() const { return impl_->running; }
+const std::vector<std::uint32_t>& ReplayPlayer::carriedComponents() const { return impl_->carried; }
+
+void ReplayPlayer::advanceTo(double time) {
+    Impl& p = *impl_;
+    for (;;) {
+        if (!p.next && !p.ended) {
+            p.next = p.reader.next();
+            if (!p.next) p.ended = true;
+        }
+        if (!p.next || p.next->time > time) return;
+        p.apply(*p.next);
+        p.next.reset();
+    }
+}
+
+// ---- Pictures -----------------------------------------------------------------------------------
+
+std::string clockText(double seconds) {
+    const long long s = std::llround(std::max(0.0, seconds));
+    return fmt::format("{}:{:02}:{:02}", s / 3600, (s / 60) % 60, s % 60);
+}
+
+namespace {
+
+struct Run {
+    ReportedRun report;
+    fs::path replay;
+};
+
+Run openRun(const fs::path& folder) {
+    Run run;
+    run.report = readReport(folder / "report.json");
+    run.replay = folder / "replay.rbr";
+    return run;
+}
+
+const ReportedTask& findTask(const ReportedRun& run, const std::string& id, const fs::path& folder) {
+    for (const ReportedTask& t : run.tasks)
+        if (t.id == id) return t;
+    Diagnostics d;
+    d.error(SourceLocation{std::make_shared<SourceText>(SourceText{(folder / "report.json").string(), ""}), 0, 0, 1},
+            fmt::format("the run has no task '{}'", id));
+    throw InputError(std::move(d));
+}
+
+// The corners of a piece's bounding box in its body's frame (a cylinder's box, a hull's points).
+std::vector<Eigen::Vector3d> pieceCorners(const engine::ShapePiece& piece) {
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector3d> points;
+    if (const auto* box = std::get_if<engine::BoxShape>(&piece.shape)) half = box->halfExtents;
+    else if (const auto* c = std::get_if<engine::CylinderShape>(&piece.shape)) half = Eigen::Vector3d(c->radius, c->radius, c->halfLength);
+    else points = std::get<engine::ConvexHullShape>(piece.shape).points;
+    if (points.empty())
+        for (int i = 0; i < 8; ++i)
+            points.emplace_back((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(), (i & 4) ? half.z() : -half.z());
+    for (Eigen::Vector3d& p : points) p = piece.offset * p;
+    return points;
+}
+
+// What the overview frames: everything that stands on the ground as the run ends (the ground
+// itself is large and flat, and would make the building small).
+Eigen::AlignedBox3d finalBounds(const fs::path& replay, double end) {
+    ReplayPlayer player(replay);
+    player.advanceTo(end);
+    Eigen::AlignedBox3d box;
+    for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b) {
+        const scenes::ReplayBody& body = player.header().bodies[b];
+        if (body.componentKind == "ground" || body.kind == scenes::ReplayBody::Kind::rope || !player.state().visible(b)) continue;
+        const engine::Pose& pose = player.state().pose(b);
+        for (const engine::ShapePiece& piece : body.pieces)
+            for (const Eigen::Vector3d& corner : pieceCorners(piece)) box.extend(pose * corner);
+    }
+    return box.isEmpty() ? sceneBounds(player.header(), player.state()) : box;
+}
+
+class Pictures {
+public:
+    Pictures(const PictureOptions& options, const scenes::ReplayHeader& header, const ReportedRun& report, Eigen::AlignedBox3d bounds)
+        : options_(options), report_(report), bounds_(bounds), context_(GlContext::create(options.backend, options.width, options.height)),
+          renderer_(*context_, header) {
+        for (std::uint32_t b = 0; b < header.bodies.size(); ++b)
+            if (header.bodies[b].kind == scenes::ReplayBody::Kind::robot_part && header.bodies[b].name.ends_with(" cab") && !cab_)
+                cab_ = b;
+    }
+
+    void draw(const ReplayPlayer& player, double time, Image& out) {
+        RenderOptions render;
+        render.robots = !options_.fast;
+        render.grid = options_.grid;
+        render.gridSpacing = options_.gridSpacing;
+        if (options_.overlay) render.overlay = overlay(player, time);
+        renderer_.render(player.state(), camera(player), render, out);
+    }
+
+private:
+    Camera camera(const ReplayPlayer& player) {
+        const double aspect = static_cast<double>(options_.width) / options_.height;
+        switch (options_.camera) {
+            case CameraPreset::overview: return overviewCamera(bounds_, aspect);
+            case CameraPreset::crane_operator:
+                if (cab_) return operatorCamera(player.state().pose(*cab_));
+                return overviewCamera(bounds_, aspect);
+            case CameraPreset::follow_load:
+                if (!player.carriedComponents().empty()) lastLoad_ = player.state().pose(player.carriedComponents().front()).translation();
+                if (lastLoad_) return followCamera(*lastLoad_);
+                return overviewCamera(bounds_, aspect);
+        }
+        return overviewCamera(bounds_, aspect);
+    }
+
+    std::vector<std::string> overlay(const ReplayPlayer& player, double time) const {
+        std::vector<std::string> lines;
+        lines.push_back(fmt::format("{}   process time {}", report_.plan, clockText(time)));
+        std::size_t shown = 0;
+        for (std::uint32_t t : player.runningTasks()) {
+            if (t >= report_.tasks.size()) continue;
+            if (++shown > 3) {
+                lines.push_back(fmt::format("and {} more", player.runningTasks().size() - 3));
+                break;
+            }
+            const ReportedTask& task = report_.tasks[t];
+            std::string agents = task.agent;
+            if (!task.crew.empty() && task.crew != task.agent) agents += ", " + task.crew;
+            lines.push_back(fmt::format("{}  ({})", task.id, agents));
+        }
+        return lines;
+    }
+
+    PictureOptions options_;
+    const ReportedRun& report_;
+    Eigen::AlignedBox3d bounds_;
+    std::unique_ptr<GlContext> context_;
+    Renderer renderer_;
+    std::optional<std::uint32_t> cab_;
+    std::optional<Eigen::Vector3d> lastLoad_;
+};
+
+// A file written under a temporary name and renamed when complete.
+class StagedFile {
+public:
+    explicit StagedFile(fs::path target) : target_(std::move(target)) {
+        staged_ = target_.parent_path() / fmt::format(".{}.partial", target_.filename().string());
+    }
+    ~StagedFile() {
+        if (!committed_) {
+            std::error_code ec;
+            fs::remove(staged_, ec);
+        }
+    }
+    const fs::path& path() const { return staged_; }
+    void commit() {
+        std::error_code ec;
+        fs::rename(staged_, target_, ec);
+        if (ec) throw RenderError(fmt::format("cannot write '{}': {}", target_.string(), ec.message()));
+        committed_ = true;
+    }
+
+private:
+    fs::path target_, staged_;
+    bool committed_ = false;
+};
+
+}  // namespace
+
+VideoResult renderVideo(const VideoJob& job) {
+    if (job.fps <= 0 || !(job.speed > 0.0) || !std::isfinite(job.speed))
+        throw RenderError(fmt::format("a video needs a frame rate and a speed above zero (got {} fps and {} s a second)", job.fps, job.speed));
+    const Run run = openRun(job.run);
+    VideoResult result;
+    result.from = 0.0;
+    result.to = run.report.makespan;
+    if (job.fromTask) result.from = findTask(run.report, *job.fromTask, job.run).start;
+    if (job.toTask) result.to = findTask(run.report, *job.toTask, job.run).end;
+    if (result.to < result.from)
+        throw RenderError(fmt::format("'{}' ends at {} before '{}' starts at {}", job.toTask.value_or("the run"), clockText(result.to),
+                                      job.fromTask.value_or("the run"), clockText(result.from)));
+
+    ReplayPlayer player(run.replay);
+    Pictures pictures(job.picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan));
+    VideoOptions encoder = job.encoder;
+    encoder.width = job.picture.width;
+    encoder.height = job.picture.height;
+    encoder.fps = job.fps;
+    if (!job.video.parent_path().empty()) fs::create_directories(job.video.parent_path());
+    StagedFile file(job.video);
+    VideoWriter writer(file.path(), encoder);
+
+    // Frame k shows the process time from + k * speed / fps; the last frame shows `to`.
+    const double step = job.speed / job.fps;
+    const std::int64_t total = static_cast<std::int64_t>(std::floor((result.to - result.from) / step + 1e-9)) + 1;
+    Image image;
+    for (std::int64_t k = 0; k < total; ++k) {
+        const double time = k + 1 == total ? result.to : result.from + static_cast<double>(k) * step;
+        player.advanceTo(time);
+        pictures.draw(player, time, image);
+        writer.write(image);
+        if (job.progress) job.progress(k + 1, total);
+    }
+    writer.finish();
+    file.commit();
+    result.frames = total;
+    return result;
+}
+
+std::vector<fs::path> renderStills(const StillsJob& job) {
+    const Run run = openRun(job.run);
+    struct Shot {
+        double time;
+        std::string file;
+    };
+    std::vector<Shot> shots;
+    if (job.task) {
+        const ReportedTask& task = findTask(run.report, *job.task, job.run);
+        shots.push_back({task.start, fmt::format("{}-0-start.png", task.id)});
+        int n = 1;
+        for (const ReportedTask::Phase& p : task.phases) shots.push_back({p.end, fmt::format("{}-{}-{}.png", task.id, n++, p.name)});
+    }
+    if (job.overview) shots.push_back({run.report.makespan, "overview.png"});
+    std::stable_sort(shots.begin(), shots.end(), [](const Shot& a, const Shot& b) { return a.time < b.time; });
+
+    ReplayPlayer player(run.replay);
+    PictureOptions picture = job.picture;
+    Pictures pictures(picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan));
+    PictureOptions overviewPicture = picture;
+    overviewPicture.camera = CameraPreset::overview;
+    std::optional<Pictures> overviewPictures;
+    fs::create_directories(job.folder);
+    std::vector<fs::path> written;
+    Image image;
+    for (const Shot& shot : shots) {
+        player.advanceTo(shot.time);
+        if (shot.file == "overview.png" && picture.camera != CameraPreset::overview) {
+            if (!overviewPictures) overviewPictures.emplace(overviewPicture, player.header(), run.report, finalBounds(run.replay, run.report.makespan));
+            overviewPictures->draw(player, shot.time, image);
+        } else {
+            pictures.draw(player, shot.time, image);
+        }
+        const fs::path target = job.folder / shot.file;
+        StagedFile file(target);
+        {
+            std::ofstream out(file.path(), std::ios::binary | std::ios::trunc);
+            const std::string png = encodePng(image);
+            out.write(png.data(), static_cast<std::streamsize>(png.size()));
+            if (!out) throw RenderError(fmt::format("cannot write '{}'", target.string()));
+        }
+        file.commit();
+        written.push_back(target);
+    }
+    return written;
+}
+
+}  // namespace rubicon::render

@@ -1,0 +1,209 @@
+// Pictures of a run: the report and replay read back, the video's frames and window, fast play
+// without robots, stills of each phase of the paper's panel, and the panel drawn where the replay
+// puts it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <variant>
+
+#include "rubicon/render/sequence.hpp"
+#include "rubicon/scenes/report.hpp"
+#include "rubicon/scenes/simulation.hpp"
+#include "run_fixture.hpp"
+#include "test_support.hpp"
+
+using namespace rubicon;
+
+namespace {
+
+using test::paperPanelRun;
+
+render::PictureOptions small() {
+    render::PictureOptions p;
+    p.width = 320;
+    p.height = 180;
+    return p;
+}
+
+// Pixels close to the crane's yellow (#f2c100) under any light: strong red and green, little blue.
+std::size_t yellowPixels(const render::Image& image) {
+    std::size_t n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            if (p[0] > 90 && p[1] > 0.6 * p[0] && p[1] < 0.95 * p[0] && p[2] < 0.35 * p[0]) ++n;
+        }
+    return n;
+}
+
+render::Image readPng(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return render::decodePng(bytes);
+}
+
+}  // namespace
+
+TEST(Sequence, ClockText) {
+    EXPECT_EQ(render::clockText(0), "0:00:00");
+    EXPECT_EQ(render::clockText(43387), "12:03:07");
+    EXPECT_EQ(render::clockText(408190.4), "113:23:10");
+}
+
+TEST(Sequence, TheReportReadsBack) {
+    const auto run = render::readReport(paperPanelRun() / "report.json");
+    EXPECT_EQ(run.plan, "paper-panel");
+    ASSERT_EQ(run.tasks.size(), 2u);
+    EXPECT_EQ(run.tasks[1].id, "T-panel");
+    EXPECT_EQ(run.tasks[1].agent, "crane");
+    EXPECT_EQ(run.tasks[1].crew, "crew");
+    ASSERT_EQ(run.tasks[1].phases.size(), 4u);
+    EXPECT_EQ(run.tasks[1].phases[0].name, "to_pickup");
+    EXPECT_DOUBLE_EQ(run.makespan, run.tasks[1].end);
+}
+
+TEST(Sequence, AReportThatIsNotASimulationIsRefused) {
+    const auto dir = test::temporaryFolder();
+    std::ofstream(dir / "garbage.json") << "{\n  \"format\": oops\n}\n";
+    try {
+        render::readReport(dir / "garbage.json");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(e.diagnostics().formatAll().find("garbage.json:2:"), std::string::npos) << e.diagnostics().formatAll();
+    }
+    const auto plan = scenes::loadTaskPlan(test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
+    std::ofstream(dir / "check.json") << scenes::reportJson(plan, scenes::checkFeasibility(plan));
+    try {
+        render::readReport(dir / "check.json");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(e.diagnostics().formatAll().find("rubicon check"), std::string::npos) << e.diagnostics().formatAll();
+    }
+}
+
+TEST(Sequence, ThePlayerKnowsWhatRunsAndWhatIsCarried) {
+    const auto run = render::readReport(paperPanelRun() / "report.json");
+    render::ReplayPlayer player(paperPanelRun() / "replay.rbr");
+    std::uint32_t panel = 0;
+    for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b)
+        if (player.header().bodies[b].name == "W-panel") panel = b;
+    const auto& task = run.tasks[1];
+    const double transporting = 0.5 * (task.phases[1].start + task.phases[1].end);
+    player.advanceTo(transporting);
+    EXPECT_EQ(player.runningTasks(), std::vector<std::uint32_t>{1});
+    EXPECT_EQ(player.carriedComponents(), std::vector<std::uint32_t>{panel});
+    EXPECT_TRUE(player.state().visible(panel));
+    player.advanceTo(run.makespan + 1e-3);  // report.json keeps milliseconds
+    EXPECT_TRUE(player.runningTasks().empty());
+    EXPECT_TRUE(player.carriedComponents().empty());
+    EXPECT_NEAR(player.state().pose(panel).translation().x(), 18.0, 1e-3);
+    EXPECT_NEAR(player.time(), run.makespan, 1e-3);
+}
+
+TEST(Sequence, TheVideoHasAFrameForEachStepOfTimeAndCanBeCut) {
+    const auto dir = test::temporaryFolder();
+    render::VideoJob job;
+    job.run = paperPanelRun();
+    job.video = dir / "panel.mp4";
+    job.picture = small();
+    job.fps = 10;
+    job.speed = 60.0;  // a minute a second: 6 s of process time a frame
+    const auto result = render::renderVideo(job);
+    const auto run = render::readReport(paperPanelRun() / "report.json");
+    EXPECT_EQ(result.frames, static_cast<std::int64_t>(std::floor(run.makespan / 6.0)) + 1);
+    const auto info = render::readVideoInfo(job.video);
+    EXPECT_EQ(info.codec, "h264");
+    EXPECT_EQ(info.width, 320);
+    EXPECT_EQ(info.height, 180);
+    EXPECT_EQ(info.frames, result.frames);
+    EXPECT_NEAR(info.duration, static_cast<double>(result.frames) / 10.0, 0.11);
+    EXPECT_FALSE(std::filesystem::exists(dir / ".panel.mp4.partial"));
+
+    job.video = dir / "cut.mp4";
+    job.fromTask = "T-panel";
+    job.toTask = "T-panel";
+    const auto cut = render::renderVideo(job);
+    EXPECT_DOUBLE_EQ(cut.from, run.tasks[1].start);
+    EXPECT_DOUBLE_EQ(cut.to, run.tasks[1].end);
+    EXPECT_EQ(cut.frames, static_cast<std::int64_t>(std::floor((cut.to - cut.from) / 6.0)) + 1);
+    EXPECT_EQ(render::readVideoInfo(job.video).frames, cut.frames);
+
+    job.toTask = "T-nothing";
+    EXPECT_THROW(render::renderVideo(job), InputError);
+}
+
+TEST(Sequence, FastPlayHasNoRobotPixels) {
+    const auto dir = test::temporaryFolder();
+    render::StillsJob job;
+    job.run = paperPanelRun();
+    job.picture = small();
+    job.picture.overlay = false;
+    job.folder = dir / "normal";
+    const auto normal = render::renderStills(job);
+    job.folder = dir / "fast";
+    job.picture.fast = true;
+    const auto fast = render::renderStills(job);
+    ASSERT_EQ(normal.size(), 1u);
+    ASSERT_EQ(fast.size(), 1u);
+    EXPECT_GT(yellowPixels(readPng(normal[0])), 20u);  // the crane's mast and jib
+    EXPECT_EQ(yellowPixels(readPng(fast[0])), 0u);
+}
+
+TEST(Sequence, StillsOfEachPhaseOfTheTaskAndTheFinishedBuilding) {
+    const auto dir = test::temporaryFolder();
+    render::StillsJob job;
+    job.run = paperPanelRun();
+    job.folder = dir;
+    job.task = "T-panel";
+    job.picture = small();
+    const auto files = render::renderStills(job);
+    std::vector<std::string> names;
+    for (const auto& f : files) names.push_back(f.filename().string());
+    const std::vector<std::string> expected{"T-panel-0-start.png",   "T-panel-1-to_pickup.png", "T-panel-2-transport.png",
+                                            "T-panel-3-placing.png", "T-panel-4-returning.png", "overview.png"};
+    EXPECT_EQ(names, expected);
+    for (const auto& f : files) {
+        const render::Image image = readPng(f);
+        EXPECT_EQ(image.width, 320);
+        EXPECT_EQ(image.height, 180);
+    }
+}
+
+TEST(Sequence, ThePanelIsDrawnWhereTheReplayPutsIt) {
+    // The overview of the finished run, from the camera the sequence uses, without overlay or grid.
+    const auto dir = test::temporaryFolder();
+    render::StillsJob job;
+    job.run = paperPanelRun();
+    job.folder = dir;
+    job.picture = small();
+    job.picture.overlay = false;
+    job.picture.grid = false;
+    const render::Image image = readPng(render::renderStills(job).at(0));
+
+    render::ReplayPlayer player(paperPanelRun() / "replay.rbr");
+    player.advanceTo(1e9);
+    // The camera: the overview of what stands on the ground, as renderStills frames it.
+    Eigen::AlignedBox3d standing;
+    for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b) {
+        const auto& body = player.header().bodies[b];
+        if (body.componentKind == "ground" || body.kind == scenes::ReplayBody::Kind::rope) continue;
+        for (const auto& piece : body.pieces) {
+            const auto* box = std::get_if<engine::BoxShape>(&piece.shape);
+            if (!box) continue;
+            for (int i = 0; i < 8; ++i) {
+                const Eigen::Vector3d c((i & 1) ? box->halfExtents.x() : -box->halfExtents.x(),
+                                        (i & 2) ? box->halfExtents.y() : -box->halfExtents.y(),
+                                        (i & 4) ? box->halfExtents.z() : -box->halfExtents.z());
+                standing.extend(player.state().pose(b) * (piece.offset * c));
+            }
+        }
+    }
+    const render::Camera camera = render::overviewCamera(standing, 320.0 / 180.0);
+    // The panel's face towards the camera, at its middle: the panel's blue (#5a78c8).
+    const auto at = render::project(camera, 320, 180, Eigen::Vector3d(18.0, 8.0, 1.55));
+    ASSERT_TRUE(at.has_value());
+    const std::uint8_t* p = image.pixel(static_cast<int>(std::lround(at->x())), static_cast<int>(std::lround(at->y())));
+    EXPECT_GT(p[2], p[0] + 25) << int(p[0]) << " " << int(p[1]) << " " << int(p[2]);  // blue over red
+    EXPECT_GT(p[2], p[1]) << int(p[0]) << " " << int(p[1]) << " " << int(p[2]);
+}
