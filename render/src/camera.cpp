@@ -12,10 +12,11 @@ namespace {
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
-// From the target towards the eye: south-west (-x, -y) and `elevationDegrees` above the horizon.
-Eigen::Vector3d fromSouthWest(double elevationDegrees) {
+// From the target towards the eye: towards `side` (x, y) and `elevationDegrees` above the horizon.
+Eigen::Vector3d fromSide(const Eigen::Vector2d& side, double elevationDegrees) {
     const double e = radians(elevationDegrees);
-    return Eigen::Vector3d(-std::cos(e) / std::numbers::sqrt2, -std::cos(e) / std::numbers::sqrt2, std::sin(e));
+    const Eigen::Vector2d d = side.squaredNorm() > 1e-18 ? side.normalized() : Eigen::Vector2d(-1, -1).normalized();
+    return Eigen::Vector3d(std::cos(e) * d.x(), std::cos(e) * d.y(), std::sin(e));
 }
 
 void extendByShape(Eigen::AlignedBox3d& box, const engine::Pose& pose, const engine::ConvexShape& shape) {
@@ -81,11 +82,13 @@ Eigen::Matrix4d projectionMatrix(const Camera& camera, double aspect) {
     return p;
 }
 
-Camera overviewCamera(const Eigen::AlignedBox3d& bounds, double aspect) {
+Camera overviewCamera(const Eigen::AlignedBox3d& bounds, double aspect, const Eigen::Vector2d& from) {
     Camera camera;
     if (bounds.isEmpty()) return camera;
     camera.target = bounds.center();
-    const Eigen::Vector3d back = fromSouthWest(30.0);
+    // Low enough that the horizon and a band of sky stay in the picture, as a person on a nearby
+    // rooftop would see the site.
+    const Eigen::Vector3d back = fromSide(from, 20.0);
     const Eigen::Vector3d forward = -back;
     const Eigen::Vector3d right = forward.cross(camera.up).normalized();
     const Eigen::Vector3d up = right.cross(forward);
@@ -125,7 +128,7 @@ Camera operatorCamera(const engine::Pose& cab) {
 Camera followCamera(const Eigen::Vector3d& load, double distance) {
     Camera camera;
     camera.target = load;
-    camera.eye = load + distance * fromSouthWest(35.0);
+    camera.eye = load + distance * fromSide(Eigen::Vector2d(-1, -1), 35.0);
     camera.near = std::clamp(0.01 * distance, 0.05, 1.0);
     return camera;
 }

@@ -33,9 +33,16 @@ constexpr float terrainColour[3] = {0.37f, 0.47f, 0.30f};  // the land around it
 constexpr float ropeColour[3] = {0.16f, 0.16f, 0.17f};
 constexpr float gridDarkening = 0.80f;  // grid lines: the ground's colour, a little darker
 constexpr float edgeDarkening = 0.55f;  // outlines: the face's colour, darker
-// Sunlight from the south-south-east, high: the overview (from the south-west) sees its two
-// walls lit differently, and both apart from the roof.
-const Eigen::Vector3f toSun = Eigen::Vector3f(-0.3f, -0.6f, 0.75f).normalized();
+// Sunlight from behind the viewer's right shoulder and high, whichever way the camera looks: the
+// two walls a view sees are lit differently, both apart from the roof, and neither in shade.
+Eigen::Vector3f sunFor(const Camera& camera) {
+    Eigen::Vector3d back = camera.eye - camera.target;
+    back.z() = 0.0;
+    if (back.squaredNorm() < 1e-12) back = Eigen::Vector3d(-1, -1, 0);
+    back.normalize();
+    const Eigen::Vector3d right(-back.y(), back.x(), 0.0);  // the viewer's right: (looking along -back) x up
+    return (0.75 * back + 0.45 * right + Eigen::Vector3d(0, 0, 1.2)).normalized().cast<float>();
+}
 // The rope's mesh: radius 1, length 1, scaled to each rope; fewer facets, ropes are thin.
 constexpr int ropeSegments = 8;
 constexpr double terrainHalfSize = 20000.0;  // metres: past the fog, so the horizon is haze
@@ -424,6 +431,7 @@ struct Renderer::Impl {
         gl.UniformMatrix4fv(viewProjectionAt, 1, GL_FALSE, viewProjection.data());
         const Eigen::Vector3f eye = camera.eye.cast<float>();
         gl.Uniform3fv(eyeAt, 1, eye.data());
+        const Eigen::Vector3f toSun = sunFor(camera);
         gl.Uniform3fv(toSunAt, 1, toSun.data());
         gl.Uniform3fv(skyAt, 1, options.sky.data());
         // Haze well beyond what the camera looks at: it hides the terrain's end in the horizon.

@@ -194,26 +194,55 @@ std::vector<Eigen::Vector3d> pieceCorners(const engine::ShapePiece& piece) {
     return points;
 }
 
-// What the overview frames: everything that stands on the ground as the run ends (the ground
-// itself is large and flat, and would make the building small).
-Eigen::AlignedBox3d finalBounds(const fs::path& replay, double end) {
+// What an overview frames, from where everything is as the run ends. The ground is left out (it
+// is large and flat, and would make the building small), and so are the robots' far reaches (a
+// jib sweeps a circle wider than the site): of a robot only its parts' origins count.
+enum class Framing : unsigned char {
+    building,  // the components
+    site,      // the components, the site's obstacles and the robots' parts' origins
+};
+Eigen::AlignedBox3d finalBounds(const fs::path& replay, double end, Framing framing) {
     ReplayPlayer player(replay);
     player.advanceTo(end);
     Eigen::AlignedBox3d box;
+    using Kind = scenes::ReplayBody::Kind;
     for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b) {
         const scenes::ReplayBody& body = player.header().bodies[b];
-        if (body.componentKind == "ground" || body.kind == scenes::ReplayBody::Kind::rope || !player.state().visible(b)) continue;
+        if (body.componentKind == "ground" || body.kind == Kind::rope || !player.state().visible(b)) continue;
+        if (framing == Framing::building && body.kind != Kind::component) continue;
         const engine::Pose& pose = player.state().pose(b);
+        if (body.kind == Kind::robot_part) {
+            box.extend(pose.translation());
+            continue;
+        }
         for (const engine::ShapePiece& piece : body.pieces)
             for (const Eigen::Vector3d& corner : pieceCorners(piece)) box.extend(pose * corner);
     }
+    if (box.isEmpty() && framing == Framing::building) return finalBounds(replay, end, Framing::site);
     return box.isEmpty() ? sceneBounds(player.header(), player.state()) : box;
+}
+
+// The diagonal side of the building away from the robots as the run ends, so that no crane
+// mast stands between the overview's eye and the building.
+Eigen::Vector2d sideAwayFromRobots(const fs::path& replay, double end, const Eigen::AlignedBox3d& building) {
+    ReplayPlayer player(replay);
+    player.advanceTo(end);
+    Eigen::Vector2d robots = Eigen::Vector2d::Zero();
+    int parts = 0;
+    for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b)
+        if (player.header().bodies[b].kind == scenes::ReplayBody::Kind::robot_part && player.state().visible(b)) {
+            robots += player.state().pose(b).translation().head<2>();
+            ++parts;
+        }
+    const Eigen::Vector2d away = parts == 0 ? Eigen::Vector2d(-1, -1) : Eigen::Vector2d(building.center().head<2>() - robots / parts);
+    return Eigen::Vector2d(away.x() < 0 ? -1 : 1, away.y() < 0 ? -1 : 1);
 }
 
 class Pictures {
 public:
-    Pictures(const PictureOptions& options, const scenes::ReplayHeader& header, const ReportedRun& report, Eigen::AlignedBox3d bounds)
-        : options_(options), report_(report), bounds_(bounds), context_(GlContext::create(options.backend, options.width, options.height)),
+    Pictures(const PictureOptions& options, const scenes::ReplayHeader& header, const ReportedRun& report, Eigen::AlignedBox3d bounds,
+             Eigen::Vector2d overviewSide = Eigen::Vector2d(-1, -1))
+        : options_(options), report_(report), bounds_(bounds), overviewSide_(overviewSide), context_(GlContext::create(options.backend, options.width, options.height)),
           renderer_(*context_, header) {
         for (std::uint32_t b = 0; b < header.bodies.size(); ++b)
             if (header.bodies[b].kind == scenes::ReplayBody::Kind::robot_part && header.bodies[b].name.ends_with(" cab") && !cab_)
@@ -233,16 +262,16 @@ private:
     Camera camera(const ReplayPlayer& player) {
         const double aspect = static_cast<double>(options_.width) / options_.height;
         switch (options_.camera) {
-            case CameraPreset::overview: return overviewCamera(bounds_, aspect);
+            case CameraPreset::overview: return overviewCamera(bounds_, aspect, overviewSide_);
             case CameraPreset::crane_operator:
                 if (cab_) return operatorCamera(player.state().pose(*cab_));
-                return overviewCamera(bounds_, aspect);
+                return overviewCamera(bounds_, aspect, overviewSide_);
             case CameraPreset::follow_load:
                 if (!player.carriedComponents().empty()) lastLoad_ = player.state().pose(player.carriedComponents().front()).translation();
                 if (lastLoad_) return followCamera(*lastLoad_);
-                return overviewCamera(bounds_, aspect);
+                return overviewCamera(bounds_, aspect, overviewSide_);
         }
-        return overviewCamera(bounds_, aspect);
+        return overviewCamera(bounds_, aspect, overviewSide_);
     }
 
     std::vector<std::string> overlay(const ReplayPlayer& player, double time) const {
@@ -266,6 +295,7 @@ private:
     PictureOptions options_;
     const ReportedRun& report_;
     Eigen::AlignedBox3d bounds_;
+    Eigen::Vector2d overviewSide_;
     std::unique_ptr<GlContext> context_;
     Renderer renderer_;
     std::optional<std::uint32_t> cab_;
@@ -313,7 +343,7 @@ VideoResult renderVideo(const VideoJob& job) {
                                       job.fromTask.value_or("the run"), clockText(result.from)));
 
     ReplayPlayer player(run.replay);
-    Pictures pictures(job.picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan));
+    Pictures pictures(job.picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan, Framing::site));
     VideoOptions encoder = job.encoder;
     encoder.width = job.picture.width;
     encoder.height = job.picture.height;
@@ -357,7 +387,8 @@ std::vector<fs::path> renderStills(const StillsJob& job) {
 
     ReplayPlayer player(run.replay);
     PictureOptions picture = job.picture;
-    Pictures pictures(picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan));
+    Pictures pictures(picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan, Framing::site));
+    // The finished building fills its picture, whatever the camera of the task's stills.
     PictureOptions overviewPicture = picture;
     overviewPicture.camera = CameraPreset::overview;
     std::optional<Pictures> overviewPictures;
@@ -366,8 +397,12 @@ std::vector<fs::path> renderStills(const StillsJob& job) {
     Image image;
     for (const Shot& shot : shots) {
         player.advanceTo(shot.time);
-        if (shot.file == "overview.png" && picture.camera != CameraPreset::overview) {
-            if (!overviewPictures) overviewPictures.emplace(overviewPicture, player.header(), run.report, finalBounds(run.replay, run.report.makespan));
+        if (shot.file == "overview.png") {
+            if (!overviewPictures) {
+                const Eigen::AlignedBox3d building = finalBounds(run.replay, run.report.makespan, Framing::building);
+                overviewPictures.emplace(overviewPicture, player.header(), run.report, building,
+                                         sideAwayFromRobots(run.replay, run.report.makespan, building));
+            }
             overviewPictures->draw(player, shot.time, image);
         } else {
             pictures.draw(player, shot.time, image);

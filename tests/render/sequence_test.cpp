@@ -183,11 +183,18 @@ TEST(Sequence, ThePanelIsDrawnWhereTheReplayPutsIt) {
 
     render::ReplayPlayer player(paperPanelRun() / "replay.rbr");
     player.advanceTo(1e9);
-    // The camera: the overview of what stands on the ground, as renderStills frames it.
-    Eigen::AlignedBox3d standing;
+    // The camera: the overview of the components as the run ends, from the diagonal side away
+    // from the robots, as renderStills frames the finished building.
+    Eigen::AlignedBox3d building;
+    Eigen::Vector2d robots = Eigen::Vector2d::Zero();
+    int parts = 0;
     for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b) {
         const auto& body = player.header().bodies[b];
-        if (body.componentKind == "ground" || body.kind == scenes::ReplayBody::Kind::rope) continue;
+        if (body.kind == scenes::ReplayBody::Kind::robot_part) {
+            robots += player.state().pose(b).translation().head<2>();
+            ++parts;
+        }
+        if (body.kind != scenes::ReplayBody::Kind::component) continue;
         for (const auto& piece : body.pieces) {
             const auto* box = std::get_if<engine::BoxShape>(&piece.shape);
             if (!box) continue;
@@ -195,11 +202,12 @@ TEST(Sequence, ThePanelIsDrawnWhereTheReplayPutsIt) {
                 const Eigen::Vector3d c((i & 1) ? box->halfExtents.x() : -box->halfExtents.x(),
                                         (i & 2) ? box->halfExtents.y() : -box->halfExtents.y(),
                                         (i & 4) ? box->halfExtents.z() : -box->halfExtents.z());
-                standing.extend(player.state().pose(b) * (piece.offset * c));
+                building.extend(player.state().pose(b) * (piece.offset * c));
             }
         }
     }
-    const render::Camera camera = render::overviewCamera(standing, 320.0 / 180.0);
+    const Eigen::Vector2d away = building.center().head<2>() - robots / parts;
+    const render::Camera camera = render::overviewCamera(building, 320.0 / 180.0, Eigen::Vector2d(away.x() < 0 ? -1 : 1, away.y() < 0 ? -1 : 1));
     // The panel's face towards the camera, at its middle: the panel's blue (#5a78c8).
     const auto at = render::project(camera, 320, 180, Eigen::Vector3d(18.0, 8.0, 1.55));
     ASSERT_TRUE(at.has_value());

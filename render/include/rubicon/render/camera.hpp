@@ -21,8 +21,9 @@ struct Camera {
 // The box that holds every visible body's pieces now (site, robots, components), metres.
 Eigen::AlignedBox3d sceneBounds(const scenes::ReplayHeader& header, const scenes::ReplayState& state);
 
-// From the south-west and above, the whole box in view at this aspect (width / height).
-Camera overviewCamera(const Eigen::AlignedBox3d& bounds, double aspect);
+// From above and from the side `from` points to (x east, y north; the south-west by default),
+// the whole box in view at this aspect (width / height).
+Camera overviewCamera(const Eigen::AlignedBox3d& bounds, double aspect, const Eigen::Vector2d& from = Eigen::Vector2d(-1, -1));
 // From a robot part's frame (a crane's cab), looking along its X axis and a little down.
 Camera operatorCamera(const engine::Pose& cab);
 // Looking at a point (the carried load) from a fixed offset beside and above it.
