@@ -54,6 +54,7 @@ rubicon_test(building_tests
 
 # The command-line program, run as a user would.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
+add_test(NAME render_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 
 if(RUBICON_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

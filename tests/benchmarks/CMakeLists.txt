@@ -11,3 +11,8 @@ target_link_libraries(behaviour_bench PRIVATE rubicon::behaviours rubicon::robot
 # VideoWriter's frames a second at 1280x720 per libx264 preset and thread count (docs/rendering.md).
 add_executable(encode_bench encode_bench.cpp)
 target_link_libraries(encode_bench PRIVATE rubicon::render benchmark::benchmark rubicon_warnings)
+
+# The renderer's frames a second on the 40-unit building at 1280x720, without encoding.
+add_executable(render_bench render_bench.cpp)
+target_compile_definitions(render_bench PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+target_link_libraries(render_bench PRIVATE rubicon::render rubicon::scenes fmt::fmt benchmark::benchmark rubicon_warnings)
