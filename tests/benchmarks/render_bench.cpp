@@ -8,6 +8,7 @@
 // the backend as 1 (OSMesa) or 2 (EGL). fps is frames a second of wall time.
 
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <filesystem>
