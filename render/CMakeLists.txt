@@ -12,6 +12,12 @@ add_library(rubicon_render
   src/video_writer.cpp
   src/sequence.cpp
   src/gltf_export.cpp
+  src/viewer_run.cpp
+  src/viewer_charts.cpp
+  src/viewer_data.cpp
+  src/viewer.cpp
+  src/report_html.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
 )
 add_library(rubicon::render ALIAS rubicon_render)
 target_include_directories(rubicon_render PUBLIC include PRIVATE src)
@@ -20,3 +26,40 @@ target_link_libraries(rubicon_render
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::FFMPEG PkgConfig::FREETYPE fmt::fmt nlohmann_json::nlohmann_json assimp::assimp rubicon_warnings
   # Bullet only for its exact convex hull (btConvexHullComputer): the triangles of hull pieces.
   PRIVATE PkgConfig::BULLET)
+
+# The viewer and the HTML report (docs/viewer.md): render/viewer/src is bundled with three.js by
+# esbuild, both from the npm packages render/viewer/package-lock.json pins (installed by `npm ci`
+# into a copy under the build folder; the source tree is left alone), and the bundle's bytes are
+# built into this library (viewer_assets.cpp), so that `rubicon view` only writes files.
+find_program(RUBICON_NPM npm)
+find_program(RUBICON_NODE NAMES node nodejs)
+if(NOT RUBICON_NPM OR NOT RUBICON_NODE)
+  message(FATAL_ERROR "rubicon's viewer needs Node.js and npm to build (three.js comes from the npm registry and is bundled "
+    "with esbuild): run .ci/setup as root, which installs them (.ci/packages.txt), then configure again")
+endif()
+set(viewer_npm ${CMAKE_CURRENT_BINARY_DIR}/viewer-npm)
+# The browser tests (tests/viewer) run with these packages too: playwright-core, gltf-validator.
+set(RUBICON_VIEWER_NODE_MODULES ${viewer_npm}/node_modules CACHE INTERNAL "the viewer's npm packages")
+file(MAKE_DIRECTORY ${viewer_npm})
+add_custom_command(OUTPUT ${viewer_npm}/npm-ci.stamp
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/viewer/package.json ${CMAKE_CURRENT_SOURCE_DIR}/viewer/package-lock.json ${viewer_npm}
+  COMMAND ${RUBICON_NPM} ci --no-audit --no-fund --loglevel=error
+  COMMAND ${CMAKE_COMMAND} -E touch ${viewer_npm}/npm-ci.stamp
+  WORKING_DIRECTORY ${viewer_npm}
+  DEPENDS viewer/package.json viewer/package-lock.json
+  COMMENT "npm ci: three.js, esbuild and the browser tests' packages (render/viewer/package-lock.json)"
+  VERBATIM)
+set(viewer_bundle_sources viewer/bundle.js viewer/src/main.js viewer/src/scene.js viewer/src/tracks.js viewer/src/viewer.css)
+add_custom_command(OUTPUT ${viewer_npm}/dist/viewer.js ${viewer_npm}/dist/viewer.css
+  COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/bundle.js ${viewer_npm}/node_modules ${viewer_npm}/dist
+  DEPENDS ${viewer_npm}/npm-ci.stamp ${viewer_bundle_sources}
+  COMMENT "esbuild: the viewer and three.js into one script (render/viewer/bundle.js)"
+  VERBATIM)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
+          "-DNAMES=viewer.js|viewer.css|index.html|report.css"
+          "-DFILES=${viewer_npm}/dist/viewer.js|${viewer_npm}/dist/viewer.css|${CMAKE_CURRENT_SOURCE_DIR}/viewer/src/index.html|${CMAKE_CURRENT_SOURCE_DIR}/viewer/src/report.css"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
+  DEPENDS ${viewer_npm}/dist/viewer.js ${viewer_npm}/dist/viewer.css viewer/src/index.html viewer/src/report.css viewer/embed.cmake
+  COMMENT "Building the viewer's files into rubicon (viewer_assets.cpp)"
+  VERBATIM)

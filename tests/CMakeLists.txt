@@ -56,6 +56,18 @@ rubicon_test(building_tests
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 add_test(NAME render_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 
+# The viewer and the HTML report (docs/viewer.md): the data writer and the report (GoogleTest);
+# the page in headless Chromium and the glTF export against the Khronos validator (node scripts,
+# with the npm packages the build installed for the viewer).
+rubicon_test(viewer_tests viewer/viewer_test.cpp render/run_fixture.cpp)
+target_include_directories(viewer_tests PRIVATE render)
+target_link_libraries(viewer_tests PRIVATE rubicon::render nlohmann_json::nlohmann_json fmt::fmt)
+set(viewer_test_arguments --rubicon $<TARGET_FILE:rubicon> --root ${PROJECT_SOURCE_DIR} --node-modules ${RUBICON_VIEWER_NODE_MODULES})
+add_test(NAME viewer_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.js ${viewer_test_arguments})
+add_test(NAME viewer_gltf_validator_tests
+  COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/gltf_validator_test.js ${viewer_test_arguments} --building yes)
+set_tests_properties(viewer_browser_tests viewer_gltf_validator_tests PROPERTIES TIMEOUT 600)
+
 if(RUBICON_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(benchmarks)

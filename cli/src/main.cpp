@@ -14,6 +14,7 @@
 #include "rubicon/engine/diagnostics.hpp"
 #include "steps_command.hpp"
 #include "validate_command.hpp"
+#include "view_command.hpp"
 
 int main(int argc, char** argv) {
     using namespace rubicon::cli;
@@ -123,6 +124,19 @@ int main(int argc, char** argv) {
     simulate->add_option("--video", simulateOptions.video, "also render the run as MP4 to this file (as `rubicon render OUTDIR --video`)");
     simulate->add_option("--speed", simulateOptions.videoSpeed, "with --video: simulated seconds a second of video")->capture_default_str();
 
+    ViewCommandOptions viewOptions;
+    CLI::App* viewCommand = app.add_subcommand("view", "write an interactive viewer of a simulated run: RUN/viewer/index.html (docs/viewer.md)");
+    viewCommand->add_option("run", viewOptions.run, "the folder `rubicon simulate` wrote (report.json, replay.rbr)")
+        ->required()
+        ->check(CLI::ExistingDirectory);
+    viewCommand->add_option("-o,--out", viewOptions.folder, "the viewer's folder (default: RUN/viewer)");
+    ReportCommandOptions reportOptions;
+    CLI::App* reportCommand = app.add_subcommand("report", "write a simulated run's HTML report: RUN/report.html (docs/viewer.md)");
+    reportCommand->add_option("run", reportOptions.run, "the folder `rubicon simulate` wrote (report.json)")->required()->check(CLI::ExistingDirectory);
+    reportCommand->add_option("-o,--out", reportOptions.file, "the HTML file (default: RUN/report.html)");
+    bool simulateViewer = false;
+    simulate->add_flag("--viewer", simulateViewer, "also write the interactive viewer into OUTDIR/viewer (as `rubicon view OUTDIR`)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -142,7 +156,18 @@ int main(int argc, char** argv) {
                 fmt::print(stderr, "rubicon simulate: --video needs the replay; drop --no-replay\n");
                 return kExitBadInput;
             }
+            if (simulateViewer && noReplay) {
+                fmt::print(stderr, "rubicon simulate: --viewer needs the replay; drop --no-replay\n");
+                return kExitBadInput;
+            }
             const int status = runSimulate(simulateOptions);
+            if (status != kExitBadInput && simulateViewer) {
+                ViewCommandOptions view;
+                view.run = simulateOptions.outputDirectory;
+                view.quiet = quiet || simulateOptions.json;
+                const int viewed = runView(view);
+                if (viewed != kExitOk) return viewed;
+            }
             if (status == kExitBadInput || simulateOptions.video.empty()) return status;
             RenderCommandOptions video;
             video.run = simulateOptions.outputDirectory;
@@ -160,6 +185,14 @@ int main(int argc, char** argv) {
             exportOptions.gltfOptions.robots = !exportFast;
             exportOptions.quiet = quiet;
             return runExport(exportOptions);
+        }
+        if (*viewCommand) {
+            viewOptions.quiet = quiet;
+            return runView(viewOptions);
+        }
+        if (*reportCommand) {
+            reportOptions.quiet = quiet;
+            return runReport(reportOptions);
         }
         if (*generate) {
             generateOptions.quiet = quiet;

@@ -288,7 +288,11 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
         const Track& track = replay.tracks[b];
         if (!track.keys.empty()) {
             const Key& first = track.keys.front();
-            node->mTransformation = aiMatrix4x4(toAi(first.scale), toAi(first.rotation), toAi(first.position));
+            // A body hidden at the start rests at full size: assimp writes a node's matrix as
+            // translation, rotation and scale, and a matrix scaled to nothing has no rotation (the
+            // validator's ROTATION_NON_UNIT); the animation hides it.
+            const Eigen::Vector3d restScale = first.scale.minCoeff() > 0.0 ? first.scale : Eigen::Vector3d::Ones();
+            node->mTransformation = aiMatrix4x4(toAi(restScale), toAi(first.rotation), toAi(first.position));
         }
         nodes.push_back(node);
         nodeBody.push_back(b);
@@ -315,6 +319,15 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
         const Track& track = replay.tracks[nodeBody[i]];
         if (track.keys.size() < 2 && !track.everHidden) continue;
         const std::vector<Key> keys = simplified(track.keys, options.positionTolerance, angleTolerance);
+        // glTF keeps times as float32, and they must increase: keys closer than a float32 step of
+        // animation time (7 ms of process time 22 s into the animation, at 3600x) are moved apart
+        // by one step, so that a visibility step (1 ms) stays a step.
+        std::vector<double> times;
+        for (const Key& k : keys) {
+            float t = static_cast<float>(k.time / options.speed);
+            if (!times.empty() && t <= static_cast<float>(times.back())) t = std::nextafter(static_cast<float>(times.back()), INFINITY);
+            times.push_back(static_cast<double>(t));
+        }
         auto* channel = new aiNodeAnim();
         channel->mNodeName = nodes[i]->mName;
         const unsigned count = static_cast<unsigned>(keys.size());
@@ -323,7 +336,7 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
         channel->mRotationKeys = new aiQuatKey[count];
         channel->mScalingKeys = new aiVectorKey[count];
         for (unsigned k = 0; k < count; ++k) {
-            const double t = keys[k].time / options.speed;
+            const double t = times[k];
             channel->mPositionKeys[k] = aiVectorKey(t, toAi(keys[k].position));
             channel->mRotationKeys[k] = aiQuatKey(t, toAi(keys[k].rotation));
             channel->mScalingKeys[k] = aiVectorKey(t, toAi(keys[k].scale));

@@ -115,6 +115,53 @@ grep -q "^placement-occupied,.*,2,1$" "$work/compare.csv" || fail "compare CSV r
 "$rubicon" validate "$work/does-not-exist.yaml" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "a missing file should exit 2"
 
+# view: the viewer of a run, in RUN/viewer; the same bytes each time; simulate --viewer writes it too.
+"$rubicon" view "$work/panel" >"$work/out" 2>&1 || fail "view of the panel: $(cat "$work/out")"
+for f in index.html viewer.js viewer.css data.js; do [ -s "$work/panel/viewer/$f" ] || fail "view did not write viewer/$f"; done
+grep -q "^open $work/panel/viewer/index.html in a browser" "$work/out" || fail "view does not say what to open: $(cat "$work/out")"
+[ -z "$(ls -A "$work/panel" | grep '^\.')" ] || fail "view left hidden files: $(ls -A "$work/panel")"
+"$rubicon" simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/panel-viewer" --viewer -q >/dev/null 2>&1 || fail "simulate --viewer"
+for f in index.html viewer.js viewer.css data.js; do
+  cmp -s "$work/panel/viewer/$f" "$work/panel-viewer/viewer/$f" || fail "view and simulate --viewer differ in $f"
+done
+"$rubicon" view "$work/panel" -o "$work/elsewhere" -q >"$work/out" 2>&1 || fail "view -o: $(cat "$work/out")"
+[ -s "$work/elsewhere/data.js" ] && [ ! -s "$work/out" ] || fail "view -o -q: $(cat "$work/out")"
+# ... with rejected tasks the viewer is still written and simulate still exits 1.
+"$rubicon" simulate "$root/scenes/infeasible/predecessor-rejected.plan.yaml" -o "$work/rejected-viewer" --viewer -q >/dev/null 2>&1
+[ $? -eq 1 ] || fail "simulate --viewer with rejected tasks should exit 1"
+[ -s "$work/rejected-viewer/viewer/data.js" ] || fail "simulate --viewer with rejected tasks wrote no viewer"
+"$rubicon" simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/nothing" --viewer --no-replay >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "--viewer with --no-replay should exit 2"
+grep -q "needs the replay" "$work/out" || fail "--viewer --no-replay message: $(cat "$work/out")"
+# ... a folder that is not a run: located, exit 2, nothing written.
+mkdir -p "$work/not-a-run"
+"$rubicon" view "$work/not-a-run" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "view of a folder without a run should exit 2"
+grep -q "not-a-run/report.json:.*error: cannot read this file; a run folder holds the report.json and replay.rbr" "$work/out" ||
+  fail "view of a folder without a run: $(cat "$work/out")"
+[ -z "$(ls -A "$work/not-a-run")" ] || fail "a failed view left files: $(ls -A "$work/not-a-run")"
+cp "$work/panel/report.json" "$work/not-a-run/"
+"$rubicon" view "$work/not-a-run" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "view of a run without its replay should exit 2"
+grep -q "replay.rbr.*not with --no-replay" "$work/out" || fail "view without a replay: $(cat "$work/out")"
+[ "$(ls -A "$work/not-a-run")" = report.json ] || fail "a failed view left files: $(ls -A "$work/not-a-run")"
+"$rubicon" view "$work/does-not-exist" >/dev/null 2>&1
+[ $? -eq 2 ] || fail "view of a missing folder should exit 2"
+
+# report: RUN/report.html, or -o FILE; every task in it; the rejected ones with their reasons.
+"$rubicon" report "$work/panel" >"$work/out" 2>&1 || fail "report of the panel: $(cat "$work/out")"
+grep -q "^wrote $work/panel/report.html" "$work/out" || fail "report does not say what it wrote: $(cat "$work/out")"
+grep -q 'id="task-T-panel"' "$work/panel/report.html" || fail "the report has no row for T-panel"
+"$rubicon" report "$work/rejected" -o "$work/rejected.html" -q >/dev/null 2>&1 || fail "report -o"
+grep -q "it comes after &#39;T-east&#39;, which was rejected" "$work/rejected.html" || fail "the report does not give the rejection's reason"
+"$rubicon" report "$work/not-a-run" -o "$work/not-a-run/x.html" >/dev/null 2>&1 || fail "report needs no replay"
+rm -f "$work/not-a-run/x.html"
+echo '{"format": "rubicon report 1", "mode": "check"}' >"$work/not-a-run/report.json"
+"$rubicon" report "$work/not-a-run" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "report of a check report should exit 2"
+grep -q "is from \`rubicon check\`" "$work/out" || fail "report of a check report: $(cat "$work/out")"
+[ ! -e "$work/not-a-run/report.html" ] || fail "a failed report wrote its file"
+
 if [ "$failures" -gt 0 ]; then
   echo "$failures command-line checks failed"
   exit 1

@@ -1,0 +1,163 @@
+// report.html: a simulated run as one self-contained page (inline CSS and SVG, no scripts).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <set>
+#include <system_error>
+
+#include "rubicon/render/render_error.hpp"
+#include "rubicon/render/viewer.hpp"
+#include "viewer_assets.hpp"
+#include "viewer_charts.hpp"
+#include "viewer_run.hpp"
+
+namespace rubicon::render {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using viewer::clock;
+using viewer::escapeHtml;
+using viewer::grouped;
+
+std::string card(const std::string& key, const std::string& value, const std::string& sub, const char* cls = "") {
+    return fmt::format(R"(<div class="card {}"><div class="k">{}</div><div class="v">{}</div><div class="s">{}</div></div>)", cls, key, value, sub);
+}
+
+std::string length(double metres) { return metres >= 10000.0 ? fmt::format("{:.1f} km", metres / 1000.0) : fmt::format("{} m", grouped(metres)); }
+
+const char* phaseName(const std::string& phase) {
+    if (phase == "to_pickup") return "to pick-up";
+    if (phase == "placing") return "placing";
+    if (phase == "returning") return "returning";
+    return "transport";
+}
+
+}  // namespace
+
+std::string reportHtml(const fs::path& run) {
+    const viewer::RunReport r = viewer::readRunReport(run / "report.json");
+    const std::string currency = escapeHtml(r.currency);
+    std::string html;
+    html += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+    html += "<meta name=\"generator\" content=\"rubicon report\">\n";
+    html += fmt::format("<title>{} · rubicon report</title>\n<style>\n{}</style>\n</head>\n<body>\n<div class=\"page\">\n", escapeHtml(r.plan),
+                        viewer::asset("report.css"));
+
+    // The cover and the figures.
+    std::set<std::string> robots, crews;
+    for (const viewer::RunTask& t : r.tasks) {
+        if (t.kind == "robot" && !t.agent.empty()) robots.insert(t.agent);
+        if (!t.crew.empty()) crews.insert(t.crew);
+        if (t.kind == "crew" && !t.agent.empty()) crews.insert(t.agent);
+    }
+    html += "<header class=\"cover\">\n<div class=\"kicker\">rubicon · construction simulation report</div>\n";
+    html += fmt::format("<h1>{}</h1>\n", escapeHtml(r.plan));
+    html += fmt::format(
+        "<p class=\"lede\">{} task{} by {} robot{} and {} crew{}: {} feasible, {} rejected. The last task ends after {} of process time "
+        "({:.2f} h), at a cost of {} {}.</p>\n</header>\n",
+        r.tasks.size(), r.tasks.size() == 1 ? "" : "s", robots.size(), robots.size() == 1 ? "" : "s", crews.size(), crews.size() == 1 ? "" : "s",
+        r.feasible, r.rejected, clock(r.makespan), r.makespan / 3600.0, grouped(r.cost), currency);
+    html += "<section class=\"cards\" aria-label=\"Summary\">\n";
+    html += card("Makespan", fmt::format("{:.2f} h", r.makespan / 3600.0), fmt::format("{} · {} s", clock(r.makespan), grouped(r.makespan)));
+    html += card("Cost", grouped(r.cost), currency);
+    html += card("Tasks", fmt::format("{} / {}", r.feasible, r.tasks.size()), "feasible", r.rejected ? "" : "good");
+    html += card("Rejected", std::to_string(r.rejected), r.rejected ? "see below for why" : "none", r.rejected ? "bad" : "good");
+    html += card("Motion steps", grouped(static_cast<double>(r.steps)), "committed, collision-free");
+    html += card("Tool travel", length(r.distance), fmt::format("waiting {}", clock(r.waited)));
+    html += "</section>\n";
+
+    // The schedule.
+    html += "<section>\n<h2>Schedule <span class=\"sub\">every task by agent, in process time; a robot task's phases shaded on its robot's row</span></h2>\n";
+    html += "<div class=\"legend\"><span style=\"--c:#4e79a7;--o:0.5\">to pick-up</span><span style=\"--c:#4e79a7\">transport</span>"
+            "<span style=\"--c:#4e79a7;--o:0.75\">placing</span><span style=\"--c:#4e79a7;--o:0.4\">returning</span>"
+            "<span class=\"rejected\">rejected (a red mark where it was)</span></div>\n";
+    html += "<figure>" + viewer::ganttSvg(r, true) + "<figcaption>Hover over a bar for the task; click it for its row below.</figcaption></figure>\n</section>\n";
+
+    html += "<section>\n<h2>Running cost <span class=\"sub\">each task's cost spread over its duration, waiting included</span></h2>\n";
+    html += "<figure>" + viewer::costCurveSvg(r) + "</figure>\n</section>\n";
+
+    // Cost by agent.
+    html += "<section>\n<h2>Cost by agent</h2>\n<div class=\"split\">\n<figure>" + viewer::costByAgentSvg(r) + "</figure>\n";
+    html += "<table>\n<thead><tr><th>agent</th><th class=\"n\">tasks</th><th class=\"n\">busy</th><th class=\"n\">cost</th><th class=\"n\">share</th></tr></thead>\n<tbody>\n";
+    for (const auto& [agent, cost] : r.costByAgent) {
+        std::size_t tasks = 0;
+        double busy = 0.0;
+        for (const viewer::RunTask& t : r.tasks)
+            if (t.agent == agent || t.crew == agent) {
+                ++tasks;
+                busy += std::max(t.end - t.start, 0.0);
+            }
+        html += fmt::format("<tr><td>{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{} {}</td><td class=\"n\">{:.1f}%</td></tr>\n",
+                            escapeHtml(agent), tasks, clock(busy), grouped(cost), currency, r.cost > 0 ? 100.0 * cost / r.cost : 0.0);
+    }
+    html += fmt::format("<tr><td><strong>total</strong></td><td class=\"n\">{}</td><td class=\"n\"></td><td class=\"n\"><strong>{} {}</strong></td><td class=\"n\">100%</td></tr>\n",
+                        r.tasks.size(), grouped(r.cost), currency);
+    html += "</tbody>\n</table>\n</div>\n</section>\n";
+
+    // Rejected tasks.
+    html += fmt::format("<section id=\"rejected\">\n<h2>Rejected tasks <span class=\"sub\">{} of {}</span></h2>\n", r.rejected, r.tasks.size());
+    if (r.rejected == 0) {
+        html += "<p class=\"none\">None: every task was feasible.</p>\n";
+    } else {
+        html += "<table>\n<thead><tr><th>task</th><th>component</th><th>agent</th><th class=\"n\">when</th><th>code</th><th>reason</th></tr></thead>\n<tbody>\n";
+        for (const viewer::RunTask& t : r.tasks) {
+            if (t.feasible) continue;
+            html += fmt::format(
+                "<tr class=\"rejected\"><td><a href=\"#task-{0}\">{0}</a></td><td>{1}</td><td>{2}</td><td class=\"n\">{3}</td><td><code>{4}</code></td><td class=\"reason\">{5}</td></tr>\n",
+                escapeHtml(t.id), escapeHtml(t.component), escapeHtml(t.agent), clock(t.start), escapeHtml(t.reasonCode), escapeHtml(t.reason));
+        }
+        html += "</tbody>\n</table>\n";
+    }
+    html += "</section>\n";
+
+    // Every task.
+    html += "<section>\n<h2>Every task <span class=\"sub\">in the plan's order</span></h2>\n<table>\n<thead><tr><th>task</th><th>kind</th><th>component</th>"
+            "<th>agent</th><th>crew</th><th class=\"n\">start</th><th class=\"n\">end</th><th class=\"n\">duration</th><th class=\"n\">steps</th>"
+            "<th class=\"n\">cost</th><th>status</th></tr></thead>\n<tbody>\n";
+    for (const viewer::RunTask& t : r.tasks) {
+        std::string phases;
+        for (const viewer::RunPhase& p : t.phases)
+            phases += fmt::format("{}{} {}", phases.empty() ? "" : "; ", phaseName(p.name), clock(p.end - p.start));
+        html += fmt::format(
+            "<tr id=\"task-{0}\"{1}><td><strong>{0}</strong></td><td>{2}</td><td>{3}</td><td>{4}</td><td>{5}</td><td class=\"n\">{6}</td>"
+            "<td class=\"n\">{7}</td><td class=\"n\"{8}>{9}</td><td class=\"n\">{10}</td><td class=\"n\">{11}</td><td>{12}</td></tr>\n",
+            escapeHtml(t.id), t.feasible ? "" : " class=\"rejected\"", escapeHtml(t.kind), escapeHtml(t.component), escapeHtml(t.agent),
+            escapeHtml(t.crew), clock(t.start), clock(t.end), phases.empty() ? "" : fmt::format(" title=\"{}\"", escapeHtml(phases)),
+            clock(t.end - t.start), t.steps, grouped(t.cost),
+            t.feasible ? "<span class=\"status ok\">feasible</span>"
+                       : fmt::format("<span class=\"status no\">rejected</span> <code>{}</code>", escapeHtml(t.reasonCode)));
+    }
+    html += "</tbody>\n</table>\n</section>\n";
+    html += fmt::format(
+        "<footer>Written by <code>rubicon report</code> from the run's report.json (plan '{}'). Times are process time from the start of the run; "
+        "costs are each agent's hourly cost times the time it was busy, in {}.</footer>\n",
+        escapeHtml(r.plan), currency);
+    html += "</div>\n</body>\n</html>\n";
+    return html;
+}
+
+void writeReportHtml(const fs::path& run, const fs::path& file) {
+    const std::string html = reportHtml(run);
+    const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
+    const fs::path staged = parent / fmt::format(".{}.rubicon-staging-{}", file.filename().string(), ::getpid());
+    std::error_code ec;
+    fs::create_directories(parent, ec);
+    if (ec) throw RenderError(fmt::format("cannot create '{}': {}", parent.string(), ec.message()));
+    try {
+        viewer::writeFile(staged, html);
+    } catch (...) {
+        fs::remove(staged, ec);
+        throw;
+    }
+    fs::rename(staged, file, ec);
+    if (ec) {
+        const std::string why = ec.message();
+        fs::remove(staged, ec);
+        throw RenderError(fmt::format("cannot write '{}': {}", file.string(), why));
+    }
+}
+
+}  // namespace rubicon::render

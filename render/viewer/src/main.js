@@ -1,0 +1,319 @@
+// The viewer page: plays a run (data.js) in the 3D view with its controls, the task list, the
+// Gantt chart and the running cost, all kept at one process time. docs/viewer.md describes the
+// controls and `window.rubiconViewer`, the small API the browser tests drive it with.
+import { SiteScene } from './scene.js';
+import { clock, costAt, decode, grouped } from './tracks.js';
+
+const speeds = [1, 2, 5, 10, 20, 30, 60, 120, 300, 600, 1200, 1800, 3600, 7200];
+const fastFactor = 10;  // fast play: ten times the chosen speed, without the robots
+
+function $(id) { return document.getElementById(id); }
+
+function element(tag, attributes = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attributes)) {
+    if (k === 'class') e.className = v;
+    else if (k.startsWith('data-')) e.setAttribute(k, v);
+    else e[k] = v;
+  }
+  for (const c of children) e.append(c);
+  return e;
+}
+
+class Viewer {
+  constructor(data) {
+    this.data = data;
+    this.end = Math.max(data.end, data.makespan, 1e-3);
+    this.time = 0;
+    this.playing = false;
+    this.mode = 'play';  // or 'fast'
+    this.frames = 0;
+    this.selected = -1;
+    this.robotsWanted = true;
+
+    this.scene = new SiteScene($('canvas-host'), data);
+    this.buildControls();
+    this.buildTaskList();
+    this.buildCharts();
+    window.addEventListener('resize', () => this.scene.resize());
+    this.scene.resize();
+    this.seek(0);
+    this.last = performance.now();
+    this.scene.renderer.setAnimationLoop((now) => this.frame(now));
+  }
+
+  // ---- time --------------------------------------------------------------------------------
+
+  speed() { return Number($('speed').value) * (this.mode === 'fast' ? fastFactor : 1); }
+
+  seek(time) {
+    this.time = Math.min(Math.max(time, 0), this.end);
+    this.scene.update(this.time);
+    this.showTime();
+  }
+
+  frame(now) {
+    const dt = Math.min(Math.max((now - this.last) / 1000, 0), 0.1);  // a stalled tab does not jump
+    this.last = now;
+    if (this.playing) {
+      const next = this.time + dt * this.speed();
+      if (next >= this.end) {
+        this.seek(this.end);
+        this.setPlaying(false);
+      } else {
+        this.seek(next);
+      }
+    }
+    if (this.scene.dirty) {
+      this.scene.render();
+      ++this.frames;
+    }
+  }
+
+  setPlaying(on, mode = this.mode) {
+    this.playing = on;
+    this.mode = mode;
+    this.scene.setRobots(this.robotsWanted && this.mode !== 'fast');
+    document.body.dataset.state = on ? mode : 'paused';
+    $('status').textContent = on ? (mode === 'fast' ? `fast play ×${this.speed()}` : `playing ×${this.speed()}`) : 'paused';
+    for (const id of ['play', 'fast']) $(id).classList.toggle('active', on && mode === id);
+    $('pause').classList.toggle('active', !on);
+  }
+
+  play(mode) {
+    if (this.time >= this.end) this.seek(0);
+    this.setPlaying(true, mode);
+  }
+
+  stop() {
+    this.setPlaying(false, 'play');
+    this.seek(0);
+  }
+
+  // Jumps to where the next (or previous) component is placed.
+  stepComponent(direction) {
+    const placements = this.data.placements;
+    const eps = 1e-6;
+    let target;
+    if (direction > 0) target = placements.find((p) => p.time > this.time + eps);
+    else target = [...placements].reverse().find((p) => p.time < this.time - eps);
+    if (target) {
+      this.seek(target.time);
+      const task = target.task;
+      if (task >= 0 && task < this.data.tasks.length) this.select(task, false);
+    } else if (direction < 0) {
+      this.seek(0);
+    } else {
+      this.seek(this.end);
+    }
+  }
+
+  showTime() {
+    $('time').textContent = clock(this.time);
+    const scrubber = $('scrubber');
+    if (!this.scrubbing) scrubber.value = String(this.time);
+    scrubber.style.setProperty('--progress', `${(100 * this.time) / this.end}%`);
+    for (const svg of this.charts) {
+      const x = svg.left + (Math.min(this.time, svg.end) / svg.end) * (svg.width - svg.left - svg.right);
+      svg.playhead.setAttribute('x1', x.toFixed(2));
+      svg.playhead.setAttribute('x2', x.toFixed(2));
+      svg.playhead.setAttribute('visibility', 'visible');
+    }
+    $('cost-now').textContent = `${grouped(costAt(this.data.tasks, this.time))} ${this.data.currency}`;
+    this.showRunning();
+  }
+
+  showRunning() {
+    const running = [];
+    this.data.tasks.forEach((t, i) => {
+      const on = t.feasible && t.start <= this.time && this.time < t.end;
+      if (on) running.push(t);
+      const item = this.items[i];
+      if (item.running !== on) {
+        item.running = on;
+        item.li.classList.toggle('running', on);
+      }
+    });
+    const overlay = $('running');
+    const text = running.length
+      ? running.slice(0, 4).map((t) => `${t.id}${t.component ? ` · ${t.component}` : ''} (${[t.agent, t.crew].filter(Boolean).join(', ')})`).join('\n') +
+        (running.length > 4 ? `\n… and ${running.length - 4} more` : '')
+      : this.time >= this.end ? 'done' : 'no task running';
+    if (overlay.textContent !== text) overlay.textContent = text;
+  }
+
+  // ---- controls ----------------------------------------------------------------------------
+
+  buildControls() {
+    const select = $('speed');
+    const wanted = this.end / 90;  // the whole run in about a minute and a half
+    let chosen = speeds[speeds.length - 1];
+    for (const s of speeds) if (s >= wanted) { chosen = s; break; }
+    for (const s of speeds) select.append(element('option', { value: String(s), textContent: `×${s}`, selected: s === chosen }));
+    select.addEventListener('change', () => this.setPlaying(this.playing));
+
+    $('play').addEventListener('click', () => this.play('play'));
+    $('fast').addEventListener('click', () => this.play('fast'));
+    $('pause').addEventListener('click', () => this.setPlaying(false));
+    $('stop').addEventListener('click', () => this.stop());
+    $('next').addEventListener('click', () => this.stepComponent(1));
+    $('prev').addEventListener('click', () => this.stepComponent(-1));
+    $('grid').addEventListener('change', (e) => this.scene.setGrid(e.target.checked));
+    $('robots').addEventListener('change', (e) => {
+      this.robotsWanted = e.target.checked;
+      this.scene.setRobots(this.robotsWanted && this.mode !== 'fast');
+    });
+    $('reset-view').addEventListener('click', () => this.scene.resetView());
+
+    const scrubber = $('scrubber');
+    scrubber.max = String(this.end);
+    scrubber.step = 'any';
+    scrubber.addEventListener('input', () => {
+      this.scrubbing = true;
+      this.seek(Number(scrubber.value));
+      this.scrubbing = false;
+    });
+    $('end').textContent = clock(this.end);
+
+    window.addEventListener('keydown', (e) => {
+      if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement) return;
+      if (e.key === ' ') { e.preventDefault(); this.playing ? this.setPlaying(false) : this.play('play'); }
+      else if (e.key === 'ArrowRight') this.stepComponent(1);
+      else if (e.key === 'ArrowLeft') this.stepComponent(-1);
+      else if (e.key === 'f') this.play('fast');
+      else if (e.key === 'g') { $('grid').checked = !$('grid').checked; this.scene.setGrid($('grid').checked); }
+    });
+    this.setPlaying(false);
+  }
+
+  buildTaskList() {
+    const list = $('task-list');
+    this.items = this.data.tasks.map((t, i) => {
+      const li = element('li', { class: t.feasible ? 'task feasible' : 'task rejected', tabIndex: 0, 'data-task': String(i), title: t.feasible ? '' : t.reason },
+        element('span', { class: 'id', textContent: t.id }),
+        element('span', { class: 'what', textContent: [t.component, t.agent, t.crew].filter(Boolean).join(' · ') }),
+        element('span', { class: 'when', textContent: clock(t.start) }));
+      const pick = () => this.select(i, true);
+      li.addEventListener('click', pick);
+      li.addEventListener('keydown', (e) => { if (e.key === 'Enter') pick(); });
+      list.append(li);
+      return { li, running: false };
+    });
+    const rejected = this.data.tasks.filter((t) => !t.feasible).length;
+    $('task-count').textContent = `${this.data.tasks.length} tasks${rejected ? `, ${rejected} rejected` : ''}`;
+  }
+
+  // Selects a task: shows what it is (and why it was rejected), highlights its component and,
+  // with `jump`, goes to its start.
+  select(index, jump) {
+    const t = this.data.tasks[index];
+    if (!t) return;
+    if (this.selected >= 0) this.items[this.selected].li.classList.remove('selected');
+    this.selected = index;
+    this.items[index].li.classList.add('selected');
+    if (jump) {
+      this.items[index].li.scrollIntoView({ block: 'nearest' });
+      this.seek(t.start);
+    }
+    this.scene.setHighlight(t.body);
+    const detail = $('task-detail');
+    detail.replaceChildren();
+    detail.className = t.feasible ? 'detail feasible' : 'detail rejected';
+    const row = (k, v) => detail.append(element('div', { class: 'row' }, element('span', { class: 'k', textContent: k }), element('span', { class: 'v', textContent: v })));
+    detail.append(element('div', { class: 'title', textContent: `${t.id}${t.component ? ` · ${t.component}` : ''}` }));
+    row('agent', [t.agent, t.crew].filter(Boolean).join(', ') || '—');
+    if (t.feasible) {
+      row('time', `${clock(t.start)} – ${clock(t.end)} (${clock(t.end - t.start)})`);
+      row('cost', `${grouped(t.cost)} ${this.data.currency}`);
+      if (t.steps) row('steps', String(t.steps));
+      if (t.waited > 0) row('waited', `${t.waited.toFixed(0)} s`);
+    } else {
+      row('rejected', `at ${clock(t.start)}: ${t.reasonCode}`);
+      detail.append(element('div', { class: 'reason', id: 'reason', textContent: t.reason }));
+    }
+    detail.hidden = false;
+  }
+
+  buildCharts() {
+    this.charts = [];
+    for (const svg of document.querySelectorAll('#gantt svg, #cost svg')) {
+      const chart = {
+        svg,
+        left: Number(svg.dataset.left), right: Number(svg.dataset.right), width: Number(svg.dataset.width), end: Number(svg.dataset.end) || 1,
+        playhead: svg.querySelector('.playhead'),
+      };
+      this.charts.push(chart);
+      // A click on a bar goes to its task; anywhere else, to the time under the pointer.
+      svg.addEventListener('click', (e) => {
+        const bar = e.target.closest('.bar');
+        if (bar) { this.select(Number(bar.dataset.task), true); return; }
+        const point = svg.createSVGPoint();
+        point.x = e.clientX;
+        point.y = e.clientY;
+        const local = point.matrixTransform(svg.getScreenCTM().inverse());
+        const f = (local.x - chart.left) / (chart.width - chart.left - chart.right);
+        if (f >= 0 && f <= 1) this.seek(f * chart.end);
+      });
+    }
+  }
+}
+
+function start() {
+  let viewer;
+  try {
+    const data = decode(window.RUBICON_VIEWER_DATA);
+    viewer = new Viewer(data);
+  } catch (error) {
+    const box = $('failure');
+    box.hidden = false;
+    box.textContent = `The viewer cannot start: ${error.message}. It needs WebGL 2 and the data.js beside index.html.`;
+    window.rubiconViewer = { ready: false, error: String(error.message) };
+    throw error;
+  }
+  // The page's state, for the browser tests (tests/viewer) and for the curious.
+  const bodyOf = (name) => {
+    const i = viewer.data.bodyByName.get(name);
+    if (i === undefined) throw new Error(`no body '${name}'`);
+    return viewer.data.bodies[i];
+  };
+  window.rubiconViewer = {
+    ready: true,
+    time: () => viewer.time,
+    end: () => viewer.end,
+    isPlaying: () => viewer.playing,
+    mode: () => viewer.mode,
+    speed: () => viewer.speed(),
+    frames: () => viewer.frames,
+    drawCalls: () => viewer.scene.drawCalls,
+    seek: (t) => viewer.seek(t),
+    bodyPosition: (name) => Array.from(bodyOf(name).p),
+    bodyVisible: (name) => {
+      const b = bodyOf(name);
+      const groupShown = b.slots.every((s) => s.group.instanced.visible);
+      return Boolean(b.drawnVisible) && groupShown;
+    },
+    robotsShown: () => viewer.scene.showRobots,
+    camera: () => ({ position: viewer.scene.camera.position.toArray(), target: viewer.scene.controls.target.toArray() }),
+    gridShown: () => viewer.scene.grid.visible,
+    selectedTask: () => (viewer.selected >= 0 ? viewer.data.tasks[viewer.selected].id : null),
+    placements: () => viewer.data.placements.map((p) => ({ ...p, body: viewer.data.bodies[p.body].name })),
+    tasks: () => viewer.data.tasks.map((t) => ({ id: t.id, start: t.start, end: t.end, feasible: t.feasible })),
+    // Milliseconds that placing every body at `time` and drawing the picture take (the drawing
+    // waited for with a one-pixel read-back): where a frame's time goes.
+    profile: (time) => {
+      const gl = viewer.scene.renderer.getContext();
+      const pixel = new Uint8Array(4);
+      const t0 = performance.now();
+      viewer.scene.update(time);
+      const t1 = performance.now();
+      viewer.scene.render();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      const t2 = performance.now();
+      const { triangles, calls } = viewer.scene.renderer.info.render;
+      return { update: t1 - t0, render: t2 - t1, triangles, calls };
+    },
+  };
+}
+
+if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', start);
+else start();

@@ -1,0 +1,335 @@
+// The viewer in a real browser (docs/viewer.md, "Browser tests"): headless Chromium with software
+// WebGL loads the viewer of the paper's panel, presses each control and checks the process time
+// and the panel's position, clicks the task list and the Gantt chart, orbits, zooms and pans,
+// compares a picture with the expected one, shows a rejected task's reason; then three.js's
+// GLTFLoader loads `rubicon export`'s glTF and its animation is checked against the replay.
+//
+//   node browser_test.js --rubicon build/bin/rubicon --root . --node-modules build/render/viewer-npm/node_modules
+//
+// RUBICON_UPDATE_GOLDEN=1 writes the expected picture (tests/data/viewer/) instead of comparing.
+// The page is waited on through window.rubiconViewer, never with sleeps.
+'use strict';
+const fs = require('fs');
+const path = require('path');
+const h = require('./harness.js');
+
+const options = h.parseArguments(process.argv.slice(2), ['rubicon', 'root', 'node-modules']);
+const need = h.packages(options['node-modules']);
+const root = path.resolve(options.root);
+const work = h.temporaryFolder('viewer-test');
+const golden = path.join(root, 'tests/data/viewer/panel-640x400.png');
+const timeout = 60000;  // generous: a 2-core CI machine drawing in software
+const checks = new h.Checks();
+
+function clockText(seconds) {
+  const s = Math.round(Math.max(0, seconds));
+  return `${Math.floor(s / 3600)}:${String(Math.floor(s / 60) % 60).padStart(2, '0')}:${String(s % 60).padStart(2, '0')}`;
+}
+
+async function openViewer(browser, folder) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  page.setDefaultTimeout(timeout);
+  page.errors = [];
+  page.on('pageerror', (e) => page.errors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
+  await page.goto(`file://${path.join(folder, 'viewer', 'index.html')}`);
+  await page.waitForFunction(() => window.rubiconViewer && (window.rubiconViewer.ready || window.rubiconViewer.error), null, { timeout });
+  const error = await page.evaluate(() => window.rubiconViewer.error);
+  if (error) throw new Error(`the viewer did not start: ${error}`);
+  return page;
+}
+
+const api = (page, expression, arg) => page.evaluate(expression, arg);
+// Waits until the page has drawn `count` more frames (the page draws only when something changed,
+// so this waits on animation frames instead).
+const animationFrames = (page, count = 3) =>
+  page.evaluate((n) => new Promise((resolve) => {
+    const step = (k) => (k === 0 ? resolve() : requestAnimationFrame(() => step(k - 1)));
+    step(n);
+  }), count);
+
+// Compares two PNGs (base64) in the page: the share of pixels that differ by more than
+// `threshold` in a channel, and the mean difference.
+function comparePictures(page, actual, expected, threshold = 48) {
+  return page.evaluate(async ({ actual, expected, threshold }) => {
+    const pixels = async (b64) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      return g.getImageData(0, 0, img.width, img.height);
+    };
+    const a = await pixels(actual), e = await pixels(expected);
+    if (a.width !== e.width || a.height !== e.height) return { size: `${a.width}x${a.height} against ${e.width}x${e.height}` };
+    let differing = 0, sum = 0;
+    for (let i = 0; i < a.data.length; i += 4) {
+      let most = 0;
+      for (let c = 0; c < 3; ++c) {
+        const d = Math.abs(a.data[i + c] - e.data[i + c]);
+        sum += d;
+        most = Math.max(most, d);
+      }
+      if (most > threshold) ++differing;
+    }
+    const n = a.width * a.height;
+    return { differing: differing / n, mean: sum / (3 * n) };
+  }, { actual: actual.toString('base64'), expected: expected.toString('base64'), threshold });
+}
+
+async function main() {
+  const rubicon = path.resolve(options.rubicon);
+  const panel = path.join(work, 'panel');
+  const rejected = path.join(work, 'rejected');
+  h.rubicon(rubicon, ['simulate', path.join(root, 'scenes/paper-panel/panel.plan.yaml'), '-o', panel, '--viewer', '-q']);
+  h.rubicon(rubicon, ['simulate', path.join(root, 'scenes/infeasible/predecessor-rejected.plan.yaml'), '-o', rejected, '--viewer', '-q'], 1);
+  h.rubicon(rubicon, ['export', panel, '--gltf', path.join(work, 'panel.glb'), '-q']);
+  const report = JSON.parse(fs.readFileSync(path.join(panel, 'report.json'), 'utf8'));
+  const replay = h.readReplay(path.join(panel, 'replay.rbr'));
+  const [standing, placed] = report.tasks;
+
+  const browser = await h.launchChromium(need);
+  try {
+    const page = await openViewer(browser, panel);
+
+    await checks.check('the page starts at 0:00:00, paused, with WebGL drawing', async () => {
+      h.assert((await api(page, () => window.rubiconViewer.time())) === 0, 'not at time 0');
+      h.assert(!(await api(page, () => window.rubiconViewer.isPlaying())), 'playing at the start');
+      h.assert((await page.textContent('#time')) === '0:00:00', `shown time ${await page.textContent('#time')}`);
+      h.assert((await page.textContent('#end')) === clockText(report.totals.makespan_s), 'the end time');
+      await page.waitForFunction(() => window.rubiconViewer.frames() > 0);
+      const calls = await api(page, () => window.rubiconViewer.drawCalls());
+      h.assert(calls > 0 && calls < 60, `${calls} draw calls`);
+      h.assert(!(await api(page, () => window.rubiconViewer.bodyVisible('W-panel'))), 'the panel is shown before its delivery');
+      h.assert(await api(page, () => window.rubiconViewer.bodyVisible('crane jib')), 'the crane is not shown');
+    });
+
+    await checks.check('play advances the process time and the shown time', async () => {
+      await page.click('#play');
+      await page.waitForFunction(() => window.rubiconViewer.isPlaying() && window.rubiconViewer.time() > 2);
+      const t = await api(page, () => window.rubiconViewer.time());
+      await page.waitForFunction((t0) => window.rubiconViewer.time() > t0 + 2, t);
+      h.assert((await page.textContent('#time')) !== '0:00:00', 'the shown time did not change');
+      h.assert((await api(page, () => window.rubiconViewer.mode())) === 'play', 'not in play mode');
+    });
+
+    await checks.check('pause stops the time', async () => {
+      await page.click('#pause');
+      await page.waitForFunction(() => !window.rubiconViewer.isPlaying());
+      const t = await api(page, () => window.rubiconViewer.time());
+      await animationFrames(page, 10);
+      h.assert((await api(page, () => window.rubiconViewer.time())) === t, 'the time moved while paused');
+      h.assert((await page.textContent('#time')) === clockText(t), `shown ${await page.textContent('#time')} for ${t}`);
+    });
+
+    const placements = await api(page, () => window.rubiconViewer.placements());
+    await checks.check('next component jumps to each placement, with the component at its place', async () => {
+      h.assert(placements.length === 2, `${placements.length} placements`);
+      await page.click('#stop');
+      await page.click('#next');
+      await page.waitForFunction((t) => window.rubiconViewer.time() === t, placements[0].time);
+      h.assert(placements[0].body === 'W-standing', placements[0].body);
+      h.near(await api(page, () => window.rubiconViewer.bodyPosition('W-standing')), [1.6211, 18.5292, 1.55], 0.003, 'W-standing placed');
+      await page.click('#next');
+      await page.waitForFunction((t) => window.rubiconViewer.time() === t, placements[1].time);
+      h.near(await api(page, () => window.rubiconViewer.bodyPosition('W-panel')), [18, 8, 1.55], 0.003, 'W-panel placed');
+      h.assert(await api(page, () => window.rubiconViewer.bodyVisible('W-panel')), 'the placed panel is hidden');
+      h.assert((await page.textContent('#time')) === clockText(placements[1].time), 'the shown time');
+      h.assert((await api(page, () => window.rubiconViewer.selectedTask())) === 'T-panel', 'the placing task is not selected');
+    });
+
+    await checks.check('previous component jumps back to the one before', async () => {
+      await page.click('#prev');
+      await page.waitForFunction((t) => window.rubiconViewer.time() === t, placements[0].time);
+      await page.click('#prev');
+      await page.waitForFunction(() => window.rubiconViewer.time() === 0);
+    });
+
+    await checks.check("the panel moves while it is carried, as the replay has it", async () => {
+      const poses = h.posesOf(replay, 'W-panel').filter((p) => p.time > placed.start_s && p.time < placed.end_s);
+      const mid = poses[Math.floor(poses.length / 2)];
+      await api(page, (t) => window.rubiconViewer.seek(t), mid.time);
+      h.near(await api(page, () => window.rubiconViewer.bodyPosition('W-panel')), mid.p, 0.012, `W-panel at ${mid.time} s`);
+      const before = await api(page, () => window.rubiconViewer.bodyPosition('W-panel'));
+      await page.click('#play');
+      await page.waitForFunction((t) => window.rubiconViewer.time() > t + 20, mid.time);
+      await page.click('#pause');
+      const after = await api(page, () => window.rubiconViewer.bodyPosition('W-panel'));
+      const moved = Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]);
+      h.assert(moved > 0.5, `the panel moved ${moved} m in 20 s of transport`);
+    });
+
+    await checks.check('fast play hides the robots and runs ten times faster', async () => {
+      await page.click('#stop');
+      const speed = await api(page, () => window.rubiconViewer.speed());
+      await page.click('#fast');
+      await page.waitForFunction(() => window.rubiconViewer.isPlaying() && window.rubiconViewer.mode() === 'fast');
+      h.assert((await api(page, () => window.rubiconViewer.speed())) === 10 * speed, 'fast play is not ten times the speed');
+      h.assert(!(await api(page, () => window.rubiconViewer.robotsShown())), 'the robots are shown');
+      h.assert(!(await api(page, () => window.rubiconViewer.bodyVisible('crane jib'))), 'the crane is shown');
+      await page.waitForFunction(() => window.rubiconViewer.time() > 60);
+      await page.click('#pause');
+    });
+
+    await checks.check('stop goes back to the start, with the robots', async () => {
+      await page.click('#stop');
+      await page.waitForFunction(() => window.rubiconViewer.time() === 0 && !window.rubiconViewer.isPlaying());
+      h.assert(await api(page, () => window.rubiconViewer.robotsShown()), 'the robots are still hidden');
+      h.assert(!(await api(page, () => window.rubiconViewer.bodyVisible('W-panel'))), 'the panel is still shown');
+      h.assert((await page.textContent('#time')) === '0:00:00', 'the shown time');
+    });
+
+    await checks.check('the scrubber sets the time', async () => {
+      const box = await page.locator('#scrubber').boundingBox();
+      await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+      const t = await api(page, () => window.rubiconViewer.time());
+      const end = await api(page, () => window.rubiconViewer.end());
+      h.near(t / end, 0.5, 0.05, 'the time at the middle of the scrubber');
+      h.assert((await page.textContent('#time')) === clockText(t), 'the shown time');
+    });
+
+    await checks.check('the grid toggles', async () => {
+      h.assert(await api(page, () => window.rubiconViewer.gridShown()), 'no grid at first');
+      await page.click('#grid');
+      h.assert(!(await api(page, () => window.rubiconViewer.gridShown())), 'the grid is still shown');
+      await page.click('#grid');
+      h.assert(await api(page, () => window.rubiconViewer.gridShown()), 'the grid did not come back');
+    });
+
+    await checks.check('clicking a task in the list jumps to it', async () => {
+      await page.click('#task-list li[data-task="1"]');
+      await page.waitForFunction((t) => window.rubiconViewer.time() === t, placed.start_s);
+      h.assert((await api(page, () => window.rubiconViewer.selectedTask())) === 'T-panel', 'not selected');
+      h.assert((await page.textContent('#task-detail .title')).startsWith('T-panel'), 'no detail');
+    });
+
+    await checks.check('clicking a Gantt bar jumps to its task', async () => {
+      await page.locator('#gantt .bar[data-task="0"] rect').first().click();
+      await page.waitForFunction((t) => window.rubiconViewer.time() === t, standing.start_s);
+      h.assert((await api(page, () => window.rubiconViewer.selectedTask())) === 'T-standing', 'not selected');
+      const x = Number(await page.getAttribute('#gantt .playhead', 'x1'));
+      const svg = await page.evaluate(() => document.querySelector('#gantt svg').dataset);
+      const expected = Number(svg.left) + (standing.start_s / Number(svg.end)) * (Number(svg.width) - Number(svg.left) - Number(svg.right));
+      h.near(x, expected, 0.02, "the Gantt chart's playhead");
+      await page.locator('#gantt .bar[data-task="1"] rect').first().click();
+      await page.waitForFunction((t) => window.rubiconViewer.time() === t, placed.start_s);
+    });
+
+    await checks.check('orbit, zoom and pan move the camera', async () => {
+      const box = await page.locator('#canvas-host canvas').boundingBox();
+      const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+      const at = () => api(page, () => window.rubiconViewer.camera());
+      const distance = (c) => Math.hypot(...c.position.map((v, i) => v - c.target[i]));
+      const c0 = await at();
+      await page.mouse.move(cx, cy);
+      await page.mouse.down();
+      await page.mouse.move(cx + 120, cy + 30, { steps: 6 });
+      await page.mouse.up();
+      const c1 = await at();
+      h.assert(Math.hypot(...c1.position.map((v, i) => v - c0.position[i])) > 1, 'dragging did not orbit');
+      h.near(distance(c1), distance(c0), 1e-3 * distance(c0), 'orbiting keeps the distance');
+      await page.mouse.wheel(0, -400);
+      await page.waitForFunction((d) => {
+        const c = window.rubiconViewer.camera();
+        return Math.hypot(...c.position.map((v, i) => v - c.target[i])) < 0.95 * d;
+      }, distance(c1));
+      const c2 = await at();
+      await page.mouse.move(cx, cy);
+      await page.mouse.down({ button: 'right' });
+      await page.mouse.move(cx - 80, cy + 40, { steps: 6 });
+      await page.mouse.up({ button: 'right' });
+      const c3 = await at();
+      h.assert(Math.hypot(...c3.target.map((v, i) => v - c2.target[i])) > 0.1, 'right-dragging did not pan');
+      await page.click('#reset-view');
+    });
+
+    await checks.check('the picture matches the expected one', async () => {
+      // A fixed size, apart from the page's layout and fonts; the panel halfway through its transport.
+      await page.evaluate(() => {
+        const host = document.getElementById('canvas-host');
+        host.style.cssText = 'position:fixed;left:0;top:0;width:640px;height:400px;inset:auto;z-index:10';
+        window.dispatchEvent(new Event('resize'));
+      });
+      const poses = h.posesOf(replay, 'W-panel').filter((p) => p.time > placed.start_s && p.time < placed.end_s);
+      const frames = await api(page, () => window.rubiconViewer.frames());
+      await api(page, (t) => window.rubiconViewer.seek(t), poses[Math.floor(poses.length / 2)].time);
+      await page.click('#reset-view');
+      await page.waitForFunction((n) => window.rubiconViewer.frames() > n, frames);
+      await animationFrames(page, 2);
+      const picture = await page.locator('#canvas-host canvas').screenshot();
+      fs.writeFileSync(path.join(work, 'panel-640x400.png'), picture);
+      if (process.env.RUBICON_UPDATE_GOLDEN === '1') {
+        fs.mkdirSync(path.dirname(golden), { recursive: true });
+        fs.writeFileSync(golden, picture);
+        console.log(`  wrote ${golden}`);
+        return;
+      }
+      h.assert(fs.existsSync(golden), `no expected picture ${golden}: run with RUBICON_UPDATE_GOLDEN=1`);
+      const r = await comparePictures(page, picture, fs.readFileSync(golden));
+      h.assert(!r.size, `the picture is ${r.size}`);
+      h.assert(r.differing <= 0.01 && r.mean <= 3,
+        `${(100 * r.differing).toFixed(2)}% of the pixels differ, by ${r.mean.toFixed(2)} on average (at most 1% and 3): ` +
+        `see ${path.join(work, 'panel-640x400.png')}`);
+    });
+
+    await checks.check('the page reported no errors', async () => {
+      h.assert(page.errors.length === 0, page.errors.join('\n'));
+    });
+    await page.close();
+
+    await checks.check("a rejected task is marked, and clicking it shows its reason", async () => {
+      const p = await openViewer(browser, rejected);
+      const rejectedReport = JSON.parse(fs.readFileSync(path.join(rejected, 'report.json'), 'utf8'));
+      const index = rejectedReport.tasks.findIndex((t) => !t.feasible);
+      const task = rejectedReport.tasks[index];
+      const marked = await p.locator('#task-list li.rejected').count();
+      h.assert(marked === rejectedReport.totals.rejected, `${marked} tasks marked rejected, expected ${rejectedReport.totals.rejected}`);
+      h.assert((await p.locator('#gantt .bar.rejected').count()) === rejectedReport.totals.rejected, 'not marked in the Gantt chart');
+      await p.click(`#task-list li[data-task="${index}"]`);
+      await p.waitForFunction((t) => window.rubiconViewer.time() === t, task.start_s);
+      h.assert((await p.textContent('#reason')) === task.reason, `shown: ${await p.textContent('#reason')}`);
+      h.assert(p.errors.length === 0, p.errors.join('\n'));
+      await p.close();
+    });
+
+    await checks.check("three.js loads rubicon export's glTF, and its animation follows the replay", async () => {
+      const esbuild = need('esbuild');
+      const bundled = esbuild.buildSync({
+        stdin: { contents: fs.readFileSync(path.join(__dirname, 'gltf_page.js'), 'utf8'), resolveDir: __dirname, loader: 'js' },
+        bundle: true, format: 'iife', write: false, logLevel: 'warning', nodePaths: [path.resolve(options['node-modules'])],
+      }).outputFiles[0].text;
+      const p = await browser.newPage();
+      p.setDefaultTimeout(timeout);
+      await p.setContent('<!doctype html><title>glTF</title>');
+      await p.addScriptTag({ content: bundled });
+      const glb = fs.readFileSync(path.join(work, 'panel.glb')).toString('base64');
+      await p.evaluate((b64) => window.loadGltf(b64), glb);
+      const speed = 3600;  // rubicon export's default: simulated seconds a second of animation
+      const poses = h.posesOf(replay, 'W-panel').filter((q) => q.time > placed.start_s && q.time < placed.end_s);
+      for (const pose of [poses[Math.floor(poses.length / 4)], poses[Math.floor(poses.length / 2)], poses[poses.length - 1]]) {
+        const r = await p.evaluate(({ name, t }) => window.gltfAt(name, t), { name: 'W-panel', t: pose.time / speed });
+        h.assert(r.visible, `the panel is hidden at ${pose.time} s`);
+        h.near(r.position, pose.p, 0.012, `the glTF's W-panel at ${pose.time} s`);
+      }
+      const early = await p.evaluate(({ name, t }) => window.gltfAt(name, t), { name: 'W-panel', t: 1 / speed });
+      h.assert(!early.visible, 'the panel is shown before it is delivered');
+      await p.close();
+    });
+  } finally {
+    await browser.close();
+  }
+}
+
+main()
+  .catch((error) => {
+    console.log(`not ok - the browser tests could not run\n  ${String(error.stack || error)}`);
+    ++checks.failed;
+  })
+  .finally(() => {
+    checks.finish();
+    if (!checks.failed) fs.rmSync(work, { recursive: true, force: true });
+    else console.log(`(the runs and pictures are kept in ${work})`);
+  });

@@ -1,0 +1,132 @@
+// What the browser tests share: arguments, running rubicon, launching Debian's Chromium with
+// software WebGL through playwright-core, named checks with a closing "N passed, M failed" line,
+// and a reader of replay files (docs/replay-format.md) to check the pages against.
+'use strict';
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { execFileSync, spawnSync } = require('child_process');
+const { createRequire } = require('module');
+
+// --name value pairs.
+function parseArguments(argv, required) {
+  const options = {};
+  for (let i = 0; i < argv.length; i += 2) {
+    if (!argv[i].startsWith('--') || i + 1 >= argv.length) throw new Error(`bad argument '${argv[i]}'`);
+    options[argv[i].slice(2)] = argv[i + 1];
+  }
+  for (const name of required) if (!options[name]) throw new Error(`missing --${name}`);
+  return options;
+}
+
+// require() from the node_modules `npm ci` made in the build folder (render/CMakeLists.txt).
+function packages(nodeModules) {
+  const req = createRequire(path.join(path.resolve(nodeModules), 'noop.js'));
+  return (name) => {
+    try {
+      return req(name);
+    } catch (error) {
+      throw new Error(`cannot load the npm package '${name}' from ${nodeModules} (the build runs npm ci there): ${error.message}`);
+    }
+  };
+}
+
+function temporaryFolder(name) {
+  return fs.mkdtempSync(path.join(os.tmpdir(), `rubicon-${name}-`));
+}
+
+// Runs rubicon; returns its exit status and output. `expect` is the status it must exit with.
+function rubicon(binary, args, expect = 0) {
+  const r = spawnSync(binary, args, { encoding: 'utf8', timeout: 300000 });
+  if (r.error) throw r.error;
+  if (r.status !== expect) throw new Error(`rubicon ${args.join(' ')} exited ${r.status}, expected ${expect}:\n${r.stdout}${r.stderr}`);
+  return r;
+}
+
+const chromiumArguments = [
+  '--no-sandbox',                   // CI runs as root
+  '--use-angle=swiftshader',        // software WebGL: no GPU, no X server
+  '--enable-unsafe-swiftshader',    // (Chromium 137 on asks for this before it falls back to it)
+  '--ignore-gpu-blocklist',
+  '--disable-gpu-vsync',
+  '--font-render-hinting=none',
+];
+
+async function launchChromium(require_) {
+  const executablePath = process.env.RUBICON_CHROMIUM || '/usr/bin/chromium';
+  if (!fs.existsSync(executablePath))
+    throw new Error(`no Chromium at ${executablePath}: .ci/setup installs Debian's chromium package (or set RUBICON_CHROMIUM)`);
+  const { chromium } = require_('playwright-core');
+  return chromium.launch({ executablePath, args: chromiumArguments, headless: true, timeout: 120000 });
+}
+
+// Named checks: each prints "ok" or "not ok" with why; finish() prints the totals and sets the
+// exit status.
+class Checks {
+  constructor() { this.passed = 0; this.failed = 0; this.started = Date.now(); }
+  async check(name, body) {
+    const t0 = Date.now();
+    try {
+      await body();
+      ++this.passed;
+      console.log(`ok - ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
+    } catch (error) {
+      ++this.failed;
+      console.log(`not ok - ${name}\n  ${String(error && error.stack ? error.stack : error).split('\n').join('\n  ')}`);
+    }
+  }
+  finish() {
+    console.log(`${this.passed} passed, ${this.failed} failed (${((Date.now() - this.started) / 1000).toFixed(1)} s)`);
+    process.exitCode = this.failed ? 1 : 0;
+  }
+}
+
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+function near(actual, expected, tolerance, what) {
+  const a = Array.isArray(actual) ? actual : [actual];
+  const e = Array.isArray(expected) ? expected : [expected];
+  const far = a.some((v, i) => !(Math.abs(v - e[i]) <= tolerance));
+  if (far) throw new Error(`${what}: ${JSON.stringify(actual)}, expected ${JSON.stringify(expected)} within ${tolerance}`);
+}
+
+// A replay file's header and frames (the Python sketch of docs/replay-format.md, in JavaScript).
+function readReplay(file) {
+  const b = fs.readFileSync(file);
+  assert(b.toString('latin1', 0, 14) === 'RUBICON-REPLAY' && b.readUInt32LE(16) === 1, `${file} is not a rubicon replay`);
+  const length = b.readUInt32LE(20);
+  const header = JSON.parse(b.toString('utf8', 24, 24 + length));
+  const frames = [];
+  let at = 24 + length;
+  while (b[at] === 1) {
+    const time = b.readDoubleLE(at + 1);
+    let n = b.readUInt32LE(at + 9);
+    at += 13;
+    const poses = [];
+    for (let i = 0; i < n; ++i, at += 32) {
+      const f = (k) => b.readFloatLE(at + 4 + 4 * k);
+      poses.push({ body: b.readUInt32LE(at), p: [f(0), f(1), f(2)], q: [f(3), f(4), f(5), f(6)] });
+    }
+    n = b.readUInt32LE(at);
+    at += 4 + 28 * n;
+    n = b.readUInt32LE(at);
+    const events = [];
+    for (let i = 0; i < n; ++i) events.push({ kind: b[at + 4 + 9 * i], task: b.readUInt32LE(at + 5 + 9 * i), body: b.readUInt32LE(at + 9 + 9 * i) });
+    at += 4 + 9 * n;
+    frames.push({ time, poses, events });
+  }
+  assert(b[at] === 0 && at + 1 === b.length, `${file}: no end record`);
+  return { header, frames };
+}
+
+// Every pose a body was given, in time order.
+function posesOf(replay, name) {
+  const body = replay.header.bodies.findIndex((b) => b.name === name);
+  assert(body >= 0, `the replay has no body '${name}'`);
+  const out = [];
+  for (const f of replay.frames) for (const p of f.poses) if (p.body === body) out.push({ time: f.time, p: p.p, q: p.q });
+  return out;
+}
+
+module.exports = { parseArguments, packages, temporaryFolder, rubicon, launchChromium, Checks, assert, near, readReplay, posesOf, execFileSync };

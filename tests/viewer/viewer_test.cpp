@@ -1,0 +1,310 @@
+// The viewer's data file, its folder and the HTML report (render/src/viewer*.cpp, report_html.cpp):
+// keyframes within their tolerances of every committed step, the same bytes for the same run,
+// every task and every rejection in the report, located errors for a bad run folder.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/render/viewer.hpp"
+#include "rubicon/scenes/replay.hpp"
+#include "rubicon/scenes/report.hpp"
+#include "rubicon/scenes/simulation.hpp"
+#include "run_fixture.hpp"
+#include "test_support.hpp"
+
+namespace rubicon {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string readFile(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// A plan simulated into a folder of the test's own.
+fs::path simulated(const std::string& plan, const std::string& name) {
+    const auto tp = scenes::loadTaskPlan(test::sourceRoot() / plan);
+    const auto result = scenes::simulate(tp);
+    const fs::path dir = test::temporaryFolder() / name;
+    fs::create_directories(dir);
+    std::ofstream(dir / "report.json", std::ios::binary) << scenes::reportJson(tp, result);
+    std::ofstream replay(dir / "replay.rbr", std::ios::binary);
+    scenes::writeReplay(replay, tp, result);
+    return dir;
+}
+
+json parseData(const std::string& text) {
+    const std::string prefix = "window.RUBICON_VIEWER_DATA = ";
+    const std::size_t at = text.find(prefix);
+    EXPECT_NE(at, std::string::npos);
+    EXPECT_EQ(text.substr(text.size() - 2), ";\n");
+    return json::parse(text.substr(at + prefix.size(), text.size() - at - prefix.size() - 2));
+}
+
+// One body's keyframes from data.js, decoded as the page decodes them (tracks.js).
+struct Decoded {
+    std::vector<double> t;
+    std::vector<Eigen::Vector3d> p;
+    std::vector<Eigen::Quaterniond> q;
+
+    explicit Decoded(const json& track) {
+        long long time = 0, pos[3] = {0, 0, 0}, quat[4] = {0, 0, 0, 0};
+        const auto& ts = track.at("t");
+        const auto& ps = track.at("p");
+        const auto& qs = track.at("q");
+        for (std::size_t k = 0; k < ts.size(); ++k) {
+            time += ts[k].get<long long>();
+            for (int c = 0; c < 3; ++c) pos[c] += ps[3 * k + c].get<long long>();
+            for (int c = 0; c < 4; ++c) quat[c] += qs[4 * k + c].get<long long>();
+            t.push_back(static_cast<double>(time) / 1000.0);
+            const auto d = [](long long v, double per) { return static_cast<double>(v) / per; };
+            p.emplace_back(d(pos[0], 1e3), d(pos[1], 1e3), d(pos[2], 1e3));
+            q.push_back(Eigen::Quaterniond(d(quat[3], 1e4), d(quat[0], 1e4), d(quat[1], 1e4), d(quat[2], 1e4)).normalized());
+        }
+    }
+    std::pair<Eigen::Vector3d, Eigen::Quaterniond> at(double time) const {
+        if (time <= t.front()) return {p.front(), q.front()};
+        if (time >= t.back()) return {p.back(), q.back()};
+        std::size_t k = 0;
+        while (t[k + 1] <= time) ++k;
+        const double f = (time - t[k]) / (t[k + 1] - t[k]);
+        return {p[k] + f * (p[k + 1] - p[k]), q[k].slerp(f, q[k + 1])};
+    }
+};
+
+// The latest pose of each body at each millisecond of the replay: what the keyframes must keep.
+std::map<std::uint32_t, std::map<long long, scenes::BodyPose>> replayPoses(const fs::path& run, std::size_t* count = nullptr) {
+    std::ifstream in(run / "replay.rbr", std::ios::binary);
+    scenes::ReplayReader reader(in);
+    std::map<std::uint32_t, std::map<long long, scenes::BodyPose>> poses;
+    std::size_t n = 0;
+    while (auto frame = reader.next())
+        for (const auto& p : frame->poses) {
+            poses[p.body][std::llround(frame->time * 1000.0)] = p;
+            ++n;
+        }
+    if (count) *count = n;
+    return poses;
+}
+
+// The largest distance and angle between the keyframes and the replay's poses, over every pose.
+std::pair<double, double> largestError(const json& data, const fs::path& run) {
+    double distance = 0.0, angle = 0.0;
+    for (const auto& [body, poses] : replayPoses(run)) {
+        const json& b = data.at("bodies").at(body);
+        if (b.at("kind") == "rope") continue;
+        const Decoded track(b.at("track"));
+        for (const auto& [ms, pose] : poses) {
+            const auto [p, q] = track.at(static_cast<double>(ms) / 1000.0);
+            distance = std::max(distance, (p - pose.position).norm());
+            angle = std::max(angle, q.angularDistance(pose.orientation.normalized()) * 180.0 / M_PI);
+        }
+    }
+    return {distance, angle};
+}
+
+TEST(ViewerData, KeyframesStayWithinTheirTolerancesOfEveryStep) {
+    render::ViewerSummary summary;
+    const json data = parseData(render::viewerData(test::paperPanelRun(), {}, &summary));
+    EXPECT_EQ(data.at("format"), "rubicon viewer 1");
+    EXPECT_EQ(data.at("plan"), "paper-panel");
+    const auto [distance, angle] = largestError(data, test::paperPanelRun());
+    // 1 cm and 0.5 degrees, and the millimetre (and 1e-4) of the quantisation on top.
+    EXPECT_LE(distance, 0.01 + 0.0009);
+    EXPECT_LE(angle, 0.5 + 0.02);
+    // ... with far fewer keys than the replay has poses.
+    std::size_t poses = 0;
+    replayPoses(test::paperPanelRun(), &poses);
+    EXPECT_GT(summary.keys, 10u);
+    EXPECT_LT(summary.keys * 3, poses) << summary.keys << " keys for " << poses << " poses";
+    EXPECT_EQ(summary.bodies, data.at("bodies").size());
+}
+
+TEST(ViewerData, WithNoToleranceEveryPoseIsKeptToTheMillimetre) {
+    render::ViewerOptions exact;
+    exact.positionTolerance = 0.0;
+    exact.angleTolerance = 0.0;
+    const json data = parseData(render::viewerData(test::paperPanelRun(), exact));
+    const auto [distance, angle] = largestError(data, test::paperPanelRun());
+    EXPECT_LE(distance, 0.0009);
+    EXPECT_LE(angle, 0.02);
+}
+
+TEST(ViewerData, ThePanelAppearsAtItsDeliveryAndIsPlacedByItsTask) {
+    const json data = parseData(render::viewerData(test::paperPanelRun()));
+    const json& tasks = data.at("tasks");
+    ASSERT_EQ(tasks.size(), 2u);
+    EXPECT_EQ(tasks[1].at("id"), "T-panel");
+    const long long panel = tasks[1].at("body").get<long long>();
+    ASSERT_GE(panel, 0);
+    const json& body = data.at("bodies").at(panel);
+    EXPECT_EQ(body.at("name"), "W-panel");
+    EXPECT_EQ(body.at("kind"), "component");
+    EXPECT_FALSE(body.at("shown").get<bool>());
+    ASSERT_EQ(body.at("toggles").size(), 1u);  // appears, and stays
+    const double appears = body.at("toggles")[0].get<double>() / 1000.0;
+    EXPECT_LE(appears, tasks[1].at("start").get<double>() + 1e-3);
+    // Placed: the last placement is the panel's, by T-panel, at its place.
+    const json& placements = data.at("placements");
+    ASSERT_EQ(placements.size(), 2u);
+    EXPECT_EQ(placements[1][1], 1);
+    EXPECT_EQ(placements[1][2], panel);
+    const Decoded track(body.at("track"));
+    EXPECT_LT((track.p.back() - Eigen::Vector3d(18, 8, 1.55)).norm(), 2e-3);
+    // The robots' parts are always shown; every body has its pieces' meshes.
+    for (const json& b : data.at("bodies")) {
+        if (b.at("kind") == "robot_part") {
+            EXPECT_TRUE(b.at("shown").get<bool>());
+        }
+        for (const json& piece : b.at("pieces")) EXPECT_LT(piece[0].get<std::size_t>(), data.at("meshes").size());
+    }
+}
+
+TEST(ViewerData, TheSameRunGivesTheSameBytes) {
+    EXPECT_EQ(render::viewerData(test::paperPanelRun()), render::viewerData(test::paperPanelRun()));
+    const fs::path a = test::temporaryFolder() / "a", b = test::temporaryFolder() / "b";
+    render::writeViewer(test::paperPanelRun(), a);
+    render::writeViewer(test::paperPanelRun(), b);
+    for (const char* file : {"index.html", "viewer.js", "viewer.css", "data.js"}) {
+        ASSERT_TRUE(fs::exists(a / file)) << file;
+        EXPECT_EQ(readFile(a / file), readFile(b / file)) << file;
+    }
+    EXPECT_EQ(render::reportHtml(test::paperPanelRun()), render::reportHtml(test::paperPanelRun()));
+}
+
+TEST(Viewer, TheFolderHoldsAPageThatNeedsNothingFromOutside) {
+    const fs::path folder = test::temporaryFolder() / "viewer";
+    const render::ViewerSummary s = render::writeViewer(test::paperPanelRun(), folder);
+    EXPECT_EQ(s.index, folder / "index.html");
+    const std::string index = readFile(folder / "index.html");
+    EXPECT_NE(index.find("<script src=\"data.js\"></script>"), std::string::npos);
+    EXPECT_NE(index.find("<script src=\"viewer.js\"></script>"), std::string::npos);
+    EXPECT_EQ(index.find("{{"), std::string::npos);  // every placeholder filled
+    // Nothing is fetched: the only address is SVG's namespace.
+    std::string rest = index;
+    for (std::size_t at; (at = rest.find("http://www.w3.org/2000/svg")) != std::string::npos;) rest.erase(at, 26);
+    EXPECT_EQ(rest.find("http"), std::string::npos);
+    // The Gantt chart has a bar for each task, on the crane's row and the crew's.
+    EXPECT_NE(index.find("data-task=\"0\""), std::string::npos);
+    EXPECT_NE(index.find("data-task=\"1\""), std::string::npos);
+    EXPECT_NE(index.find(">crane</text>"), std::string::npos);
+    EXPECT_NE(index.find(">crew</text>"), std::string::npos);
+    // three.js is in the bundle, with its licence.
+    const std::string script = readFile(folder / "viewer.js");
+    EXPECT_GT(script.size(), 300000u);
+    EXPECT_NE(script.find("Three.js Authors"), std::string::npos);
+    // A second run replaces the first, leaving nothing staged beside it.
+    std::ofstream(folder / "stale.txt") << "old";
+    render::writeViewer(test::paperPanelRun(), folder);
+    EXPECT_FALSE(fs::exists(folder / "stale.txt"));
+    for (const auto& entry : fs::directory_iterator(folder.parent_path()))
+        EXPECT_EQ(entry.path().filename().string().find(".viewer"), std::string::npos) << entry.path();
+}
+
+TEST(Viewer, ABadRunFolderIsLocatedAndWritesNothing) {
+    const fs::path empty = test::temporaryFolder() / "empty";
+    fs::create_directories(empty);
+    try {
+        render::writeViewer(empty, empty / "viewer");
+        FAIL() << "an empty folder made a viewer";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.diagnostics().formatAll()).find("report.json"), std::string::npos) << e.diagnostics().formatAll();
+    }
+    EXPECT_FALSE(fs::exists(empty / "viewer"));
+    EXPECT_TRUE(fs::is_empty(empty));
+
+    // A report but no replay (simulate --no-replay).
+    const fs::path noReplay = test::temporaryFolder() / "no-replay";
+    fs::create_directories(noReplay);
+    fs::copy_file(test::paperPanelRun() / "report.json", noReplay / "report.json");
+    try {
+        render::writeViewer(noReplay, noReplay / "viewer");
+        FAIL() << "a run without its replay made a viewer";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.diagnostics().formatAll()).find("replay.rbr"), std::string::npos) << e.diagnostics().formatAll();
+    }
+    EXPECT_FALSE(fs::exists(noReplay / "viewer"));
+    // ... which the report does not need.
+    EXPECT_NO_THROW(render::reportHtml(noReplay));
+
+    // Not a report; and a report of `rubicon check`.
+    const fs::path bad = test::temporaryFolder() / "bad";
+    fs::create_directories(bad);
+    std::ofstream(bad / "report.json") << "{\"format\": \"something else\"}";
+    EXPECT_THROW(render::reportHtml(bad), InputError);
+    std::ofstream(bad / "report.json", std::ios::trunc) << "{\"format\": \"rubicon report 1\", \"mode\": \"check\"}";
+    try {
+        render::reportHtml(bad);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(e.diagnostics().formatAll().find("rubicon check"), std::string::npos) << e.diagnostics().formatAll();
+    }
+    std::ofstream(bad / "report.json", std::ios::trunc) << "{\"format\": \"rubicon report 1\",\n \"mode\": ";
+    try {
+        render::reportHtml(bad);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(e.diagnostics().formatAll().find("report.json:2:"), std::string::npos) << e.diagnostics().formatAll();
+    }
+}
+
+TEST(ReportHtml, EveryTaskAndTheSummaryAreInIt) {
+    const std::string html = render::reportHtml(test::paperPanelRun());
+    EXPECT_EQ(html.rfind("<!doctype html>", 0), 0u);
+    for (const char* task : {"id=\"task-T-standing\"", "id=\"task-T-panel\"", "<h1>paper-panel</h1>", "Makespan", "Cost by agent",
+                             "None: every task was feasible.", "@media print", "<svg", "class=\"gantt\"", "class=\"cost-curve\""})
+        EXPECT_NE(html.find(task), std::string::npos) << task;
+    EXPECT_EQ(html.find("<script"), std::string::npos);  // it reads without scripts
+    EXPECT_EQ(html.find("<link"), std::string::npos);    // and fetches nothing
+    // The costs of report.json, grouped.
+    const json report = json::parse(readFile(test::paperPanelRun() / "report.json"));
+    const long long total = std::llround(report.at("totals").at("cost").get<double>());
+    const std::string grouped = std::to_string(total / 1000) + "," + fmt::format("{:03}", total % 1000);
+    EXPECT_NE(html.find(grouped), std::string::npos) << grouped;
+
+    const fs::path file = test::temporaryFolder() / "out" / "report.html";
+    render::writeReportHtml(test::paperPanelRun(), file);
+    EXPECT_EQ(readFile(file), html);
+}
+
+TEST(ReportHtml, RejectedTasksAreMarkedWithTheirReasons) {
+    for (const char* plan : {"scenes/infeasible/predecessor-rejected.plan.yaml", "scenes/infeasible/out-of-reach.plan.yaml",
+                             "scenes/infeasible/placement-occupied.plan.yaml"}) {
+        SCOPED_TRACE(plan);
+        const fs::path run = simulated(plan, fs::path(plan).stem().stem().string());
+        const json report = json::parse(readFile(run / "report.json"));
+        ASSERT_FALSE(report.at("rejections").empty());
+        const std::string html = render::reportHtml(run);
+        for (const json& task : report.at("tasks"))
+            EXPECT_NE(html.find("id=\"task-" + task.at("id").get<std::string>() + "\""), std::string::npos) << task.at("id");
+        for (const json& r : report.at("rejections")) {
+            std::string reason = r.at("reason").get<std::string>();
+            // As HTML writes it.
+            std::string escaped;
+            for (char c : reason) escaped += c == '\'' ? std::string("&#39;") : c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : c == '&' ? std::string("&amp;") : c == '"' ? std::string("&quot;") : std::string(1, c);
+            EXPECT_NE(html.find(escaped), std::string::npos) << reason;
+            EXPECT_NE(html.find("<code>" + r.at("reason_code").get<std::string>() + "</code>"), std::string::npos);
+        }
+        EXPECT_NE(html.find("class=\"bar rejected\""), std::string::npos);  // marked in the chart
+        EXPECT_EQ(html.find("None: every task was feasible."), std::string::npos);
+        // The viewer's data carries the reasons too.
+        const json data = parseData(render::viewerData(run));
+        for (const json& t : data.at("tasks"))
+            if (!t.at("feasible").get<bool>()) {
+                EXPECT_FALSE(t.at("reason").get<std::string>().empty());
+            }
+    }
+}
+
+}  // namespace
+}  // namespace rubicon
