@@ -136,6 +136,8 @@ int main(int argc, char** argv) {
     reportCommand->add_option("-o,--out", reportOptions.file, "the HTML file (default: RUN/report.html)");
     bool simulateViewer = false;
     simulate->add_flag("--viewer", simulateViewer, "also write the interactive viewer into OUTDIR/viewer (as `rubicon view OUTDIR`)");
+    bool simulateReport = false;
+    simulate->add_flag("--report", simulateReport, "also write OUTDIR/report.html (as `rubicon report OUTDIR`)");
 
     try {
         app.parse(argc, argv);
@@ -167,6 +169,13 @@ int main(int argc, char** argv) {
                 view.quiet = quiet || simulateOptions.json;
                 const int viewed = runView(view);
                 if (viewed != kExitOk) return viewed;
+            }
+            if (status != kExitBadInput && simulateReport) {
+                ReportCommandOptions report;
+                report.run = simulateOptions.outputDirectory;
+                report.quiet = quiet || simulateOptions.json;
+                const int reported = runReport(report);
+                if (reported != kExitOk) return reported;
             }
             if (status == kExitBadInput || simulateOptions.video.empty()) return status;
             RenderCommandOptions video;

@@ -55,6 +55,10 @@ grep -q "rubicon check" "$work/out" || fail "check report message: $(cat "$work/
 "$rubicon" -q simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/run2" --video "$work/run2/panel.mp4" --speed 600 >/dev/null 2>&1 ||
   fail "simulate --video"
 [ -s "$work/run2/panel.mp4" ] || fail "simulate --video wrote no video"
+# ... and --report and --viewer write the HTML report and the viewer beside the outputs.
+"$rubicon" -q simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/run4" --report --viewer >/dev/null 2>&1 || fail "simulate --report --viewer"
+grep -q "paper-panel" "$work/run4/report.html" 2>/dev/null || fail "simulate --report wrote no report.html"
+[ -s "$work/run4/viewer/index.html" ] || fail "simulate --viewer wrote no viewer"
 "$rubicon" simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/run3" --video "$work/x.mp4" --no-replay >"$work/out" 2>&1
 [ $? -eq 2 ] || fail "--video with --no-replay should exit 2"
 
