@@ -13,6 +13,19 @@ option(RUBICON_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF
 option(RUBICON_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RUBICON_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RUBICON_FUZZ "Build the libFuzzer targets (clang; instruments everything)" OFF)
+option(RUBICON_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (.ci/sanitize)" OFF)
+
+if(RUBICON_SANITIZE)
+  # Every report is fatal (-fno-sanitize-recover=all); .ci/sanitize sets ASAN_OPTIONS, UBSAN_OPTIONS
+  # and the leak suppressions (docs/reliability.md). Third-party libraries are not instrumented.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's -Wmaybe-uninitialized is unreliable with -fsanitize (its manual says so): false
+    # positives inside libstdc++'s std::function and std::regex. The normal build keeps it.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 
 if(RUBICON_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -61,12 +74,14 @@ add_subdirectory(scenes)
 add_subdirectory(render)
 add_subdirectory(cli)
 
-if(RUBICON_FUZZ)
-  add_subdirectory(tests/fuzz)
-endif()
-
 if(RUBICON_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+# The fuzz targets: libFuzzer programs with RUBICON_FUZZ; otherwise ctest replays their corpora and
+# regressions through them (tests/fuzz/CMakeLists.txt).
+if(RUBICON_FUZZ OR RUBICON_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()

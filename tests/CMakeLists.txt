@@ -52,6 +52,19 @@ rubicon_test(building_tests
   scenes/building_test.cpp
 )
 
+# Reliability (docs/reliability.md): the bad-input catalogue, determinism, the audit of a whole
+# building, limits; most of it runs the rubicon program itself.
+rubicon_test(reliability_tests
+  reliability/bad_input_test.cpp
+  reliability/determinism_test.cpp
+  reliability/safety_test.cpp
+  reliability/limits_test.cpp
+  reliability/rubicon_process.cpp
+)
+target_compile_definitions(reliability_tests PRIVATE RUBICON_PROGRAM="$<TARGET_FILE:rubicon>"
+  RUBICON_RELIABILITY_CACHE="${CMAKE_CURRENT_BINARY_DIR}/reliability-cache")
+add_dependencies(reliability_tests rubicon)
+
 # The command-line program, run as a user would.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 add_test(NAME render_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})

@@ -46,6 +46,8 @@ public:
                 synchronise();
             }
         }
+        if (d_.errorCount() == errorsBefore && s.statements.empty())
+            d_.error(SourceLocation{source_, 1, 1, 1}, "the script has no statements: it would never move the robot");
         if (d_.errorCount() > errorsBefore) return std::nullopt;
         return s;
     }
@@ -94,6 +96,9 @@ private:
             if (!length && !angle) fail(dimension, fmt::format("expected 'length' or 'angle', found {}", text::quoted(dimension)));
             if (!unit || unit->dimension != (length ? units::length : units::angle))
                 fail(unitName, fmt::format("'{}' is not a unit of {}", unitName.raw, dimension.name));
+            bool& given = length ? lengthUnitGiven_ : angleUnitGiven_;
+            if (given) fail(dimension, fmt::format("the {} unit is given twice; give it once", dimension.name));
+            given = true;
             (length ? defaults.length : defaults.angle) = unit->toSi;
         } while (t_.accept(TokenKind::comma));
         if (!t_.at(TokenKind::end)) expect(TokenKind::semicolon, "';' after the units");
@@ -222,6 +227,7 @@ private:
     }
 
     std::shared_ptr<const SourceText> source_;
+    bool lengthUnitGiven_ = false, angleUnitGiven_ = false;  // by a `units` line
     Diagnostics& d_;
     text::TokenStream t_;
     int openBraces_ = 0;  // braces of the current top-level statement not yet closed

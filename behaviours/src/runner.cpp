@@ -11,6 +11,10 @@ namespace rubicon::behaviours {
 
 namespace {
 
+// How near its pick-up or placement a phase must end (the inverse kinematics' own tolerance).
+constexpr double kArrivalTolerance = 1e-3;            // metres
+constexpr double kArrivalAngleTolerance = 1.745e-3;   // radians (0.1 deg)
+
 // Whether each parameter's step moves the tool straight up or down (from this configuration).
 std::vector<bool> verticalSteps(const engine::RobotModel& model, const engine::Pose& placement, std::span<const double> values) {
     std::vector<bool> vertical(model.parameterCount(), false);
@@ -194,7 +198,18 @@ void PickAndPlaceExecution::next() {
     (void)model;
     auto tool = [&]() { return world_.framePoses(robot_)[engine::RobotModel::toolFrame]; };
     switch (stage_) {
-        case Stage::to_pickup: stage_ = Stage::connect; return;
+        case Stage::to_pickup: {
+            // A script may end without getting there: the crew connects the load only at the pick-up.
+            const double off = (tool().translation() - (task_.pickPose * task_.holdPoint).translation()).norm();
+            if (off > kArrivalTolerance) {
+                fail(fmt::format("to the pick-up: {}: the script ended with the tool {:.3f} m from the pick-up; the crew can connect "
+                                 "the load only there",
+                                 program_.file, off));
+                return;
+            }
+            stage_ = Stage::connect;
+            return;
+        }
         case Stage::connect: {
             // The crew connects the component where it is: T_O is what it is now, so nothing jumps.
             time_ += task_.connectTime;
@@ -240,6 +255,13 @@ void PickAndPlaceExecution::next() {
             result_.finalPose = *world_.loadPose(robot_);
             result_.positionError = (result_.finalPose.translation() - task_.placePose.translation()).norm();
             result_.angleError = Eigen::AngleAxisd(result_.finalPose.linear().transpose() * task_.placePose.linear()).angle();
+            // A script may end short of the placement: a component is set down only there.
+            if (result_.positionError > kArrivalTolerance || result_.angleError > kArrivalAngleTolerance) {
+                fail(fmt::format("placing: {}: the script ended with the load {:.3f} m and {:.2f} deg from its placement; it is set "
+                                 "down only there",
+                                 program_.file, result_.positionError, result_.angleError * 180.0 / 3.14159265358979323846));
+                return;
+            }
             stage_ = Stage::disconnect;
             return;
         }

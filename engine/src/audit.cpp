@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <climits>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -67,6 +69,10 @@ public:
             for (long x = lo[0]; x <= hi[0]; ++x)
                 for (long y = lo[1]; y <= hi[1]; ++y)
                     for (long z = lo[2]; z <= hi[2]; ++z) grid_[key(x, y, z)].push_back(i);
+            for (int k = 0; k < 3; ++k) {
+                occupiedLo_[k] = std::min(occupiedLo_[k], lo[k]);
+                occupiedHi_[k] = std::max(occupiedHi_[k], hi[k]);
+            }
         }
     }
     template <class F>
@@ -74,7 +80,12 @@ public:
         ++generation_;
         for (std::size_t i : large_)
             if (shapes_[i].bounds.overlaps(query)) visit(i);
-        const auto [lo, hi] = cells(query);
+        // Only the cells that hold something: a jib high above the building looks up none.
+        auto [lo, hi] = cells(query);
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::max(lo[k], occupiedLo_[k]);
+            hi[k] = std::min(hi[k], occupiedHi_[k]);
+        }
         for (long x = lo[0]; x <= hi[0]; ++x)
             for (long y = lo[1]; y <= hi[1]; ++y)
                 for (long z = lo[2]; z <= hi[2]; ++z) {
@@ -104,6 +115,7 @@ private:
     const std::vector<AuditShape>& shapes_;
     std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid_;
     std::vector<std::size_t> large_;
+    std::array<long, 3> occupiedLo_{LONG_MAX, LONG_MAX, LONG_MAX}, occupiedHi_{LONG_MIN, LONG_MIN, LONG_MIN};  // cells in use
     std::vector<std::uint64_t> stamp_;
     std::uint64_t generation_ = 0;
 };
@@ -190,14 +202,20 @@ AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& tr
         });
     };
 
-    auto checkSample = [&](std::size_t stepIndex, double fraction, int loadIndex) {
+    // `moving`: the frames that can move during the step (bit f: frame f). A part fixed in a frame
+    // that does not move stands where it stood at the step's first sample: it is tested there only.
+    auto checkSample = [&](std::size_t stepIndex, double fraction, int loadIndex, std::uint64_t moving = ~std::uint64_t{0},
+                           bool loadMoving = true) {
         ++report.samples;
         computeFramePoses(model, track.placement, values, frames);
-        for (const Body& b : parts) testShape(b.shape.description, b.shape.shape.get(), bodyPose(b), b.shape.label, stepIndex, fraction);
-        if (loadIndex >= 0)
+        for (const Body& b : parts)
+            if ((moving >> b.part->frame) & 1u)
+                testShape(b.shape.description, b.shape.shape.get(), bodyPose(b), b.shape.label, stepIndex, fraction);
+        if (loadIndex >= 0 && (loadMoving || ((moving >> model.load()->frame) & 1u)))
             for (const Body& b : loads[static_cast<std::size_t>(loadIndex)])
                 testShape(b.shape.description, b.shape.shape.get(), bodyPose(b), b.shape.label, stepIndex, fraction);
         for (const PartSpec* rope : ropes) {
+            if (!((moving >> rope->rope->fromFrame) & 1u) && !((moving >> rope->rope->toFrame) & 1u)) continue;
             RopeGeometry g = ropeGeometry(*rope->rope, frames);
             if (g.length < 1e-3) continue;
             CylinderShape cylinder{rope->rope->radius, 0.5 * g.length};
@@ -265,17 +283,19 @@ AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& tr
             for (std::size_t k = 1; k <= samples; ++k) {
                 const double fraction = static_cast<double>(k) / static_cast<double>(samples);
                 toolToObject = turnAt(s, fraction);
-                checkSample(i, fraction, s.load);
+                // The robot stands still while the crew turns its load.
+                checkSample(i, fraction, s.load, k == 1 ? ~std::uint64_t{0} : 0, true);
             }
             continue;
         }
+        const std::uint64_t moving = model.stepEffect(s.step.parameter).movedFrames;
         const auto samples = static_cast<std::size_t>(std::max(1.0, std::ceil(displacement(s, s.load) / settings.resolution)));
         for (std::size_t k = 1; k <= samples; ++k) {
             MotionStep part = s.step;
             const double fraction = static_cast<double>(k) / static_cast<double>(samples);
             part.magnitude = s.step.magnitude * fraction;
             applyStep(model, s.from, part, values);
-            checkSample(i, fraction, s.load);
+            checkSample(i, fraction, s.load, k == 1 ? ~std::uint64_t{0} : moving, false);
         }
     }
     return report;

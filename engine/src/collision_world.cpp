@@ -134,8 +134,10 @@ int groupOf(ObstacleKind kind) {
 ObstacleId CollisionWorld::addObstacle(ObstacleSpec spec) {
     Impl& w = *impl_;
     std::size_t index = w.obstacles.size();
-    for (std::size_t i = 0; i < w.obstacles.size(); ++i)
-        if (!w.obstacles[i]->alive) { index = i; break; }
+    if (!w.freeObstacles.empty()) {
+        index = w.freeObstacles.top();
+        w.freeObstacles.pop();
+    }
     if (index == w.obstacles.size()) w.obstacles.push_back(std::make_unique<ObstacleSlot>());
     ObstacleSlot& slot = *w.obstacles[index];
     slot.spec = std::move(spec);
@@ -170,6 +172,7 @@ void CollisionWorld::removeObstacle(ObstacleId id) {
     slot.shapes.clear();
     slot.alive = false;
     ++slot.generation;
+    impl_->freeObstacles.push(id.index);
 }
 
 bool CollisionWorld::contains(ObstacleId id) const {

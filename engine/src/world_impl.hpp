@@ -3,6 +3,8 @@
 
 #include <memory>
 #include <string>
+#include <functional>
+#include <queue>
 #include <vector>
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
@@ -92,6 +94,9 @@ struct CollisionWorld::Impl {
     mutable btCollisionWorld world;
 
     std::vector<std::unique_ptr<ObstacleSlot>> obstacles;
+    // The slots of removed obstacles, lowest first: the next obstacle takes the lowest (a search
+    // of every slot made placing 100,000 components take minutes).
+    std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> freeObstacles;
     std::vector<std::unique_ptr<RobotSlot>> robots;
     mutable Statistics statistics;
     mutable StepScratch scratch;

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <string>
 
@@ -112,6 +114,44 @@ engine::ShapePiece hullOf(const std::vector<Eigen::Vector3d>& points) {
     return engine::ShapePiece{engine::ConvexHullShape{points}, Eigen::Isometry3d::Identity()};
 }
 
+// A polytope that covers the points: the intersection of their support half-spaces in 126
+// directions (the 26 of the axes, the edges' and the corners' diagonals, so that a box stays
+// itself, and 100 spread evenly), given by its vertices.
+std::vector<Eigen::Vector3d> coveringPolytope(const std::vector<Eigen::Vector3d>& points) {
+    std::vector<Eigen::Vector3d> directions;
+    for (int x = -1; x <= 1; ++x)
+        for (int y = -1; y <= 1; ++y)
+            for (int z = -1; z <= 1; ++z)
+                if (x || y || z) directions.push_back(Eigen::Vector3d(x, y, z).normalized());
+    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    for (int i = 0; i < 100; ++i) {
+        const double z = 1.0 - (i + 0.5) / 50.0, r = std::sqrt(1.0 - z * z);
+        directions.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+    }
+    std::vector<double> support(directions.size(), -std::numeric_limits<double>::infinity());
+    for (const Eigen::Vector3d& p : points)
+        for (std::size_t k = 0; k < directions.size(); ++k) support[k] = std::max(support[k], directions[k].dot(p));
+    // Each vertex is where three of the planes meet, inside all the others.
+    const double scale = std::max(1.0, *std::max_element(support.begin(), support.end()));
+    std::vector<Eigen::Vector3d> vertices;
+    const std::size_t n = directions.size();
+    for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = a + 1; b < n; ++b)
+            for (std::size_t c = b + 1; c < n; ++c) {
+                Eigen::Matrix3d m;
+                m << directions[a].transpose(), directions[b].transpose(), directions[c].transpose();
+                if (std::abs(m.determinant()) < 1e-6) continue;
+                const Eigen::Vector3d v = m.partialPivLu().solve(Eigen::Vector3d(support[a], support[b], support[c]));
+                bool inside = true;
+                for (std::size_t k = 0; k < n && inside; ++k) inside = directions[k].dot(v) <= support[k] + 1e-9 * scale;
+                if (!inside) continue;
+                bool known = false;
+                for (const Eigen::Vector3d& w : vertices) known = known || (w - v).norm() <= 1e-9 * scale;
+                if (!known) vertices.push_back(v);
+            }
+    return vertices;
+}
+
 std::vector<engine::ShapePiece> decompose(const TriangleMesh& mesh, const std::vector<std::uint32_t>& triangles) {
     std::map<std::uint32_t, long> local;
     std::vector<HACD::Vec3<HACD::Real>> points;
@@ -170,24 +210,33 @@ std::vector<engine::ShapePiece> convexPieces(const TriangleMesh& mesh, const Sou
         points.erase(std::unique(points.begin(), points.end()), points.end());
         if (points.size() < 4) continue;  // a flat scrap has no volume to collide with
         engine::ShapePiece hull = hullOf(points);
+        auto bounded = [&](engine::ShapePiece piece) {
+            const auto& cloud = std::get<engine::ConvexHullShape>(piece.shape).points;
+            if (cloud.size() <= kMaxHullPoints) return piece;
+            const std::vector<Eigen::Vector3d> cover = coveringPolytope(cloud);
+            diagnostics.warning(where, fmt::format("a convex part of {} points would make every step slow to check; a polytope "
+                                                   "of {} vertices that covers it stands in for it",
+                                                   cloud.size(), cover.size()));
+            return hullOf(cover);
+        };
         const double hullVolume = engine::volume(hull.shape);
         const double meshVolume = enclosedVolume(mesh, component);
         if (hullVolume <= 0.0) continue;
         if (meshVolume >= 0.98 * hullVolume) {
-            pieces.push_back(std::move(hull));
+            pieces.push_back(bounded(std::move(hull)));
             continue;
         }
         if (component.size() > kMaxDecomposedTriangles) {
             diagnostics.warning(where, fmt::format("a non-convex part of {} triangles is too large to split; its convex "
                                                    "hull stands in for it, which covers it but also its hollows",
                                                    component.size()));
-            pieces.push_back(std::move(hull));
+            pieces.push_back(bounded(std::move(hull)));
             continue;
         }
         std::vector<engine::ShapePiece> split = decompose(mesh, component);
         if (split.empty()) {
             diagnostics.warning(where, "a non-convex part could not be split; its convex hull stands in for it");
-            pieces.push_back(std::move(hull));
+            pieces.push_back(bounded(std::move(hull)));
         } else {
             for (auto& piece : split) pieces.push_back(std::move(piece));
         }

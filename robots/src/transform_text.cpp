@@ -115,7 +115,14 @@ std::optional<engine::Pose> readConstantPose(const YamlFile& file, const YAML::N
                                              const units::DefaultUnits& defaults, Diagnostics& diagnostics) {
     std::optional<TransformText> t = readTransform(file, node, false, constantsOnly(), defaults, diagnostics);
     if (!t) return std::nullopt;
-    return evaluateConstantChain(t->chain);
+    engine::Pose pose = evaluateConstantChain(t->chain);
+    if (const double far = pose.translation().norm(); far > kMaxLength) {
+        diagnostics.error(file.locate(node), fmt::format("this pose is {:g} m from the origin; rubicon takes positions of at most {:g} km "
+                                                         "from it",
+                                                         far, kMaxLength / 1000));
+        return std::nullopt;
+    }
+    return pose;
 }
 
 }  // namespace rubicon::text

@@ -13,6 +13,42 @@ namespace rubicon::text {
 
 namespace fs = std::filesystem;
 
+namespace {
+// The offset of the first byte that is not part of well-formed UTF-8 (no overlong forms,
+// surrogates or code points above U+10FFFF), or npos.
+std::size_t firstInvalidUtf8(std::string_view text) {
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        std::size_t length = 0;
+        unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
+        if (c >= 0xC2 && c <= 0xDF) length = 2;
+        else if (c >= 0xE0 && c <= 0xEF) {
+            length = 3;
+            if (c == 0xE0) low = 0xA0;
+            if (c == 0xED) high = 0x9F;
+        } else if (c >= 0xF0 && c <= 0xF4) {
+            length = 4;
+            if (c == 0xF0) low = 0x90;
+            if (c == 0xF4) high = 0x8F;
+        } else {
+            return i;
+        }
+        if (i + length > text.size()) return i;
+        for (std::size_t k = 1; k < length; ++k) {
+            const auto b = static_cast<unsigned char>(text[i + k]);
+            if (b < (k == 1 ? low : 0x80) || b > (k == 1 ? high : 0xBF)) return i;
+        }
+        i += length;
+    }
+    return std::string_view::npos;
+}
+}  // namespace
+
 std::shared_ptr<const SourceText> readSourceFile(const fs::path& path, Diagnostics& diagnostics) {
     SourceLocation where{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1};
     std::error_code ec;
@@ -40,6 +76,18 @@ std::shared_ptr<const SourceText> readSourceFile(const fs::path& path, Diagnosti
     auto source = std::make_shared<SourceText>(SourceText{path.string(), buffer.str()});
     if (source->text.find('\0') != std::string::npos) {
         diagnostics.error(where, "is a binary file, expected text (UTF-8)");
+        return nullptr;
+    }
+    if (const std::size_t bad = firstInvalidUtf8(source->text); bad != std::string::npos) {
+        // Located at the offending byte; the quoted line stops just before it (it is not text).
+        const std::string& text = source->text;
+        const std::size_t lineStart = bad == 0 ? 0 : text.rfind('\n', bad - 1) + 1;  // npos + 1 == 0
+        const auto line = static_cast<std::uint32_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n') + 1);
+        const std::uint32_t column = codePointCount(std::string_view(text).substr(lineStart, bad - lineStart)) + 1;
+        diagnostics.error(SourceLocation{std::make_shared<SourceText>(SourceText{path.string(), text.substr(0, bad)}), line, column, 1},
+                          fmt::format("byte 0x{:02X} is not UTF-8 text; rubicon reads UTF-8 files (is this a binary file, or "
+                                      "text in another encoding?)",
+                                      static_cast<unsigned>(static_cast<unsigned char>(text[bad]))));
         return nullptr;
     }
     return source;
@@ -117,7 +165,7 @@ MapReader::MapReader(const YamlFile& file, const YAML::Node& node, std::string w
             continue;
         }
         const std::string name = key.Scalar();
-        if (std::find(keys_.begin(), keys_.end(), name) != keys_.end()) {
+        if (!index_.emplace(name, keys_.size()).second) {
             d_.error(file.locate(key), fmt::format("duplicate key '{}' in {}", name, what_));
             continue;
         }
@@ -129,13 +177,10 @@ MapReader::MapReader(const YamlFile& file, const YAML::Node& node, std::string w
 
 std::optional<YAML::Node> MapReader::optional(std::string_view key) {
     asked_.emplace_back(key);
-    for (std::size_t i = 0; i < keys_.size(); ++i) {
-        if (keys_[i] == key) {
-            used_[i] = true;
-            return entries_[i].second;
-        }
-    }
-    return std::nullopt;
+    const auto it = index_.find(std::string(key));
+    if (it == index_.end()) return std::nullopt;
+    used_[it->second] = true;
+    return entries_[it->second].second;
 }
 
 std::optional<YAML::Node> MapReader::required(std::string_view key) {
@@ -145,8 +190,7 @@ std::optional<YAML::Node> MapReader::required(std::string_view key) {
 }
 
 SourceLocation MapReader::keyLocation(std::string_view key) const {
-    for (std::size_t i = 0; i < keys_.size(); ++i)
-        if (keys_[i] == key) return file_.locate(entries_[i].first);
+    if (const auto it = index_.find(std::string(key)); it != index_.end()) return file_.locate(entries_[it->second].first);
     return file_.locate(node_);
 }
 
@@ -226,6 +270,11 @@ std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node,
     }
     if (!std::isfinite(value)) {
         diagnostics.error(number.where, fmt::format("{}; '{}' is out of range", expectation, node.Scalar()));
+        return std::nullopt;
+    }
+    if (expected == units::length && std::abs(value) > kMaxLength) {
+        diagnostics.error(number.where, fmt::format("{} is {:g} m; rubicon takes lengths of at most {:g} km", what, negative ? -value : value,
+                                                    kMaxLength / 1000));
         return std::nullopt;
     }
     return negative ? -value : value;

@@ -592,15 +592,28 @@ private:
                 d_.error(plan.components[c].where, fmt::format("component '{}' is placed by no task (a robot task with "
                                                                "'component: {}' and final placement)",
                                                                plan.components[c].id, plan.components[c].id));
-        // Depth-first search for a cycle; report it once, as the chain of tasks.
+        // Depth-first search for a cycle; report it once, as the chain of tasks. The search keeps
+        // its own stack: a chain of 100,000 tasks, each after the next, must not overflow the
+        // program's.
         std::vector<int> state(plan.tasks.size(), 0);
-        std::vector<std::size_t> path;
+        std::vector<std::size_t> path;  // the tasks being visited, outermost first
+        std::vector<std::size_t> next;  // for each of them, the next predecessor to look at
         bool reported = false;
-        auto visit = [&](auto&& self, std::size_t t) -> void {
-            if (reported) return;
-            state[t] = 1;
-            path.push_back(t);
-            for (std::size_t p : plan.tasks[t].predecessors) {
+        for (std::size_t root = 0; root < plan.tasks.size() && !reported; ++root) {
+            if (state[root] != 0) continue;
+            state[root] = 1;
+            path.push_back(root);
+            next.push_back(0);
+            while (!path.empty() && !reported) {
+                const std::size_t t = path.back();
+                const std::vector<std::size_t>& predecessors = plan.tasks[t].predecessors;
+                if (next.back() == predecessors.size()) {
+                    state[t] = 2;
+                    path.pop_back();
+                    next.pop_back();
+                    continue;
+                }
+                const std::size_t p = predecessors[next.back()++];
                 if (state[p] == 1) {
                     std::string chain;
                     auto from = std::find(path.begin(), path.end(), p);
@@ -608,15 +621,13 @@ private:
                     chain += plan.tasks[p].id;
                     d_.error(plan.tasks[t].where, fmt::format("the tasks' predecessors form a cycle: {} (each comes after the next)", chain));
                     reported = true;
-                    return;
+                } else if (state[p] == 0) {
+                    state[p] = 1;
+                    path.push_back(p);
+                    next.push_back(0);
                 }
-                if (state[p] == 0) self(self, p);
             }
-            path.pop_back();
-            state[t] = 2;
-        };
-        for (std::size_t t = 0; t < plan.tasks.size() && !reported; ++t)
-            if (state[t] == 0) visit(visit, t);
+        }
     }
 
     const YamlFile& file_;
@@ -635,10 +646,9 @@ TaskPlan loadTaskPlan(const fs::path& path) {
     std::optional<YamlFile> file = YamlFile::load(path, d);
     if (!file) throw InputError(std::move(d));
     TaskPlan plan = PlanLoader(*file, d).load();
-    if (d.hasErrors()) {
-        d.sortByLocation();
-        throw InputError(std::move(d));
-    }
+    d.sortByLocation();
+    if (d.hasErrors()) throw InputError(std::move(d));
+    plan.warnings = std::move(d);
     return plan;
 }
 

@@ -38,5 +38,9 @@ std::optional<MeshShape> readMeshShape(const text::YamlFile& file, const YAML::N
 
 // Triangles a component may have for HACD to decompose it within a few seconds.
 inline constexpr std::size_t kMaxDecomposedTriangles = 20000;
+// Points a convex piece may have: a sweep's cost grows with them (a hull of 50,000 points makes
+// a step take a tenth of a second), so a piece with more is replaced by a polytope of at most
+// a few hundred vertices that covers it (its support planes in 126 directions).
+inline constexpr std::size_t kMaxHullPoints = 1000;
 
 }  // namespace rubicon::robots

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "rubicon/engine/diagnostics.hpp"
@@ -19,6 +20,10 @@ namespace rubicon::text {
 
 // Input files larger than this are refused before parsing.
 inline constexpr std::size_t kMaxInputBytes = 64u * 1024u * 1024u;
+
+// Lengths in files, and the positions of constant poses, are at most this far from zero (metres):
+// a replay keeps positions as float32, to about 1 mm out to here (docs/replay-format.md).
+inline constexpr double kMaxLength = 10000.0;
 
 // Reads a whole text file: refuses missing, unreadable, oversized and binary files.
 std::shared_ptr<const SourceText> readSourceFile(const std::filesystem::path& path, Diagnostics& diagnostics);
@@ -64,6 +69,7 @@ private:
     bool valid_ = false;
     std::vector<std::pair<YAML::Node, YAML::Node>> entries_;
     std::vector<std::string> keys_;
+    std::unordered_map<std::string, std::size_t> index_;  // into keys_: large maps (100,000 components) stay linear
     std::vector<bool> used_;
     std::vector<std::string> asked_;
 };

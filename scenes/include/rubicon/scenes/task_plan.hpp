@@ -11,6 +11,7 @@
 
 #include "rubicon/behaviours/program.hpp"
 #include "rubicon/engine/collision_world.hpp"
+#include "rubicon/engine/diagnostics.hpp"
 
 namespace rubicon::scenes {
 
@@ -87,6 +88,9 @@ struct TaskPlan {
     std::vector<KeepOutZone> zones;
     std::vector<TaskSpec> tasks;
     double waitLimit = 600.0;  // seconds a step may wait for another robot or a zone
+    // What loading found that is not an error (a mesh replaced by a shape that covers it), with
+    // its place; for the caller to show.
+    Diagnostics warnings;
 };
 
 // Loads and checks a plan (YAML, or JSON) with the robot files and behaviour scripts it names;

@@ -1,0 +1,2 @@
+plan: x
+site: ÿşÃ( garbage €

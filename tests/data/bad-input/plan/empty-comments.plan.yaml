@@ -1,0 +1,3 @@
+# Empty: a file of comments and blank lines only.
+
+# nothing else

@@ -1,0 +1,2 @@
+# Syntax: a plain string, not a mapping of keys.
+just some words

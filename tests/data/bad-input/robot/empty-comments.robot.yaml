@@ -1,0 +1,2 @@
+# Empty: comments only.
+#

@@ -1,0 +1,125 @@
+#include "rubicon_process.hpp"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace rubicon::test {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// A scratch folder of this process for captured output.
+fs::path captureFolder() {
+    static const fs::path folder = [] {
+        fs::path f = fs::temp_directory_path() / fmt::format("rubicon-reliability-{}", ::getpid());
+        fs::create_directories(f);
+        return f;
+    }();
+    return folder;
+}
+
+}  // namespace
+
+fs::path rubiconProgram() { return fs::path(RUBICON_PROGRAM); }
+
+ProcessResult runRubicon(const std::vector<std::string>& args, std::chrono::seconds limit, const std::string& shellPrefix) {
+    static std::atomic<unsigned> counter{0};
+    const unsigned n = counter++;
+    const fs::path out = captureFolder() / fmt::format("out.{}", n), err = captureFolder() / fmt::format("err.{}", n);
+    ProcessResult r;
+    r.command = quoted(rubiconProgram().string());
+    for (const std::string& a : args) r.command += " " + quoted(a);
+    // coreutils' timeout stops a hang; its own status for that is 124.
+    const std::string shell = fmt::format("{} timeout -k 5 {} {} </dev/null >{} 2>{}", shellPrefix, limit.count(), r.command,
+                                          quoted(out.string()), quoted(err.string()));
+    const auto start = std::chrono::steady_clock::now();
+    const int raw = std::system(shell.c_str());
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + (WIFSIGNALED(raw) ? WTERMSIG(raw) : 0);
+    r.out = readBytes(out);
+    r.err = readBytes(err);
+    std::error_code ec;
+    fs::remove(out, ec);
+    fs::remove(err, ec);
+    return r;
+}
+
+long peakChildMemory() {
+    struct rusage usage {};
+    ::getrusage(RUSAGE_CHILDREN, &usage);
+    return usage.ru_maxrss * 1024L;
+}
+
+std::map<std::string, std::string> snapshot(const fs::path& folder) {
+    std::map<std::string, std::string> files;
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) return files;
+    for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+        const std::string name = fs::relative(entry.path(), folder).generic_string();
+        if (entry.is_directory()) files[name + "/"] = "";
+        else files[name] = readBytes(entry.path());
+    }
+    return files;
+}
+
+std::set<std::string> names(const fs::path& folder) {
+    std::set<std::string> all;
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) return all;
+    for (const auto& entry : fs::recursive_directory_iterator(folder))
+        all.insert(fs::relative(entry.path(), folder).generic_string() + (entry.is_directory() ? "/" : ""));
+    return all;
+}
+
+std::string differences(const std::map<std::string, std::string>& before, const std::map<std::string, std::string>& after) {
+    std::string d;
+    for (const auto& [name, bytes] : before) {
+        auto it = after.find(name);
+        if (it == after.end()) d += fmt::format(" '{}' is gone;", name);
+        else if (it->second != bytes) d += fmt::format(" '{}' changed ({} bytes, was {});", name, it->second.size(), bytes.size());
+    }
+    for (const auto& [name, bytes] : after)
+        if (!before.count(name)) d += fmt::format(" '{}' appeared;", name);
+    return d;
+}
+
+std::string goodPlan(const std::string& replace, const std::string& with) {
+    std::string text = readBytes(fs::path(RUBICON_SOURCE_ROOT) / "tests/data/bad-input/plan/good.plan.yaml");
+    const std::string root = std::string(RUBICON_SOURCE_ROOT) + "/";
+    for (std::size_t at; (at = text.find("../../../../")) != std::string::npos;) text.replace(at, 12, root);
+    if (!replace.empty()) {
+        const std::size_t at = text.find(root + replace);
+        if (at == std::string::npos) throw std::runtime_error("the good plan has no " + replace);
+        text.replace(at, root.size() + replace.size(), with);
+    }
+    return text;
+}
+
+std::string readBytes(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void writeBytes(const fs::path& file, const std::string& bytes) {
+    if (file.has_parent_path()) fs::create_directories(file.parent_path());
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << bytes;
+    if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+}  // namespace rubicon::test
