@@ -27,10 +27,17 @@ namespace {
 
 std::string processTime(double seconds) { return fmt::format("process time {:.1f} h", seconds / 3600.0); }
 
+// What loading found worth saying but not wrong (a mesh simplified, say), on standard error so
+// that --json output stays JSON.
+void printWarnings(const scenes::TaskPlan& plan) {
+    if (!plan.warnings.all().empty()) std::fputs(plan.warnings.formatAll().c_str(), stderr);
+}
+
 }  // namespace
 
 int runSimulate(const SimulateOptions& options) {
     const scenes::TaskPlan plan = scenes::loadTaskPlan(options.plan);
+    printWarnings(plan);
     OutputFolder out(options.outputDirectory);
     // The replay streams to its staged file as the simulation goes.
     std::ofstream replayFile;
@@ -75,6 +82,7 @@ int runSimulate(const SimulateOptions& options) {
 
 int runCheck(const CheckOptions& options) {
     const scenes::TaskPlan plan = scenes::loadTaskPlan(options.plan);
+    printWarnings(plan);
     const scenes::SimulationResult result = scenes::checkFeasibility(plan);
     if (options.json) std::fputs(scenes::reportJson(plan, result).c_str(), stdout);
     else std::fputs(scenes::summaryText(plan, result).c_str(), stdout);
@@ -94,6 +102,7 @@ int runCompare(const CompareOptions& options) {
     for (const auto& path : options.plans) {
         try {
             plans.push_back(scenes::loadTaskPlan(path));
+            printWarnings(plans.back());
         } catch (const InputError& e) {
             all.append(e.diagnostics());
         }

@@ -61,6 +61,7 @@ int runValidate(const std::vector<fs::path>& files, const fs::path& robotOption,
         if (kind == FileKind::plan) {
             try {
                 const scenes::TaskPlan plan = scenes::loadTaskPlan(path);
+                d.append(plan.warnings);
                 note = fmt::format(" (task plan '{}': {} components, {} agents, {} tasks)", plan.name, plan.components.size(),
                                    plan.robots.size() + plan.crews.size(), plan.tasks.size());
             } catch (const InputError& e) {
