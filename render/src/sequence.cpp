@@ -6,12 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
-#include <thread>
 #include <variant>
 
 #include "rubicon/engine/diagnostics.hpp"
@@ -329,17 +327,6 @@ private:
     bool committed_ = false;
 };
 
-// While a video is made, the encoder's threads take their share of the cores, and llvmpipe's
-// rasteriser threads (one per core by default) would fight them for it: on two cores, one
-// rasteriser thread renders and encodes 1.4 times as fast as two (docs/performance.md). So a
-// video gets half the cores for rasterising, unless the user set LP_NUM_THREADS. Mesa reads it
-// when the process's first GL context is made; the pictures do not depend on it.
-void shareCoresWithTheEncoder() {
-    if (std::getenv("LP_NUM_THREADS") != nullptr) return;
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    ::setenv("LP_NUM_THREADS", std::to_string(std::max(1u, cores / 2)).c_str(), 0);
-}
-
 }  // namespace
 
 VideoResult renderVideo(const VideoJob& job) {
@@ -356,7 +343,6 @@ VideoResult renderVideo(const VideoJob& job) {
                                       job.fromTask.value_or("the run"), clockText(result.from)));
 
     ReplayPlayer player(run.replay);
-    shareCoresWithTheEncoder();
     Pictures pictures(job.picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan, Framing::site));
     VideoOptions encoder = job.encoder;
     encoder.width = job.picture.width;
