@@ -468,6 +468,9 @@ ReplayReader::ReplayReader(std::istream& in, std::string name)
         fail(headerStart + (e.byte > 0 ? e.byte - 1 : 0), "the header is not valid JSON: " + plainMessage(e));
     } catch (const TooDeep&) {
         fail(headerStart, fmt::format("the header's JSON is nested more than {} deep", maximumJsonDepth));
+    } catch (const Json::exception& e) {
+        // A number too large for a double (0.5e1963), found by the replay fuzzer.
+        fail(headerStart, "the header is not valid JSON: " + plainMessage(e));
     }
     try {
         header_ = headerOf(root);
