@@ -20,6 +20,19 @@ if(RUBICON_SANITIZE)
   # and the leak suppressions (docs/reliability.md). Third-party libraries are not instrumented.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Libraries stay loaded until exit, so that LeakSanitizer can name the library a leak comes from
+  # (tests/sanitizer/keep_libraries_loaded.cpp): one source in every program.
+  add_library(rubicon_keep_libraries_loaded INTERFACE)
+  target_sources(rubicon_keep_libraries_loaded INTERFACE
+    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${PROJECT_SOURCE_DIR}/tests/sanitizer/keep_libraries_loaded.cpp>)
+  link_libraries(rubicon_keep_libraries_loaded)
+  add_link_options(-Wl,--export-dynamic-symbol=dlclose)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # GCC's macro for "built with AddressSanitizer", which clang 14 does not define (it has
+    # __has_feature); tests that scale their time and memory bounds under ASan look for it.
+    # libstdc++ takes the same branch either way, Eigen the one it takes under gcc's ASan.
+    add_compile_definitions(__SANITIZE_ADDRESS__=1)
+  endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC's -Wmaybe-uninitialized is unreliable with -fsanitize (its manual says so): false
     # positives inside libstdc++'s std::function and std::regex. The normal build keeps it.

@@ -115,6 +115,15 @@ const Building& building() {
 // resolution between two samples. Its default, 2.5 mm, takes about 90 s of two cores for the
 // building's 286,000 steps; this test takes 10 mm (a penetration deeper than the 5 mm tolerance
 // plus half that cannot pass between two samples). RUBICON_AUDIT_RESOLUTION_MM=2.5 runs it finer.
+// Under AddressSanitizer (CI's second run, which looks for memory errors, not collisions) the
+// audit takes every fourth robot task at 40 mm: the same code over a quarter of the building, in a
+// minute instead of four. The first run audits every task at 10 mm.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kAuditedTaskStride = 4;
+#else
+constexpr std::size_t kAuditedTaskStride = 1;
+#endif
+
 engine::AuditSettings auditSettings() {
     engine::AuditSettings settings;
 #if defined(__SANITIZE_ADDRESS__)
@@ -208,8 +217,11 @@ void expectNothingRejected(const Building& b) {
 
 void expectEveryTrajectoryToPassTheAudit(const Building& b) {
     std::vector<std::size_t> robotTasks;
+    std::size_t robotTaskCount = 0;
     for (std::size_t t = 0; t < b.plan.tasks.size(); ++t)
-        if (b.plan.tasks[t].kind == scenes::TaskSpec::Kind::robot) robotTasks.push_back(t);
+        if (b.plan.tasks[t].kind == scenes::TaskSpec::Kind::robot && robotTaskCount++ % kAuditedTaskStride == 0)
+            robotTasks.push_back(t);
+    EXPECT_EQ(robotTaskCount, 719u);
     // Two workers (the audits are independent): half the tasks each.
     auto audit = [&](std::size_t part) {
         std::vector<std::pair<std::size_t, engine::AuditReport>> reports;
@@ -229,8 +241,8 @@ void expectEveryTrajectoryToPassTheAudit(const Building& b) {
             ADD_FAILURE() << fmt::format("{}: step {} ({:.0f}% into it): {} in '{}' by {:.1f} mm", b.plan.tasks[t].id, f.step,
                                          100 * f.fraction, f.body, f.obstacle, 1000 * f.depth);
     }
-    EXPECT_EQ(reports.size(), 719u);
-    EXPECT_GT(steps, 200000u);
+    EXPECT_EQ(reports.size(), (719u + kAuditedTaskStride - 1) / kAuditedTaskStride);
+    EXPECT_GT(steps, 200000u / kAuditedTaskStride);
     EXPECT_GT(samples, steps);
     ::testing::Test::RecordProperty("audited_steps", static_cast<int>(steps));
     ::testing::Test::RecordProperty("audit_samples", static_cast<int>(samples));
