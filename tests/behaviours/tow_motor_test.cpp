@@ -1,4 +1,5 @@
-// The tow-motor takes a pallet to a point 20 m away, past a stack standing in its way.
+// The tow-motor takes a pallet to a point 20 m away, past a stack standing in its way; and on the
+// demonstration site it goes from a pallet it has staged to the next one in the yard.
 #include <gtest/gtest.h>
 
 #include "rubicon/behaviours/program.hpp"
@@ -17,6 +18,21 @@ struct Refused : behaviours::Observer {
     std::vector<std::string> obstacles;
     void refused(const behaviours::Proposal&, const engine::StepVerdict& v) override { obstacles.push_back(v.obstacle); }
 };
+
+// A pallet as the building generator writes it (scenes/src/building.cpp): three runners, a deck
+// and its load; the forks hold it 3 cm short of its centre, so the carriage clears its edge.
+behaviours::PickAndPlaceTask sitePallet(const std::string& name, const engine::Pose& pick, const engine::Pose& place) {
+    behaviours::PickAndPlaceTask task;
+    task.component = name;
+    for (double y : {-0.45, 0.0, 0.45}) task.pieces.push_back({engine::BoxShape{Eigen::Vector3d(0.6, 0.05, 0.05)}, at(0, y, -0.022)});
+    task.pieces.push_back({engine::BoxShape{Eigen::Vector3d(0.6, 0.5, 0.022)}, at(0, 0, 0.05)});
+    task.pieces.push_back({engine::BoxShape{Eigen::Vector3d(0.55, 0.45, 0.4)}, at(0, 0, 0.472)});
+    task.mass = 1000;
+    task.pickPose = pick;
+    task.placePose = place;
+    task.holdPoint = at(-0.03, 0, 0.028);
+    return task;
+}
 
 }  // namespace
 
@@ -52,7 +68,7 @@ TEST(TowMotor, TakesAPalletTwentyMetresPastAnObstacle) {
     EXPECT_NE(std::find(refused.obstacles.begin(), refused.obstacles.end(), "stack"), refused.obstacles.end());
     bool turnedAside = false;
     for (const auto& r : runs)
-        turnedAside = turnedAside || (r.phase == Phase::transport && r.command && r.command->text == "move_dir(θ, 1)");
+        turnedAside = turnedAside || (r.phase == Phase::transport && r.command && r.command->text.starts_with("move_dir(θ, "));
     EXPECT_TRUE(turnedAside);
     // It backed out of the pallet and drove to where it was sent.
     const auto tool = world.framePoses(id)[engine::RobotModel::toolFrame];
@@ -67,4 +83,34 @@ TEST(TowMotor, TakesAPalletTwentyMetresPastAnObstacle) {
     audited.push_back({pallet, setDown});
     const auto report = engine::audit(audited, behaviours::auditTrack(world, id, run, task));
     EXPECT_TRUE(report.clean()) << (report.findings.empty() ? "" : report.findings[0].body + " in " + report.findings[0].obstacle);
+}
+
+// The demonstration building's site (docs/demo-building.md, crane 1 at (24, -8)): the tow-motor
+// stages a pallet from the yard at its spot on the staging line, facing south with its forks in
+// it, and goes for the next, 3.5 m west and 20 m south in the yard, with the delivery truck east
+// of its way. Its way out starts through the pallet it has just set down. The script used to turn
+// east round it and drive on along that heading, to beside the truck, where it could neither turn
+// nor back (a generated building of 7 stories and more lost its upper floors so).
+TEST(TowMotor, GoesFromAStagedPalletToTheNextInTheYardWithoutBeingBoxedInByTheTruck) {
+    auto tow = test::shippedRobot("tow-motor.robot.yaml");
+    auto program = behaviours::loadProgram(test::sourceRoot() / "behaviours/tow-motor.motion", tow);
+    engine::CollisionWorld world;
+    world.addObstacle(test::box("ground", {200, 200, 1}, {0, 0, -0.5}, engine::ObstacleKind::ground));
+    world.addObstacle(test::box("truck-1", {12, 2.5, 1.2}, {24, -20, 0.6}));
+    std::vector<double> start = tow->initialValues();
+    start[*tow->findParameter("x")] = -15.5;  // where the generator parks it
+    start[*tow->findParameter("y")] = -10;
+    const auto id = world.addRobot("tow", tow, engine::Pose::Identity(), start);
+    const auto first = sitePallet("P1", at(15, -28, 0.072, -90), at(15, -8, 0.072, -90));
+    const auto second = sitePallet("P2", at(11.5, -28, 0.072, -90), at(11.5, -8, 0.072, -90));
+    const auto waiting = world.addObstacle({second.component, engine::ObstacleKind::component, second.pieces, second.pickPose, 0.0, {}});
+
+    const auto staged = behaviours::runPickAndPlace(world, id, program, first, 0.0, {});
+    ASSERT_TRUE(staged.success) << staged.reason;
+    world.addObstacle({first.component, engine::ObstacleKind::component, first.pieces, staged.finalPose, 0.0, {}});
+    world.removeObstacle(waiting);
+    const auto next = behaviours::runPickAndPlace(world, id, program, second, 0.0, {});
+    SCOPED_TRACE(test::describe(test::runsOf(next)));
+    ASSERT_TRUE(next.success) << next.reason;
+    EXPECT_LT(next.positionError, 1e-3);
 }
