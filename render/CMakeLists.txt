@@ -9,6 +9,7 @@ add_library(rubicon_render
   src/scene_meshes.cpp
   src/camera.cpp
   src/text_overlay.cpp
+  src/libav.cpp
   src/video_writer.cpp
   src/sequence.cpp
   src/gltf_export.cpp
@@ -21,12 +22,13 @@ add_library(rubicon_render
 )
 add_library(rubicon::render ALIAS rubicon_render)
 target_include_directories(rubicon_render PUBLIC include PRIVATE src)
-# OSMesa's header only: the library is opened at run time, when the first context is made
-# (src/gl_context_osmesa.cpp says why).
-target_include_directories(rubicon_render SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
+# OSMesa's and FFmpeg's headers only: the libraries are opened at run time, when the first GL
+# context is made or the first video or PNG written (src/gl_context_osmesa.cpp, src/libav.hpp).
+target_include_directories(rubicon_render SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:PkgConfig::FFMPEG,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(rubicon_render
   PUBLIC rubicon::scenes rubicon::engine
-  PRIVATE PkgConfig::EGL PkgConfig::FFMPEG PkgConfig::FREETYPE fmt::fmt nlohmann_json::nlohmann_json assimp::assimp ${CMAKE_DL_LIBS} rubicon_warnings
+  PRIVATE PkgConfig::EGL PkgConfig::FREETYPE fmt::fmt nlohmann_json::nlohmann_json assimp::assimp ${CMAKE_DL_LIBS} rubicon_warnings
   # Bullet only for its exact convex hull (btConvexHullComputer): the triangles of hull pieces.
   PRIVATE PkgConfig::BULLET)
 

@@ -18,14 +18,11 @@
 #include <vector>
 
 extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
 #include <libavutil/error.h>
-#include <libavutil/log.h>
 #include <libavutil/opt.h>
-#include <libavutil/pixdesc.h>
-#include <libswscale/swscale.h>
 }
+
+#include "libav.hpp"
 
 #include "rubicon/render/render_error.hpp"
 
@@ -42,7 +39,7 @@ void keepLibavErrors(void* context, int level, const char* format, va_list argum
     if (level > AV_LOG_ERROR) return;
     std::array<char, 1024> line{};
     int printPrefix = 0;  // "[libx264 @ 0x...]" means nothing to the user
-    av_log_format_line2(context, level, format, arguments, line.data(), static_cast<int>(line.size()), &printPrefix);
+    libav().av_log_format_line2(context, level, format, arguments, line.data(), static_cast<int>(line.size()), &printPrefix);
     std::string_view text(line.data());
     while (!text.empty() && (text.back() == '\n' || text.back() == ' ' || text.back() == '.')) text.remove_suffix(1);
     if (!text.empty()) lastLibavError = std::string(text);
@@ -50,12 +47,12 @@ void keepLibavErrors(void* context, int level, const char* format, va_list argum
 
 void quietLibav() {
     static std::once_flag once;
-    std::call_once(once, [] { av_log_set_callback(keepLibavErrors); });
+    std::call_once(once, [] { libav().av_log_set_callback(keepLibavErrors); });
 }
 
 std::string errorText(int code) {
     std::array<char, AV_ERROR_MAX_STRING_SIZE> text{};
-    av_strerror(code, text.data(), text.size());
+    libav().av_strerror(code, text.data(), text.size());
     return text.data();
 }
 
@@ -70,24 +67,24 @@ std::string libavSays(int code) {
 std::string fileUrl(const fs::path& file) { return "file:" + file.string(); }
 
 struct FreeCodec {
-    void operator()(AVCodecContext* codec) const { avcodec_free_context(&codec); }
+    void operator()(AVCodecContext* codec) const { libav().avcodec_free_context(&codec); }
 };
 struct FreeFrame {
-    void operator()(AVFrame* frame) const { av_frame_free(&frame); }
+    void operator()(AVFrame* frame) const { libav().av_frame_free(&frame); }
 };
 struct FreePacket {
-    void operator()(AVPacket* packet) const { av_packet_free(&packet); }
+    void operator()(AVPacket* packet) const { libav().av_packet_free(&packet); }
 };
 struct FreeScaler {
-    void operator()(SwsContext* scaler) const { sws_freeContext(scaler); }
+    void operator()(SwsContext* scaler) const { libav().sws_freeContext(scaler); }
 };
 struct CloseInput {
-    void operator()(AVFormatContext* input) const { avformat_close_input(&input); }
+    void operator()(AVFormatContext* input) const { libav().avformat_close_input(&input); }
 };
 struct CloseOutput {
     void operator()(AVFormatContext* output) const {
-        if (output->pb) avio_closep(&output->pb);
-        avformat_free_context(output);
+        if (output->pb) libav().avio_closep(&output->pb);
+        libav().avformat_free_context(output);
     }
 };
 using CodecPtr = std::unique_ptr<AVCodecContext, FreeCodec>;
@@ -102,8 +99,8 @@ struct Options {
     Options() = default;
     Options(const Options&) = delete;
     Options& operator=(const Options&) = delete;
-    ~Options() { av_dict_free(&entries); }
-    void set(const char* key, const std::string& value) { av_dict_set(&entries, key, value.c_str(), 0); }
+    ~Options() { libav().av_dict_free(&entries); }
+    void set(const char* key, const std::string& value) { libav().av_dict_set(&entries, key, value.c_str(), 0); }
 };
 
 template <class T>
@@ -112,8 +109,8 @@ T* allocated(T* pointer) {
     return pointer;
 }
 
-FramePtr newFrame() { return FramePtr(allocated(av_frame_alloc())); }
-PacketPtr newPacket() { return PacketPtr(allocated(av_packet_alloc())); }
+FramePtr newFrame() { return FramePtr(allocated(libav().av_frame_alloc())); }
+PacketPtr newPacket() { return PacketPtr(allocated(libav().av_packet_alloc())); }
 
 std::size_t rgbBytes(int width, int height) { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3; }
 
@@ -148,11 +145,11 @@ void checkOptions(const VideoOptions& options) {
 // Frames are tagged and converted as BT.709 (limited range), what players assume for HD video;
 // untagged, some would show SD's BT.601 colours on HD frames and others not.
 void useBt709(SwsContext* scaler, bool toYuv) {
-    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    const int* bt709 = libav().sws_getCoefficients(SWS_CS_ITU709);
     if (toYuv)
-        sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+        libav().sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
     else
-        sws_setColorspaceDetails(scaler, bt709, 0, bt709, 1, 0, 1 << 16, 1 << 16);
+        libav().sws_setColorspaceDetails(scaler, bt709, 0, bt709, 1, 0, 1 << 16, 1 << 16);
 }
 
 }  // namespace
@@ -199,16 +196,16 @@ struct VideoWriter::Impl {
 };
 
 void VideoWriter::Impl::open() {
-    const AVCodec* x264 = avcodec_find_encoder_by_name("libx264");
+    const AVCodec* x264 = libav().avcodec_find_encoder_by_name("libx264");
     if (!x264) throw RenderError("no H.264 encoder in this FFmpeg (Debian's libavcodec59 has libx264)");
 
     const std::string url = fileUrl(file);
     AVFormatContext* output = nullptr;
-    if (int code = avformat_alloc_output_context2(&output, nullptr, "mp4", url.c_str()); code < 0)
+    if (int code = libav().avformat_alloc_output_context2(&output, nullptr, "mp4", url.c_str()); code < 0)
         throw RenderError(fmt::format("no MP4 writer in this FFmpeg: {}", libavSays(code)));
     muxer.reset(output);
 
-    encoder.reset(allocated(avcodec_alloc_context3(x264)));
+    encoder.reset(allocated(libav().avcodec_alloc_context3(x264)));
     encoder->width = options.width;
     encoder->height = options.height;
     encoder->pix_fmt = AV_PIX_FMT_YUV420P;
@@ -225,27 +222,27 @@ void VideoWriter::Impl::open() {
     encoderOptions.set("preset", options.preset);
     encoderOptions.set("crf", std::to_string(options.crf));
     lastLibavError.clear();
-    if (int code = avcodec_open2(encoder.get(), x264, &encoderOptions.entries); code < 0)
+    if (int code = libav().avcodec_open2(encoder.get(), x264, &encoderOptions.entries); code < 0)
         throw RenderError(fmt::format("libx264 cannot encode a {}x{} video at {} fps with preset {}: {}", options.width, options.height,
                                       options.fps, options.preset, libavSays(code)));
 
-    stream = allocated(avformat_new_stream(muxer.get(), nullptr));
-    if (int code = avcodec_parameters_from_context(stream->codecpar, encoder.get()); code < 0)
+    stream = allocated(libav().avformat_new_stream(muxer.get(), nullptr));
+    if (int code = libav().avcodec_parameters_from_context(stream->codecpar, encoder.get()); code < 0)
         throw RenderError(fmt::format("cannot describe the video stream of '{}': {}", file.string(), libavSays(code)));
     stream->time_base = encoder->time_base;  // a hint: the muxer picks its own
     stream->avg_frame_rate = encoder->framerate;
 
     lastLibavError.clear();
-    if (int code = avio_open(&muxer->pb, url.c_str(), AVIO_FLAG_WRITE); code < 0)
+    if (int code = libav().avio_open(&muxer->pb, url.c_str(), AVIO_FLAG_WRITE); code < 0)
         throw RenderError(fmt::format("cannot write '{}': {}", file.string(), errorText(code)));
     try {
         Options muxerOptions;
         // The index (moov) first, so that a player or a browser can start before the whole file is in.
         muxerOptions.set("movflags", "+faststart");
-        if (int code = avformat_write_header(muxer.get(), &muxerOptions.entries); code < 0)
+        if (int code = libav().avformat_write_header(muxer.get(), &muxerOptions.entries); code < 0)
             throw RenderError(fmt::format("cannot write '{}': {}", file.string(), libavSays(code)));
 
-        toYuv.reset(sws_getContext(options.width, options.height, AV_PIX_FMT_RGB24, options.width, options.height, AV_PIX_FMT_YUV420P,
+        toYuv.reset(libav().sws_getContext(options.width, options.height, AV_PIX_FMT_RGB24, options.width, options.height, AV_PIX_FMT_YUV420P,
                                    SWS_BILINEAR, nullptr, nullptr, nullptr));
         if (!toYuv) throw RenderError("libswscale cannot convert RGB to yuv420p");
         useBt709(toYuv.get(), true);
@@ -253,7 +250,7 @@ void VideoWriter::Impl::open() {
         picture->format = AV_PIX_FMT_YUV420P;
         picture->width = options.width;
         picture->height = options.height;
-        if (int code = av_frame_get_buffer(picture.get(), 0); code < 0) throw std::bad_alloc();
+        if (int code = libav().av_frame_get_buffer(picture.get(), 0); code < 0) throw std::bad_alloc();
         packet = newPacket();
     } catch (...) {
         muxer.reset();
@@ -263,12 +260,12 @@ void VideoWriter::Impl::open() {
 }
 
 void VideoWriter::Impl::encode(const Image& frame) {
-    if (int code = av_frame_make_writable(picture.get()); code < 0) throw std::bad_alloc();
+    if (int code = libav().av_frame_make_writable(picture.get()); code < 0) throw std::bad_alloc();
     const std::uint8_t* const rows[1] = {frame.rgb.data()};
     const int rowBytes[1] = {frame.width * 3};
-    sws_scale(toYuv.get(), rows, rowBytes, 0, frame.height, picture->data, picture->linesize);
+    libav().sws_scale(toYuv.get(), rows, rowBytes, 0, frame.height, picture->data, picture->linesize);
     picture->pts = encoded;
-    if (int code = avcodec_send_frame(encoder.get(), picture.get()); code < 0)
+    if (int code = libav().avcodec_send_frame(encoder.get(), picture.get()); code < 0)
         throw RenderError(fmt::format("cannot encode frame {} of '{}': {}", encoded, file.string(), libavSays(code)));
     ++encoded;
     sendPackets();
@@ -276,14 +273,14 @@ void VideoWriter::Impl::encode(const Image& frame) {
 
 void VideoWriter::Impl::sendPackets() {
     for (;;) {
-        const int received = avcodec_receive_packet(encoder.get(), packet.get());
+        const int received = libav().avcodec_receive_packet(encoder.get(), packet.get());
         if (received == AVERROR(EAGAIN) || received == AVERROR_EOF) return;
         if (received < 0) throw RenderError(fmt::format("cannot encode '{}': {}", file.string(), libavSays(received)));
         // libx264 leaves the duration out; without it the last frame would have none.
         packet->duration = 1;
-        av_packet_rescale_ts(packet.get(), encoder->time_base, stream->time_base);
+        libav().av_packet_rescale_ts(packet.get(), encoder->time_base, stream->time_base);
         packet->stream_index = stream->index;
-        if (int code = av_interleaved_write_frame(muxer.get(), packet.get()); code < 0)
+        if (int code = libav().av_interleaved_write_frame(muxer.get(), packet.get()); code < 0)
             throw RenderError(fmt::format("cannot write '{}': {}", file.string(), libavSays(code)));
     }
 }
@@ -306,7 +303,7 @@ void VideoWriter::Impl::encodeFrames() {
             std::lock_guard lock(mutex);
             spare.push_back(std::move(frame));
         }
-        if (int code = avcodec_send_frame(encoder.get(), nullptr); code < 0)
+        if (int code = libav().avcodec_send_frame(encoder.get(), nullptr); code < 0)
             throw RenderError(fmt::format("cannot finish encoding '{}': {}", file.string(), libavSays(code)));
         sendPackets();
     } catch (const std::exception& error) {
@@ -386,9 +383,9 @@ void VideoWriter::finish() {
     if (!video.failure.empty()) throw RenderError(video.failure);
     lastLibavError.clear();
     // With faststart the muxer now moves the index before the frames, rewriting the file once.
-    if (int code = av_write_trailer(video.muxer.get()); code < 0)
+    if (int code = libav().av_write_trailer(video.muxer.get()); code < 0)
         throw RenderError(fmt::format("cannot write '{}': {}", video.file.string(), libavSays(code)));
-    if (int code = avio_closep(&video.muxer->pb); code < 0)
+    if (int code = libav().avio_closep(&video.muxer->pb); code < 0)
         throw RenderError(fmt::format("cannot write '{}': {}", video.file.string(), errorText(code)));
     video.muxer.reset();
 }
@@ -408,19 +405,19 @@ public:
         const std::string url = fileUrl(file);
         AVFormatContext* input = nullptr;
         lastLibavError.clear();
-        if (int code = avformat_open_input(&input, url.c_str(), nullptr, nullptr); code < 0)
+        if (int code = libav().avformat_open_input(&input, url.c_str(), nullptr, nullptr); code < 0)
             throw RenderError(fmt::format("cannot read '{}': {}", file.string(), errorText(code)));
         container_.reset(input);
-        if (int code = avformat_find_stream_info(input, nullptr); code < 0)
+        if (int code = libav().avformat_find_stream_info(input, nullptr); code < 0)
             throw RenderError(fmt::format("cannot read '{}': {}", file.string(), libavSays(code)));
         const AVCodec* codec = nullptr;
-        const int index = av_find_best_stream(input, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
+        const int index = libav().av_find_best_stream(input, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
         if (index < 0) throw RenderError(fmt::format("'{}' holds no video that this FFmpeg can decode", file.string()));
         stream_ = input->streams[index];
-        decoder_.reset(allocated(avcodec_alloc_context3(codec)));
-        if (int code = avcodec_parameters_to_context(decoder_.get(), stream_->codecpar); code < 0)
+        decoder_.reset(allocated(libav().avcodec_alloc_context3(codec)));
+        if (int code = libav().avcodec_parameters_to_context(decoder_.get(), stream_->codecpar); code < 0)
             throw RenderError(fmt::format("cannot decode '{}': {}", file.string(), libavSays(code)));
-        if (int code = avcodec_open2(decoder_.get(), codec, nullptr); code < 0)
+        if (int code = libav().avcodec_open2(decoder_.get(), codec, nullptr); code < 0)
             throw RenderError(fmt::format("cannot decode '{}': {}", file.string(), libavSays(code)));
         packet_ = newPacket();
     }
@@ -431,18 +428,18 @@ public:
     // The next frame into `frame`; false after the last.
     bool next(AVFrame* frame) {
         for (;;) {
-            const int received = avcodec_receive_frame(decoder_.get(), frame);
+            const int received = libav().avcodec_receive_frame(decoder_.get(), frame);
             if (received == 0) return true;
             if (received == AVERROR_EOF) return false;
             if (received != AVERROR(EAGAIN)) throw RenderError(fmt::format("cannot decode '{}': {}", file_.string(), libavSays(received)));
-            const int read = av_read_frame(container_.get(), packet_.get());
+            const int read = libav().av_read_frame(container_.get(), packet_.get());
             if (read == AVERROR_EOF) {
-                avcodec_send_packet(decoder_.get(), nullptr);  // drain the frames the decoder holds back
+                libav().avcodec_send_packet(decoder_.get(), nullptr);  // drain the frames the decoder holds back
                 continue;
             }
             if (read < 0) throw RenderError(fmt::format("cannot read '{}': {}", file_.string(), libavSays(read)));
-            const int sent = packet_->stream_index == stream_->index ? avcodec_send_packet(decoder_.get(), packet_.get()) : 0;
-            av_packet_unref(packet_.get());
+            const int sent = packet_->stream_index == stream_->index ? libav().avcodec_send_packet(decoder_.get(), packet_.get()) : 0;
+            libav().av_packet_unref(packet_.get());
             if (sent < 0) throw RenderError(fmt::format("cannot decode '{}': {}", file_.string(), libavSays(sent)));
         }
     }
@@ -465,13 +462,13 @@ Image toRgb(const AVFrame& frame) {
         for (int y = 0; y < frame.height; ++y) std::memcpy(image.pixel(0, y), frame.data[0] + static_cast<std::ptrdiff_t>(y) * frame.linesize[0], rowBytes);
         return image;
     }
-    ScalerPtr scaler(sws_getContext(frame.width, frame.height, format, frame.width, frame.height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr,
+    ScalerPtr scaler(libav().sws_getContext(frame.width, frame.height, format, frame.width, frame.height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr,
                                     nullptr, nullptr));
-    if (!scaler) throw RenderError(fmt::format("libswscale cannot convert {} to RGB", av_get_pix_fmt_name(format)));
+    if (!scaler) throw RenderError(fmt::format("libswscale cannot convert {} to RGB", libav().av_get_pix_fmt_name(format)));
     if (frame.colorspace == AVCOL_SPC_BT709) useBt709(scaler.get(), false);
     std::uint8_t* const rows[1] = {image.rgb.data()};
     const int rowBytes[1] = {frame.width * 3};
-    sws_scale(scaler.get(), frame.data, frame.linesize, 0, frame.height, rows, rowBytes);
+    libav().sws_scale(scaler.get(), frame.data, frame.linesize, 0, frame.height, rows, rowBytes);
     return image;
 }
 
@@ -481,8 +478,8 @@ VideoInfo readVideoInfo(const fs::path& file) {
     VideoDecoder video(file);
     const AVCodecParameters& parameters = *video.stream().codecpar;
     VideoInfo info;
-    info.codec = avcodec_get_name(parameters.codec_id);
-    const char* pixelFormat = av_get_pix_fmt_name(static_cast<AVPixelFormat>(parameters.format));
+    info.codec = libav().avcodec_get_name(parameters.codec_id);
+    const char* pixelFormat = libav().av_get_pix_fmt_name(static_cast<AVPixelFormat>(parameters.format));
     info.pixelFormat = pixelFormat ? pixelFormat : "unknown";
     info.width = parameters.width;
     info.height = parameters.height;
@@ -495,7 +492,7 @@ VideoInfo readVideoInfo(const fs::path& file) {
     FramePtr frame = newFrame();
     while (video.next(frame.get())) {
         ++info.frames;
-        av_frame_unref(frame.get());
+        libav().av_frame_unref(frame.get());
     }
     return info;
 }
@@ -506,7 +503,7 @@ Image readVideoFrame(const fs::path& file, std::int64_t index) {
     FramePtr frame = newFrame();
     for (std::int64_t k = 0; video.next(frame.get()); ++k) {
         if (k == index) return toRgb(*frame);
-        av_frame_unref(frame.get());
+        libav().av_frame_unref(frame.get());
     }
     throw RenderError(fmt::format("'{}' has no frame {}: it is shorter", file.string(), index));
 }
@@ -517,9 +514,9 @@ Image readVideoFrame(const fs::path& file, std::int64_t index) {
 std::string encodePng(const Image& image) {
     quietLibav();
     checkPicture(image, "a PNG");
-    const AVCodec* png = avcodec_find_encoder(AV_CODEC_ID_PNG);
+    const AVCodec* png = libav().avcodec_find_encoder(AV_CODEC_ID_PNG);
     if (!png) throw RenderError("no PNG encoder in this FFmpeg");
-    CodecPtr encoder(allocated(avcodec_alloc_context3(png)));
+    CodecPtr encoder(allocated(libav().avcodec_alloc_context3(png)));
     encoder->width = image.width;
     encoder->height = image.height;
     encoder->pix_fmt = AV_PIX_FMT_RGB24;
@@ -529,20 +526,20 @@ std::string encodePng(const Image& image) {
     // Rendered pictures are flat areas and straight edges, which Paeth prediction packs best
     // for its cost (docs/rendering.md).
     pngOptions.set("pred", "paeth");
-    if (int code = avcodec_open2(encoder.get(), png, &pngOptions.entries); code < 0)
+    if (int code = libav().avcodec_open2(encoder.get(), png, &pngOptions.entries); code < 0)
         throw RenderError(fmt::format("cannot encode a {}x{} PNG: {}", image.width, image.height, libavSays(code)));
 
     FramePtr frame = newFrame();
     frame->format = AV_PIX_FMT_RGB24;
     frame->width = image.width;
     frame->height = image.height;
-    if (int code = av_frame_get_buffer(frame.get(), 0); code < 0) throw std::bad_alloc();
+    if (int code = libav().av_frame_get_buffer(frame.get(), 0); code < 0) throw std::bad_alloc();
     const auto rowBytes = rgbBytes(image.width, 1);
     for (int y = 0; y < image.height; ++y) std::memcpy(frame->data[0] + static_cast<std::ptrdiff_t>(y) * frame->linesize[0], image.pixel(0, y), rowBytes);
 
     PacketPtr packet = newPacket();
-    int code = avcodec_send_frame(encoder.get(), frame.get());
-    if (code >= 0) code = avcodec_receive_packet(encoder.get(), packet.get());
+    int code = libav().avcodec_send_frame(encoder.get(), frame.get());
+    if (code >= 0) code = libav().avcodec_receive_packet(encoder.get(), packet.get());
     if (code < 0) throw RenderError(fmt::format("cannot encode a {}x{} PNG: {}", image.width, image.height, libavSays(code)));
     return {reinterpret_cast<const char*>(packet->data), static_cast<std::size_t>(packet->size)};
 }
@@ -554,25 +551,25 @@ Image decodePng(const std::string& bytes) {
         throw RenderError("not a PNG picture: it does not start with PNG's signature");
     if (bytes.size() > static_cast<std::size_t>(INT32_MAX) - AV_INPUT_BUFFER_PADDING_SIZE)
         throw RenderError(fmt::format("a PNG picture of {} bytes is too big", bytes.size()));
-    const AVCodec* png = avcodec_find_decoder(AV_CODEC_ID_PNG);
+    const AVCodec* png = libav().avcodec_find_decoder(AV_CODEC_ID_PNG);
     if (!png) throw RenderError("no PNG decoder in this FFmpeg");
-    CodecPtr decoder(allocated(avcodec_alloc_context3(png)));
+    CodecPtr decoder(allocated(libav().avcodec_alloc_context3(png)));
     decoder->thread_count = 1;
     // A damaged picture is an error, not a picture with a grey bottom.
     decoder->err_recognition = AV_EF_CRCCHECK | AV_EF_BITSTREAM | AV_EF_EXPLODE;
-    if (int code = avcodec_open2(decoder.get(), png, nullptr); code < 0)
+    if (int code = libav().avcodec_open2(decoder.get(), png, nullptr); code < 0)
         throw RenderError(fmt::format("cannot decode a PNG: {}", libavSays(code)));
 
     PacketPtr packet = newPacket();
-    if (int code = av_new_packet(packet.get(), static_cast<int>(bytes.size())); code < 0) throw std::bad_alloc();
+    if (int code = libav().av_new_packet(packet.get(), static_cast<int>(bytes.size())); code < 0) throw std::bad_alloc();
     std::memcpy(packet->data, bytes.data(), bytes.size());
     FramePtr frame = newFrame();
     lastLibavError.clear();
-    int code = avcodec_send_packet(decoder.get(), packet.get());
-    if (code >= 0) code = avcodec_receive_frame(decoder.get(), frame.get());
+    int code = libav().avcodec_send_packet(decoder.get(), packet.get());
+    if (code >= 0) code = libav().avcodec_receive_frame(decoder.get(), frame.get());
     if (code == AVERROR(EAGAIN)) {
-        avcodec_send_packet(decoder.get(), nullptr);
-        code = avcodec_receive_frame(decoder.get(), frame.get());
+        libav().avcodec_send_packet(decoder.get(), nullptr);
+        code = libav().avcodec_receive_frame(decoder.get(), frame.get());
     }
     if (code < 0) throw RenderError(fmt::format("not a PNG picture that can be read: {}", libavSays(code)));
     if (frame->decode_error_flags != 0 || (frame->flags & AV_FRAME_FLAG_CORRUPT))

@@ -72,14 +72,18 @@ mkdir "$work/empty"
 grep -q "replay" "$work/out" || fail "export of an empty folder says: $(cat "$work/out")"
 [ ! -e "$work/empty.glb" ] || fail "a failed export wrote its file"
 
-# OSMesa (with Mesa's llvmpipe and LLVM) is opened by the commands that draw, when they draw:
-# simulate without --video never loads it, render --overview does.
+# OSMesa (with Mesa's llvmpipe and LLVM) and FFmpeg are opened by the commands that draw, when
+# they draw: simulate without --video never loads them, render --overview (a PNG) does.
 LD_DEBUG=files "$rubicon" -q simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/run5" >/dev/null 2>"$work/libs" ||
   fail "simulate under LD_DEBUG"
-grep -q "file=libOSMesa" "$work/libs" && fail "simulate loaded libOSMesa: $(grep 'file=libOSMesa' "$work/libs")"
+for lib in libOSMesa libavcodec libavformat libswscale; do
+  grep -q "file=$lib" "$work/libs" && fail "simulate loaded $lib: $(grep "file=$lib" "$work/libs" | head -1)"
+done
 LD_DEBUG=files RUBICON_GL=osmesa "$rubicon" -q render "$work/run5" --overview "${small[@]}" >/dev/null 2>"$work/libs" ||
   fail "render --overview under LD_DEBUG"
-grep -q "file=libOSMesa.so.8 .*dynamically loaded" "$work/libs" || fail "render --overview did not open libOSMesa"
+for lib in libOSMesa.so.8 libavcodec.so.59; do
+  grep -q "file=$lib .*dynamically loaded" "$work/libs" || fail "render --overview did not open $lib"
+done
 
 if [ "$failures" -gt 0 ]; then
   echo "$failures render command-line checks failed"
