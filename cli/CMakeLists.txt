@@ -13,4 +13,4 @@ add_executable(rubicon
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 rubicon_warnings)
 # generate-building names the shipped robots and behaviours relative to the plan it writes.
-target_compile_definitions(rubicon PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(rubicon PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}" RUBICON_VERSION="${PROJECT_VERSION}")

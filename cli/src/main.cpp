@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     app.fallthrough();  // global flags such as --quiet may follow the subcommand
     bool quiet = false;
     app.add_flag("-q,--quiet", quiet, "print only errors and the final summary");
+    app.set_version_flag("--version", "rubicon " RUBICON_VERSION);
 
     std::vector<std::filesystem::path> validateFiles;
     std::filesystem::path validateRobot;

@@ -8,6 +8,10 @@ trap 'rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
+# --version names the program and its version (the project's, from CMakeLists.txt) and exits 0.
+"$rubicon" --version >"$work/out" 2>&1 || fail "--version exits non-zero: $(cat "$work/out")"
+grep -qx "rubicon [0-9]*\.[0-9]*\.[0-9]*" "$work/out" || fail "--version says: $(cat "$work/out")"
+
 # validate: good files pass, a bad one is located and exits 2.
 "$rubicon" validate "$root"/robots/*.robot.yaml >"$work/out" 2>&1 || fail "validate of the shipped robots: $(cat "$work/out")"
 cat >"$work/bad.robot.yaml" <<'YAML'
