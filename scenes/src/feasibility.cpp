@@ -98,15 +98,30 @@ SimulationResult checkFeasibility(const TaskPlan& plan) {
     result.motionSimulated = false;
     // In an order that respects the predecessors (the plan's order where it does).
     std::vector<int> state(plan.tasks.size(), 0);
+    // Depth first, each task after its predecessors, with a stack of its own (as the loader's
+    // cycle search in task_plan.cpp): a chain of a million tasks must not overflow the program's.
     std::vector<std::size_t> order;
-    auto visit = [&](auto&& self, std::size_t t) -> void {
-        if (state[t] != 0) return;
-        state[t] = 1;
-        for (std::size_t p : plan.tasks[t].predecessors) self(self, p);
-        state[t] = 2;
-        order.push_back(t);
-    };
-    for (std::size_t t = 0; t < plan.tasks.size(); ++t) visit(visit, t);
+    std::vector<std::pair<std::size_t, std::size_t>> stack;  // a task, and the next of its predecessors to visit
+    for (std::size_t root = 0; root < plan.tasks.size(); ++root) {
+        if (state[root] != 0) continue;
+        state[root] = 1;
+        stack.emplace_back(root, 0);
+        while (!stack.empty()) {
+            auto& [t, next] = stack.back();
+            const std::vector<std::size_t>& predecessors = plan.tasks[t].predecessors;
+            if (next == predecessors.size()) {
+                state[t] = 2;
+                order.push_back(t);
+                stack.pop_back();
+                continue;
+            }
+            const std::size_t p = predecessors[next++];
+            if (state[p] == 0) {
+                state[p] = 1;
+                stack.emplace_back(p, 0);
+            }
+        }
+    }
 
     result.tasks.resize(plan.tasks.size());
     for (std::size_t t : order) {

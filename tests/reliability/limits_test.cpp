@@ -123,6 +123,11 @@ TEST(Limits, ALongChainOfPredecessorsNeitherOverflowsTheStackNorSlowsTheSimulati
     const auto checked = test::runRubicon({"validate", (work / "reversed.plan.yaml").string()}, std::chrono::seconds(300),
                                             kShrink == 1 ? "ulimit -s 1024;" : "");
     EXPECT_EQ(checked.status, 0) << checked.err.substr(0, 2000);
+    // `check` orders the tasks depth first too; on a 256 KiB stack its recursive search crashed.
+    const auto feasibility = test::runRubicon({"check", (work / "reversed.plan.yaml").string()}, std::chrono::seconds(300),
+                                              kShrink == 1 ? "ulimit -s 256;" : "");
+    EXPECT_EQ(feasibility.status, 0) << feasibility.err.substr(0, 2000);
+    EXPECT_NE(feasibility.out.find(fmt::format("rejected: 0 of {} tasks", 20000 / kShrink)), std::string::npos) << feasibility.out.substr(0, 2000);
     // In order, 10,000 tasks run one after another, an hour of them every 3,600.
     const int n = 10000 / kShrink;
     test::writeBytes(work / "chain.plan.yaml", chain(n, false));
