@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "rubicon/engine/kinematics.hpp"
+#include "rubicon/engine/units.hpp"
 
 namespace rubicon::behaviours {
 
@@ -259,7 +260,7 @@ void PickAndPlaceExecution::next() {
             if (result_.positionError > kArrivalTolerance || result_.angleError > kArrivalAngleTolerance) {
                 fail(fmt::format("placing: {}: the script ended with the load {:.3f} m and {:.2f} deg from its placement; it is set "
                                  "down only there",
-                                 program_.file, result_.positionError, result_.angleError * 180.0 / 3.14159265358979323846));
+                                 program_.file, result_.positionError, result_.angleError / units::degree));
                 return;
             }
             stage_ = Stage::disconnect;
