@@ -68,6 +68,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# Content hashes of run folders' files and run ids (XXH3, 128 bits).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # Offscreen GL: OSMesa, or EGL without a surface where Mesa has no OSMesa (Mesa 25.1 on). GL
 # itself is reached only through the context's getProcAddress, never linked (libOpenGL and
 # libOSMesa export the same symbols; docs/rendering.md).
@@ -80,6 +82,7 @@ pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 # Bullet's extras: HACD splits non-convex meshes into convex parts.
 find_library(BULLET_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 
+add_subdirectory(io)
 add_subdirectory(engine)
 add_subdirectory(robots)
 add_subdirectory(behaviours)

@@ -1,7 +1,8 @@
 # The rubicon command-line program.
 add_executable(rubicon
   src/main.cpp
-  src/output_folder.cpp
+  src/console.cpp
+  src/outputs.cpp
   src/validate_command.cpp
   src/steps_command.cpp
   src/plan_commands.cpp
@@ -11,6 +12,6 @@ add_executable(rubicon
   src/view_command.cpp
 )
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 rubicon_warnings)
+target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 rubicon_warnings)
 # generate-building names the shipped robots and behaviours relative to the plan it writes.
 target_compile_definitions(rubicon PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}" RUBICON_VERSION="${PROJECT_VERSION}")

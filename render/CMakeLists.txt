@@ -27,7 +27,7 @@ target_include_directories(rubicon_render PUBLIC include PRIVATE src)
 target_include_directories(rubicon_render SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:PkgConfig::FFMPEG,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(rubicon_render
-  PUBLIC rubicon::scenes rubicon::engine
+  PUBLIC rubicon::runs rubicon::engine rubicon::io
   PRIVATE PkgConfig::EGL PkgConfig::FREETYPE fmt::fmt nlohmann_json::nlohmann_json assimp::assimp ${CMAKE_DL_LIBS} rubicon_warnings
   # Bullet only for its exact convex hull (btConvexHullComputer): the triangles of hull pieces.
   PRIVATE PkgConfig::BULLET)

@@ -15,6 +15,6 @@ add_library(rubicon_robots
 add_library(rubicon::robots ALIAS rubicon_robots)
 target_include_directories(rubicon_robots PUBLIC include)
 target_link_libraries(rubicon_robots
-  PUBLIC rubicon::engine yaml-cpp
+  PUBLIC rubicon::engine rubicon::io yaml-cpp
   PRIVATE assimp::assimp ${BULLET_HACD_LIBRARY} rubicon_warnings)
 target_include_directories(rubicon_robots SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})

@@ -1,5 +1,17 @@
+# rubicon_runs: what a simulation leaves for others to read: replay files and run folders
+# (checked against their manifests). Render needs only this of scenes.
+add_library(rubicon_runs
+  src/replay.cpp
+  src/run_folder.cpp
+)
+add_library(rubicon::runs ALIAS rubicon_runs)
+target_include_directories(rubicon_runs PUBLIC include)
+target_link_libraries(rubicon_runs
+  PUBLIC rubicon::engine rubicon::io
+  PRIVATE nlohmann_json::nlohmann_json rubicon_warnings)
+
 # rubicon_scenes: what is being built and where: site objects, step scripts, task plans, the
-# demonstration building's generator, the simulation of a plan, and replay files. The shipped
+# demonstration building's generator, the simulation of a plan, and its reports. The shipped
 # scenes live beside it in this folder.
 add_library(rubicon_scenes
   src/site.cpp
@@ -8,11 +20,11 @@ add_library(rubicon_scenes
   src/building.cpp
   src/simulation.cpp
   src/feasibility.cpp
-  src/replay.cpp
   src/report.cpp
+  src/run_writer.cpp
 )
 add_library(rubicon::scenes ALIAS rubicon_scenes)
 target_include_directories(rubicon_scenes PUBLIC include)
 target_link_libraries(rubicon_scenes
-  PUBLIC rubicon::engine rubicon::robots rubicon::behaviours
+  PUBLIC rubicon::engine rubicon::robots rubicon::behaviours rubicon::runs
   PRIVATE nlohmann_json::nlohmann_json rubicon_warnings)

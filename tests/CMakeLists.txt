@@ -1,5 +1,5 @@
 # rubicon's tests: GoogleTest suites run by ctest, command-line tests, and the benchmarks.
-add_library(rubicon_test_support STATIC support/test_support.cpp support/scenes.cpp)
+add_library(rubicon_test_support STATIC support/test_support.cpp support/scenes.cpp support/run_folders.cpp)
 target_include_directories(rubicon_test_support PUBLIC support)
 target_compile_definitions(rubicon_test_support PUBLIC RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 target_link_libraries(rubicon_test_support PUBLIC rubicon::engine rubicon::robots rubicon::behaviours rubicon::scenes GTest::gtest PRIVATE rubicon_warnings)

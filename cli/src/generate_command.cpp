@@ -4,8 +4,11 @@
 
 #include <stdexcept>
 
+#include "console.hpp"
 #include "exit_codes.hpp"
-#include "output_folder.hpp"
+#include "outputs.hpp"
+#include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/io/output.hpp"
 
 namespace rubicon::cli {
 
@@ -25,19 +28,22 @@ int runGenerateBuilding(GenerateOptions options) {
     const fs::path root = RUBICON_SOURCE_ROOT;
     options.building.robotsFolder = relativeTo(options.output, root / "robots");
     options.building.behavioursFolder = relativeTo(options.output, root / "behaviours");
+    io::OutputTransaction outputs(io::InputSet{}, options.force);
+    const fs::path staged = outputs.file({options.output, "the plan (-o)", isGeneratedPlan, /*stream=*/true});
     std::string plan;
     try {
         plan = scenes::generateBuildingPlan(options.building);
     } catch (const std::invalid_argument& e) {
-        fmt::print(stderr, "rubicon generate-building: {}\n", e.what());
+        complain("rubicon generate-building: {}\n", e.what());
         return kExitBadInput;
     }
-    writeFileAtomically(options.output, plan);
-    if (!options.quiet) {
+    outputs.write(staged, plan);
+    outputs.commit();
+    if (!options.quiet && fs::is_regular_file(options.output)) {
         const scenes::BuildingCounts c = scenes::countBuilding(options.building);
-        fmt::print("wrote {}: {} stories of {} units; {} wall panels, {} floor slabs, {} balcony slabs, {} pallets; "
+        say("wrote {}: {} stories of {} units; {} wall panels, {} floor slabs, {} balcony slabs, {} pallets; "
                    "{} robot tasks, {} crew tasks\n",
-                   options.output.string(), options.building.stories, options.building.unitsPerFloor, c.wallPanels, c.floorSlabs,
+                   printable(options.output.string()), options.building.stories, options.building.unitsPerFloor, c.wallPanels, c.floorSlabs,
                    c.balconySlabs, c.pallets, c.robotTasks, c.crewTasks);
     }
     return kExitOk;

@@ -9,6 +9,7 @@ struct GenerateOptions {
     std::filesystem::path output;  // the plan file to write
     scenes::BuildingParameters building;
     bool quiet = false;
+    bool force = false;
 };
 
 // rubicon generate-building -o FILE: writes the demonstration building's task plan

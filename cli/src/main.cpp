@@ -6,12 +6,15 @@
 #include <exception>
 #include <map>
 
+#include "console.hpp"
 #include "exit_codes.hpp"
 #include "generate_command.hpp"
-#include "output_folder.hpp"
 #include "plan_commands.hpp"
 #include "render_command.hpp"
 #include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/io/interrupt.hpp"
+#include "rubicon/io/output.hpp"
+#include "rubicon/render/render_error.hpp"
 #include "steps_command.hpp"
 #include "validate_command.hpp"
 #include "view_command.hpp"
@@ -23,6 +26,9 @@ int main(int argc, char** argv) {
     app.fallthrough();  // global flags such as --quiet may follow the subcommand
     bool quiet = false;
     app.add_flag("-q,--quiet", quiet, "print only errors and the final summary");
+    bool force = false;
+    app.add_flag("--force", force,
+                 "replace an existing file of another kind, or write into a folder rubicon did not write (never over an input)");
     app.set_version_flag("--version", "rubicon " RUBICON_VERSION);
 
     std::vector<std::filesystem::path> validateFiles;
@@ -106,13 +112,13 @@ int main(int argc, char** argv) {
             ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
             ->default_str("auto");
     };
-    addPictureOptions(renderCommand, renderOptions.picture);
-    renderCommand->add_option("--fps", renderOptions.fps, "video frames a second")->capture_default_str();
-    renderCommand->add_option("--speed", renderOptions.speed, "simulated seconds a second of video")->capture_default_str();
-    renderCommand->add_option("--from-task", renderOptions.fromTask, "start the video where this task starts");
-    renderCommand->add_option("--to-task", renderOptions.toTask, "end the video where this task ends");
-    renderCommand->add_option("--preset", renderOptions.preset, "libx264 speed preset")->capture_default_str();
-    renderCommand->add_option("--crf", renderOptions.crf, "libx264 quality (lower: better, bigger)")->capture_default_str();
+    addPictureOptions(renderCommand, renderOptions.settings.picture);
+    renderCommand->add_option("--fps", renderOptions.settings.fps, "video frames a second")->capture_default_str();
+    renderCommand->add_option("--speed", renderOptions.settings.speed, "simulated seconds a second of video")->capture_default_str();
+    renderCommand->add_option("--from-task", renderOptions.settings.fromTask, "start the video where this task starts");
+    renderCommand->add_option("--to-task", renderOptions.settings.toTask, "end the video where this task ends");
+    renderCommand->add_option("--preset", renderOptions.settings.preset, "libx264 speed preset")->capture_default_str();
+    renderCommand->add_option("--crf", renderOptions.settings.crf, "libx264 quality (lower: better, bigger)")->capture_default_str();
 
     ExportCommandOptions exportOptions;
     bool exportFast = false;
@@ -123,7 +129,7 @@ int main(int argc, char** argv) {
     exportCommand->add_flag("--fast", exportFast, "without the robots");
 
     simulate->add_option("--video", simulateOptions.video, "also render the run as MP4 to this file (as `rubicon render OUTDIR --video`)");
-    simulate->add_option("--speed", simulateOptions.videoSpeed, "with --video: simulated seconds a second of video")->capture_default_str();
+    simulate->add_option("--speed", simulateOptions.videoSettings.speed, "with --video: simulated seconds a second of video")->capture_default_str();
 
     ViewCommandOptions viewOptions;
     CLI::App* viewCommand = app.add_subcommand("view", "write an interactive viewer of a simulated run: RUN/viewer/index.html (docs/viewer.md)");
@@ -140,94 +146,90 @@ int main(int argc, char** argv) {
     bool simulateReport = false;
     simulate->add_flag("--report", simulateReport, "also write OUTDIR/report.html (as `rubicon report OUTDIR`)");
 
+    rubicon::io::installInterruptHandlers();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int status = app.exit(e);
         return status == 0 ? kExitOk : kExitBadInput;
     }
-    try {
-        if (*validate) return runValidate(validateFiles, validateRobot, quiet);
-        if (*steps) {
-            stepsOptions.quiet = quiet;
-            return runSteps(stepsOptions);
-        }
-        if (*simulate) {
-            simulateOptions.quiet = quiet;
-            simulateOptions.replay = !noReplay;
-            if (!simulateOptions.video.empty() && noReplay) {
-                fmt::print(stderr, "rubicon simulate: --video needs the replay; drop --no-replay\n");
-                return kExitBadInput;
+    const int status = [&]() -> int {
+        try {
+            if (*validate) return runValidate(validateFiles, validateRobot, quiet);
+            if (*steps) {
+                stepsOptions.quiet = quiet;
+                stepsOptions.force = force;
+                return runSteps(stepsOptions);
             }
-            if (simulateViewer && noReplay) {
-                fmt::print(stderr, "rubicon simulate: --viewer needs the replay; drop --no-replay\n");
-                return kExitBadInput;
+            if (*simulate) {
+                simulateOptions.quiet = quiet;
+                simulateOptions.force = force;
+                simulateOptions.replay = !noReplay;
+                simulateOptions.viewer = simulateViewer;
+                simulateOptions.report = simulateReport;
+                return runSimulate(simulateOptions);
             }
-            const int status = runSimulate(simulateOptions);
-            if (status != kExitBadInput && simulateViewer) {
-                ViewCommandOptions view;
-                view.run = simulateOptions.outputDirectory;
-                view.quiet = quiet || simulateOptions.json;
-                const int viewed = runView(view);
-                if (viewed != kExitOk) return viewed;
+            if (*renderCommand) {
+                renderOptions.quiet = quiet;
+                renderOptions.force = force;
+                return runRender(renderOptions);
             }
-            if (status != kExitBadInput && simulateReport) {
-                ReportCommandOptions report;
-                report.run = simulateOptions.outputDirectory;
-                report.quiet = quiet || simulateOptions.json;
-                const int reported = runReport(report);
-                if (reported != kExitOk) return reported;
+            if (*exportCommand) {
+                exportOptions.gltfOptions.robots = !exportFast;
+                exportOptions.quiet = quiet;
+                exportOptions.force = force;
+                return runExport(exportOptions);
             }
-            if (status == kExitBadInput || simulateOptions.video.empty()) return status;
-            RenderCommandOptions video;
-            video.run = simulateOptions.outputDirectory;
-            video.video = simulateOptions.video;
-            video.speed = simulateOptions.videoSpeed;
-            video.quiet = quiet || simulateOptions.json;
-            const int rendered = runRender(video);
-            return rendered != kExitOk ? rendered : status;
+            if (*viewCommand) {
+                viewOptions.quiet = quiet;
+                viewOptions.force = force;
+                return runView(viewOptions);
+            }
+            if (*reportCommand) {
+                reportOptions.quiet = quiet;
+                reportOptions.force = force;
+                return runReport(reportOptions);
+            }
+            if (*generate) {
+                generateOptions.quiet = quiet;
+                generateOptions.force = force;
+                return runGenerateBuilding(generateOptions);
+            }
+            if (*check) {
+                checkOptions.quiet = quiet;
+                return runCheck(checkOptions);
+            }
+            if (*compare) {
+                compareOptions.quiet = quiet;
+                compareOptions.force = force;
+                return runCompare(compareOptions);
+            }
+        } catch (const rubicon::InputError& e) {
+            err(e.diagnostics().formatAll());
+            return kExitBadInput;
+        } catch (const rubicon::render::RenderError& e) {
+            complain("rubicon: {}\n", rubicon::printable(e.what()));
+            return kExitBadInput;
+        } catch (const rubicon::io::OutputError& e) {
+            complain("rubicon: {}\n", rubicon::printable(e.what()));
+            return kExitBadInput;
+        } catch (const ArgumentError& e) {
+            complain("rubicon {}: {}\n", app.get_subcommands().empty() ? std::string("") : app.get_subcommands().front()->get_name(),
+                     rubicon::printable(e.what()));
+            return kExitBadInput;
+        } catch (const rubicon::io::Interrupted& e) {
+            complain("rubicon: {}; nothing was written, and what was there is as it was\n", e.what());
+            return 128 + e.signal;
+        } catch (const std::exception& e) {
+            complain("rubicon: internal error: {}\nPlease report this with the input files.\n", rubicon::printable(e.what()));
+            return kExitInternalError;
         }
-        if (*renderCommand) {
-            renderOptions.quiet = quiet;
-            return runRender(renderOptions);
-        }
-        if (*exportCommand) {
-            exportOptions.gltfOptions.robots = !exportFast;
-            exportOptions.quiet = quiet;
-            return runExport(exportOptions);
-        }
-        if (*viewCommand) {
-            viewOptions.quiet = quiet;
-            return runView(viewOptions);
-        }
-        if (*reportCommand) {
-            reportOptions.quiet = quiet;
-            return runReport(reportOptions);
-        }
-        if (*generate) {
-            generateOptions.quiet = quiet;
-            return runGenerateBuilding(generateOptions);
-        }
-        if (*check) {
-            checkOptions.quiet = quiet;
-            return runCheck(checkOptions);
-        }
-        if (*compare) {
-            compareOptions.quiet = quiet;
-            return runCompare(compareOptions);
-        }
-    } catch (const rubicon::InputError& e) {
-        std::fputs(e.diagnostics().formatAll().c_str(), stderr);
+        return kExitOk;
+    }();
+    // What could not be printed to standard output was not delivered: that is a failure too.
+    if (outputFailed() && status < kExitBadInput) {
+        err("rubicon: cannot write to standard output\n");
         return kExitBadInput;
-    } catch (const rubicon::render::RenderError& e) {
-        fmt::print(stderr, "rubicon: {}\n", e.what());
-        return kExitBadInput;
-    } catch (const OutputError& e) {
-        fmt::print(stderr, "rubicon: {}\n", e.what());
-        return kExitBadInput;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "rubicon: internal error: {}\nPlease report this with the input files.\n", e.what());
-        return kExitInternalError;
     }
-    return kExitOk;
+    return status;
 }

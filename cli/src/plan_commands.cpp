@@ -12,15 +12,21 @@
 #include <sstream>
 #include <thread>
 
+#include "console.hpp"
 #include "exit_codes.hpp"
-#include "output_folder.hpp"
+#include "outputs.hpp"
 #include "progress_bar.hpp"
 #include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/io/interrupt.hpp"
+#include "rubicon/io/output.hpp"
+#include "rubicon/render/viewer.hpp"
 #include "rubicon/scenes/report.hpp"
+#include "rubicon/scenes/run_writer.hpp"
 #include "rubicon/scenes/simulation.hpp"
 
 namespace rubicon::cli {
 
+namespace fs = std::filesystem;
 using scenes::csvField;
 
 namespace {
@@ -30,52 +36,76 @@ std::string processTime(double seconds) { return fmt::format("process time {:.1f
 // What loading found worth saying but not wrong (a mesh simplified, say), on standard error so
 // that --json output stays JSON.
 void printWarnings(const scenes::TaskPlan& plan) {
-    if (!plan.warnings.all().empty()) std::fputs(plan.warnings.formatAll().c_str(), stderr);
+    if (!plan.warnings.all().empty()) err(plan.warnings.formatAll());
 }
 
 }  // namespace
 
 int runSimulate(const SimulateOptions& options) {
+    if (!options.video.empty()) checkVideoSettings(options.videoSettings);
+    if (!options.replay && (!options.video.empty() || options.viewer))
+        throw ArgumentError(fmt::format("{} needs the replay; drop --no-replay", options.video.empty() ? "--viewer" : "--video"));
+    io::InputLog read;
     const scenes::TaskPlan plan = scenes::loadTaskPlan(options.plan);
     printWarnings(plan);
-    OutputFolder out(options.outputDirectory);
-    // The replay streams to its staged file as the simulation goes.
-    std::ofstream replayFile;
-    std::optional<scenes::ReplayFileSink> replay;
-    if (options.replay) {
-        const auto path = out.stage("replay.rbr");
-        replayFile.open(path, std::ios::binary | std::ios::trunc);
-        if (!replayFile) throw OutputError(fmt::format("cannot write '{}'", (options.outputDirectory / "replay.rbr").string()));
-        replay.emplace(replayFile, plan);
-    }
+
+    // Every output is checked before the simulation starts, and staged; nothing is in place
+    // until all of it is.
+    const fs::path folder = options.outputDirectory;
+    io::OutputTransaction outputs(inputSet(read.paths()), options.force);
+    io::StagedFolder& run = outputs.folder({folder, "the run folder (-o)", scenes::kRunFolderKind});
+    fs::path video, report;
+    io::StagedFolder* viewer = nullptr;
+    if (!options.video.empty()) video = outputs.file({options.video, "the video (--video)", isMp4});
+    if (options.viewer) viewer = &outputs.folder({folder / "viewer", "the viewer (--viewer)", "viewer"});
+    if (options.report) report = outputs.file({folder / "report.html", "the report (--report)", render::isReportHtml});
+
+    scenes::RunWriterOptions writing;
+    writing.replay = options.replay;
+    writing.program = std::string(programVersion());
+    writing.settings = {{"replay", options.replay ? "yes" : "no"}};
+    scenes::RunWriter writer(run, plan, read.paths(), writing);
     scenes::SimulationResult result;
     {
         ProgressBar bar("tasks", !options.quiet && !options.json);
         scenes::SimulationOptions simulation;
         simulation.recordReplay = options.replay;
-        if (replay) simulation.replaySink = &*replay;
+        simulation.replaySink = writer.replaySink();
         simulation.progress = [&bar](std::size_t done, std::size_t total, double time) { bar.update(done, total, processTime(time)); };
+        simulation.checkpoint = [] { io::checkInterrupted(); };
         result = scenes::simulate(plan, simulation);
     }
-    if (replay) {
-        replay->finish();
-        replayFile.close();
-        if (!replayFile) throw OutputError(fmt::format("cannot write '{}'", (options.outputDirectory / "replay.rbr").string()));
+    const scenes::WrittenRun written = writer.finish(result);
+    std::vector<std::string> made{scenes::kReportFile, scenes::kTimelineFile, scenes::kSummaryFile};
+    if (options.replay) made.push_back(scenes::kReplayFile);
+    std::string also;
+    // What is drawn from the run reads it where it is staged.
+    if (!video.empty()) {
+        const render::VideoResult r = renderVideoTo(run.staging(), video, options.videoSettings, options.quiet || options.json);
+        also += fmt::format("wrote {}: {} frames at {} fps, process time {} to {}\n", printable(options.video.string()), r.frames,
+                            options.videoSettings.fps, render::clockText(r.from), render::clockText(r.to));
     }
-    const std::string report = scenes::reportJson(plan, result);
-    const std::string summary = scenes::summaryText(plan, result);
-    out.write("report.json", report);
-    out.write("timeline.csv", scenes::timelineCsv(result));
-    out.write("summary.txt", summary);
-    out.commit();
+    if (viewer) {
+        for (const render::ViewerFile& file : render::viewerFiles(run.staging())) viewer->write(file.name, file.contents);
+        viewer->setRunId(written.runId.hex());
+        made.push_back("viewer/");
+    }
+    if (!report.empty()) {
+        outputs.write(report, render::reportHtml(run.staging()));
+        made.push_back("report.html");
+    }
+    outputs.commit();
 
     if (options.json) {
-        std::fputs(report.c_str(), stdout);
+        out(written.report);
     } else {
-        std::fputs(summary.c_str(), stdout);
-        if (!options.quiet)
-            fmt::print("wrote {}: report.json, timeline.csv, summary.txt{}\n", options.outputDirectory.string(),
-                       options.replay ? ", replay.rbr" : "");
+        out(written.summary);
+        if (!options.quiet) {
+            std::string names;
+            for (const std::string& name : made) names += (names.empty() ? "" : ", ") + name;
+            say("wrote {}: {} (run {})\n{}", printable(folder.string()), names, written.runId.hex(), also);
+            if (viewer) say("open {} in a browser\n", printable((folder / "viewer" / "index.html").string()));
+        }
     }
     return result.rejected > 0 ? kExitRejected : kExitOk;
 }
@@ -84,8 +114,7 @@ int runCheck(const CheckOptions& options) {
     const scenes::TaskPlan plan = scenes::loadTaskPlan(options.plan);
     printWarnings(plan);
     const scenes::SimulationResult result = scenes::checkFeasibility(plan);
-    if (options.json) std::fputs(scenes::reportJson(plan, result).c_str(), stdout);
-    else std::fputs(scenes::summaryText(plan, result).c_str(), stdout);
+    out(options.json ? scenes::reportJson(plan, result) : scenes::summaryText(plan, result));
     return result.rejected > 0 ? kExitRejected : kExitOk;
 }
 
@@ -96,7 +125,9 @@ int runCompare(const CompareOptions& options) {
         double makespan = 0.0, cost = 0.0;
         std::string currency;
     };
-    // Every plan is loaded first, so that bad input stops the comparison before any simulation.
+    // Every plan is loaded first, and the table's file checked, so that bad input stops the
+    // comparison before any simulation.
+    io::InputLog read;
     std::vector<scenes::TaskPlan> plans;
     Diagnostics all;
     for (const auto& path : options.plans) {
@@ -108,6 +139,9 @@ int runCompare(const CompareOptions& options) {
         }
     }
     if (all.hasErrors()) throw InputError(std::move(all));
+    io::OutputTransaction outputs(inputSet(read.paths()), options.force);
+    fs::path csvFile;
+    if (!options.csv.empty()) csvFile = outputs.file({options.csv, "the table (--csv)", isCompareCsv, /*stream=*/true});
 
     std::size_t totalTasks = 0;
     for (const auto& p : plans) totalTasks += p.tasks.size();
@@ -124,6 +158,7 @@ int runCompare(const CompareOptions& options) {
                     scenes::SimulationOptions simulation;
                     simulation.recordReplay = false;
                     simulation.progress = [&](std::size_t, std::size_t, double) { bar.update(++done, totalTasks); };
+                    simulation.checkpoint = [] { io::checkInterrupted(); };
                     const scenes::SimulationResult r = scenes::simulate(plans[i], simulation);
                     rows[i] = Row{plans[i].name, plans[i].tasks.size(), r.rejected, r.makespan, r.totalCost, r.currency};
                 } catch (...) {
@@ -140,20 +175,21 @@ int runCompare(const CompareOptions& options) {
         if (f) std::rethrow_exception(f);
 
     std::size_t nameWidth = 4;
-    for (const Row& r : rows) nameWidth = std::max(nameWidth, r.name.size());
+    for (const Row& r : rows) nameWidth = std::max<std::size_t>(nameWidth, codePointCount(printable(r.name)));
     std::string table = fmt::format("{:<{}}  {:>12}  {:>16}  {:>8}  {:>5}\n", "plan", nameWidth, "makespan (h)", "cost", "rejected", "tasks");
-    std::string csv = "plan,file,makespan_s,makespan_h,cost,currency,tasks,rejected\n";
+    std::string csv(kCompareCsvHeader);
     bool anyRejected = false;
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const Row& r = rows[i];
-        table += fmt::format("{:<{}}  {:>12.2f}  {:>12.0f} {:<3}  {:>8}  {:>5}\n", r.name, nameWidth, r.makespan / 3600.0, r.cost, r.currency,
-                             r.rejected, r.tasks);
-        csv += fmt::format("{},{},{:.3f},{:.4f},{:.2f},{},{},{}\n", csvField(r.name), csvField(options.plans[i].string()), r.makespan, r.makespan / 3600.0,
-                           r.cost, r.currency, r.tasks, r.rejected);
+        table += fmt::format("{:<{}}  {:>12.2f}  {:>12.0f} {:<3}  {:>8}  {:>5}\n", printable(r.name), nameWidth, r.makespan / 3600.0, r.cost,
+                             printable(r.currency), r.rejected, r.tasks);
+        csv += fmt::format("{},{},{:.3f},{:.4f},{:.2f},{},{},{}\n", csvField(r.name), csvField(options.plans[i].string()), r.makespan,
+                           r.makespan / 3600.0, r.cost, csvField(r.currency), r.tasks, r.rejected);
         anyRejected = anyRejected || r.rejected > 0;
     }
-    if (!options.csv.empty()) writeFileAtomically(options.csv, csv);
-    std::fputs(table.c_str(), stdout);
+    if (!csvFile.empty()) outputs.write(csvFile, csv);
+    outputs.commit();
+    out(table);
     return anyRejected ? kExitRejected : kExitOk;
 }
 

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "render_command.hpp"
+
 namespace rubicon::cli {
 
 struct SimulateOptions {
@@ -11,11 +13,15 @@ struct SimulateOptions {
     std::filesystem::path outputDirectory;
     bool json = false;      // print report.json instead of the summary
     bool quiet = false;
+    bool force = false;
     bool replay = true;     // write replay.rbr
-    std::filesystem::path video;  // then render the run to this MP4 (main.cpp does)
-    double videoSpeed = 3600.0;
+    bool viewer = false;    // also write OUTDIR/viewer
+    bool report = false;    // also write OUTDIR/report.html
+    std::filesystem::path video;  // also render the run to this MP4
+    VideoSettings videoSettings;
 };
-// Simulates the plan; writes report.json, timeline.csv, replay.rbr and summary.txt all at once.
+// Simulates the plan; writes report.json, timeline.csv, summary.txt and replay.rbr, and whatever
+// else was asked for (viewer, report, video), all at once: all of it, or nothing.
 int runSimulate(const SimulateOptions& options);
 
 struct CheckOptions {
@@ -31,6 +37,7 @@ struct CompareOptions {
     std::filesystem::path csv;  // also write the table here (empty: no)
     unsigned jobs = 0;          // plans simulated at once (0: as many as there are cores)
     bool quiet = false;
+    bool force = false;
 };
 // Simulates each plan (in parallel, each in its own world) and prints makespan, cost and rejected
 // tasks side by side.

@@ -5,6 +5,8 @@
 
 #include <cstdio>
 
+#include "console.hpp"
+
 namespace rubicon::cli {
 
 bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
@@ -12,7 +14,7 @@ bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 ProgressBar::ProgressBar(std::string what, bool enabled) : what_(std::move(what)), enabled_(enabled && stderrIsTerminal()) {}
 
 ProgressBar::~ProgressBar() {
-    if (drawn_) std::fputs("\n", stderr);
+    if (drawn_) err("\n");
 }
 
 void ProgressBar::update(std::size_t done, std::size_t total, const std::string& note) {
@@ -23,9 +25,8 @@ void ProgressBar::update(std::size_t done, std::size_t total, const std::string&
     last_ = now;
     constexpr std::size_t width = 30;
     const std::size_t filled = total == 0 ? width : std::min(width, done * width / total);
-    fmt::print(stderr, "\r[{}{}] {}/{} {}{}{}\x1b[K", std::string(filled, '#'), std::string(width - filled, '.'), done, total, what_,
-               note.empty() ? "" : "  ", note);
-    std::fflush(stderr);
+    err(fmt::format("\r[{}{}] {}/{} {}{}{}\x1b[K", std::string(filled, '#'), std::string(width - filled, '.'), done, total, what_,
+                    note.empty() ? "" : "  ", note));
     drawn_ = true;
 }
 

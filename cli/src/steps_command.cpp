@@ -4,8 +4,11 @@
 
 #include <string>
 
+#include "console.hpp"
 #include "exit_codes.hpp"
-#include "output_folder.hpp"
+#include "outputs.hpp"
+#include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/io/output.hpp"
 #include "rubicon/engine/motion.hpp"
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/step_script.hpp"
@@ -31,7 +34,10 @@ const char* outcomeName(engine::StepOutcome o) {
 }  // namespace
 
 int runSteps(const StepsOptions& options) {
+    io::InputLog read;
     const scenes::StepScript script = scenes::loadStepScript(options.script);
+    io::OutputTransaction outputs(inputSet(read.paths()), options.force);
+    io::StagedFolder& folder = outputs.folder({options.outputDirectory, "the output folder (-o)", "steps"});
     const scenes::StepRun run = scenes::runStepScript(script);
 
     std::string csv = "try,entry,time_s,robot,step,outcome,detail,configuration\n";
@@ -43,15 +49,15 @@ int runSteps(const StepsOptions& options) {
                            outcomeName(r.outcome), csvField(r.detail), values);
     }
     std::string summary = fmt::format("step script: {}\nsteps tried: {}\ncommitted: {}\nrefused: {}\nprocess time: {:.2f} s\n",
-                                      options.script.string(), run.records.size(), run.committed, run.refused, run.time);
+                                      printable(options.script.string()), run.records.size(), run.committed, run.refused, run.time);
     for (const scenes::StepRecord& r : run.records)
-        if (r.outcome != engine::StepOutcome::valid) summary += fmt::format("refused at {:.2f} s: {}: {}\n", r.time, r.robot, r.detail);
+        if (r.outcome != engine::StepOutcome::valid)
+            summary += fmt::format("refused at {:.2f} s: {}: {}\n", r.time, printable(r.robot), printable(r.detail));
 
-    OutputFolder out(options.outputDirectory);
-    out.write("steps.csv", csv);
-    out.write("summary.txt", summary);
-    out.commit();
-    if (!options.quiet) fmt::print("{}wrote {}/steps.csv and summary.txt\n", summary, options.outputDirectory.string());
+    folder.write("steps.csv", csv);
+    folder.write("summary.txt", summary);
+    outputs.commit();
+    if (!options.quiet) say("{}wrote {}/steps.csv and summary.txt\n", summary, printable(options.outputDirectory.string()));
     return kExitOk;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "console.hpp"
 #include "exit_codes.hpp"
 #include "rubicon/behaviours/program.hpp"
 #include "rubicon/robots/robot_file.hpp"
@@ -43,7 +44,7 @@ int runValidate(const std::vector<fs::path>& files, const fs::path& robotOption,
     if (!robotOption.empty()) {
         Diagnostics d;
         forced = robots::loadRobotFile(robotOption, d);
-        if (!d.all().empty()) std::fputs(d.formatAll().c_str(), stderr);
+        if (!d.all().empty()) err(d.formatAll());
         if (!forced) return kExitBadInput;
     }
     std::vector<std::pair<fs::path, FileKind>> kinds;
@@ -82,15 +83,15 @@ int runValidate(const std::vector<fs::path>& files, const fs::path& robotOption,
             }
             d.sortByLocation();
         }
-        if (!d.all().empty()) std::fputs(d.formatAll().c_str(), stderr);
+        if (!d.all().empty()) err(d.formatAll());
         if (d.hasErrors()) {
             ++bad;
         } else if (!quiet) {
-            fmt::print("{}: ok{}\n", path.string(), note);
+            say("{}: ok{}\n", printable(path.string()), note);
         }
     }
     if (bad > 0) {
-        fmt::print(stderr, "{} of {} file{} invalid\n", bad, files.size(), files.size() == 1 ? "" : "s");
+        complain("{} of {} file{} invalid\n", bad, files.size(), files.size() == 1 ? "" : "s");
         return kExitBadInput;
     }
     return kExitOk;

@@ -8,6 +8,7 @@ struct ViewCommandOptions {
     std::filesystem::path run;     // the folder `rubicon simulate` wrote
     std::filesystem::path folder;  // -o: where the viewer goes (default RUN/viewer)
     bool quiet = false;
+    bool force = false;
 };
 
 // Writes the interactive viewer (index.html, viewer.js, viewer.css, data.js) and prints the page
@@ -18,6 +19,7 @@ struct ReportCommandOptions {
     std::filesystem::path run;
     std::filesystem::path file;  // -o: the HTML file (default RUN/report.html)
     bool quiet = false;
+    bool force = false;
 };
 
 // Writes the self-contained HTML report.

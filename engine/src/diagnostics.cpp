@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <vector>
 
 namespace rubicon {
 
@@ -49,29 +50,102 @@ const char* severityName(Severity s) {
     return "error";
 }
 
-// The quoted line with a caret line under it; tabs are kept so the caret lines up.
+// Splits UTF-8 text into code points (an invalid byte is one code point of its own).
+std::vector<std::string_view> codePoints(std::string_view text) {
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 1;
+        if (i + n > text.size()) n = 1;
+        for (std::size_t k = 1; k < n; ++k)
+            if ((static_cast<unsigned char>(text[i + k]) & 0xC0u) != 0x80u) n = 1;
+        out.push_back(text.substr(i, n));
+        i += n;
+    }
+    return out;
+}
+
+// One code point as it is shown: itself, or an escape when a terminal would act on it.
+std::string shown(std::string_view cp, bool keepTab) {
+    const auto c = static_cast<unsigned char>(cp[0]);
+    if (cp.size() == 1) {
+        if (c == '\t' && keepTab) return "\t";
+        if (c == '\n') return "\\n";
+        if (c == '\t') return "\\t";
+        if (c == '\r') return "\\r";
+        if (c < 0x20 || c == 0x7F || c >= 0x80) return fmt::format("\\x{:02x}", c);
+        return std::string(cp);
+    }
+    // C1 controls (U+0080..U+009F) and the bidirectional overrides and isolates, which reorder
+    // what a terminal shows.
+    std::uint32_t u = 0;
+    if (cp.size() == 2) u = ((c & 0x1Fu) << 6) | (static_cast<unsigned char>(cp[1]) & 0x3Fu);
+    if (cp.size() == 3)
+        u = ((c & 0x0Fu) << 12) | ((static_cast<unsigned char>(cp[1]) & 0x3Fu) << 6) | (static_cast<unsigned char>(cp[2]) & 0x3Fu);
+    if ((u >= 0x80 && u <= 0x9F) || (u >= 0x202A && u <= 0x202E) || (u >= 0x2066 && u <= 0x2069) || u == 0x200E || u == 0x200F ||
+        u == 0x061C)
+        return fmt::format("\\u{:04x}", u);
+    return std::string(cp);
+}
+
+// The quoted line with a caret line under it; tabs are kept so the caret lines up. A long line
+// is quoted only around the place, a window of kQuotedColumns code points.
 std::string caretLines(const SourceLocation& where) {
     if (!where.known()) return {};
     std::string_view line = where.source->lineText(where.line);
     if (line.empty() && where.column <= 1) return {};
+    const std::vector<std::string_view> points = codePoints(line);
+    const std::size_t caret = where.column == 0 ? 0 : where.column - 1;  // 0-based code point
+    std::size_t first = 0, last = points.size();
+    if (points.size() > kQuotedColumns) {
+        first = caret > kQuotedColumns / 2 ? caret - kQuotedColumns / 2 : 0;
+        first = std::min(first, points.size() > kQuotedColumns ? points.size() - kQuotedColumns : 0);
+        last = std::min(points.size(), first + kQuotedColumns);
+    }
     std::string gutter = fmt::format("{:>5} | ", where.line);
     std::string marker(gutter.size() - 2, ' ');
     marker += "| ";
-    std::uint32_t column = 1;
-    for (std::size_t i = 0; i < line.size() && column < where.column; ++i) {
-        unsigned char c = static_cast<unsigned char>(line[i]);
-        if ((c & 0xC0u) == 0x80u) continue;
-        marker += (c == '\t') ? '\t' : ' ';
-        ++column;
+    std::string quoted;
+    if (first > 0) {
+        quoted += "...";
+        marker += "   ";
     }
+    for (std::size_t i = first; i < last; ++i) {
+        const std::string piece = shown(points[i], true);
+        quoted += piece;
+        if (i < caret) {
+            if (piece == "\t") marker += '\t';
+            else marker += std::string(codePointCount(piece), ' ');
+        }
+    }
+    if (last < points.size()) quoted += "...";
     marker += '^';
-    for (std::uint32_t i = 1; i < where.length; ++i) marker += '~';
-    return fmt::format("{}{}\n{}\n", gutter, line, marker);
+    const std::size_t underline = std::min<std::size_t>(where.length, caret < last ? last - caret : 1);
+    for (std::size_t i = 1; i < underline; ++i) marker += '~';
+    return fmt::format("{}{}\n{}\n", gutter, quoted, marker);
+}
+
+// A message cut to kMessageCodePoints, saying how much was left out.
+std::string bounded(const std::string& message) {
+    const std::string safe = printable(message);
+    const std::vector<std::string_view> points = codePoints(safe);
+    if (points.size() <= kMessageCodePoints) return safe;
+    std::string cut;
+    for (std::size_t i = 0; i < kMessageCodePoints; ++i) cut += points[i];
+    return fmt::format("{}... ({} more characters)", cut, points.size() - kMessageCodePoints);
 }
 }  // namespace
 
+std::string printable(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::string_view cp : codePoints(text)) out += shown(cp, false);
+    return out;
+}
+
 std::string format(const Diagnostic& d) {
-    return fmt::format("{}: {}: {}\n{}", d.where.describe(), severityName(d.severity), d.message,
+    return fmt::format("{}: {}: {}\n{}", printable(d.where.describe()), severityName(d.severity), bounded(d.message),
                        caretLines(d.where));
 }
 
@@ -99,9 +173,40 @@ void Diagnostics::sortByLocation() {
     });
 }
 
-std::string Diagnostics::formatAll() const {
+std::string Diagnostics::formatAll(std::size_t limit) const {
+    // The limit is per file, so that every file given at once (compare, validate) shows its own
+    // first errors; what is left out is counted at the end of the file's.
+    std::vector<std::string> files;
+    std::vector<std::size_t> shown, leftErrors, leftOthers;
+    auto fileOf = [&](const Diagnostic& d) {
+        const std::string path = d.where.path();
+        const auto it = std::find(files.begin(), files.end(), path);
+        if (it != files.end()) return static_cast<std::size_t>(it - files.begin());
+        files.push_back(path);
+        shown.push_back(0);
+        leftErrors.push_back(0);
+        leftOthers.push_back(0);
+        return files.size() - 1;
+    };
     std::string out;
-    for (const Diagnostic& d : items_) out += format(d);
+    for (const Diagnostic& d : items_) {
+        const std::size_t f = fileOf(d);
+        if (shown[f] < limit) {
+            out += format(d);
+            ++shown[f];
+        } else {
+            (d.severity == Severity::error ? leftErrors[f] : leftOthers[f]) += 1;
+        }
+    }
+    for (std::size_t f = 0; f < files.size(); ++f) {
+        if (leftErrors[f] + leftOthers[f] == 0) continue;
+        out += fmt::format("{}: ... and {} more error{}{} not shown (the first {} are)\n", printable(files[f]), leftErrors[f],
+                           leftErrors[f] == 1 ? "" : "s",
+                           leftOthers[f] ? fmt::format(" and {} more warning{} or note{}", leftOthers[f], leftOthers[f] == 1 ? "" : "s",
+                                                       leftOthers[f] == 1 ? "" : "s")
+                                         : std::string(),
+                           limit);
+    }
     return out;
 }
 

@@ -15,7 +15,10 @@
 
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/units.hpp"
+#include "rubicon/io/interrupt.hpp"
+#include "rubicon/render/render_error.hpp"
 #include "rubicon/scenes/replay.hpp"
+#include "run_input.hpp"
 #include "scene_meshes.hpp"
 
 namespace rubicon::render {
@@ -133,16 +136,9 @@ std::vector<Key> withVisibility(const std::vector<Key>& motion, bool visibleAtSt
     return keys;
 }
 
-ReadReplay readReplay(const fs::path& run) {
-    const fs::path path = run / "replay.rbr";
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        Diagnostics d;
-        d.error(SourceLocation{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1},
-                "cannot read this replay; `rubicon simulate` writes replay.rbr into its output folder");
-        throw InputError(std::move(d));
-    }
-    scenes::ReplayReader reader(in, path.string());
+ReadReplay readReplay(const scenes::RunFolder& run) {
+    RunReplay replay(run);
+    scenes::ReplayReader& reader = replay.reader;
     ReadReplay r;
     r.header = reader.header();
     const std::size_t n = r.header.bodies.size();
@@ -164,7 +160,9 @@ ReadReplay readReplay(const fs::path& run) {
         if (!keys.empty() && keys.back().time == key.time) keys.back() = key;
         else keys.push_back(key);
     };
+    std::size_t frames = 0;
     while (auto frame = reader.next()) {
+        if ((frames++ & 4095u) == 0) io::checkInterrupted();
         state.apply(*frame);
         for (const scenes::BodyPose& p : frame->poses) push(p.body, keyOf(frame->time, state.pose(p.body)));
         for (const scenes::RopePose& rope : frame->ropes) push(rope.body, ropeKey(frame->time, rope));
@@ -230,7 +228,7 @@ aiMesh* meshOf(const MeshGeometry& geometry, const engine::Pose& offset, unsigne
 GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOptions& options) {
     if (!(options.speed > 0.0) || !std::isfinite(options.speed))
         throw std::invalid_argument(fmt::format("a glTF animation needs a speed above zero (got {})", options.speed));
-    const ReadReplay replay = readReplay(run);
+    const ReadReplay replay = readReplay(scenes::RunFolder::open(run));
     const auto& bodies = replay.header.bodies;
     auto exported = [&](const scenes::ReplayBody& b) {
         return options.robots || (b.kind != scenes::ReplayBody::Kind::robot_part && b.kind != scenes::ReplayBody::Kind::rope);
@@ -357,17 +355,9 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
         scene->mAnimations = new aiAnimation*[1]{animation};
     }
 
-    if (file.has_parent_path()) fs::create_directories(file.parent_path());
-    const fs::path staged = file.parent_path() / fmt::format(".{}.partial", file.filename().string());
     Assimp::Exporter exporter;
-    if (exporter.Export(scene.get(), "glb2", staged.string()) != aiReturn_SUCCESS) {
-        std::error_code ec;
-        fs::remove(staged, ec);
-        throw std::runtime_error(fmt::format("cannot write '{}': {}", file.string(), exporter.GetErrorString()));
-    }
-    std::error_code ec;
-    fs::rename(staged, file, ec);
-    if (ec) throw std::runtime_error(fmt::format("cannot write '{}': {}", file.string(), ec.message()));
+    if (exporter.Export(scene.get(), "glb2", file.string()) != aiReturn_SUCCESS)
+        throw RenderError(fmt::format("cannot write '{}': {}", file.string(), exporter.GetErrorString()));
     return summary;
 }
 

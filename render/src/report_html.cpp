@@ -1,6 +1,5 @@
 // report.html: a simulated run as one self-contained page (inline CSS and SVG, no scripts).
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <set>
@@ -8,6 +7,7 @@
 
 #include "rubicon/render/render_error.hpp"
 #include "rubicon/render/viewer.hpp"
+#include "rubicon/scenes/run_folder.hpp"
 #include "viewer_assets.hpp"
 #include "viewer_charts.hpp"
 #include "viewer_run.hpp"
@@ -21,6 +21,9 @@ namespace {
 using viewer::clock;
 using viewer::escapeHtml;
 using viewer::grouped;
+
+// Marks the page as rubicon's, so that `rubicon report -o FILE` may replace it.
+constexpr std::string_view kReportGenerator = "<meta name=\"generator\" content=\"rubicon report\">";
 
 std::string card(const std::string& key, const std::string& value, const std::string& sub, const char* cls = "") {
     return fmt::format(R"(<div class="card {}"><div class="k">{}</div><div class="v">{}</div><div class="s">{}</div></div>)", cls, key, value, sub);
@@ -38,11 +41,12 @@ const char* phaseName(const std::string& phase) {
 }  // namespace
 
 std::string reportHtml(const fs::path& run) {
-    const viewer::RunReport r = viewer::readRunReport(run / "report.json");
+    const scenes::RunFolder folder = scenes::RunFolder::open(run);
+    const viewer::RunReport r = viewer::readRunReport(folder.report());
     const std::string currency = escapeHtml(r.currency);
     std::string html;
     html += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-    html += "<meta name=\"generator\" content=\"rubicon report\">\n";
+    html += fmt::format("{}\n", kReportGenerator);
     html += fmt::format("<title>{} · rubicon report</title>\n<style>\n{}</style>\n</head>\n<body>\n<div class=\"page\">\n", escapeHtml(r.plan),
                         viewer::asset("report.css"));
 
@@ -132,32 +136,13 @@ std::string reportHtml(const fs::path& run) {
     }
     html += "</tbody>\n</table>\n</section>\n";
     html += fmt::format(
-        "<footer>Written by <code>rubicon report</code> from the run's report.json (plan '{}'). Times are process time from the start of the run; "
+        "<footer>Written by <code>rubicon report</code> from the run's report.json (plan '{}', run {}). Times are process time from the start of the run; "
         "costs are each agent's hourly cost times the time it was busy, in {}.</footer>\n",
-        escapeHtml(r.plan), currency);
+        escapeHtml(r.plan), folder.runId().hex(), currency);
     html += "</div>\n</body>\n</html>\n";
     return html;
 }
 
-void writeReportHtml(const fs::path& run, const fs::path& file) {
-    const std::string html = reportHtml(run);
-    const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
-    const fs::path staged = parent / fmt::format(".{}.rubicon-staging-{}", file.filename().string(), ::getpid());
-    std::error_code ec;
-    fs::create_directories(parent, ec);
-    if (ec) throw RenderError(fmt::format("cannot create '{}': {}", parent.string(), ec.message()));
-    try {
-        viewer::writeFile(staged, html);
-    } catch (...) {
-        fs::remove(staged, ec);
-        throw;
-    }
-    fs::rename(staged, file, ec);
-    if (ec) {
-        const std::string why = ec.message();
-        fs::remove(staged, ec);
-        throw RenderError(fmt::format("cannot write '{}': {}", file.string(), why));
-    }
-}
+bool isReportHtml(std::string_view firstBytes) { return firstBytes.find(kReportGenerator) != std::string_view::npos; }
 
 }  // namespace rubicon::render

@@ -13,6 +13,8 @@
 #include <variant>
 
 #include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/io/interrupt.hpp"
+#include "run_input.hpp"
 
 namespace rubicon::render {
 
@@ -88,27 +90,14 @@ ReportedRun readReport(const fs::path& reportJson) {
 // ---- ReplayPlayer -------------------------------------------------------------------------------
 
 struct ReplayPlayer::Impl {
-    std::ifstream file;
-    scenes::ReplayReader reader;
+    RunReplay replay;
     scenes::ReplayState state;
     std::optional<scenes::ReplayFrame> next;  // read but not applied: it is later than asked
     bool ended = false;
     double time = 0.0;
     std::vector<std::uint32_t> running, carried;
 
-    explicit Impl(const fs::path& path)
-        : file(open(path)), reader(file, path.string()), state(reader.header()) {}
-
-    static std::ifstream open(const fs::path& path) {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) {
-            Diagnostics d;
-            d.error(SourceLocation{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1},
-                    "cannot read this replay; `rubicon simulate` writes replay.rbr into its output folder");
-            throw InputError(std::move(d));
-        }
-        return in;
-    }
+    explicit Impl(const scenes::RunFolder& run) : replay(run), state(replay.reader.header()) {}
 
     void apply(const scenes::ReplayFrame& frame) {
         state.apply(frame);
@@ -129,9 +118,9 @@ struct ReplayPlayer::Impl {
     }
 };
 
-ReplayPlayer::ReplayPlayer(const fs::path& replay) : impl_(std::make_unique<Impl>(replay)) {}
+ReplayPlayer::ReplayPlayer(const scenes::RunFolder& run) : impl_(std::make_unique<Impl>(run)) {}
 ReplayPlayer::~ReplayPlayer() = default;
-const scenes::ReplayHeader& ReplayPlayer::header() const { return impl_->reader.header(); }
+const scenes::ReplayHeader& ReplayPlayer::header() const { return impl_->replay.reader.header(); }
 const scenes::ReplayState& ReplayPlayer::state() const { return impl_->state; }
 double ReplayPlayer::time() const { return impl_->time; }
 const std::vector<std::uint32_t>& ReplayPlayer::runningTasks() const { return impl_->running; }
@@ -141,7 +130,7 @@ void ReplayPlayer::advanceTo(double time) {
     Impl& p = *impl_;
     for (;;) {
         if (!p.next && !p.ended) {
-            p.next = p.reader.next();
+            p.next = p.replay.reader.next();
             if (!p.next) p.ended = true;
         }
         if (!p.next || p.next->time > time) return;
@@ -160,15 +149,15 @@ std::string clockText(double seconds) {
 namespace {
 
 struct Run {
+    scenes::RunFolder replay;  // what players read
     ReportedRun report;
-    fs::path replay;
 };
 
-Run openRun(const fs::path& folder) {
-    Run run;
-    run.report = readReport(folder / "report.json");
-    run.replay = folder / "replay.rbr";
-    return run;
+Run openRun(const fs::path& path) {
+    scenes::RunFolder folder = scenes::RunFolder::open(path);
+    folder.replay();  // a run without one (--no-replay) is refused now, before anything is drawn
+    ReportedRun report = readReport(folder.report());
+    return Run{std::move(folder), std::move(report)};
 }
 
 const ReportedTask& findTask(const ReportedRun& run, const std::string& id, const fs::path& folder) {
@@ -201,7 +190,7 @@ enum class Framing : unsigned char {
     building,  // the components
     site,      // the components, the site's obstacles and the robots' parts' origins
 };
-Eigen::AlignedBox3d finalBounds(const fs::path& replay, double end, Framing framing) {
+Eigen::AlignedBox3d finalBounds(const scenes::RunFolder& replay, double end, Framing framing) {
     ReplayPlayer player(replay);
     player.advanceTo(end);
     Eigen::AlignedBox3d box;
@@ -224,7 +213,7 @@ Eigen::AlignedBox3d finalBounds(const fs::path& replay, double end, Framing fram
 
 // The diagonal side of the building away from the robots as the run ends, so that no crane
 // mast stands between the overview's eye and the building.
-Eigen::Vector2d sideAwayFromRobots(const fs::path& replay, double end, const Eigen::AlignedBox3d& building) {
+Eigen::Vector2d sideAwayFromRobots(const scenes::RunFolder& replay, double end, const Eigen::AlignedBox3d& building) {
     ReplayPlayer player(replay);
     player.advanceTo(end);
     Eigen::Vector2d robots = Eigen::Vector2d::Zero();
@@ -302,31 +291,6 @@ private:
     std::optional<Eigen::Vector3d> lastLoad_;
 };
 
-// A file written under a temporary name and renamed when complete.
-class StagedFile {
-public:
-    explicit StagedFile(fs::path target) : target_(std::move(target)) {
-        staged_ = target_.parent_path() / fmt::format(".{}.partial", target_.filename().string());
-    }
-    ~StagedFile() {
-        if (!committed_) {
-            std::error_code ec;
-            fs::remove(staged_, ec);
-        }
-    }
-    const fs::path& path() const { return staged_; }
-    void commit() {
-        std::error_code ec;
-        fs::rename(staged_, target_, ec);
-        if (ec) throw RenderError(fmt::format("cannot write '{}': {}", target_.string(), ec.message()));
-        committed_ = true;
-    }
-
-private:
-    fs::path target_, staged_;
-    bool committed_ = false;
-};
-
 }  // namespace
 
 VideoResult renderVideo(const VideoJob& job) {
@@ -342,21 +306,25 @@ VideoResult renderVideo(const VideoJob& job) {
         throw RenderError(fmt::format("'{}' ends at {} before '{}' starts at {}", job.toTask.value_or("the run"), clockText(result.to),
                                       job.fromTask.value_or("the run"), clockText(result.from)));
 
+    // Frame k shows the process time from + k * speed / fps; the last frame shows `to`.
+    const double step = job.speed / job.fps;
+    const double frames = std::floor((result.to - result.from) / step + 1e-9) + 1.0;
+    if (!(frames <= static_cast<double>(kMaxVideoFrames)))
+        throw RenderError(fmt::format("this video would have {:.4g} frames ({} to {} at {:g} s a second and {} fps); rubicon makes videos "
+                                      "of at most {} frames: raise --speed, or narrow it with --from-task and --to-task",
+                                      frames, clockText(result.from), clockText(result.to), job.speed, job.fps, kMaxVideoFrames));
+    const auto total = static_cast<std::int64_t>(frames);
+
     ReplayPlayer player(run.replay);
     Pictures pictures(job.picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan, Framing::site));
     VideoOptions encoder = job.encoder;
     encoder.width = job.picture.width;
     encoder.height = job.picture.height;
     encoder.fps = job.fps;
-    if (!job.video.parent_path().empty()) fs::create_directories(job.video.parent_path());
-    StagedFile file(job.video);
-    VideoWriter writer(file.path(), encoder);
-
-    // Frame k shows the process time from + k * speed / fps; the last frame shows `to`.
-    const double step = job.speed / job.fps;
-    const std::int64_t total = static_cast<std::int64_t>(std::floor((result.to - result.from) / step + 1e-9)) + 1;
+    VideoWriter writer(job.video, encoder);
     Image image;
     for (std::int64_t k = 0; k < total; ++k) {
+        io::checkInterrupted();
         const double time = k + 1 == total ? result.to : result.from + static_cast<double>(k) * step;
         player.advanceTo(time);
         pictures.draw(player, time, image);
@@ -364,12 +332,11 @@ VideoResult renderVideo(const VideoJob& job) {
         if (job.progress) job.progress(k + 1, total);
     }
     writer.finish();
-    file.commit();
     result.frames = total;
     return result;
 }
 
-std::vector<fs::path> renderStills(const StillsJob& job) {
+std::vector<std::string> renderStills(const StillsJob& job) {
     const Run run = openRun(job.run);
     struct Shot {
         double time;
@@ -392,8 +359,7 @@ std::vector<fs::path> renderStills(const StillsJob& job) {
     PictureOptions overviewPicture = picture;
     overviewPicture.camera = CameraPreset::overview;
     std::optional<Pictures> overviewPictures;
-    fs::create_directories(job.folder);
-    std::vector<fs::path> written;
+    std::vector<std::string> written;
     Image image;
     for (const Shot& shot : shots) {
         player.advanceTo(shot.time);
@@ -407,16 +373,14 @@ std::vector<fs::path> renderStills(const StillsJob& job) {
         } else {
             pictures.draw(player, shot.time, image);
         }
-        const fs::path target = job.folder / shot.file;
-        StagedFile file(target);
+        const fs::path target = job.place(shot.file);
         {
-            std::ofstream out(file.path(), std::ios::binary | std::ios::trunc);
+            std::ofstream out(target, std::ios::binary | std::ios::trunc);
             const std::string png = encodePng(image);
             out.write(png.data(), static_cast<std::streamsize>(png.size()));
             if (!out) throw RenderError(fmt::format("cannot write '{}'", target.string()));
         }
-        file.commit();
-        written.push_back(target);
+        written.push_back(shot.file);
     }
     return written;
 }

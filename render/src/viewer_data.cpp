@@ -15,7 +15,9 @@
 #include "rubicon/engine/units.hpp"
 #include "rubicon/render/renderer.hpp"
 #include "rubicon/render/viewer.hpp"
+#include "rubicon/io/interrupt.hpp"
 #include "rubicon/scenes/replay.hpp"
+#include "run_input.hpp"
 #include "scene_meshes.hpp"
 #include "viewer_run.hpp"
 
@@ -145,15 +147,9 @@ struct ReadReplay {
     long long endMs = 0;
 };
 
-ReadReplay readReplay(const fs::path& path, long long holdAfter) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        Diagnostics d;
-        d.error(SourceLocation{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1},
-                "cannot read this replay; `rubicon simulate` writes replay.rbr into its output folder (not with --no-replay)");
-        throw InputError(std::move(d));
-    }
-    scenes::ReplayReader reader(in, path.string());
+ReadReplay readReplay(const scenes::RunFolder& run, long long holdAfter) {
+    RunReplay replay(run);
+    scenes::ReplayReader& reader = replay.reader;
     ReadReplay r;
     r.header = reader.header();
     const std::size_t n = r.header.bodies.size();
@@ -176,6 +172,7 @@ ReadReplay readReplay(const fs::path& path, long long holdAfter) {
         else keys.push_back(key);
     };
     while (auto frame = reader.next()) {
+        if ((r.frames & 4095u) == 0) io::checkInterrupted();
         const long long ms = toMs(frame->time);
         for (const scenes::BodyPose& p : frame->poses) {
             Key k;
@@ -224,8 +221,9 @@ Eigen::AlignedBox3d pieceBox(const engine::ShapePiece& piece, const Eigen::Isome
 std::string viewerData(const fs::path& run, const ViewerOptions& options, ViewerSummary* summary) {
     if (!(options.positionTolerance >= 0.0) || !(options.angleTolerance >= 0.0) || !(options.holdAfter >= 0.0))
         throw std::invalid_argument("the viewer's keyframe tolerances must not be negative");
-    const viewer::RunReport report = viewer::readRunReport(run / "report.json");
-    ReadReplay replay = readReplay(run / "replay.rbr", toMs(options.holdAfter));
+    const scenes::RunFolder folder = scenes::RunFolder::open(run);
+    const viewer::RunReport report = viewer::readRunReport(folder.report());
+    ReadReplay replay = readReplay(folder, toMs(options.holdAfter));
     const auto& bodies = replay.header.bodies;
     ViewerSummary s;
     s.bodies = bodies.size();
@@ -233,6 +231,7 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
 
     ordered_json data;
     data["format"] = "rubicon viewer 1";
+    data["run_id"] = folder.runId().hex();
     data["plan"] = report.plan;
     data["currency"] = report.currency;
     data["makespan"] = report.makespan;

@@ -14,6 +14,8 @@
 #include <numeric>
 #include <string>
 
+#include "rubicon/io/input_file.hpp"
+
 namespace rubicon::robots {
 
 namespace fs = std::filesystem;
@@ -22,8 +24,14 @@ using engine::TriangleMesh;
 std::optional<TriangleMesh> importMesh(const fs::path& path, const MeshImportOptions& options,
                                        const SourceLocation& where, Diagnostics& diagnostics) {
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) {
+    if (!fs::exists(path, ec)) {
         diagnostics.error(where, fmt::format("mesh file '{}' does not exist", path.string()));
+        return std::nullopt;
+    }
+    try {
+        io::requireRegularFile(path, kMaxMeshBytes);
+    } catch (const io::InputFault& e) {
+        diagnostics.error(where, fmt::format("mesh file '{}': {}", path.string(), e.what()));
         return std::nullopt;
     }
     Assimp::Importer importer;
@@ -38,6 +46,13 @@ std::optional<TriangleMesh> importMesh(const fs::path& path, const MeshImportOpt
     std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
     const bool yUp = options.up == 'y' || extension == ".gltf" || extension == ".glb";
 
+    std::size_t vertices = 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) vertices += scene->mMeshes[m]->mNumVertices;
+    if (vertices > kMaxMeshVertices) {
+        diagnostics.error(where, fmt::format("mesh '{}' has {} vertices; rubicon takes meshes of at most {} (simplify it)", path.string(),
+                                             vertices, kMaxMeshVertices));
+        return std::nullopt;
+    }
     TriangleMesh mesh;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh* in = scene->mMeshes[m];
@@ -60,6 +75,11 @@ std::optional<TriangleMesh> importMesh(const fs::path& path, const MeshImportOpt
     for (const Eigen::Vector3f& p : mesh.positions) {
         if (!p.allFinite()) {
             diagnostics.error(where, fmt::format("mesh '{}' has a vertex that is not a finite number", path.string()));
+            return std::nullopt;
+        }
+        if (p.cast<double>().norm() > text::kMaxLength) {
+            diagnostics.error(where, fmt::format("mesh '{}' has a vertex {:g} m from its origin; rubicon takes lengths of at most {:g} km",
+                                                 path.string(), p.cast<double>().norm(), text::kMaxLength / 1000));
             return std::nullopt;
         }
     }
@@ -200,7 +220,14 @@ std::vector<engine::ShapePiece> decompose(const TriangleMesh& mesh, const std::v
 std::vector<engine::ShapePiece> convexPieces(const TriangleMesh& mesh, const SourceLocation& where,
                                              Diagnostics& diagnostics) {
     std::vector<engine::ShapePiece> pieces;
-    for (const std::vector<std::uint32_t>& component : connectedComponents(mesh)) {
+    const std::vector<std::vector<std::uint32_t>> components = connectedComponents(mesh);
+    if (components.size() > engine::kMaxPiecesPerBody) {
+        diagnostics.error(where, fmt::format("the mesh has {} separate parts; rubicon takes at most {} convex pieces for one body (join "
+                                             "its parts, or simplify it)",
+                                             components.size(), engine::kMaxPiecesPerBody));
+        return pieces;
+    }
+    for (const std::vector<std::uint32_t>& component : components) {
         std::vector<Eigen::Vector3d> points;
         for (std::uint32_t t : component)
             for (int k = 0; k < 3; ++k) points.push_back(mesh.positions[mesh.indices[3 * t + k]].cast<double>());
@@ -275,9 +302,16 @@ std::optional<MeshShape> readMeshShape(const text::YamlFile& file, const YAML::N
     std::optional<engine::TriangleMesh> triangles = importMesh(file.directory() / *path, options, where, d);
     if (!triangles) return std::nullopt;
     MeshShape shape;
+    const std::size_t errorsBefore = d.errorCount();
     shape.pieces = convexPieces(*triangles, where, d);
     if (shape.pieces.empty()) {
-        d.error(where, fmt::format("mesh '{}' encloses no volume", *path));
+        if (d.errorCount() == errorsBefore) d.error(where, fmt::format("mesh '{}' encloses no volume", *path));
+        return std::nullopt;
+    }
+    if (shape.pieces.size() > engine::kMaxPiecesPerBody) {
+        d.error(where, fmt::format("mesh '{}' splits into {} convex pieces; rubicon takes at most {} for one body (join its parts, "
+                                   "or simplify it)",
+                                   *path, shape.pieces.size(), engine::kMaxPiecesPerBody));
         return std::nullopt;
     }
     shape.triangles = std::move(*triangles);

@@ -448,6 +448,8 @@ std::shared_ptr<const engine::RobotModel> loadRobotFile(const std::filesystem::p
     if (auto n = root.optional("time_step")) {
         if (auto dt = text::readQuantity(*file, *n, units::time, loader.defaults, "'time_step'", d)) {
             if (*dt <= 0.0) d.error(file->locate(*n), "'time_step' must be positive");
+            else if (*dt > kMaxTimeStep)
+                d.error(file->locate(*n), fmt::format("'time_step' is {:g} s; rubicon takes time steps of at most {:g} s (an hour)", *dt, kMaxTimeStep));
             else def.timeStep = *dt;
         }
     }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "rubicon/io/input_file.hpp"
 #include "rubicon/robots/expression.hpp"
 
 namespace rubicon::text {
@@ -51,29 +52,14 @@ std::size_t firstInvalidUtf8(std::string_view text) {
 
 std::shared_ptr<const SourceText> readSourceFile(const fs::path& path, Diagnostics& diagnostics) {
     SourceLocation where{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1};
-    std::error_code ec;
-    if (!fs::exists(path, ec)) {
-        diagnostics.error(where, "no such file");
+    std::string bytes;
+    try {
+        bytes = io::readInput(path, kMaxInputBytes);
+    } catch (const io::InputFault& e) {
+        diagnostics.error(where, e.what());
         return nullptr;
     }
-    if (fs::is_directory(path, ec)) {
-        diagnostics.error(where, "is a directory, expected a file");
-        return nullptr;
-    }
-    const auto size = fs::file_size(path, ec);
-    if (!ec && size > kMaxInputBytes) {
-        diagnostics.error(where, fmt::format("file is {} MiB; rubicon reads input files of at most {} MiB",
-                                             size >> 20, kMaxInputBytes >> 20));
-        return nullptr;
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        diagnostics.error(where, "cannot open file for reading");
-        return nullptr;
-    }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    auto source = std::make_shared<SourceText>(SourceText{path.string(), buffer.str()});
+    auto source = std::make_shared<SourceText>(SourceText{path.string(), std::move(bytes)});
     if (source->text.find('\0') != std::string::npos) {
         diagnostics.error(where, "is a binary file, expected text (UTF-8)");
         return nullptr;

@@ -21,7 +21,7 @@ using Json = nlohmann::json;
 namespace {
 
 constexpr char magic[16] = "RUBICON-REPLAY";  // 14 characters, padded with zero bytes to 16
-constexpr std::uint32_t formatVersion = 1;
+constexpr std::uint32_t formatVersion = 2;  // 2: the end record names the run
 constexpr std::uint64_t headerStart = 24;     // magic, version, header length
 constexpr std::uint32_t maximumHeaderLength = 256u << 20;
 constexpr std::uint8_t endRecord = 0, frameRecord = 1;
@@ -416,10 +416,11 @@ void ReplayWriter::write(const ReplayFrame& frame) {
     lastTime_ = frame.time;
 }
 
-void ReplayWriter::finish() {
+void ReplayWriter::finish(const io::Digest& runId) {
     if (finished_) return;
     ByteWriter bytes;
     bytes.u8(endRecord);
+    bytes.raw(reinterpret_cast<const char*>(runId.bytes.data()), runId.bytes.size());
     emit(bytes.bytes());
     out_.flush();
     finished_ = true;
@@ -498,8 +499,13 @@ std::optional<ReplayFrame> ReplayReader::next() {
     if (in_.gcount() != 1) fail(recordStart, "truncated replay: the end record is missing");
     ++offset_;
     if (static_cast<std::uint8_t>(type) == endRecord) {
+        io::Digest id;
+        readExactly(reinterpret_cast<char*>(id.bytes.data()), id.bytes.size(), recordStart, "end record");
         ended_ = true;
         if (in_.peek() != std::char_traits<char>::eof()) fail(offset_, "data after the end record");
+        if (expectedRun_ && id != *expectedRun_)
+            fail(recordStart + 1, fmt::format("this replay is of run {}, not of run {} (the run folder's)", id.hex(), expectedRun_->hex()));
+        runId_ = id;
         return std::nullopt;
     }
     if (static_cast<std::uint8_t>(type) != frameRecord)

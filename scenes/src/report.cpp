@@ -33,27 +33,32 @@ std::string hours(double s) { return fmt::format("{:.2f} h", s / 3600.0); }
 
 // 12345678.9 -> "12,345,679"
 std::string grouped(double amount) {
+    if (!std::isfinite(amount) || std::abs(amount) >= 9e18) return fmt::format("{:.6g}", amount);
     const long long whole = std::llround(amount);
     std::string digits = std::to_string(whole < 0 ? -whole : whole), out;
     for (std::size_t i = 0; i < digits.size(); ++i) {
         if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
         out += digits[i];
     }
-    return (whole < 0 ? "-" : "") + out;
+    return (whole < 0 ? "-" : "") + out;  // never "-0": whole is 0 then
 }
 
 }  // namespace
 
-std::string csvField(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+std::string csvField(const std::string& text) {
+    // A spreadsheet takes a cell that starts with one of these for a formula (CSV injection).
+    std::string s = text;
+    if (!s.empty() && std::string_view("=+-@\t\r").find(s.front()) != std::string_view::npos) s.insert(s.begin(), '\'');
+    if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
     std::string quoted = "\"";
     for (char c : s) quoted += (c == '"') ? std::string("\"\"") : std::string(1, c);
     return quoted + "\"";
 }
 
-std::string reportJson(const TaskPlan& plan, const SimulationResult& result) {
+std::string reportJson(const TaskPlan& plan, const SimulationResult& result, const std::string& runId) {
     ordered_json report;
     report["format"] = "rubicon report 1";
+    if (!runId.empty()) report["run_id"] = runId;
     report["plan"] = result.plan;
     report["mode"] = result.motionSimulated ? "simulate" : "check";
     report["currency"] = result.currency;
@@ -133,25 +138,27 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result) {
 std::string timelineCsv(const SimulationResult& result) {
     std::string csv = "task,agent,activity,start_s,end_s,duration_s\n";
     for (const TimelineRow& row : result.timeline)
-        csv += fmt::format("{},{},{},{:.3f},{:.3f},{:.3f}\n", csvField(row.task), csvField(row.agent), row.activity, row.start, row.end,
-                           row.end - row.start);
+        csv += fmt::format("{},{},{},{:.3f},{:.3f},{:.3f}\n", csvField(row.task), csvField(row.agent), csvField(row.activity), row.start,
+                           row.end, row.end - row.start);
     return csv;
 }
 
 std::string summaryText(const TaskPlan& plan, const SimulationResult& result) {
     std::size_t robotTasks = 0;
     for (const TaskSpec& t : plan.tasks) robotTasks += t.kind == TaskSpec::Kind::robot ? 1 : 0;
-    std::string out = fmt::format("plan: {} ({} robot task{}, {} crew task{})\n", result.plan, robotTasks, robotTasks == 1 ? "" : "s",
+    // Text from the plan is shown escaped: a name may hold anything (docs/cli.md, "Text").
+    const std::string currency = printable(result.currency);
+    std::string out = fmt::format("plan: {} ({} robot task{}, {} crew task{})\n", printable(result.plan), robotTasks, robotTasks == 1 ? "" : "s",
                                   plan.tasks.size() - robotTasks, plan.tasks.size() - robotTasks == 1 ? "" : "s");
     if (result.motionSimulated) {
         out += fmt::format("makespan: {} ({:.0f} s)\n", hours(result.makespan), result.makespan);
-        out += fmt::format("cost: {} {}\n", grouped(result.totalCost), result.currency);
+        out += fmt::format("cost: {} {}\n", grouped(result.totalCost), currency);
         for (const RobotAgent& r : plan.robots)
             out += fmt::format("  {}: {} {}\n", r.id, grouped(result.costByAgent.count(r.id) ? result.costByAgent.at(r.id) : 0.0),
-                               result.currency);
+                               currency);
         for (const CrewAgent& c : plan.crews)
             out += fmt::format("  {}: {} {}\n", c.id, grouped(result.costByAgent.count(c.id) ? result.costByAgent.at(c.id) : 0.0),
-                               result.currency);
+                               currency);
         double waited = 0.0;
         std::size_t metZones = 0;
         for (const TaskOutcome& t : result.tasks) {
@@ -164,7 +171,7 @@ std::string summaryText(const TaskPlan& plan, const SimulationResult& result) {
     }
     out += fmt::format("rejected: {} of {} task{}\n", result.rejected, result.tasks.size(), result.tasks.size() == 1 ? "" : "s");
     for (const TaskOutcome& t : result.tasks)
-        if (!t.feasible) out += fmt::format("  {}: {}: {}\n", t.id, code(t.rejection), t.reason);
+        if (!t.feasible) out += fmt::format("  {}: {}: {}\n", t.id, code(t.rejection), printable(t.reason));
     return out;
 }
 
@@ -205,9 +212,9 @@ void ReplayFileSink::frame(const ReplayFrame& frame) {
     writer_->write(frame);
 }
 
-void ReplayFileSink::finish() {
+void ReplayFileSink::finish(const io::Digest& runId) {
     if (!writer_) throw std::logic_error("replay: finished before the header");
-    writer_->finish();
+    writer_->finish(runId);
 }
 
 }  // namespace rubicon::scenes

@@ -135,6 +135,7 @@ public:
                     completion = true;
                 }
             if (!std::isfinite(next)) break;
+            if (options_.checkpoint && (++actions_ & 255u) == 0) options_.checkpoint();
             now = std::max(now, next);
             flushFrames(now);
             if (robotEvent) advanceRobot(which);
@@ -547,6 +548,7 @@ private:
     std::vector<CrewWork> crewWork_;
     std::vector<ReplayFrame> unsent_;  // replay frames not yet in time order for certain
     std::size_t finished_ = 0;
+    std::uint64_t actions_ = 0;
     bool schedulingChanged_ = true;  // a task ended or was rejected since tasks were last started
 };
 

@@ -38,7 +38,7 @@ public:
         if (auto n = root.optional("wait_limit")) {
             if (auto t = text::readQuantity(file_, *n, units::time, defaults_, "'wait_limit'", d_)) {
                 if (*t < 0.0) d_.error(file_.locate(*n), "'wait_limit' must not be negative");
-                else plan.waitLimit = *t;
+                else if (durationBounded(*t, *n, "'wait_limit'")) plan.waitLimit = *t;
             }
         }
         if (auto n = root.required("site")) readSite(*n, plan);
@@ -55,6 +55,28 @@ public:
 
 private:
     SourceLocation at(const YAML::Node& n) const { return file_.locate(n); }
+
+    bool durationBounded(double seconds, const YAML::Node& n, std::string_view what) {
+        if (seconds <= kMaxDuration) return true;
+        d_.error(at(n), fmt::format("{} is {:g} s; rubicon takes durations of at most 365 days ({:g} s)", what, seconds, kMaxDuration));
+        return false;
+    }
+
+    // An hourly cost: not negative, and small enough that every total stays a number.
+    std::optional<double> hourlyCost(const YAML::Node& n) {
+        std::optional<double> cost = text::readQuantity(file_, n, units::dimensionless, defaults_, "an hourly cost", d_);
+        if (!cost) return std::nullopt;
+        if (*cost < 0.0) {
+            d_.error(at(n), "an hourly cost must not be negative");
+            return std::nullopt;
+        }
+        if (*cost > kMaxHourlyCost) {
+            d_.error(at(n), fmt::format("an hourly cost is {:g}; rubicon takes hourly costs of at most {:g} (a robot, or a person of a crew)",
+                                        *cost, kMaxHourlyCost));
+            return std::nullopt;
+        }
+        return *cost + 0.0;  // never -0
+    }
 
     std::optional<std::string> id(const YAML::Node& key, std::string_view what) {
         const std::string name = key.Scalar();
@@ -153,6 +175,14 @@ private:
             }
             if (auto n = f.optional("colour")) c.colour = readColour(*n);
             f.finish();
+            if (ok && (piecesInPlan_ += c.pieces.size()) > kMaxPlanPieces) {
+                if (!reportedTooManyPieces_)
+                    d_.error(c.where, fmt::format("with component '{}' the plan has more than {} convex pieces in all; rubicon takes at "
+                                                  "most that many",
+                                                  c.id, kMaxPlanPieces));
+                reportedTooManyPieces_ = true;
+                ok = false;
+            }
             if (ok) {
                 componentIndex_[c.id] = plan.components.size();
                 plan.components.push_back(std::move(c));
@@ -199,6 +229,11 @@ private:
         }
         if (!boxes->IsSequence() || boxes->size() == 0) {
             d_.error(at(*boxes), "'boxes' is a list of {box: [sx, sy, sz], pose: '...'}");
+            return false;
+        }
+        if (boxes->size() > engine::kMaxPiecesPerBody) {
+            d_.error(at(*boxes), fmt::format("component '{}' has {} boxes; rubicon takes at most {} pieces for one body", c.id,
+                                             boxes->size(), engine::kMaxPiecesPerBody));
             return false;
         }
         bool ok = true;
@@ -256,10 +291,9 @@ private:
             ok = false;
         }
         if (auto n = f.optional("hourly_cost")) {
-            std::optional<double> cost = text::readQuantity(file_, *n, units::dimensionless, defaults_, "an hourly cost", d_);
-            if (cost && *cost < 0.0) d_.error(at(*n), "an hourly cost must not be negative");
+            std::optional<double> cost = hourlyCost(*n);
             if (cost) crew.hourlyCostPerPerson = *cost;
-            ok = ok && cost && *cost >= 0.0;
+            ok = ok && cost;
         }
         f.finish();
         if (ok) {
@@ -312,10 +346,9 @@ private:
             if (!f.optional("home")) d_.error(at(*n), "'go_home' needs a 'home' to go to");
         }
         if (auto n = f.optional("hourly_cost")) {
-            std::optional<double> cost = text::readQuantity(file_, *n, units::dimensionless, defaults_, "an hourly cost", d_);
-            if (cost && *cost < 0.0) d_.error(at(*n), "an hourly cost must not be negative");
+            std::optional<double> cost = hourlyCost(*n);
             if (cost) robot.hourlyCost = *cost;
-            ok = ok && cost && *cost >= 0.0;
+            ok = ok && cost;
         }
         f.finish();
         if (ok && robot.model && !robot.model->load()) {
@@ -400,7 +433,7 @@ private:
                 if (auto n = f.optional(field)) {
                     std::optional<double> t = text::readQuantity(file_, *n, units::time, defaults_, fmt::format("'{}'", field), d_);
                     if (t && *t < 0.0) d_.error(at(*n), fmt::format("'{}' must not be negative", field));
-                    ok = ok && t && *t >= 0.0;
+                    ok = ok && t && *t >= 0.0 && durationBounded(*t, *n, fmt::format("'{}'", field));
                     if (t) out = *t;
                 }
             };
@@ -635,6 +668,8 @@ private:
     units::DefaultUnits defaults_;
     std::map<std::string, std::size_t> componentIndex_, robotIndex_, crewIndex_, taskIndex_;
     std::vector<std::string> brokenComponents_, brokenAgents_, brokenTasks_;
+    std::size_t piecesInPlan_ = 0;
+    bool reportedTooManyPieces_ = false;
     std::map<std::string, std::shared_ptr<const engine::RobotModel>> robots_;
     std::map<std::string, std::shared_ptr<const behaviours::Program>> programs_;
 };

@@ -15,4 +15,4 @@ target_link_libraries(encode_bench PRIVATE rubicon::render benchmark::benchmark 
 # The renderer's frames a second on the 40-unit building at 1280x720, without encoding.
 add_executable(render_bench render_bench.cpp)
 target_compile_definitions(render_bench PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
-target_link_libraries(render_bench PRIVATE rubicon::render rubicon::scenes fmt::fmt benchmark::benchmark rubicon_warnings)
+target_link_libraries(render_bench PRIVATE rubicon::render rubicon::scenes rubicon_test_support fmt::fmt benchmark::benchmark rubicon_warnings)

@@ -20,6 +20,7 @@
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/task_plan.hpp"
+#include "run_folders.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -28,13 +29,7 @@ using namespace rubicon;
 const fs::path& buildingRun() {
     static const fs::path folder = [] {
         const auto plan = scenes::loadTaskPlan(fs::path(RUBICON_SOURCE_ROOT) / "scenes/demo-building/building.plan.yaml");
-        const auto result = scenes::simulate(plan);
-        const fs::path dir = fs::temp_directory_path() / ("rubicon-render-bench-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
-        std::ofstream(dir / "report.json", std::ios::binary) << scenes::reportJson(plan, result);
-        std::ofstream replay(dir / "replay.rbr", std::ios::binary);
-        scenes::writeReplay(replay, plan, result);
-        return dir;
+        return test::writeRunFolder(plan, fs::temp_directory_path() / ("rubicon-render-bench-" + std::to_string(::getpid())));
     }();
     return folder;
 }
@@ -44,7 +39,7 @@ void BM_RenderBuilding(benchmark::State& state) {
     const bool robots = state.range(1) != 0;
     const auto backend = static_cast<render::GlBackend>(state.range(2));
     const render::ReportedRun report = render::readReport(buildingRun() / "report.json");
-    render::ReplayPlayer player(buildingRun() / "replay.rbr");
+    render::ReplayPlayer player(scenes::RunFolder::open(buildingRun()));
     player.advanceTo(share * report.makespan);
     const auto context = render::GlContext::create(backend, 1280, 720);
     render::Renderer renderer(*context, player.header());

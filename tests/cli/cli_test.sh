@@ -44,7 +44,7 @@ grep -q "tower-crane.bad.motion:2:19: error: expected ',' after the parameter, f
 # steps: the engine demo writes its two files and exits 0.
 "$rubicon" steps "$root/scenes/engine-demo/steps.yaml" -o "$work/demo" >"$work/out" 2>&1 || fail "steps demo: $(cat "$work/out")"
 [ -s "$work/demo/steps.csv" ] && [ -s "$work/demo/summary.txt" ] || fail "steps demo outputs missing"
-[ -z "$(ls -A "$work/demo" | grep -v -e steps.csv -e summary.txt)" ] || fail "steps demo left other files: $(ls -A "$work/demo")"
+[ -z "$(ls -A "$work/demo" | grep -v -e steps.csv -e summary.txt -e rubicon-manifest.json)" ] || fail "steps demo left other files: $(ls -A "$work/demo")"
 grep -q "^refused: 3$" "$work/demo/summary.txt" || fail "steps summary: $(cat "$work/demo/summary.txt")"
 "$rubicon" steps "$root/scenes/engine-demo/steps.yaml" -o "$work/demo2" -q >/dev/null 2>&1
 cmp -s "$work/demo/steps.csv" "$work/demo2/steps.csv" || fail "two runs of the same script differ"
@@ -60,7 +60,7 @@ grep -q "bad.steps.yaml:2:17: error: unknown robot 'nobody'; none are declared" 
 # simulate: the paper's panel writes its four files, all tasks feasible (exit 0).
 "$rubicon" simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/panel" >"$work/out" 2>&1 || fail "simulate panel: $(cat "$work/out")"
 for f in report.json timeline.csv summary.txt replay.rbr; do [ -s "$work/panel/$f" ] || fail "simulate did not write $f"; done
-[ -z "$(ls -A "$work/panel" | grep -v -e report.json -e timeline.csv -e summary.txt -e replay.rbr)" ] ||
+[ -z "$(ls -A "$work/panel" | grep -v -e report.json -e timeline.csv -e summary.txt -e replay.rbr -e rubicon-manifest.json)" ] ||
   fail "simulate left other files: $(ls -A "$work/panel")"
 grep -q "^makespan: " "$work/out" || fail "simulate prints no summary: $(cat "$work/out")"
 grep -q "^rejected: 0 of 2 tasks" "$work/out" || fail "simulate summary: $(cat "$work/out")"
@@ -141,14 +141,16 @@ grep -q "needs the replay" "$work/out" || fail "--viewer --no-replay message: $(
 mkdir -p "$work/not-a-run"
 "$rubicon" view "$work/not-a-run" >"$work/out" 2>&1
 [ $? -eq 2 ] || fail "view of a folder without a run should exit 2"
-grep -q "not-a-run/report.json:.*error: cannot read this file; a run folder holds the report.json and replay.rbr" "$work/out" ||
+grep -q "not-a-run: error: not a complete rubicon run: it has no rubicon-manifest.json" "$work/out" ||
   fail "view of a folder without a run: $(cat "$work/out")"
 [ -z "$(ls -A "$work/not-a-run")" ] || fail "a failed view left files: $(ls -A "$work/not-a-run")"
-cp "$work/panel/report.json" "$work/not-a-run/"
-"$rubicon" view "$work/not-a-run" >"$work/out" 2>&1
+# A run simulated with --no-replay has no replay to view.
+"$rubicon" simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/no-replay" --no-replay -q >/dev/null 2>&1 || fail "--no-replay"
+"$rubicon" view "$work/no-replay" >"$work/out" 2>&1
 [ $? -eq 2 ] || fail "view of a run without its replay should exit 2"
-grep -q "replay.rbr.*not with --no-replay" "$work/out" || fail "view without a replay: $(cat "$work/out")"
-[ "$(ls -A "$work/not-a-run")" = report.json ] || fail "a failed view left files: $(ls -A "$work/not-a-run")"
+grep -q "replay.rbr: error: this run was simulated with --no-replay" "$work/out" || fail "view without a replay: $(cat "$work/out")"
+[ -z "$(ls -A "$work/no-replay" | grep -v -e report.json -e timeline.csv -e summary.txt -e rubicon-manifest.json)" ] ||
+  fail "a failed view left files: $(ls -A "$work/no-replay")"
 "$rubicon" view "$work/does-not-exist" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "view of a missing folder should exit 2"
 
@@ -158,13 +160,14 @@ grep -q "^wrote $work/panel/report.html" "$work/out" || fail "report does not sa
 grep -q 'id="task-T-panel"' "$work/panel/report.html" || fail "the report has no row for T-panel"
 "$rubicon" report "$work/rejected" -o "$work/rejected.html" -q >/dev/null 2>&1 || fail "report -o"
 grep -q "it comes after &#39;T-east&#39;, which was rejected" "$work/rejected.html" || fail "the report does not give the rejection's reason"
-"$rubicon" report "$work/not-a-run" -o "$work/not-a-run/x.html" >/dev/null 2>&1 || fail "report needs no replay"
-rm -f "$work/not-a-run/x.html"
-echo '{"format": "rubicon report 1", "mode": "check"}' >"$work/not-a-run/report.json"
-"$rubicon" report "$work/not-a-run" >"$work/out" 2>&1
-[ $? -eq 2 ] || fail "report of a check report should exit 2"
-grep -q "is from \`rubicon check\`" "$work/out" || fail "report of a check report: $(cat "$work/out")"
-[ ! -e "$work/not-a-run/report.html" ] || fail "a failed report wrote its file"
+"$rubicon" report "$work/no-replay" -o "$work/no-replay/x.html" >/dev/null 2>&1 || fail "report needs no replay"
+# A report.json from another run, or changed since: refused, naming it.
+cp "$work/rejected/report.json" "$work/no-replay/report.json"
+"$rubicon" report "$work/no-replay" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "report of a folder mixing two runs should exit 2"
+grep -q "no-replay/report.json: error: this is not the report.json of run [0-9a-f]*: its bytes differ" "$work/out" ||
+  fail "report of a mixed folder: $(cat "$work/out")"
+[ ! -e "$work/no-replay/report.html" ] || fail "a failed report wrote its file"
 
 if [ "$failures" -gt 0 ]; then
   echo "$failures command-line checks failed"

@@ -48,7 +48,7 @@ mkdir "$work/checked"
 : >"$work/checked/replay.rbr"
 "$rubicon" render "$work/checked" --overview >"$work/out" 2>&1
 [ $? -eq 2 ] || fail "a check report should exit 2"
-grep -q "rubicon check" "$work/out" || fail "check report message: $(cat "$work/out")"
+grep -q "checked: error: not a complete rubicon run" "$work/out" || fail "check report message: $(cat "$work/out")"
 [ ! -e "$work/checked/stills" ] || fail "a failed render made its stills folder"
 
 # simulate --video renders after simulating.
@@ -69,7 +69,7 @@ grep -q "^wrote $work/panel.glb: .* nodes" "$work/out" || fail "export says: $(c
 mkdir "$work/empty"
 "$rubicon" export "$work/empty" --gltf "$work/empty.glb" >"$work/out" 2>&1
 [ $? -eq 2 ] || fail "export of an empty folder should exit 2"
-grep -q "replay" "$work/out" || fail "export of an empty folder says: $(cat "$work/out")"
+grep -q "empty: error: not a complete rubicon run: it has no rubicon-manifest.json" "$work/out" || fail "export of an empty folder says: $(cat "$work/out")"
 [ ! -e "$work/empty.glb" ] || fail "a failed export wrote its file"
 
 # OSMesa (with Mesa's llvmpipe and LLVM) and FFmpeg are opened by the commands that draw, when

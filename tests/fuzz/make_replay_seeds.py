@@ -20,12 +20,13 @@ while data[at] == 1:
     size = 21 + 32 * poses + 28 * ropes + 9 * events
     frames.append((data[at:at + size], events))
     at += size
-assert data[at:] == b"\0", "a replay ends with its end record"
+assert data[at] == 0 and len(data) == at + 17, "a replay ends with its end record (its type and the run id)"
+end = data[at:]
 
 
 def write(name, chosen):
     with open(f"{out}/{name}", "wb") as f:
-        f.write(data[:header_end] + b"".join(chosen) + b"\0")
+        f.write(data[:header_end] + b"".join(chosen) + end)
 
 
 write("panel-start.rbr", [f for f, _ in frames[:8]])

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "run_folders.hpp"
 #include "rubicon_process.hpp"
 #include "test_support.hpp"
 
@@ -206,10 +207,9 @@ TEST_P(Catalogue, IsRefusedWithItsLocationAndWritesNothing) {
         expectRefused(test::runRubicon({"simulate", plan.string(), "-o", (existing / "run").string()}), c);
         expectNothingWritten("simulate into the folder of a good run");
     } else {
-        // A run folder with this replay in it (none for a missing one).
+        // A run folder with this replay in it, as if the run had written it (none for a missing one).
         const fs::path run = existing / "run";
-        if (fs::exists(input)) fs::copy_file(input, run / "replay.rbr", fs::copy_options::overwrite_existing);
-        else fs::remove(run / "replay.rbr");
+        test::standInReplay(run, input);
         const auto withReplay = test::snapshot(existing);
         expectRefused(test::runRubicon({"export", run.string(), "--gltf", (run / "run.glb").string()}), c);
         EXPECT_EQ(test::differences(withReplay, test::snapshot(existing)), "") << "export into the run folder";
@@ -273,7 +273,7 @@ TEST(BadInputCatalogue, TheGoodFileOfEachFormatIsAccepted) {
     }
     const fs::path run = test::temporaryFolder() / "run";
     fs::copy(goodRun() / "run", run, fs::copy_options::recursive);
-    fs::copy_file(catalogue() / "replay/good.rbr", run / "replay.rbr", fs::copy_options::overwrite_existing);
+    test::standInReplay(run, catalogue() / "replay/good.rbr");
     const auto r = test::runRubicon({"export", run.string(), "--gltf", (run / "good.glb").string()});
     EXPECT_EQ(r.status, 0) << r.err;
 }

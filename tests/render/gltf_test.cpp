@@ -80,7 +80,7 @@ TEST(Gltf, TheRunExportsAndLoadsBackWithItsAnimation) {
     // At the replay's frame halfway through the transport, where the replay has it, within the
     // keyframe tolerance (between frames the replay holds a pose and glTF interpolates).
     const double halfway = 0.5 * (task.phases[1].start + task.phases[1].end);
-    render::ReplayPlayer player(test::paperPanelRun() / "replay.rbr");
+    render::ReplayPlayer player(scenes::RunFolder::open(test::paperPanelRun()));
     player.advanceTo(halfway);
     std::uint32_t body = 0;
     for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b)

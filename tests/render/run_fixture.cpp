@@ -7,6 +7,7 @@
 
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/simulation.hpp"
+#include "run_folders.hpp"
 #include "test_support.hpp"
 
 namespace rubicon::test {
@@ -14,13 +15,7 @@ namespace rubicon::test {
 const std::filesystem::path& paperPanelRun() {
     static const std::filesystem::path folder = [] {
         const auto plan = scenes::loadTaskPlan(sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
-        const auto result = scenes::simulate(plan);
-        const auto dir = std::filesystem::temp_directory_path() / fmt::format("rubicon-render-run-{}", ::getpid());
-        std::filesystem::create_directories(dir);
-        std::ofstream(dir / "report.json", std::ios::binary) << scenes::reportJson(plan, result);
-        std::ofstream replay(dir / "replay.rbr", std::ios::binary);
-        scenes::writeReplay(replay, plan, result);
-        return dir;
+        return writeRunFolder(plan, std::filesystem::temp_directory_path() / fmt::format("rubicon-render-run-{}", ::getpid()));
     }();
     return folder;
 }

@@ -84,7 +84,7 @@ TEST(Sequence, AReportThatIsNotASimulationIsRefused) {
 
 TEST(Sequence, ThePlayerKnowsWhatRunsAndWhatIsCarried) {
     const auto run = render::readReport(paperPanelRun() / "report.json");
-    render::ReplayPlayer player(paperPanelRun() / "replay.rbr");
+    render::ReplayPlayer player(scenes::RunFolder::open(paperPanelRun()));
     std::uint32_t panel = 0;
     for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b)
         if (player.header().bodies[b].name == "W-panel") panel = b;
@@ -118,7 +118,6 @@ TEST(Sequence, TheVideoHasAFrameForEachStepOfTimeAndCanBeCut) {
     EXPECT_EQ(info.height, 180);
     EXPECT_EQ(info.frames, result.frames);
     EXPECT_NEAR(info.duration, static_cast<double>(result.frames) / 10.0, 0.11);
-    EXPECT_FALSE(std::filesystem::exists(dir / ".panel.mp4.partial"));
 
     job.video = dir / "cut.mp4";
     job.fromTask = "T-panel";
@@ -133,17 +132,24 @@ TEST(Sequence, TheVideoHasAFrameForEachStepOfTimeAndCanBeCut) {
     EXPECT_THROW(render::renderVideo(job), InputError);
 }
 
+// Renders the stills of a job into `folder`; their paths, in order.
+std::vector<std::filesystem::path> stillsInto(render::StillsJob job, const std::filesystem::path& folder) {
+    std::filesystem::create_directories(folder);
+    job.place = [&](const std::string& name) { return folder / name; };
+    std::vector<std::filesystem::path> paths;
+    for (const std::string& name : render::renderStills(job)) paths.push_back(folder / name);
+    return paths;
+}
+
 TEST(Sequence, FastPlayHasNoRobotPixels) {
     const auto dir = test::temporaryFolder();
     render::StillsJob job;
     job.run = paperPanelRun();
     job.picture = small();
     job.picture.overlay = false;
-    job.folder = dir / "normal";
-    const auto normal = render::renderStills(job);
-    job.folder = dir / "fast";
+    const auto normal = stillsInto(job, dir / "normal");
     job.picture.fast = true;
-    const auto fast = render::renderStills(job);
+    const auto fast = stillsInto(job, dir / "fast");
     ASSERT_EQ(normal.size(), 1u);
     ASSERT_EQ(fast.size(), 1u);
     EXPECT_GT(yellowPixels(readPng(normal[0])), 20u);  // the crane's mast and jib
@@ -154,10 +160,9 @@ TEST(Sequence, StillsOfEachPhaseOfTheTaskAndTheFinishedBuilding) {
     const auto dir = test::temporaryFolder();
     render::StillsJob job;
     job.run = paperPanelRun();
-    job.folder = dir;
     job.task = "T-panel";
     job.picture = small();
-    const auto files = render::renderStills(job);
+    const auto files = stillsInto(job, dir);
     std::vector<std::string> names;
     for (const auto& f : files) names.push_back(f.filename().string());
     const std::vector<std::string> expected{"T-panel-0-start.png",   "T-panel-1-to_pickup.png", "T-panel-2-transport.png",
@@ -175,13 +180,12 @@ TEST(Sequence, ThePanelIsDrawnWhereTheReplayPutsIt) {
     const auto dir = test::temporaryFolder();
     render::StillsJob job;
     job.run = paperPanelRun();
-    job.folder = dir;
     job.picture = small();
     job.picture.overlay = false;
     job.picture.grid = false;
-    const render::Image image = readPng(render::renderStills(job).at(0));
+    const render::Image image = readPng(stillsInto(job, dir).at(0));
 
-    render::ReplayPlayer player(paperPanelRun() / "replay.rbr");
+    render::ReplayPlayer player(scenes::RunFolder::open(paperPanelRun()));
     player.advanceTo(1e9);
     // The camera: the overview of the components as the run ends, from the diagonal side away
     // from the robots, as renderStills frames the finished building.

@@ -187,8 +187,8 @@ void putF64(std::string& bytes, std::size_t at, double v) {
 // A replay with the given header text and no frames, made by hand as another writer would.
 std::string replayWithHeader(const std::string& json) {
     std::string bytes("RUBICON-REPLAY\0\0", 16);
-    bytes += std::string(8, '\0') + json + '\0';
-    putU32(bytes, 16, 1);
+    bytes += std::string(8, '\0') + json + std::string(17, '\0');
+    putU32(bytes, 16, 2);
     putU32(bytes, 20, static_cast<std::uint32_t>(json.size()));
     return bytes;
 }
@@ -245,7 +245,7 @@ TEST(ReplayFile, HasTheDocumentedLayout) {
     const std::vector<ReplayFrame> frames = sampleFrames();
     const std::string bytes = writeReplay(sampleHeader(), frames);
     EXPECT_EQ(bytes.substr(0, 16), std::string("RUBICON-REPLAY\0\0", 16));
-    EXPECT_EQ(u32At(bytes, 16), 1u);
+    EXPECT_EQ(u32At(bytes, 16), 2u);
     const std::string json = bytes.substr(24, u32At(bytes, 20));
     EXPECT_EQ(json.front(), '{');
     EXPECT_EQ(json.back(), '}');
@@ -254,7 +254,7 @@ TEST(ReplayFile, HasTheDocumentedLayout) {
     EXPECT_NE(json.find(R"("meta":{"tasks":[{"component":"W-1-01-A","id":"T1"}]},"plan":"two-storey demo"})"),
               std::string::npos)
         << json;
-    std::size_t expectedSize = 24 + json.size() + 1;
+    std::size_t expectedSize = 24 + json.size() + 17;  // the end record: its type and the run id
     for (const ReplayFrame& frame : frames) expectedSize += frameSize(frame);
     EXPECT_EQ(bytes.size(), expectedSize);
     const std::size_t first = firstRecord(bytes);
@@ -262,7 +262,44 @@ TEST(ReplayFile, HasTheDocumentedLayout) {
     EXPECT_EQ(u32At(bytes, first + 9), 3u);  // poses in the first frame
     EXPECT_EQ(u32At(bytes, first + 13), jib);  // its first pose's body
     EXPECT_EQ(bytes[first + frameSize(frames[0])], 1);
-    EXPECT_EQ(bytes.back(), 0);
+    EXPECT_EQ(bytes[bytes.size() - 17], 0);
+}
+
+TEST(ReplayFile, TheEndRecordNamesTheRun) {
+    io::Digest run;
+    for (std::size_t i = 0; i < run.bytes.size(); ++i) run.bytes[i] = static_cast<std::uint8_t>(0xA0 + i);
+    std::ostringstream out(std::ios::binary);
+    ReplayWriter writer(out, sampleHeader());
+    for (const ReplayFrame& frame : sampleFrames()) writer.write(frame);
+    writer.finish(run);
+    const std::string bytes = out.str();
+    EXPECT_EQ(bytes.substr(bytes.size() - 16), std::string(reinterpret_cast<const char*>(run.bytes.data()), 16));
+    {
+        std::istringstream in(bytes, std::ios::binary);
+        ReplayReader reader(in, "run.replay");
+        reader.expectRun(run);
+        while (reader.next()) {
+        }
+        ASSERT_TRUE(reader.runId().has_value());
+        EXPECT_EQ(*reader.runId(), run);
+    }
+    // Read as another run's replay, it is refused at its end record.
+    io::Digest other = run;
+    other.bytes[0] ^= 1;
+    std::istringstream in(bytes, std::ios::binary);
+    ReplayReader reader(in, "run.replay");
+    reader.expectRun(other);
+    try {
+        while (reader.next()) {
+        }
+        FAIL() << "another run's replay was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), fmt::format("run.replay: byte {}: this replay is of run {}, not of run {} (the run folder's)",
+                                                     bytes.size() - 16, run.hex(), other.hex()));
+    }
+    // An end record cut short is truncated.
+    EXPECT_EQ(refusal(bytes.substr(0, bytes.size() - 3)),
+              fmt::format("bad.replay: byte {}: truncated end record (the file ends at byte {})", bytes.size() - 17, bytes.size() - 3));
 }
 
 TEST(ReplayFile, NamesKindsAsTheFormatDoes) {
@@ -399,8 +436,8 @@ TEST(ReplayReader, RefusesTheWrongMagic) {
 
 TEST(ReplayReader, RefusesAnUnknownVersion) {
     std::string bytes = writeReplay(sampleHeader(), sampleFrames());
-    putU32(bytes, 16, 2);
-    EXPECT_EQ(refusal(bytes), "bad.replay: byte 16: unknown replay format version 2 (this rubicon reads version 1)");
+    putU32(bytes, 16, 1);
+    EXPECT_EQ(refusal(bytes), "bad.replay: byte 16: unknown replay format version 1 (this rubicon reads version 2)");
 }
 
 TEST(ReplayReader, RefusesAnOverlongHeaderWithoutReadingIt) {
@@ -478,8 +515,8 @@ TEST(ReplayReader, RefusesTimeGoingBack) {
 TEST(ReplayReader, RefusesUnknownRecordsAndDataAfterTheEnd) {
     std::string bytes = writeReplay(sampleHeader(), {});
     EXPECT_EQ(refusal(bytes + "x"), fmt::format("bad.replay: byte {}: data after the end record", bytes.size()));
-    bytes.back() = 2;
-    EXPECT_NE(refusal(bytes).find(fmt::format("byte {}: unknown record type 2", bytes.size() - 1)), std::string::npos);
+    bytes[bytes.size() - 17] = 2;
+    EXPECT_NE(refusal(bytes).find(fmt::format("byte {}: unknown record type 2", bytes.size() - 17)), std::string::npos);
 }
 
 TEST(ReplayReader, MessagesAreLocatedDiagnostics) {
@@ -493,7 +530,7 @@ TEST(ReplayReader, MessagesAreLocatedDiagnostics) {
         ASSERT_EQ(e.diagnostics().errorCount(), 1u);
         EXPECT_EQ(e.diagnostics().all()[0].where.path(), "site/plan.replay");
         EXPECT_EQ(e.diagnostics().formatAll(),
-                  "site/plan.replay: error: byte 16: unknown replay format version 7 (this rubicon reads version 1)\n");
+                  "site/plan.replay: error: byte 16: unknown replay format version 7 (this rubicon reads version 2)\n");
     }
 }
 

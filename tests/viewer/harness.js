@@ -94,7 +94,7 @@ function near(actual, expected, tolerance, what) {
 // A replay file's header and frames (the Python sketch of docs/replay-format.md, in JavaScript).
 function readReplay(file) {
   const b = fs.readFileSync(file);
-  assert(b.toString('latin1', 0, 14) === 'RUBICON-REPLAY' && b.readUInt32LE(16) === 1, `${file} is not a rubicon replay`);
+  assert(b.toString('latin1', 0, 14) === 'RUBICON-REPLAY' && b.readUInt32LE(16) === 2, `${file} is not a rubicon replay of version 2`);
   const length = b.readUInt32LE(20);
   const header = JSON.parse(b.toString('utf8', 24, 24 + length));
   const frames = [];
@@ -116,8 +116,9 @@ function readReplay(file) {
     at += 4 + 9 * n;
     frames.push({ time, poses, events });
   }
-  assert(b[at] === 0 && at + 1 === b.length, `${file}: no end record`);
-  return { header, frames };
+  // The end record: its type, then the run id (16 bytes).
+  assert(b[at] === 0 && at + 17 === b.length, `${file}: no end record`);
+  return { header, frames, runId: b.toString('hex', at + 1, at + 17) };
 }
 
 // Every pose a body was given, in time order.

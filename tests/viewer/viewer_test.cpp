@@ -15,6 +15,8 @@
 #include "rubicon/scenes/replay.hpp"
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/simulation.hpp"
+#include "rubicon/scenes/run_folder.hpp"
+#include "run_folders.hpp"
 #include "run_fixture.hpp"
 #include "test_support.hpp"
 
@@ -32,15 +34,16 @@ std::string readFile(const fs::path& path) {
 }
 
 // A plan simulated into a folder of the test's own.
-fs::path simulated(const std::string& plan, const std::string& name) {
-    const auto tp = scenes::loadTaskPlan(test::sourceRoot() / plan);
-    const auto result = scenes::simulate(tp);
-    const fs::path dir = test::temporaryFolder() / name;
-    fs::create_directories(dir);
-    std::ofstream(dir / "report.json", std::ios::binary) << scenes::reportJson(tp, result);
-    std::ofstream replay(dir / "replay.rbr", std::ios::binary);
-    scenes::writeReplay(replay, tp, result);
-    return dir;
+fs::path simulated(const std::string& plan, const std::string& name, bool replay = true) {
+    return test::writeRunFolder(scenes::loadTaskPlan(test::sourceRoot() / plan), test::temporaryFolder() / name, replay);
+}
+
+// The viewer's files written into `folder` (rubicon view stages them: here they go straight in).
+render::ViewerSummary writeViewer(const fs::path& run, const fs::path& folder) {
+    fs::create_directories(folder);
+    render::ViewerSummary summary;
+    for (const render::ViewerFile& file : render::viewerFiles(run, {}, &summary)) std::ofstream(folder / file.name, std::ios::binary) << file.contents;
+    return summary;
 }
 
 json parseData(const std::string& text) {
@@ -173,8 +176,8 @@ TEST(ViewerData, ThePanelAppearsAtItsDeliveryAndIsPlacedByItsTask) {
 TEST(ViewerData, TheSameRunGivesTheSameBytes) {
     EXPECT_EQ(render::viewerData(test::paperPanelRun()), render::viewerData(test::paperPanelRun()));
     const fs::path a = test::temporaryFolder() / "a", b = test::temporaryFolder() / "b";
-    render::writeViewer(test::paperPanelRun(), a);
-    render::writeViewer(test::paperPanelRun(), b);
+    writeViewer(test::paperPanelRun(), a);
+    writeViewer(test::paperPanelRun(), b);
     for (const char* file : {"index.html", "viewer.js", "viewer.css", "data.js"}) {
         ASSERT_TRUE(fs::exists(a / file)) << file;
         EXPECT_EQ(readFile(a / file), readFile(b / file)) << file;
@@ -184,8 +187,7 @@ TEST(ViewerData, TheSameRunGivesTheSameBytes) {
 
 TEST(Viewer, TheFolderHoldsAPageThatNeedsNothingFromOutside) {
     const fs::path folder = test::temporaryFolder() / "viewer";
-    const render::ViewerSummary s = render::writeViewer(test::paperPanelRun(), folder);
-    EXPECT_EQ(s.index, folder / "index.html");
+    writeViewer(test::paperPanelRun(), folder);
     const std::string index = readFile(folder / "index.html");
     EXPECT_NE(index.find("<script src=\"data.js\"></script>"), std::string::npos);
     EXPECT_NE(index.find("<script src=\"viewer.js\"></script>"), std::string::npos);
@@ -203,58 +205,67 @@ TEST(Viewer, TheFolderHoldsAPageThatNeedsNothingFromOutside) {
     const std::string script = readFile(folder / "viewer.js");
     EXPECT_GT(script.size(), 300000u);
     EXPECT_NE(script.find("Three.js Authors"), std::string::npos);
-    // A second run replaces the first, leaving nothing staged beside it.
-    std::ofstream(folder / "stale.txt") << "old";
-    render::writeViewer(test::paperPanelRun(), folder);
-    EXPECT_FALSE(fs::exists(folder / "stale.txt"));
-    for (const auto& entry : fs::directory_iterator(folder.parent_path()))
-        EXPECT_EQ(entry.path().filename().string().find(".viewer"), std::string::npos) << entry.path();
+    // It names its run.
+    const std::string run = scenes::reportedRunId(readFile(test::paperPanelRun() / "report.json"));
+    EXPECT_EQ(run.size(), 32u);
+    EXPECT_NE(index.find("<meta name=\"rubicon-run\" content=\"" + run + "\">"), std::string::npos);
+    EXPECT_EQ(parseData(readFile(folder / "data.js")).at("run_id"), run);
 }
 
 TEST(Viewer, ABadRunFolderIsLocatedAndWritesNothing) {
     const fs::path empty = test::temporaryFolder() / "empty";
     fs::create_directories(empty);
     try {
-        render::writeViewer(empty, empty / "viewer");
+        render::viewerFiles(empty);
         FAIL() << "an empty folder made a viewer";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.diagnostics().formatAll()).find("report.json"), std::string::npos) << e.diagnostics().formatAll();
+        EXPECT_NE(std::string(e.diagnostics().formatAll()).find("rubicon-manifest.json"), std::string::npos) << e.diagnostics().formatAll();
     }
-    EXPECT_FALSE(fs::exists(empty / "viewer"));
     EXPECT_TRUE(fs::is_empty(empty));
 
-    // A report but no replay (simulate --no-replay).
-    const fs::path noReplay = test::temporaryFolder() / "no-replay";
-    fs::create_directories(noReplay);
-    fs::copy_file(test::paperPanelRun() / "report.json", noReplay / "report.json");
+    // A run without a replay (simulate --no-replay).
+    const fs::path noReplay = simulated("scenes/paper-panel/panel.plan.yaml", "no-replay", false);
     try {
-        render::writeViewer(noReplay, noReplay / "viewer");
+        render::viewerFiles(noReplay);
         FAIL() << "a run without its replay made a viewer";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.diagnostics().formatAll()).find("replay.rbr"), std::string::npos) << e.diagnostics().formatAll();
+        EXPECT_NE(std::string(e.diagnostics().formatAll()).find("--no-replay"), std::string::npos) << e.diagnostics().formatAll();
     }
-    EXPECT_FALSE(fs::exists(noReplay / "viewer"));
     // ... which the report does not need.
     EXPECT_NO_THROW(render::reportHtml(noReplay));
 
-    // Not a report; and a report of `rubicon check`.
-    const fs::path bad = test::temporaryFolder() / "bad";
-    fs::create_directories(bad);
-    std::ofstream(bad / "report.json") << "{\"format\": \"something else\"}";
+    // Not a report; a report of `rubicon check`; a report cut short: each with the run's id, and
+    // the manifest brought up to date, so that it is the report itself that is read.
+    const fs::path bad = simulated("scenes/paper-panel/panel.plan.yaml", "bad", false);
+    const std::string id = scenes::reportedRunId(readFile(bad / "report.json"));
+    auto reportIs = [&](const std::string& text) {
+        std::ofstream(bad / "report.json", std::ios::trunc) << text;
+        test::resealRunFolder(bad);
+    };
+    reportIs("{\"format\": \"something else\", \"run_id\": \"" + id + "\"}");
     EXPECT_THROW(render::reportHtml(bad), InputError);
-    std::ofstream(bad / "report.json", std::ios::trunc) << "{\"format\": \"rubicon report 1\", \"mode\": \"check\"}";
+    reportIs("{\"format\": \"rubicon report 1\", \"run_id\": \"" + id + "\", \"mode\": \"check\"}");
     try {
         render::reportHtml(bad);
         FAIL();
     } catch (const InputError& e) {
         EXPECT_NE(e.diagnostics().formatAll().find("rubicon check"), std::string::npos) << e.diagnostics().formatAll();
     }
-    std::ofstream(bad / "report.json", std::ios::trunc) << "{\"format\": \"rubicon report 1\",\n \"mode\": ";
+    reportIs("{\"format\": \"rubicon report 1\", \"run_id\": \"" + id + "\",\n \"mode\": ");
     try {
         render::reportHtml(bad);
         FAIL();
     } catch (const InputError& e) {
         EXPECT_NE(e.diagnostics().formatAll().find("report.json:2:"), std::string::npos) << e.diagnostics().formatAll();
+    }
+    // A report that names no run, or another: refused before it is read.
+    reportIs("{\"format\": \"rubicon report 1\", \"run_id\": \"00000000000000000000000000000000\"}");
+    try {
+        render::reportHtml(bad);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(e.diagnostics().formatAll().find("belongs to run '00000000000000000000000000000000'"), std::string::npos)
+            << e.diagnostics().formatAll();
     }
 }
 
@@ -272,9 +283,8 @@ TEST(ReportHtml, EveryTaskAndTheSummaryAreInIt) {
     const std::string grouped = std::to_string(total / 1000) + "," + fmt::format("{:03}", total % 1000);
     EXPECT_NE(html.find(grouped), std::string::npos) << grouped;
 
-    const fs::path file = test::temporaryFolder() / "out" / "report.html";
-    render::writeReportHtml(test::paperPanelRun(), file);
-    EXPECT_EQ(readFile(file), html);
+    EXPECT_TRUE(render::isReportHtml(html.substr(0, 4096)));
+    EXPECT_FALSE(render::isReportHtml("<!doctype html><title>mine</title>"));
 }
 
 TEST(ReportHtml, RejectedTasksAreMarkedWithTheirReasons) {

@@ -42,8 +42,20 @@ struct Diagnostic {
     std::string message;
 };
 
-// "file:line:col: error: message" followed by the quoted line and a caret.
+// What a message shows of its input (docs/reliability.md, "Bounds"): a long line is quoted only
+// in a window of this many code points around its place, a message is cut after this many, and
+// the diagnostics of one file are printed this many before a count of the rest.
+inline constexpr std::size_t kQuotedColumns = 160;
+inline constexpr std::size_t kMessageCodePoints = 2000;
+inline constexpr std::size_t kPrintedDiagnostics = 50;
+
+// "file:line:col: error: message" followed by the quoted line and a caret. Control characters of
+// the input (escape sequences, newlines, bidirectional overrides) are shown escaped.
 std::string format(const Diagnostic& d);
+
+// Text from an input made safe for a terminal: control characters (C0, DEL, C1), bidirectional
+// controls and bytes that are not UTF-8 become escapes ("\x1b", "\u202e"); the rest is kept.
+std::string printable(std::string_view text);
 
 // Collects diagnostics so that one pass over a file can report several errors.
 class Diagnostics {
@@ -58,8 +70,9 @@ public:
     bool hasErrors() const { return errorCount_ > 0; }
     std::size_t errorCount() const { return errorCount_; }
     const std::vector<Diagnostic>& all() const { return items_; }
-    // Every diagnostic formatted, one after another.
-    std::string formatAll() const;
+    // The diagnostics formatted, one after another: of each file the first `limit`, then for
+    // each file with more a line that counts the rest.
+    std::string formatAll(std::size_t limit = kPrintedDiagnostics) const;
 
 private:
     std::vector<Diagnostic> items_;

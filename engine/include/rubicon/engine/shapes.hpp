@@ -34,6 +34,10 @@ struct ShapePiece {
     Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
 };
 
+// A body (a component, a robot's part) has at most this many convex pieces: each is swept on its
+// own in every step, so a body of thousands makes every step slow (docs/reliability.md, "Bounds").
+inline constexpr std::size_t kMaxPiecesPerBody = 1000;
+
 // Volume in cubic metres (the hull's volume for a point cloud).
 double volume(const ConvexShape& shape);
 // Distance from the frame origin to the farthest point of the shape, metres.

@@ -15,6 +15,7 @@
 #include "rubicon/render/renderer.hpp"
 #include "rubicon/render/video_writer.hpp"
 #include "rubicon/scenes/replay.hpp"
+#include "rubicon/scenes/run_folder.hpp"
 
 namespace rubicon::render {
 
@@ -41,7 +42,8 @@ ReportedRun readReport(const std::filesystem::path& reportJson);
 // needs: every body's pose, the tasks running, and the components being carried.
 class ReplayPlayer {
 public:
-    explicit ReplayPlayer(const std::filesystem::path& replay);
+    // Reads the run's replay (InputError for a run without one, or one that does not belong to it).
+    explicit ReplayPlayer(const scenes::RunFolder& run);
     ~ReplayPlayer();
     ReplayPlayer(const ReplayPlayer&) = delete;
     ReplayPlayer& operator=(const ReplayPlayer&) = delete;
@@ -71,9 +73,13 @@ struct PictureOptions {
     GlBackend backend = GlBackend::automatic;
 };
 
+// A video has at most this many frames (at 30 fps, over nine hours): a slip such as --speed 1e-6
+// must not ask for billions (docs/reliability.md, "Bounds").
+inline constexpr std::int64_t kMaxVideoFrames = 1'000'000;
+
 struct VideoJob {
-    std::filesystem::path run;    // the folder `rubicon simulate` wrote
-    std::filesystem::path video;  // the MP4 to write
+    std::filesystem::path run;    // the folder `rubicon simulate` wrote (scenes::RunFolder)
+    std::filesystem::path video;  // the MP4 to write, as it is (the caller stages it)
     PictureOptions picture;
     int fps = 30;
     double speed = 3600.0;  // simulated seconds per second of video
@@ -86,18 +92,20 @@ struct VideoResult {
     double from = 0.0, to = 0.0;  // the process times it shows
 };
 // Throws InputError for a missing or bad run folder or an unknown task, RenderError when no
-// picture or video can be made. The video is written beside its name and renamed at the end.
+// picture or video can be made (or it would have more than kMaxVideoFrames frames, found before
+// any is drawn), io::Interrupted on SIGINT or SIGTERM.
 VideoResult renderVideo(const VideoJob& job);
 
 struct StillsJob {
     std::filesystem::path run;
-    std::filesystem::path folder;   // where the PNGs go
+    // Where to write the PNG of a name ("T-1-0-start.png"): the caller stages them.
+    std::function<std::filesystem::path(const std::string& name)> place;
     std::optional<std::string> task;  // one PNG at its start and at the end of each of its phases
     bool overview = true;             // overview.png: the finished building
     PictureOptions picture;
 };
-// The files written, in order.
-std::vector<std::filesystem::path> renderStills(const StillsJob& job);
+// The names of the files written, in order.
+std::vector<std::string> renderStills(const StillsJob& job);
 
 // "12:03:07" for 43387 s (hours may exceed 24).
 std::string clockText(double seconds);

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace rubicon::render {
 
@@ -26,7 +28,6 @@ struct ViewerOptions {
 };
 
 struct ViewerSummary {
-    std::filesystem::path index;  // the page to open
     std::size_t bodies = 0, meshes = 0, tracks = 0, keys = 0;
     std::size_t steps = 0;  // replay frames read
     std::uintmax_t dataBytes = 0, totalBytes = 0;
@@ -40,18 +41,20 @@ std::string viewerData(const std::filesystem::path& run, const ViewerOptions& op
 // The viewer's index.html for a run (the charts are drawn into it).
 std::string viewerIndexHtml(const std::filesystem::path& run);
 
-// Writes the viewer into `folder` (normally RUN/viewer): everything is written into a hidden
-// folder beside it first and renamed into place at the end, replacing an earlier viewer; a
-// failure leaves what was there. Throws InputError for a bad run, RenderError when the files
-// cannot be written.
-ViewerSummary writeViewer(const std::filesystem::path& run, const std::filesystem::path& folder, const ViewerOptions& options = {});
+// The viewer's files (index.html, viewer.js, viewer.css, data.js), all made before any is
+// written (the caller stages them: rubicon view writes them as a folder of kind "viewer").
+// Throws InputError for a bad run.
+struct ViewerFile {
+    std::string name;
+    std::string contents;
+};
+std::vector<ViewerFile> viewerFiles(const std::filesystem::path& run, const ViewerOptions& options = {}, ViewerSummary* summary = nullptr);
 
 // The run as one self-contained HTML page: the summary, the Gantt chart by agent, the running
 // cost, the cost by agent, the rejected tasks with their reasons, and every task. No scripts are
 // needed to read it, it opens offline and it prints on A4 (landscape). Throws InputError.
 std::string reportHtml(const std::filesystem::path& run);
-// Writes reportHtml(run) to `file` (beside it first, then renamed). Throws RenderError when it
-// cannot be written.
-void writeReportHtml(const std::filesystem::path& run, const std::filesystem::path& file);
+// Whether a file's first bytes are an HTML report rubicon wrote (it may replace one).
+bool isReportHtml(std::string_view firstBytes);
 
 }  // namespace rubicon::render

@@ -1,6 +1,7 @@
 #pragma once
 // Meshes in (OBJ, STL, glTF through assimp) and their split into convex pieces for collision.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -35,6 +36,11 @@ struct MeshShape {
 };
 std::optional<MeshShape> readMeshShape(const text::YamlFile& file, const YAML::Node& node, const std::string& what,
                                        const units::DefaultUnits& defaults, Diagnostics& diagnostics);
+
+// A mesh file is at most this large, and has at most this many vertices (a million-triangle mesh
+// has about half a million).
+inline constexpr std::uint64_t kMaxMeshBytes = 256ull << 20;
+inline constexpr std::size_t kMaxMeshVertices = 5'000'000;
 
 // Triangles a component may have for HACD to decompose it within a few seconds.
 inline constexpr std::size_t kMaxDecomposedTriangles = 20000;

@@ -9,6 +9,10 @@
 
 namespace rubicon::robots {
 
+// A motion step takes at most this long (seconds): durations stay representable however many steps
+// a run takes (docs/reliability.md, "Bounds").
+inline constexpr double kMaxTimeStep = 3600.0;
+
 // Loads and checks a robot file. Reports every problem found to `diagnostics` and returns null
 // when there was an error.
 std::shared_ptr<const engine::RobotModel> loadRobotFile(const std::filesystem::path& path, Diagnostics& diagnostics);

@@ -18,14 +18,15 @@
 
 namespace rubicon::text {
 
-// Input files larger than this are refused before parsing.
+// Input files larger than this are refused before parsing (from a pipe or a device: read up to it).
 inline constexpr std::size_t kMaxInputBytes = 64u * 1024u * 1024u;
 
 // Lengths in files, and the positions of constant poses, are at most this far from zero (metres):
 // a replay keeps positions as float32, to about 1 mm out to here (docs/replay-format.md).
 inline constexpr double kMaxLength = 10000.0;
 
-// Reads a whole text file: refuses missing, unreadable, oversized and binary files.
+// Reads a whole text file (rubicon::io::readInput): refuses missing, unreadable, oversized and
+// binary files, and files that are not UTF-8.
 std::shared_ptr<const SourceText> readSourceFile(const std::filesystem::path& path, Diagnostics& diagnostics);
 
 class YamlFile {

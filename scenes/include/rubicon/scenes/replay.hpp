@@ -16,6 +16,7 @@
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/shapes.hpp"
+#include "rubicon/io/hash.hpp"
 
 namespace rubicon::scenes {
 
@@ -92,9 +93,10 @@ public:
     // bodies that are not ropes, rope poses for ropes); throws std::invalid_argument otherwise,
     // and std::logic_error after finish().
     void write(const ReplayFrame& frame);
-    // Writes the end record; idempotent. A replay without one (the writer was destroyed first: the
+    // Writes the end record, which names the run the replay belongs to (its run id,
+    // docs/cli.md); idempotent. A replay without one (the writer was destroyed first: the
     // simulation failed) reads back as truncated, on purpose.
-    void finish();
+    void finish(const io::Digest& runId = {});
 
     std::uint64_t bytesWritten() const { return bytesWritten_; }
 
@@ -118,6 +120,11 @@ public:
     const ReplayHeader& header() const { return header_; }
     // The next frame, or nullopt at the end record (and after it).
     std::optional<ReplayFrame> next();
+    // The end record must name this run (a replay read from a run folder); otherwise reading it is
+    // an InputError.
+    void expectRun(const io::Digest& runId) { expectedRun_ = runId; }
+    // The run the end record names, once it has been read.
+    const std::optional<io::Digest>& runId() const { return runId_; }
 
 private:
     [[noreturn]] void fail(std::uint64_t offset, const std::string& message) const;
@@ -130,6 +137,7 @@ private:
     std::uint64_t offset_ = 0;  // of the next byte to read
     std::optional<double> lastTime_;
     bool ended_ = false;
+    std::optional<io::Digest> expectedRun_, runId_;
 };
 
 // Every body's latest pose while frames are applied in order: what a renderer needs at a time.

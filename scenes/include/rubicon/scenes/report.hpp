@@ -12,7 +12,8 @@ namespace rubicon::scenes {
 
 // Every task (id, component, agents, start, end, duration, steps, distance, waiting, keep-out
 // zones met, cost, feasible, reason) and the totals (makespan, cost by agent and crew, rejected).
-std::string reportJson(const TaskPlan& plan, const SimulationResult& result);
+// `runId` (32 hex digits) goes second, after "format", where readers look for it; "" leaves it out.
+std::string reportJson(const TaskPlan& plan, const SimulationResult& result, const std::string& runId = "");
 
 // One row per activity of an agent: task,agent,activity,start_s,end_s,duration_s.
 std::string timelineCsv(const SimulationResult& result);
@@ -20,7 +21,10 @@ std::string timelineCsv(const SimulationResult& result);
 // Makespan, cost, rejected tasks with their reasons, for people.
 std::string summaryText(const TaskPlan& plan, const SimulationResult& result);
 
-// A CSV field: quoted when it holds a comma, a quote or a newline.
+// A CSV text field: a field that starts with '=', '+', '-', '@', a tab or a carriage return gets a
+// leading apostrophe, so that a spreadsheet does not take it for a formula; then it is quoted when
+// it holds a comma, a quote or a line break. Every text field rubicon writes to CSV goes through
+// this (numbers it formats itself are written bare).
 std::string csvField(const std::string& text);
 
 // The replay header's meta: the currency and the plan's tasks (id, agents, component).
@@ -37,7 +41,7 @@ public:
     ~ReplayFileSink() override;
     void header(const ReplayHeader& header) override;
     void frame(const ReplayFrame& frame) override;
-    void finish();
+    void finish(const io::Digest& runId = {});
 
 private:
     std::ostream& out_;

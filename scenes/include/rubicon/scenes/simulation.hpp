@@ -95,6 +95,8 @@ struct SimulationOptions {
     double waitQuantum = 1.0;  // seconds between tries of a step waiting for another robot or a zone
     // Called after each task ends: tasks ended so far, all tasks, and the process time.
     std::function<void(std::size_t done, std::size_t total, double time)> progress;
+    // Called every few hundred actions; may throw to stop the simulation (io::Interrupted).
+    std::function<void()> checkpoint;
 };
 
 SimulationResult simulate(const TaskPlan& plan, const SimulationOptions& options = {});

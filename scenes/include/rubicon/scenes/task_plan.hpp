@@ -15,6 +15,12 @@
 
 namespace rubicon::scenes {
 
+// Bounds on what a plan can make large, so that every time and cost of a run is a number the
+// outputs can hold (docs/reliability.md, "Bounds").
+inline constexpr double kMaxDuration = 365.0 * 86400.0;  // seconds: a crew step, a crew task, the wait limit
+inline constexpr double kMaxHourlyCost = 1e9;            // per robot, per person of a crew
+inline constexpr std::size_t kMaxPlanPieces = 1'000'000; // convex pieces of all components together
+
 struct ComponentSpec {
     std::string id;
     std::string kind;  // wall_panel, floor_slab, balcony_slab, pallet, or another word the plan uses

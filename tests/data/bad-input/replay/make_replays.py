@@ -16,7 +16,7 @@ BODIES = [
 ]
 
 
-def header(bodies=BODIES, plan="bad-input-base", text=None, version=1, length=None):
+def header(bodies=BODIES, plan="bad-input-base", text=None, version=2, length=None):
     body = text if text is not None else json.dumps({"bodies": bodies, "plan": plan}, separators=(",", ":"), sort_keys=True).encode()
     return b"RUBICON-REPLAY\0\0" + struct.pack("<II", version, len(body) if length is None else length) + body
 
@@ -38,7 +38,9 @@ def frame(time, poses=(), ropes=(), events=()):
             b"".join(ropes) + struct.pack("<I", len(events)) + b"".join(events))
 
 
-END = b"\x00"
+# The end record: its type, and the run the replay belongs to (all zeros: the tests give the run
+# folder a replay stands in as that run's).
+END = b"\x00" + bytes(16)
 GOOD_FRAMES = frame(0.0, [pose(0, 0, 0, 12), pose(2, -15, 10, 2.55)], [rope(1)]) + frame(1.0, [pose(0, 0, 0, 11.75)], [], [event(1, 0, 2)])
 
 
@@ -51,7 +53,7 @@ def write(name, data):
 write("good.rbr", header() + GOOD_FRAMES + END)
 write("syntax-magic.rbr", b"RUBICON-REPLAX\0\0" + header()[16:] + GOOD_FRAMES + END)
 write("syntax-header.rbr", header(text=b'{"bodies": [], "plan": "x",}'))
-write("unknown-version.rbr", header(version=2) + GOOD_FRAMES + END)
+write("unknown-version.rbr", header(version=1) + GOOD_FRAMES + END)
 write("unknown-record.rbr", header() + GOOD_FRAMES + b"\x07" + END)
 bad_kind = json.loads(json.dumps(BODIES))
 bad_kind[0]["kind"] = "crane_part"

@@ -1,0 +1,25 @@
+#include "console.hpp"
+
+#include <cstdio>
+
+namespace rubicon::cli {
+
+namespace {
+bool stdoutFailed = false;
+}
+
+void out(std::string_view text) {
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) stdoutFailed = true;
+}
+
+void err(std::string_view text) {
+    std::fwrite(text.data(), 1, text.size(), stderr);
+    std::fflush(stderr);
+}
+
+bool outputFailed() {
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) stdoutFailed = true;
+    return stdoutFailed;
+}
+
+}  // namespace rubicon::cli
