@@ -11,6 +11,12 @@ function(rubicon_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+rubicon_test(io_tests
+  io/input_file_test.cpp
+  io/output_transaction_test.cpp
+)
+target_link_libraries(io_tests PRIVATE rubicon::io)
+
 rubicon_test(engine_tests
   engine/expression_test.cpp
   engine/frames_test.cpp
@@ -59,6 +65,8 @@ rubicon_test(reliability_tests
   reliability/determinism_test.cpp
   reliability/safety_test.cpp
   reliability/limits_test.cpp
+  reliability/output_safety_test.cpp
+  reliability/bounds_test.cpp
   reliability/rubicon_process.cpp
 )
 target_compile_definitions(reliability_tests PRIVATE RUBICON_PROGRAM="$<TARGET_FILE:rubicon>"

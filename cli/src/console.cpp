@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "rubicon/io/output.hpp"
+
 namespace rubicon::cli {
 
 namespace {
@@ -20,6 +22,10 @@ void err(std::string_view text) {
 bool outputFailed() {
     if (std::fflush(stdout) != 0 || std::ferror(stdout)) stdoutFailed = true;
     return stdoutFailed;
+}
+
+void requireOutputDelivered() {
+    if (outputFailed()) throw io::OutputError("cannot write to standard output");
 }
 
 }  // namespace rubicon::cli

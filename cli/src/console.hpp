@@ -24,5 +24,8 @@ void complain(fmt::format_string<Args...> format, Args&&... args) {
 
 // Whether a write to standard output failed (it is flushed first).
 bool outputFailed();
+// Throws io::OutputError if standard output could not take what was written to it: a command
+// whose printed result is lost writes none of its files either.
+void requireOutputDelivered();
 
 }  // namespace rubicon::cli

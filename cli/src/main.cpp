@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     std::filesystem::path validateRobot;
     CLI::App* validate =
         app.add_subcommand("validate", "check input files (task plans, robot files, behaviour scripts) without simulating");
-    validate->add_option("files", validateFiles, "files to check")->required()->check(CLI::ExistingPath);
+    validate->add_option("files", validateFiles, "files to check")->required();
     validate->add_option("--robot", validateRobot, "the robot file to check behaviour scripts against")->check(CLI::ExistingFile);
 
     StepsOptions stepsOptions;

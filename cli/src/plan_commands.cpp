@@ -82,7 +82,8 @@ int runSimulate(const SimulateOptions& options) {
     // What is drawn from the run reads it where it is staged.
     if (!video.empty()) {
         const render::VideoResult r = renderVideoTo(run.staging(), video, options.videoSettings, options.quiet || options.json);
-        also += fmt::format("wrote {}: {} frames at {} fps, process time {} to {}\n", printable(options.video.string()), r.frames,
+        also += fmt::format("wrote {}: {} frame{} at {} fps, process time {} to {}\n", printable(options.video.string()), r.frames,
+                            r.frames == 1 ? "" : "s",
                             options.videoSettings.fps, render::clockText(r.from), render::clockText(r.to));
     }
     if (viewer) {
@@ -94,18 +95,15 @@ int runSimulate(const SimulateOptions& options) {
         outputs.write(report, render::reportHtml(run.staging()));
         made.push_back("report.html");
     }
+    // What is printed is part of the result: if it cannot be delivered, nothing is put in place.
+    out(options.json ? written.report : written.summary);
+    requireOutputDelivered();
     outputs.commit();
-
-    if (options.json) {
-        out(written.report);
-    } else {
-        out(written.summary);
-        if (!options.quiet) {
-            std::string names;
-            for (const std::string& name : made) names += (names.empty() ? "" : ", ") + name;
-            say("wrote {}: {} (run {})\n{}", printable(folder.string()), names, written.runId.hex(), also);
-            if (viewer) say("open {} in a browser\n", printable((folder / "viewer" / "index.html").string()));
-        }
+    if (!options.json && !options.quiet) {
+        std::string names;
+        for (const std::string& name : made) names += (names.empty() ? "" : ", ") + name;
+        say("wrote {}: {} (run {})\n{}", printable(folder.string()), names, written.runId.hex(), also);
+        if (viewer) say("open {} in a browser\n", printable((folder / "viewer" / "index.html").string()));
     }
     return result.rejected > 0 ? kExitRejected : kExitOk;
 }
@@ -188,8 +186,9 @@ int runCompare(const CompareOptions& options) {
         anyRejected = anyRejected || r.rejected > 0;
     }
     if (!csvFile.empty()) outputs.write(csvFile, csv);
-    outputs.commit();
     out(table);
+    requireOutputDelivered();
+    outputs.commit();
     return anyRejected ? kExitRejected : kExitOk;
 }
 

@@ -73,8 +73,8 @@ int runRender(const RenderCommandOptions& options) {
     std::string report;
     if (!video.empty()) {
         const render::VideoResult r = renderVideoTo(options.run, video, options.settings, options.quiet);
-        report += fmt::format("wrote {}: {} frames at {} fps, {}x{}, process time {} to {} at {:g} s a second\n", printable(options.video.string()),
-                              r.frames, options.settings.fps, options.settings.picture.width, options.settings.picture.height,
+        report += fmt::format("wrote {}: {} frame{} at {} fps, {}x{}, process time {} to {} at {:g} s a second\n",
+                              printable(options.video.string()), r.frames, r.frames == 1 ? "" : "s", options.settings.fps, options.settings.picture.width, options.settings.picture.height,
                               render::clockText(r.from), render::clockText(r.to), options.settings.speed);
     }
     if (stills) {

@@ -50,20 +50,32 @@ const char* severityName(Severity s) {
     return "error";
 }
 
-// Splits UTF-8 text into code points (an invalid byte is one code point of its own).
-std::vector<std::string_view> codePoints(std::string_view text) {
+// The byte length of the code point starting at text[i] (an invalid byte is one of its own).
+std::size_t codePointLength(std::string_view text, std::size_t i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 1;
+    if (i + n > text.size()) return 1;
+    for (std::size_t k = 1; k < n; ++k)
+        if ((static_cast<unsigned char>(text[i + k]) & 0xC0u) != 0x80u) return 1;
+    return n;
+}
+
+// Splits UTF-8 text into code points, at most `most` of them (the rest is not looked at).
+std::vector<std::string_view> codePoints(std::string_view text, std::size_t most = static_cast<std::size_t>(-1)) {
     std::vector<std::string_view> out;
-    std::size_t i = 0;
-    while (i < text.size()) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 1;
-        if (i + n > text.size()) n = 1;
-        for (std::size_t k = 1; k < n; ++k)
-            if ((static_cast<unsigned char>(text[i + k]) & 0xC0u) != 0x80u) n = 1;
+    for (std::size_t i = 0; i < text.size() && out.size() < most;) {
+        const std::size_t n = codePointLength(text, i);
         out.push_back(text.substr(i, n));
         i += n;
     }
     return out;
+}
+
+// The byte offset of code point `index` (0-based) of the text, or its size past the end.
+std::size_t byteOfCodePoint(std::string_view text, std::size_t index) {
+    std::size_t i = 0;
+    for (std::size_t k = 0; k < index && i < text.size(); ++k) i += codePointLength(text, i);
+    return i;
 }
 
 // One code point as it is shown: itself, or an escape when a terminal would act on it.
@@ -89,20 +101,15 @@ std::string shown(std::string_view cp, bool keepTab) {
     return std::string(cp);
 }
 
-// The quoted line with a caret line under it; tabs are kept so the caret lines up. A long line
-// is quoted only around the place, a window of kQuotedColumns code points.
-std::string caretLines(const SourceLocation& where) {
-    if (!where.known()) return {};
+// The quoted line from code point `first`, at most kQuotedColumns of it, with a caret line under
+// it; tabs are kept so the caret lines up.
+std::string caretLines(const SourceLocation& where, std::size_t first) {
     std::string_view line = where.source->lineText(where.line);
-    if (line.empty() && where.column <= 1) return {};
-    const std::vector<std::string_view> points = codePoints(line);
-    const std::size_t caret = where.column == 0 ? 0 : where.column - 1;  // 0-based code point
-    std::size_t first = 0, last = points.size();
-    if (points.size() > kQuotedColumns) {
-        first = caret > kQuotedColumns / 2 ? caret - kQuotedColumns / 2 : 0;
-        first = std::min(first, points.size() > kQuotedColumns ? points.size() - kQuotedColumns : 0);
-        last = std::min(points.size(), first + kQuotedColumns);
-    }
+    const std::size_t caret = where.column == 0 ? 0 : where.column - 1;
+    const std::size_t startByte = byteOfCodePoint(line, first);
+    const std::vector<std::string_view> points = codePoints(line.substr(startByte), kQuotedColumns + 1);
+    const bool more = points.size() > kQuotedColumns;
+    const std::size_t shownPoints = std::min(points.size(), kQuotedColumns);
     std::string gutter = fmt::format("{:>5} | ", where.line);
     std::string marker(gutter.size() - 2, ' ');
     marker += "| ";
@@ -111,36 +118,59 @@ std::string caretLines(const SourceLocation& where) {
         quoted += "...";
         marker += "   ";
     }
-    for (std::size_t i = first; i < last; ++i) {
+    for (std::size_t i = 0; i < shownPoints; ++i) {
         const std::string piece = shown(points[i], true);
         quoted += piece;
-        if (i < caret) {
+        if (first + i < caret) {
             if (piece == "\t") marker += '\t';
             else marker += std::string(codePointCount(piece), ' ');
         }
     }
-    if (last < points.size()) quoted += "...";
+    if (more) quoted += "...";
     marker += '^';
-    const std::size_t underline = std::min<std::size_t>(where.length, caret < last ? last - caret : 1);
+    const std::size_t end = first + shownPoints;
+    const std::size_t underline = std::min<std::size_t>(where.length, caret < end ? end - caret : 1);
     for (std::size_t i = 1; i < underline; ++i) marker += '~';
     return fmt::format("{}{}\n{}\n", gutter, quoted, marker);
 }
 
+// The quoted line with a caret line under it. A long line is quoted only around the place, a
+// window of kQuotedColumns code points.
+std::string caretLines(const SourceLocation& where) {
+    if (!where.known()) return {};
+    std::string_view line = where.source->lineText(where.line);
+    if (line.empty() && where.column <= 1) return {};
+    const std::size_t caret = where.column == 0 ? 0 : where.column - 1;  // 0-based code point
+    // Only the window is decoded: a line may be megabytes long.
+    const std::size_t firstPoint = caret > kQuotedColumns / 2 ? caret - kQuotedColumns / 2 : 0;
+    const std::size_t startByte = byteOfCodePoint(line, firstPoint);
+    const std::vector<std::string_view> points = codePoints(line.substr(startByte), kQuotedColumns + 1);
+    std::size_t first = firstPoint, last = firstPoint + std::min(points.size(), kQuotedColumns);
+    const bool more = points.size() > kQuotedColumns;
+    // A window that reaches the line's end shows as much of it as fits.
+    if (!more && first > 0 && last - first < kQuotedColumns) {
+        const std::size_t back = std::min(first, kQuotedColumns - (last - first));
+        return caretLines(where, first - back);
+    }
+    return caretLines(where, first);
+}
 // A message cut to kMessageCodePoints, saying how much was left out.
 std::string bounded(const std::string& message) {
-    const std::string safe = printable(message);
-    const std::vector<std::string_view> points = codePoints(safe);
-    if (points.size() <= kMessageCodePoints) return safe;
-    std::string cut;
-    for (std::size_t i = 0; i < kMessageCodePoints; ++i) cut += points[i];
-    return fmt::format("{}... ({} more characters)", cut, points.size() - kMessageCodePoints);
+    const std::size_t cut = byteOfCodePoint(message, kMessageCodePoints);
+    if (cut >= message.size()) return printable(message);
+    return fmt::format("{}... ({} more characters)", printable(std::string_view(message).substr(0, cut)),
+                       codePointCount(std::string_view(message).substr(cut)));
 }
 }  // namespace
 
 std::string printable(std::string_view text) {
     std::string out;
     out.reserve(text.size());
-    for (std::string_view cp : codePoints(text)) out += shown(cp, false);
+    for (std::size_t i = 0; i < text.size();) {
+        const std::size_t n = codePointLength(text, i);
+        out += shown(text.substr(i, n), false);
+        i += n;
+    }
     return out;
 }
 

@@ -9,7 +9,8 @@ constexpr std::array kUnits{
     Unit{"mm", length, millimetre}, Unit{"cm", length, centimetre}, Unit{"m", length, metre},
     Unit{"km", length, kilometre},  Unit{"deg", angle, degree},     Unit{"\u00b0", angle, degree},
     Unit{"rad", angle, radian},     Unit{"ms", time, millisecond},  Unit{"s", time, second},
-    Unit{"min", time, minute},      Unit{"h", time, hour},          Unit{"kg", mass, kilogram},
+    Unit{"min", time, minute},      Unit{"h", time, hour},          Unit{"d", time, day},
+    Unit{"kg", mass, kilogram},
     Unit{"t", mass, tonne},
 };
 }  // namespace

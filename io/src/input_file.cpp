@@ -84,6 +84,10 @@ void requireRegularFile(const fs::path& path, std::uint64_t limit) {
 
 std::string readInput(const fs::path& path, std::uint64_t limit) {
     InputLog::record(path);
+    return readBookkeeping(path, limit);
+}
+
+std::string readBookkeeping(const fs::path& path, std::uint64_t limit) {
     struct stat st;
     if (::stat(path.c_str(), &st) != 0) {
         const int code = errno;

@@ -41,7 +41,7 @@ std::optional<Manifest> readManifest(const fs::path& folder) {
     if (!fs::exists(fs::symlink_status(path, ec))) return std::nullopt;
     std::string text;
     try {
-        text = readInput(path, 16ull << 20);
+        text = readBookkeeping(path, 16ull << 20);
     } catch (const InputFault& e) {
         throw ManifestFault(fmt::format("{}: {}", path.string(), e.what()));
     }

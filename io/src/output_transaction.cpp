@@ -199,12 +199,15 @@ void StagedFolder::seal() {
 
 // What to do, in reverse, to put things back as they were.
 struct OutputTransaction::Undo {
-    std::vector<std::pair<fs::path, fs::path>> renames;  // (from, to) done: undone as to -> from
-    void renamed(const fs::path& from, const fs::path& to) { renames.emplace_back(from, to); }
+    std::vector<std::pair<fs::path, fs::path>> renames;  // each (from, to) rename to make, last first
+    // A rename from -> to was done: undone by to -> from.
+    void renamed(const fs::path& from, const fs::path& to) { renames.emplace_back(to, from); }
+    // Undone by renaming `from` to `to` (a hard-linked backup back over its file).
+    void restore(const fs::path& from, const fs::path& to) { renames.emplace_back(from, to); }
     void rollback() noexcept {
         for (auto it = renames.rbegin(); it != renames.rend(); ++it) {
             std::error_code ec;
-            fs::rename(it->second, it->first, ec);
+            fs::rename(it->first, it->second, ec);
         }
         renames.clear();
     }
@@ -469,7 +472,7 @@ void OutputTransaction::commitFile(StagedFile& f, Undo& undo) {
             backups_.push_back(backup);
             fs::rename(f.staged, f.target, ec);
             if (ec) throw OutputError(fmt::format("cannot put {} in place at '{}': {}", f.what, f.target.string(), ec.message()));
-            undo.renamed(backup, f.target);
+            undo.restore(backup, f.target);
             return;
         }
         fs::rename(f.target, backup, ec);

@@ -293,6 +293,16 @@ private:
 
 }  // namespace
 
+std::int64_t videoFrames(double from, double to, double speed, int fps) {
+    // Frame k shows the process time from + k * speed / fps; the last frame shows `to`.
+    const double frames = std::floor((to - from) / (speed / fps) + 1e-9) + 1.0;
+    if (!(frames <= static_cast<double>(kMaxVideoFrames)))
+        throw RenderError(fmt::format("this video would have {:.0f} frames ({} to {} at {:g} s a second and {} fps); rubicon makes "
+                                      "videos of at most {} frames: raise --speed, or narrow it with --from-task and --to-task",
+                                      frames, clockText(from), clockText(to), speed, fps, kMaxVideoFrames));
+    return static_cast<std::int64_t>(frames);
+}
+
 VideoResult renderVideo(const VideoJob& job) {
     if (job.fps <= 0 || !(job.speed > 0.0) || !std::isfinite(job.speed))
         throw RenderError(fmt::format("a video needs a frame rate and a speed above zero (got {} fps and {} s a second)", job.fps, job.speed));
@@ -306,14 +316,8 @@ VideoResult renderVideo(const VideoJob& job) {
         throw RenderError(fmt::format("'{}' ends at {} before '{}' starts at {}", job.toTask.value_or("the run"), clockText(result.to),
                                       job.fromTask.value_or("the run"), clockText(result.from)));
 
-    // Frame k shows the process time from + k * speed / fps; the last frame shows `to`.
     const double step = job.speed / job.fps;
-    const double frames = std::floor((result.to - result.from) / step + 1e-9) + 1.0;
-    if (!(frames <= static_cast<double>(kMaxVideoFrames)))
-        throw RenderError(fmt::format("this video would have {:.4g} frames ({} to {} at {:g} s a second and {} fps); rubicon makes videos "
-                                      "of at most {} frames: raise --speed, or narrow it with --from-task and --to-task",
-                                      frames, clockText(result.from), clockText(result.to), job.speed, job.fps, kMaxVideoFrames));
-    const auto total = static_cast<std::int64_t>(frames);
+    const std::int64_t total = videoFrames(result.from, result.to, job.speed, job.fps);
 
     ReplayPlayer player(run.replay);
     Pictures pictures(job.picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan, Framing::site));

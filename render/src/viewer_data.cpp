@@ -192,7 +192,7 @@ ReadReplay readReplay(const scenes::RunFolder& run, long long holdAfter) {
             using K = scenes::ReplayEventKind;
             if (e.kind == K::component_placed) r.placements.push_back({ms, e.task, e.body});
             if (e.kind == K::task_rejected) r.rejections.push_back({ms, e.task});
-            if (r.header.bodies[e.body].kind != Kind::component) continue;
+            if (!e.hasBody() || r.header.bodies[e.body].kind != Kind::component) continue;
             const bool visible = e.kind == K::component_appeared ? true : e.kind == K::component_released ? false : shown[e.body];
             if (visible != shown[e.body]) {
                 shown[e.body] = visible;

@@ -427,6 +427,12 @@ std::shared_ptr<const engine::RobotModel> loadRobotFile(const std::filesystem::p
         diagnostics.append(d);
         return nullptr;
     }
+    return loadRobotFile(*file, diagnostics);
+}
+
+std::shared_ptr<const engine::RobotModel> loadRobotFile(const text::YamlFile& parsed, Diagnostics& diagnostics) {
+    Diagnostics d;
+    const YamlFile* file = &parsed;
     MapReader root(*file, file->root(), "a robot file", d);
     if (!root.valid()) {
         diagnostics.append(d);

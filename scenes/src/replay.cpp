@@ -35,6 +35,14 @@ constexpr double quaternionTolerance = 1e-4;
 constexpr std::array<ReplayBody::Kind, 4> bodyKinds = {ReplayBody::Kind::robot_part, ReplayBody::Kind::rope,
                                                        ReplayBody::Kind::component, ReplayBody::Kind::site};
 
+}  // namespace
+
+bool eventMayHaveNoBody(ReplayEventKind kind) {
+    return kind == ReplayEventKind::task_started || kind == ReplayEventKind::task_ended || kind == ReplayEventKind::task_rejected;
+}
+
+namespace {
+
 bool knownEventKind(std::uint8_t kind) {
     return kind >= static_cast<std::uint8_t>(ReplayEventKind::task_started) &&
            kind <= static_cast<std::uint8_t>(ReplayEventKind::component_placed);
@@ -405,7 +413,7 @@ void ReplayWriter::write(const ReplayFrame& frame) {
     for (const ReplayEvent& event : frame.events) {
         const auto kind = static_cast<std::uint8_t>(event.kind);
         if (!knownEventKind(kind)) throw std::invalid_argument(fmt::format("replay: unknown event kind {}", kind));
-        if (event.body >= kinds_.size())
+        if (event.body >= kinds_.size() && !(event.body == kNoBody && eventMayHaveNoBody(event.kind)))
             throw std::invalid_argument(
                 fmt::format("replay: an event names body {}, but the header has {} bodies", event.body, kinds_.size()));
         bytes.u8(kind);
@@ -580,7 +588,7 @@ std::optional<ReplayFrame> ReplayReader::next() {
         const auto kind = static_cast<std::uint8_t>(b[0]);
         if (!knownEventKind(kind)) fail(at, fmt::format("unknown event kind {}", static_cast<unsigned>(kind)));
         ReplayEvent event{static_cast<ReplayEventKind>(kind), u32At(b + 1), u32At(b + 5)};
-        checkBody(event.body, at + 5, "an event");
+        if (!(event.body == kNoBody && eventMayHaveNoBody(event.kind))) checkBody(event.body, at + 5, "an event");
         frame.events.push_back(event);
     }
     lastTime_ = frame.time;
@@ -604,7 +612,8 @@ void ReplayState::apply(const ReplayFrame& frame) {
     };
     for (const BodyPose& p : frame.poses) check(p.body);
     for (const RopePose& r : frame.ropes) check(r.body);
-    for (const ReplayEvent& e : frame.events) check(e.body);
+    for (const ReplayEvent& e : frame.events)
+        if (e.hasBody() || !eventMayHaveNoBody(e.kind)) check(e.body);
 
     for (const BodyPose& p : frame.poses) {
         engine::Pose pose = engine::Pose::Identity();

@@ -253,7 +253,7 @@ private:
     }
     std::uint32_t componentBody(std::size_t task) const {
         const TaskSpec& t = plan_.tasks[task];
-        return t.kind == TaskSpec::Kind::robot && options_.recordReplay ? bodies_.components[t.component] : 0;
+        return t.kind == TaskSpec::Kind::robot && options_.recordReplay ? bodies_.components[t.component] : kNoBody;
     }
 
     void startCrewTask(std::size_t t, double now) {
@@ -263,7 +263,7 @@ private:
         result_.tasks[t].start = now;
         setZones(t, true);
         crewWork_.push_back({t, now, now + task.duration});
-        event(now, ReplayEventKind::task_started, t, 0);
+        event(now, ReplayEventKind::task_started, t, kNoBody);
     }
 
     void endCrewWork(std::size_t index) {
@@ -279,7 +279,7 @@ private:
         out.cost = crew.hourlyCost() * task.duration / 3600.0;
         result_.costByAgent[crew.id] += out.cost;
         result_.timeline.push_back({task.id, crew.id, "work", work.start, work.end});
-        event(work.end, ReplayEventKind::task_ended, work.task, 0);
+        event(work.end, ReplayEventKind::task_ended, work.task, kNoBody);
         progress(work.end);
     }
 

@@ -58,7 +58,8 @@ private:
 
     bool durationBounded(double seconds, const YAML::Node& n, std::string_view what) {
         if (seconds <= kMaxDuration) return true;
-        d_.error(at(n), fmt::format("{} is {:g} s; rubicon takes durations of at most 365 days ({:g} s)", what, seconds, kMaxDuration));
+        d_.error(at(n), fmt::format("{} is {:.10g} s ({:.4g} days); rubicon takes durations of at most 365 days ({:.0f} s)", what, seconds,
+                                    seconds / 86400.0, kMaxDuration));
         return false;
     }
 
@@ -71,7 +72,8 @@ private:
             return std::nullopt;
         }
         if (*cost > kMaxHourlyCost) {
-            d_.error(at(n), fmt::format("an hourly cost is {:g}; rubicon takes hourly costs of at most {:g} (a robot, or a person of a crew)",
+            d_.error(at(n), fmt::format("an hourly cost is {:.10g}; rubicon takes hourly costs of at most {:.0f} (a robot, or a person of a "
+                                        "crew)",
                                         *cost, kMaxHourlyCost));
             return std::nullopt;
         }
@@ -680,7 +682,12 @@ TaskPlan loadTaskPlan(const fs::path& path) {
     Diagnostics d;
     std::optional<YamlFile> file = YamlFile::load(path, d);
     if (!file) throw InputError(std::move(d));
-    TaskPlan plan = PlanLoader(*file, d).load();
+    return loadTaskPlan(*file);
+}
+
+TaskPlan loadTaskPlan(const text::YamlFile& file) {
+    Diagnostics d;
+    TaskPlan plan = PlanLoader(file, d).load();
     d.sortByLocation();
     if (d.hasErrors()) throw InputError(std::move(d));
     plan.warnings = std::move(d);

@@ -1,6 +1,9 @@
 #include "rubicon_process.hpp"
 
 #include <fmt/format.h>
+#include <fcntl.h>
+#include <grp.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -56,6 +59,71 @@ ProcessResult runRubicon(const std::vector<std::string>& args, std::chrono::seco
     std::error_code ec;
     fs::remove(out, ec);
     fs::remove(err, ec);
+    return r;
+}
+
+RunningRubicon::RunningRubicon(const std::vector<std::string>& args, bool asNobody, const Redirects& redirects) {
+    static std::atomic<unsigned> counter{0};
+    const unsigned n = counter++;
+    out_ = captureFolder() / fmt::format("bg-out.{}", n);
+    err_ = captureFolder() / fmt::format("bg-err.{}", n);
+    command_ = quoted(rubiconProgram().string());
+    for (const std::string& a : args) command_ += " " + quoted(a);
+    std::vector<std::string> argv{rubiconProgram().string()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    start_ = std::chrono::steady_clock::now();
+    pid_ = ::fork();
+    if (pid_ == 0) {
+        const int in = ::open("/dev/null", O_RDONLY);
+        const fs::path outPath = redirects.out.empty() ? out_ : redirects.out;
+        const fs::path errPath = redirects.err.empty() ? err_ : redirects.err;
+        const int o = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+        const int e = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+        ::dup2(in, 0);
+        ::dup2(o, 1);
+        ::dup2(e, 2);
+        if (asNobody && (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(125);
+        std::vector<char*> raw;
+        for (std::string& a : argv) raw.push_back(a.data());
+        raw.push_back(nullptr);
+        ::execv(raw[0], raw.data());
+        ::_exit(126);
+    }
+}
+
+RunningRubicon::~RunningRubicon() {
+    if (pid_ > 0) {
+        ::kill(pid_, SIGKILL);
+        ::waitpid(pid_, nullptr, 0);
+    }
+}
+
+void RunningRubicon::signal(int s) const {
+    if (pid_ > 0) ::kill(pid_, s);
+}
+
+ProcessResult RunningRubicon::wait(std::chrono::seconds limit) {
+    ProcessResult r;
+    r.command = command_;
+    int raw = 0;
+    bool killed = false;
+    for (;;) {
+        const pid_t done = ::waitpid(pid_, &raw, WNOHANG);
+        if (done == pid_) break;
+        if (std::chrono::steady_clock::now() - start_ > limit && !killed) {
+            ::kill(pid_, SIGKILL);
+            killed = true;
+        }
+        ::usleep(10000);
+    }
+    pid_ = -1;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    r.status = killed ? 124 : WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + (WIFSIGNALED(raw) ? WTERMSIG(raw) : 0);
+    r.out = readBytes(out_);
+    r.err = readBytes(err_);
+    std::error_code ec;
+    fs::remove(out_, ec);
+    fs::remove(err_, ec);
     return r;
 }
 

@@ -26,6 +26,29 @@ std::filesystem::path rubiconProgram();
 ProcessResult runRubicon(const std::vector<std::string>& args, std::chrono::seconds limit = std::chrono::seconds(120),
                          const std::string& shellPrefix = "");
 
+// A rubicon started in the background, with stdout and stderr captured: for signals mid-run, two
+// runs at once, and runs as another user (`asNobody`: uid and gid 65534, for read-only folders,
+// which root may write to).
+struct Redirects {
+    std::filesystem::path out, err;  // instead of capturing them (/dev/full)
+};
+class RunningRubicon {
+public:
+    explicit RunningRubicon(const std::vector<std::string>& args, bool asNobody = false, const Redirects& redirects = {});
+    ~RunningRubicon();
+    RunningRubicon(const RunningRubicon&) = delete;
+    RunningRubicon& operator=(const RunningRubicon&) = delete;
+    void signal(int signal) const;
+    // Waits for it to end (killing it after `limit`: status 124).
+    ProcessResult wait(std::chrono::seconds limit = std::chrono::seconds(120));
+
+private:
+    int pid_ = -1;
+    std::filesystem::path out_, err_;
+    std::string command_;
+    std::chrono::steady_clock::time_point start_;
+};
+
 // The peak resident memory of the largest process this one has waited for, in bytes.
 long peakChildMemory();
 

@@ -20,6 +20,7 @@ inline constexpr double second = 1.0;
 inline constexpr double millisecond = 0.001;
 inline constexpr double minute = 60.0;
 inline constexpr double hour = 3600.0;
+inline constexpr double day = 24.0 * hour;
 inline constexpr double kilogram = 1.0;
 inline constexpr double tonne = 1000.0;
 

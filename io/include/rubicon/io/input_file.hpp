@@ -36,6 +36,9 @@ struct InputFault : std::runtime_error {
 
 // The whole of an input, at most `limit` bytes; throws InputFault. Interruptible (Interrupted).
 std::string readInput(const std::filesystem::path& path, std::uint64_t limit = kMaxTextInputBytes);
+// The same for rubicon's own bookkeeping (a folder's manifest): not an input of the command, so
+// not recorded by an InputLog.
+std::string readBookkeeping(const std::filesystem::path& path, std::uint64_t limit);
 
 // For an input another library opens itself (a mesh, through assimp) or that is read a piece at a
 // time (a replay): it must be a regular file of at most `limit` bytes; throws InputFault.

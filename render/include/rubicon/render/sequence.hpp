@@ -91,6 +91,10 @@ struct VideoResult {
     std::int64_t frames = 0;
     double from = 0.0, to = 0.0;  // the process times it shows
 };
+// The frames of a video from process time `from` to `to` (seconds) at `speed` simulated seconds a
+// second and `fps`; throws RenderError past kMaxVideoFrames.
+std::int64_t videoFrames(double from, double to, double speed, int fps);
+
 // Throws InputError for a missing or bad run folder or an unknown task, RenderError when no
 // picture or video can be made (or it would have more than kMaxVideoFrames frames, found before
 // any is drawn), io::Interrupted on SIGINT or SIGTERM.

@@ -40,7 +40,7 @@ std::optional<MeshShape> readMeshShape(const text::YamlFile& file, const YAML::N
 // A mesh file is at most this large, and has at most this many vertices (a million-triangle mesh
 // has about half a million).
 inline constexpr std::uint64_t kMaxMeshBytes = 256ull << 20;
-inline constexpr std::size_t kMaxMeshVertices = 5'000'000;
+inline constexpr std::size_t kMaxMeshVertices = 1'000'000;
 
 // Triangles a component may have for HACD to decompose it within a few seconds.
 inline constexpr std::size_t kMaxDecomposedTriangles = 20000;

@@ -66,11 +66,19 @@ enum class ReplayEventKind : std::uint8_t {
 const char* replayEventKindName(ReplayEventKind kind);
 const char* replayBodyKindName(ReplayBody::Kind kind);
 
+// The body of a task event that concerns no body (a crew task's start and end).
+inline constexpr std::uint32_t kNoBody = 0xFFFFFFFFu;
+
 struct ReplayEvent {
     ReplayEventKind kind = ReplayEventKind::task_started;
     std::uint32_t task = 0;  // an index into the plan's tasks
-    std::uint32_t body = 0;  // the body it concerns (the component, for component events)
+    // The body it concerns: the component, for component events; a task event's component, or
+    // kNoBody for a task of no component (a crew's).
+    std::uint32_t body = 0;
+    bool hasBody() const { return body != kNoBody; }
 };
+// Whether an event of this kind may name no body (task events).
+bool eventMayHaveNoBody(ReplayEventKind kind);
 
 // What changed at one committed time: the bodies that moved (a frame may list only those), the
 // ropes, and the events. Time in seconds of process time.

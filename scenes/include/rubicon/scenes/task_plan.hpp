@@ -12,6 +12,7 @@
 #include "rubicon/behaviours/program.hpp"
 #include "rubicon/engine/collision_world.hpp"
 #include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/robots/yaml_reader.hpp"
 
 namespace rubicon::scenes {
 
@@ -102,5 +103,7 @@ struct TaskPlan {
 // Loads and checks a plan (YAML, or JSON) with the robot files and behaviour scripts it names;
 // throws InputError with every problem found.
 TaskPlan loadTaskPlan(const std::filesystem::path& path);
+// The same, of a file already read and parsed (read once: it may have come from a pipe).
+TaskPlan loadTaskPlan(const text::YamlFile& file);
 
 }  // namespace rubicon::scenes
