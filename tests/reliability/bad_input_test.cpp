@@ -189,17 +189,15 @@ TEST_P(Catalogue, IsRefusedWithItsLocationAndWritesNothing) {
     };
 
     if (c.format == "plan" || c.format == "plan-json" || c.format == "robot" || c.format == "behaviour") {
-        // The file itself (validate of a missing file is refused by the argument parser, before
-        // rubicon reads anything), then a plan that names it, simulated into a fresh folder and
-        // into the folder of a good run.
+        // The file itself (a missing plan too; a missing robot file's or script's case is the plan
+        // that names it), then a plan that names it, simulated into a fresh folder and into the
+        // folder of a good run.
         fs::path plan = input;
-        if (fs::exists(input)) {
-            if (c.format == "robot") expectRefused(test::runRubicon({"validate", input.string()}), c);
-            else if (c.format == "behaviour")
-                expectRefused(test::runRubicon({"validate", "--robot", (test::sourceRoot() / "robots/tower-crane.robot.yaml").string(), input.string()}),
-                              c);
-            else expectRefused(test::runRubicon({"validate", input.string()}), c);
-        }
+        if (c.format == "robot" && fs::exists(input)) expectRefused(test::runRubicon({"validate", input.string()}), c);
+        else if (c.format == "behaviour" && fs::exists(input))
+            expectRefused(test::runRubicon({"validate", "--robot", (test::sourceRoot() / "robots/tower-crane.robot.yaml").string(), input.string()}),
+                          c);
+        else if (c.format == "plan" || c.format == "plan-json") expectRefused(test::runRubicon({"validate", input.string()}), c);
         if (c.format == "robot") plan = wrapperPlan(work, "robots/tower-crane.robot.yaml", input);
         if (c.format == "behaviour") plan = wrapperPlan(work, "behaviours/tower-crane.paper.motion", input);
         expectRefused(test::runRubicon({"simulate", plan.string(), "-o", fresh.string()}), c);
