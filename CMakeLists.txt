@@ -68,6 +68,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# OMPL, the motion planner behind the behaviours (docs/motion-language.md, "Search"). Its own CMake
+# and pkg-config files name Boost libraries and -std=c++14 that rubicon does not need; the library
+# itself is all it takes.
+find_path(OMPL_INCLUDE_DIR ompl/base/Planner.h PATH_SUFFIXES ompl-1.5 REQUIRED)
+find_library(OMPL_LIBRARY NAMES ompl REQUIRED)
+add_library(rubicon_ompl INTERFACE)
+target_include_directories(rubicon_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
+target_link_libraries(rubicon_ompl INTERFACE ${OMPL_LIBRARY})
 # Content hashes of run folders' files and run ids (XXH3, 128 bits).
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # Offscreen GL: OSMesa, or EGL without a surface where Mesa has no OSMesa (Mesa 25.1 on). GL

@@ -12,6 +12,7 @@ add_library(rubicon_engine
   src/step_check.cpp
   src/audit.cpp
   src/inverse_kinematics.cpp
+  src/steering.cpp
 )
 add_library(rubicon::engine ALIAS rubicon_engine)
 target_include_directories(rubicon_engine PUBLIC include)

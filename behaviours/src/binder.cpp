@@ -138,6 +138,7 @@ private:
         b.kind = c.kind;
         b.where = c.where;
         b.text = c.text;
+        if (c.kind == Command::Kind::search) return b;  // no parameter, no argument
         std::optional<std::size_t> p = parameter(c.parameter.name, c.parameter.where);
         if (!p) return b;
         b.parameter = *p;

@@ -44,8 +44,8 @@ bool Situation::holds(Label label) const {
 }
 
 Interpreter::Interpreter(const Program& program, std::span<const double> goals, Situation situation, Budget budget,
-                         Observer* observer)
-    : program_(program), model_(*program.robot), situation_(situation), budget_(budget), observer_(observer) {
+                         Observer* observer, SearchProvider* search)
+    : program_(program), model_(*program.robot), situation_(situation), budget_(budget), observer_(observer), search_(search) {
     const ProgramSlots& s = program.slots;
     slots_.assign(s.size(), 0.0);
     for (std::size_t p = 0; p < model_.parameterCount(); ++p) {
@@ -121,6 +121,15 @@ void Interpreter::finishTop(bool success, std::string reason) {
 }
 
 Interpreter::Plan Interpreter::plan(const BoundCommand& command) {
+    if (command.kind == Command::Kind::search) {
+        if (!search_) return {Plan::Kind::cannot, {}, "search: no planner is behind this script (its agent's planner is none)"};
+        const SearchProvider::Answer answer = search_->searchStep(std::span<const double>(slots_.data(), model_.parameterCount()));
+        switch (answer.kind) {
+            case SearchProvider::Answer::Kind::step: return {Plan::Kind::step, answer.step, {}};
+            case SearchProvider::Answer::Kind::done: return {Plan::Kind::done, {}, {}};
+            case SearchProvider::Answer::Kind::cannot: return {Plan::Kind::cannot, {}, fmt::format("search: {}", answer.why)};
+        }
+    }
     const std::size_t p = command.parameter;
     const engine::ParameterSpec& spec = model_.parameter(p);
     const double value = slots_[program_.slots.value(p)];

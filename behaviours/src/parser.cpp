@@ -124,7 +124,7 @@ private:
             expect(TokenKind::left_brace, "'{' after each");
             do {
                 if (t_.at(TokenKind::right_brace)) break;
-                if (atWord("move_to") || atWord("move_dir")) {
+                if (atWord("move_to") || atWord("move_dir") || atWord("search")) {
                     Statement wrapped;
                     wrapped.kind = Statement::Kind::chain;
                     wrapped.where = t_.peek().where;
@@ -179,15 +179,15 @@ private:
             t_.next();
             t_.next();
             s.kind = Statement::Kind::assign;
-            static constexpr std::array kReserved{"chain", "each", "which", "move_to", "move_dir", "units", "var",
+            static constexpr std::array kReserved{"chain", "each", "which", "move_to", "move_dir", "search", "units", "var",
                                                    "goal", "r_goal", "dir", "axis", "min", "max"};
             for (const char* word : kReserved)
                 if (first.name == word) fail(first, fmt::format("'{}' is a word of the language and cannot be a variable", first.raw));
             s.variable = first.name;
             s.value = expression();
-        } else if (atWord("move_to") || atWord("move_dir")) {
+        } else if (atWord("move_to") || atWord("move_dir") || atWord("search")) {
             fail(first, fmt::format("a command must be inside chain {{ ... }} or each {{ ... }}, like chain {{ {} }}",
-                                    std::string(first.raw) + "(...)"));
+                                    std::string(first.raw) + (atWord("search") ? "" : "(...)")));
         } else {
             fail(first, fmt::format("expected a statement (chain, each, which or an assignment), found {}", text::quoted(first)));
         }
@@ -202,8 +202,22 @@ private:
             c.kind = Command::Kind::move_to;
         } else if (atWord("move_dir")) {
             c.kind = Command::Kind::move_dir;
+        } else if (atWord("search")) {
+            // The planner's next step towards the goal: no parameter, no argument ("search" or "search()").
+            c.kind = Command::Kind::search;
+            t_.next();
+            std::string_view last = word.raw;
+            if (t_.at(TokenKind::left_paren)) {
+                t_.next();
+                if (!t_.at(TokenKind::right_paren))
+                    fail(t_.peek(), fmt::format("search takes nothing: it goes to the phase's goal; found {}", text::quoted(t_.peek())));
+                last = t_.next().raw;
+            }
+            const char* begin = word.raw.data();
+            c.text = std::string(begin, static_cast<std::size_t>(last.data() + last.size() - begin));
+            return c;
         } else {
-            fail(word, fmt::format("expected a command (move_to or move_dir), found {}", text::quoted(word)));
+            fail(word, fmt::format("expected a command (move_to, move_dir or search), found {}", text::quoted(word)));
         }
         t_.next();
         const Token& open = expect(TokenKind::left_paren, "'(' after the command");

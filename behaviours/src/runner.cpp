@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "resting.hpp"
 #include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/units.hpp"
 
@@ -15,79 +16,151 @@ namespace {
 // How near its pick-up or placement a phase must end (the inverse kinematics' own tolerance).
 constexpr double kArrivalTolerance = 1e-3;            // metres
 constexpr double kArrivalAngleTolerance = 1.745e-3;   // radians (0.1 deg)
+// Searches a phase may make after its script failed (the world changed under a way found: another
+// robot parked in it, say), and for each search command.
+constexpr int kSearchesAfterScript = 4;
+constexpr int kSearchesForCommands = 16;
 
-// Whether each parameter's step moves the tool straight up or down (from this configuration).
-std::vector<bool> verticalSteps(const engine::RobotModel& model, const engine::Pose& placement, std::span<const double> values) {
-    std::vector<bool> vertical(model.parameterCount(), false);
-    std::vector<engine::Pose> before(model.frames().size()), after(model.frames().size());
-    engine::computeFramePoses(model, placement, values, before);
-    std::vector<double> moved(values.size());
-    for (std::size_t p = 0; p < model.parameterCount(); ++p) {
-        if (!model.parameter(p).steppable() || !model.stepEffect(p).straight) continue;
-        engine::applyStep(model, values, engine::fullStep(model, p, +1), moved);
-        engine::computeFramePoses(model, placement, moved, after);
-        const engine::Pose& a = before[engine::RobotModel::toolFrame];
-        const engine::Pose& b = after[engine::RobotModel::toolFrame];
-        const Eigen::Vector3d d = b.translation() - a.translation();
-        vertical[p] = d.head<2>().norm() < 1e-9 && std::abs(d.z()) > 0.0 && (a.linear() - b.linear()).norm() < 1e-12;
-    }
-    return vertical;
+std::uint64_t mixed(std::uint64_t seed, std::uint64_t value) {
+    std::uint64_t h = seed ^ (value + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2));
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    return h;
 }
 
 }  // namespace
 
-// Runs one phase of a behaviour, one action at a time.
-struct PhaseDriver {
+std::string BehaviourRun::movedBy() const {
+    if (committed == 0) return "";
+    if (planned == 0) return "script";
+    return planned == committed ? "planner" : "script and planner";
+}
+
+// Runs one phase of a behaviour, one action at a time: the script's steps, and where the script
+// fails (or asks with a search command), the planner's.
+struct PhaseDriver : SearchProvider {
     engine::CollisionWorld& world;
     engine::RobotId robot;
     Situation situation;
-    std::vector<Eigen::Vector3d> restingPoints;
+    std::vector<double> goals;
     const RunOptions& options;
+    detail::RestingRule resting;
     Interpreter interpreter;
-    std::vector<bool> vertical;
     std::optional<Proposal> pending;  // a proposal waiting for another robot or a zone
+    bool pendingPlanned = false;
     // Waiting since the last committed step: once it reaches the limit, what blocks is reported
     // to the behaviour at once, so that a behaviour trying one blocked step after another does
     // not wait the limit out for each of them.
     double waitedSinceCommit = 0.0;
     BehaviourRun run;
     double start;
+    std::uint64_t seed;
 
-    PhaseDriver(engine::CollisionWorld& w, engine::RobotId r, const Program& program, std::span<const double> goals,
-                Situation s, std::vector<Eigen::Vector3d> resting, const RunOptions& o, double startTime)
-        : world(w), robot(r), situation(s), restingPoints(std::move(resting)), options(o),
-          interpreter(program, goals, s, o.budget, o.observer),
-          vertical(verticalSteps(w.model(r), w.placement(r), w.configuration(r))), start(startTime) {}
+    // After the script failed: the planner's way, followed step by step.
+    bool following = false;
+    std::string scriptReason;
+    std::vector<engine::MotionStep> way;
+    std::size_t nextOnWay = 0;
+    int searchesAfterScript = 0;
+    // For search commands: the way last found, and where the robot is expected to be on it.
+    std::vector<engine::MotionStep> commandWay;
+    std::size_t nextOnCommandWay = 0;
+    std::vector<double> expected;
+    int searchesForCommands = 0;
+
+    PhaseDriver(engine::CollisionWorld& w, engine::RobotId r, const Program& program, std::span<const double> g, Situation s,
+                std::vector<Eigen::Vector3d> restingPoints, const RunOptions& o, double startTime, std::uint64_t phaseSeed)
+        : world(w), robot(r), situation(s), goals(g.begin(), g.end()), options(o),
+          resting(w.model(r), w.placement(r), w.configuration(r), std::move(restingPoints), o.restingReach),
+          interpreter(program, g, s, o.budget, o.observer, o.planner.enabled() ? this : nullptr), start(startTime), seed(phaseSeed) {}
+    PhaseDriver(const PhaseDriver&) = delete;
+    PhaseDriver& operator=(const PhaseDriver&) = delete;
+
+    Eigen::Vector3d tool() const { return world.framePoses(robot)[engine::RobotModel::toolFrame].translation(); }
+
+    PlanOutcome search(bool forCommand) {
+        const int turn = searchesAfterScript + searchesForCommands;
+        PlanRequest request{goals, resting.points(), options.restingReach, mixed(seed, static_cast<std::uint64_t>(turn))};
+        PlanOutcome outcome = planMotion(world, robot, request, options.planner);
+        run.searches.push_back({outcome.solved, forCommand, outcome.checks, outcome.states, outcome.steps.size(), outcome.describe(options.planner)});
+        return outcome;
+    }
+
+    // After the script has failed: a way from here, or false when the planner found none (its
+    // sentence is then added to the script's).
+    bool searchAfterScript() {
+        if (searchesAfterScript >= kSearchesAfterScript) return false;
+        ++searchesAfterScript;
+        PlanOutcome outcome = search(false);
+        if (!outcome.solved) return false;
+        following = true;
+        way = std::move(outcome.steps);
+        nextOnWay = 0;
+        return true;
+    }
+
+    bool finish(bool success, std::string reason, double time) {
+        run.success = success;
+        run.reason = std::move(reason);
+        run.duration = time - start;
+        return false;
+    }
+
+    Answer searchStep(std::span<const double> configuration) override {
+        bool atGoal = true;
+        for (std::size_t p = 0; p < configuration.size(); ++p)
+            if (std::isfinite(goals[p]) && std::abs(configuration[p] - goals[p]) > 1e-9) atGoal = false;
+        if (atGoal) return {Answer::Kind::done, {}, {}};
+        const bool onWay = nextOnCommandWay < commandWay.size() && expected.size() == configuration.size() &&
+                           std::equal(expected.begin(), expected.end(), configuration.begin(), [](double a, double b) { return std::abs(a - b) < 1e-12; });
+        if (!onWay) {
+            if (searchesForCommands >= kSearchesForCommands)
+                return {Answer::Kind::cannot, {}, fmt::format("the planner has searched {} times in this phase already", searchesForCommands)};
+            ++searchesForCommands;
+            PlanOutcome outcome = search(true);
+            if (!outcome.solved) return {Answer::Kind::cannot, {}, outcome.describe(options.planner)};
+            commandWay = std::move(outcome.steps);
+            nextOnCommandWay = 0;
+            if (commandWay.empty()) return {Answer::Kind::done, {}, {}};
+        }
+        const engine::MotionStep step = commandWay[nextOnCommandWay++];
+        expected.resize(configuration.size());
+        engine::applyStep(world.model(robot), configuration, step, expected);
+        return {Answer::Kind::step, step, {}};
+    }
 
     // One action: propose (or re-try a waiting proposal), test, commit or refuse or wait.
     // Returns false once the behaviour has finished (run.success says how).
     bool step(double& time, std::vector<CommittedStep>& trajectory, const ExecutionHooks& hooks) {
         Proposal proposal;
+        bool planned = false;
         if (pending) {
             proposal = *pending;
+            planned = pendingPlanned;
+        } else if (following) {
+            if (nextOnWay >= way.size()) return finish(true, {}, time);
+            proposal = Proposal{way[nextOnWay], nullptr};
+            planned = true;
         } else {
             auto next = interpreter.next(world.configuration(robot));
             if (auto* finished = std::get_if<Finished>(&next)) {
-                run.success = finished->success;
-                run.reason = finished->reason;
-                run.duration = time - start;
-                return false;
+                if (finished->success || !options.planner.enabled()) return finish(finished->success, finished->reason, time);
+                // The script is stuck: the planner searches from where it stopped.
+                scriptReason = finished->reason;
+                if (searchAfterScript()) return true;
+                return finish(false, fmt::format("{}; then {}", scriptReason, run.searches.back().summary), time);
             }
             proposal = std::get<Proposal>(next);
+            planned = proposal.command && proposal.command->kind == Command::Kind::search;
         }
         const engine::RobotModel& model = world.model(robot);
-        // Lift-off and set-down: a vertical step of the tool close to a pick-up or placement point,
-        // from above (a hook coming down onto a panel) or below (forks rising under a deck).
-        bool resting = false;
-        if (vertical[proposal.step.parameter]) {
-            const Eigen::Vector3d tool = world.framePoses(robot)[engine::RobotModel::toolFrame].translation();
-            for (const Eigen::Vector3d& point : restingPoints)
-                if ((tool - point).head<2>().norm() <= 1e-3 && std::abs(tool.z() - point.z()) <= options.restingReach) resting = true;
-        }
-        engine::StepVerdict verdict = world.checkStep(robot, proposal.step, engine::ContactPolicy{resting});
+        const bool restingStep = resting.allowsStep(proposal.step.parameter, tool());
+        engine::StepVerdict verdict = world.checkStep(robot, proposal.step, engine::ContactPolicy{restingStep});
         if (!verdict.valid()) {
             if (hooks.transient && waitedSinceCommit < hooks.waitLimit && hooks.transient(verdict)) {
                 pending = proposal;
+                pendingPlanned = planned;
                 waitedSinceCommit += hooks.waitQuantum;
                 run.waited += hooks.waitQuantum;
                 time += hooks.waitQuantum;
@@ -95,6 +168,16 @@ struct PhaseDriver {
             }
             pending.reset();
             ++run.refused;
+            if (following) {
+                // The world is not what the planner saw (another robot stands in its way for
+                // good): search again from here.
+                following = false;
+                if (searchAfterScript()) return true;
+                return finish(false,
+                              fmt::format("{}; then the planner's way was blocked ({}), and {}", scriptReason,
+                                          engine::describe(model, proposal.step, verdict), run.searches.back().summary),
+                              time);
+            }
             interpreter.refused(std::move(verdict));
             return true;
         }
@@ -105,13 +188,16 @@ struct PhaseDriver {
         committed.from.assign(world.configuration(robot).begin(), world.configuration(robot).end());
         committed.start = time;
         committed.duration = engine::stepDuration(model, proposal.step);
-        committed.resting = resting;
+        committed.resting = restingStep;
         committed.phase = situation.phase;
         committed.command = proposal.command;
+        committed.planned = planned;
         time += committed.duration;
         world.setConfiguration(robot, verdict.values);
         ++run.committed;
-        interpreter.committed();
+        if (planned) ++run.planned;
+        if (following) ++nextOnWay;
+        else interpreter.committed();
         trajectory.push_back(std::move(committed));
         if (hooks.committed) hooks.committed(trajectory.back());
         return true;
@@ -121,7 +207,8 @@ struct PhaseDriver {
 BehaviourRun runBehaviour(engine::CollisionWorld& world, engine::RobotId robot, const Program& program,
                           std::span<const double> goals, Situation situation, std::span<const Eigen::Vector3d> restingPoints,
                           double startTime, std::vector<CommittedStep>& trajectory, const RunOptions& options) {
-    PhaseDriver driver(world, robot, program, goals, situation, {restingPoints.begin(), restingPoints.end()}, options, startTime);
+    PhaseDriver driver(world, robot, program, goals, situation, {restingPoints.begin(), restingPoints.end()}, options, startTime,
+                       options.planSeed);
     double time = startTime;
     const ExecutionHooks none;
     while (driver.step(time, trajectory, none)) {
@@ -132,6 +219,9 @@ BehaviourRun runBehaviour(engine::CollisionWorld& world, engine::RobotId robot, 
 struct PickAndPlaceExecution::ActivePhase {
     PhaseRun record;
     PhaseDriver driver;
+    ActivePhase(PhaseRun r, engine::CollisionWorld& w, engine::RobotId robot, const Program& program, std::span<const double> goals,
+                Situation s, std::vector<Eigen::Vector3d> resting, const RunOptions& o, double startTime, std::uint64_t seed)
+        : record(std::move(r)), driver(w, robot, program, goals, s, std::move(resting), o, startTime, seed) {}
 };
 
 PickAndPlaceExecution::PickAndPlaceExecution(engine::CollisionWorld& world, engine::RobotId robot, const Program& program,
@@ -169,8 +259,8 @@ bool PickAndPlaceExecution::startPhase(Phase p, const engine::Pose& toolTarget, 
         return false;
     }
     const Situation situation{p, world_.load(robot_) != nullptr};
-    phase_ = std::make_unique<ActivePhase>(
-        ActivePhase{PhaseRun{p, {}, time_, time_}, PhaseDriver(world_, robot_, program_, goal.values, situation, std::move(resting), options_, time_)});
+    phase_ = std::make_unique<ActivePhase>(PhaseRun{p, {}, time_, time_}, world_, robot_, program_, goal.values, situation, std::move(resting),
+                                           options_, time_, mixed(options_.planSeed, static_cast<std::uint64_t>(p)));
     return true;
 }
 

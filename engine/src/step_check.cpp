@@ -105,6 +105,54 @@ std::string describe(const RobotModel& model, const MotionStep& step, const Step
 
 namespace {
 
+// A sweep does not see an overlap it starts in, so the end pose is checked as well: each piece in
+// scratch's moving list at its end pose (piecePoses[2 i + 1]; ropes from `endFrames`), against
+// everything the robot does not pass through. A piece whose sweep met nothing in the broadphase
+// cannot overlap anything where it ends, and is skipped. (A strict step sweeps slightly grown
+// shapes, so that a face it touches is met in the broadphase too.)
+void checkEndPoses(const CollisionWorld::Impl& w, const RobotSlot& robot, std::span<const Pose> endFrames, ContactPolicy policy,
+                   StepVerdict& verdict) {
+    StepScratch& s = w.scratch;
+    const std::size_t count = s.moving.size();
+    const double tolerance = w.settings.restingTolerance;
+    for (std::size_t i = 0; i < count; ++i) {
+        const MovingPiece& m = s.moving[i];
+        if (!m.hadCandidates) continue;
+        std::optional<btCylinderShapeZ> ropeShapeHere;
+        const btConvexShape* shape = m.piece->exact.get();
+        Pose end = s.piecePoses[2 * i + 1];
+        if (m.piece->rope) {
+            const RopeGeometry g = ropeGeometry(*m.piece->rope, endFrames);
+            ropeShapeHere.emplace(btVector3(m.piece->ropeRadius, m.piece->ropeRadius, std::max(1e-4, 0.5 * g.length)));
+            ropeShapeHere->setMargin(std::min(w.settings.shapeMargin, 0.5 * m.piece->ropeRadius));
+            shape = &*ropeShapeHere;
+            end = g.pose;
+        }
+        btCollisionObject probe;
+        probe.setCollisionShape(const_cast<btConvexShape*>(shape));
+        probe.setWorldTransform(toBt(end));
+        const int group = m.piece->isLoad ? kLoad : kRobotPart;
+        const int endMask = m.piece->sweepMask | (m.piece->onGround ? kGround : 0);
+        ContactCallback callback(&w, robot.owner, &probe, group, endMask, policy.allowResting ? 0.0 : 1e-4);
+        w.world.contactTest(&probe, callback);
+        ++w.statistics.contactTests;
+        for (const auto& [key, entry] : callback.closest) {
+            const auto [other, distance] = entry;
+            const bool ground = (other->getBroadphaseHandle()->m_collisionFilterGroup & kGround) != 0;
+            const bool resting = policy.allowResting || (m.piece->onGround && ground);
+            const bool refused = resting ? distance < -tolerance : distance < kStrictClearance;
+            if (refused && (verdict.outcome != StepOutcome::penetration || -distance > verdict.depth)) {
+                verdict.outcome = StepOutcome::penetration;
+                verdict.depth = std::max(0.0, -distance);
+                verdict.movingBody = m.piece->label;
+                verdict.obstacle = w.labelOf(other);
+                verdict.hitKind = w.kindOf(other);
+                verdict.hitObstacle = w.obstacleIdOf(other);
+            }
+        }
+    }
+}
+
 // Sweeps the moving pieces listed in scratch (with their start and end poses), splitting curved
 // motion, then checks the end poses. `posesAt(fraction, out)` gives every moving piece's pose at a
 // fraction of the motion; `endFrames` are the robot's frames at the end (for ropes).
@@ -220,51 +268,16 @@ void sweepMoving(const CollisionWorld::Impl& w, const RobotSlot& robot, bool str
         return;
     }
 
-    // A sweep does not see an overlap it starts in, so check the end pose as well. A piece whose
-    // sweep met nothing in the broadphase cannot overlap anything where it ends. (A strict step
-    // sweeps slightly grown shapes, so that a face it touches is met in the broadphase too.)
-    const double tolerance = w.settings.restingTolerance;
-    for (std::size_t i = 0; i < count; ++i) {
-        const MovingPiece& m = s.moving[i];
-        if (!m.hadCandidates) continue;
-        std::optional<btCylinderShapeZ> ropeShapeHere;
-        const btConvexShape* shape = m.piece->exact.get();
-        Pose end = s.piecePoses[2 * i + 1];
-        if (m.piece->rope) {
-            const RopeGeometry g = ropeGeometry(*m.piece->rope, endFrames);
-            ropeShapeHere.emplace(btVector3(m.piece->ropeRadius, m.piece->ropeRadius, std::max(1e-4, 0.5 * g.length)));
-            ropeShapeHere->setMargin(std::min(w.settings.shapeMargin, 0.5 * m.piece->ropeRadius));
-            shape = &*ropeShapeHere;
-            end = g.pose;
-        }
-        btCollisionObject probe;
-        probe.setCollisionShape(const_cast<btConvexShape*>(shape));
-        probe.setWorldTransform(toBt(end));
-        const int group = m.piece->isLoad ? kLoad : kRobotPart;
-        const int endMask = m.piece->sweepMask | (m.piece->onGround ? kGround : 0);
-        ContactCallback callback(&w, robot.owner, &probe, group, endMask, policy.allowResting ? 0.0 : 1e-4);
-        w.world.contactTest(&probe, callback);
-        ++w.statistics.contactTests;
-        for (const auto& [key, entry] : callback.closest) {
-            const auto [other, distance] = entry;
-            const bool ground = (other->getBroadphaseHandle()->m_collisionFilterGroup & kGround) != 0;
-            const bool resting = policy.allowResting || (m.piece->onGround && ground);
-            const bool refused = resting ? distance < -tolerance : distance < kStrictClearance;
-            if (refused && (verdict.outcome != StepOutcome::penetration || -distance > verdict.depth)) {
-                verdict.outcome = StepOutcome::penetration;
-                verdict.depth = std::max(0.0, -distance);
-                verdict.movingBody = m.piece->label;
-                verdict.obstacle = w.labelOf(other);
-                verdict.hitKind = w.kindOf(other);
-                verdict.hitObstacle = w.obstacleIdOf(other);
-            }
-        }
-    }
+    checkEndPoses(w, robot, endFrames, policy, verdict);
 }
 
 }  // namespace
 
 StepVerdict CollisionWorld::checkStep(RobotId id, const MotionStep& step, ContactPolicy policy) const {
+    return checkStepFrom(id, impl_->robotSlot(id).values, step, policy);
+}
+
+StepVerdict CollisionWorld::checkStepFrom(RobotId id, std::span<const double> from, const MotionStep& step, ContactPolicy policy) const {
     const Impl& w = *impl_;
     const RobotSlot& robot = w.robotSlot(id);
     const RobotModel& model = *robot.model;
@@ -273,7 +286,7 @@ StepVerdict CollisionWorld::checkStep(RobotId id, const MotionStep& step, Contac
 
     StepVerdict verdict;
     verdict.values.resize(n);
-    applyStep(model, robot.values, step, verdict.values);
+    applyStep(model, from, step, verdict.values);
     if (auto violation = findLimitViolation(model, verdict.values)) {
         verdict.outcome = StepOutcome::outside_limits;
         verdict.limit = violation;
@@ -282,9 +295,18 @@ StepVerdict CollisionWorld::checkStep(RobotId id, const MotionStep& step, Contac
 
     StepScratch& s = w.scratch;
     const std::size_t frameCount = model.frames().size();
+    // From the committed configuration the robot's frames and pieces' poses are known already;
+    // from any other (a planner's), they are computed.
+    const bool committed = std::equal(from.begin(), from.end(), robot.values.begin(), robot.values.end());
+    std::span<const Pose> fromFrames(robot.frames);
+    if (!committed) {
+        s.fromFrames.resize(frameCount);
+        computeFramePoses(model, robot.placement, from, s.fromFrames);
+        fromFrames = s.fromFrames;
+    }
     const std::uint64_t moved = model.stepEffect(step.parameter).movedFrames;
     s.endFrames.resize(frameCount);
-    updateFramePoses(model, robot.placement, verdict.values, robot.frames, moved, s.endFrames);
+    updateFramePoses(model, robot.placement, verdict.values, fromFrames, moved, s.endFrames);
     auto movesWith = [moved](std::size_t frame) { return ((moved >> frame) & 1u) != 0; };
 
     // A load may not go where the robot cannot hold it: the load chart at the step's end.
@@ -311,12 +333,12 @@ StepVerdict CollisionWorld::checkStep(RobotId id, const MotionStep& step, Contac
         m.turnGroup = piece.frame;
         Pose start, end;
         if (piece.rope) {
-            m.ropeLength = std::min(ropeLength(*piece.rope, robot.frames), ropeLength(*piece.rope, s.endFrames));
+            m.ropeLength = std::min(ropeLength(*piece.rope, fromFrames), ropeLength(*piece.rope, s.endFrames));
             if (m.ropeLength < 1e-3) return;
-            start = ropeSweepPose(*piece.rope, robot.frames, m.ropeLength);
+            start = ropeSweepPose(*piece.rope, fromFrames, m.ropeLength);
             end = ropeSweepPose(*piece.rope, s.endFrames, m.ropeLength);
         } else {
-            start = piece.current;
+            start = committed ? piece.current : w.piecePose(robot, piece, fromFrames);
             end = w.piecePose(robot, piece, s.endFrames);
         }
         if (samePose(start, end)) return;
@@ -332,8 +354,8 @@ StepVerdict CollisionWorld::checkStep(RobotId id, const MotionStep& step, Contac
             s.values.resize(n);
             MotionStep part = step;
             part.magnitude = step.magnitude * fraction;
-            applyStep(model, robot.values, part, s.values);
-            updateFramePoses(model, robot.placement, s.values, robot.frames, moved, s.frames);
+            applyStep(model, from, part, s.values);
+            updateFramePoses(model, robot.placement, s.values, fromFrames, moved, s.frames);
             for (std::size_t i = 0; i < s.moving.size(); ++i) {
                 const MovingPiece& m = s.moving[i];
                 out[i] = m.piece->rope ? ropeSweepPose(*m.piece->rope, s.frames, m.ropeLength) : w.piecePose(robot, *m.piece, s.frames);
@@ -342,6 +364,48 @@ StepVerdict CollisionWorld::checkStep(RobotId id, const MotionStep& step, Contac
         sweepMoving(w, robot, model.stepEffect(step.parameter).straight, posesAt, s.endFrames, policy, verdict);
     }
     if (verdict.outcome == StepOutcome::valid) ++w.statistics.stepsValid;
+    return verdict;
+}
+
+StepVerdict CollisionWorld::checkConfiguration(RobotId id, std::span<const double> values, ContactPolicy policy) const {
+    const Impl& w = *impl_;
+    const RobotSlot& robot = w.robotSlot(id);
+    const RobotModel& model = *robot.model;
+    StepVerdict verdict;
+    verdict.values.assign(values.begin(), values.end());
+    if (auto violation = findLimitViolation(model, values)) {
+        verdict.outcome = StepOutcome::outside_limits;
+        verdict.limit = violation;
+        return verdict;
+    }
+    StepScratch& s = w.scratch;
+    s.endFrames.resize(model.frames().size());
+    computeFramePoses(model, robot.placement, values, s.endFrames);
+    if (robot.load && model.load()) {
+        const double radius = toolRadius(s.endFrames);
+        const double capacity = model.load()->capacityAt(radius);
+        if (robot.load->mass > capacity + 1e-9) {
+            verdict.outcome = StepOutcome::over_capacity;
+            verdict.capacity = capacity;
+            verdict.radius = radius;
+            verdict.movingBody = fmt::format("load '{}'", robot.load->name);
+            return verdict;
+        }
+    }
+    // Every piece where it would be (ropes from the frames), checked as a step's end is.
+    s.moving.clear();
+    s.piecePoses.clear();
+    auto add = [&](const BodyPiece& piece) {
+        MovingPiece m{&piece};
+        m.hadCandidates = true;
+        const Pose pose = piece.rope ? Pose::Identity() : w.piecePose(robot, piece, s.endFrames);
+        s.moving.push_back(m);
+        s.piecePoses.push_back(pose);
+        s.piecePoses.push_back(pose);
+    };
+    for (const BodyPiece& piece : robot.loadPieces) add(piece);
+    for (const BodyPiece& piece : robot.pieces) add(piece);
+    checkEndPoses(w, robot, s.endFrames, policy, verdict);
     return verdict;
 }
 

@@ -74,7 +74,7 @@ inline constexpr int kObstacleOwner = 0;
 // Scratch space for checkStep, kept between calls to avoid allocation on the hot path.
 struct StepScratch {
     std::vector<double> values;
-    std::vector<Pose> endFrames, frames;
+    std::vector<Pose> endFrames, frames, fromFrames;
     std::vector<Pose> midPoses;  // the moving pieces half-way
     std::vector<MovingPiece> moving;
     std::vector<double> turnDeviation;  // per frame, radians; negative until computed

@@ -92,13 +92,30 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
             task["placement_error_deg"] = rounded(t.angleError / units::degree, 1e4);
         }
         ordered_json phases = ordered_json::array();
-        for (const behaviours::PhaseRun& p : t.phases)
-            phases.push_back({{"phase", std::string(behaviours::name(p.phase))},
-                              {"start_s", seconds(p.start)},
-                              {"end_s", seconds(p.end)},
-                              {"committed_steps", p.run.committed},
-                              {"refused_steps", p.run.refused},
-                              {"waited_s", seconds(p.run.waited)}});
+        for (const behaviours::PhaseRun& p : t.phases) {
+            ordered_json phase{{"phase", std::string(behaviours::name(p.phase))},
+                               {"start_s", seconds(p.start)},
+                               {"end_s", seconds(p.end)},
+                               {"committed_steps", p.run.committed},
+                               {"refused_steps", p.run.refused},
+                               {"waited_s", seconds(p.run.waited)}};
+            // Who moved it: the script, the planner behind it, or both (docs/cli.md).
+            const std::string moved = p.run.movedBy();
+            phase["moved_by"] = moved.empty() ? ordered_json(nullptr) : ordered_json(moved);
+            phase["planned_steps"] = p.run.planned;
+            if (!p.run.searches.empty()) {
+                ordered_json searches = ordered_json::array();
+                for (const behaviours::PlannerAttempt& a : p.run.searches)
+                    searches.push_back({{"for", a.forCommand ? "search command" : "script failed"},
+                                        {"solved", a.solved},
+                                        {"checks", a.checks},
+                                        {"states", a.states},
+                                        {"steps", a.steps},
+                                        {"summary", a.summary}});
+                phase["searches"] = std::move(searches);
+            }
+            phases.push_back(std::move(phase));
+        }
         task["phases"] = std::move(phases);
         tasks.push_back(std::move(task));
         steps += t.steps;
@@ -166,6 +183,20 @@ std::string summaryText(const TaskPlan& plan, const SimulationResult& result) {
             metZones += t.keepOut.empty() ? 0 : 1;
         }
         out += fmt::format("waiting: {:.0f} s in all; {} task{} met a keep-out zone\n", waited, metZones, metZones == 1 ? "" : "s");
+        // Where the planner moved the robot: the script alone did not find the way.
+        std::size_t plannedPhases = 0, plannedTasks = 0, plannedSteps = 0;
+        for (const TaskOutcome& t : result.tasks) {
+            std::size_t here = 0;
+            for (const behaviours::PhaseRun& p : t.phases)
+                if (p.run.planned > 0) {
+                    ++here;
+                    plannedSteps += p.run.planned;
+                }
+            plannedPhases += here;
+            plannedTasks += here > 0 ? 1 : 0;
+        }
+        out += fmt::format("planner: {} phase{} of {} task{} moved by the planner ({} steps); the scripts moved the rest\n", plannedPhases,
+                           plannedPhases == 1 ? "" : "s", plannedTasks, plannedTasks == 1 ? "" : "s", plannedSteps);
     } else {
         out += "feasibility only: no motion was simulated (rubicon simulate finds collision-free motion)\n";
     }

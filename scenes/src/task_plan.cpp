@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "rubicon/robots/mesh_import.hpp"
@@ -41,6 +42,9 @@ public:
                 else if (durationBounded(*t, *n, "'wait_limit'")) plan.waitLimit = *t;
             }
         }
+        if (auto n = root.optional("planner_seed")) {
+            if (auto seed = count(*n, "'planner_seed'", 0, std::numeric_limits<std::int64_t>::max())) plan.plannerSeed = *seed;
+        }
         if (auto n = root.required("site")) readSite(*n, plan);
         if (auto n = root.required("components")) readComponents(*n, plan);
         if (auto n = root.required("agents")) readAgents(*n, plan);
@@ -55,6 +59,68 @@ public:
 
 private:
     SourceLocation at(const YAML::Node& n) const { return file_.locate(n); }
+
+    // A whole number from `least` to `most`.
+    std::optional<std::uint64_t> count(const YAML::Node& n, std::string_view what, std::int64_t least, std::int64_t most) {
+        long long value = 0;
+        bool whole = false;
+        if (n.IsScalar()) {
+            const std::string& text = n.Scalar();
+            std::size_t used = 0;
+            try {
+                value = std::stoll(text, &used);
+                whole = used == text.size() && !text.empty();
+            } catch (const std::exception&) {
+            }
+        }
+        if (!whole || value < least || value > most) {
+            d_.error(at(n), fmt::format("{} is a whole number from {} to {}", what, least, most));
+            return std::nullopt;
+        }
+        return static_cast<std::uint64_t>(value);
+    }
+
+    // `planner: none`, `planner: RRTConnect`, or `planner: {algorithm: ..., budget: ..., seed: ...}`.
+    std::optional<behaviours::PlannerSettings> readPlanner(const YAML::Node& n, std::uint64_t seed) {
+        behaviours::PlannerSettings settings;
+        settings.seed = seed;
+        auto algorithm = [&](const YAML::Node& name) {
+            const std::optional<std::string> text = text::readString(file_, name, "a planner", d_);
+            if (!text) return false;
+            if (*text == "none") {
+                settings.algorithm = "none";
+                return true;
+            }
+            const auto& names = behaviours::plannerAlgorithms();
+            if (std::find(names.begin(), names.end(), *text) == names.end()) {
+                std::string all;
+                for (const std::string& k : names) all += (all.empty() ? "" : ", ") + k;
+                d_.error(at(name), fmt::format("no planner '{}'; {}. The planners are {}, or none", *text, text::suggestion(*text, names), all));
+                return false;
+            }
+            settings.algorithm = *text;
+            return true;
+        };
+        if (n.IsScalar()) {
+            if (!algorithm(n)) return std::nullopt;
+            return settings;
+        }
+        MapReader f(file_, n, "'planner'", d_);
+        if (!f.valid()) return std::nullopt;
+        bool ok = true;
+        if (auto a = f.optional("algorithm")) ok = algorithm(*a) && ok;
+        if (auto b = f.optional("budget")) {
+            if (auto v = count(*b, "a planner's budget (step checks)", 1, static_cast<std::int64_t>(kMaxPlannerBudget))) settings.budget = *v;
+            else ok = false;
+        }
+        if (auto s = f.optional("seed")) {
+            if (auto v = count(*s, "a planner's seed", 0, std::numeric_limits<std::int64_t>::max())) settings.seed = *v;
+            else ok = false;
+        }
+        f.finish();
+        if (!ok) return std::nullopt;
+        return settings;
+    }
 
     bool durationBounded(double seconds, const YAML::Node& n, std::string_view what) {
         if (seconds <= kMaxDuration) return true;
@@ -283,6 +349,12 @@ private:
         crew.where = at(key);
         const YAML::Node size = *f.optional("crew");
         bool ok = true;
+        if (auto n = f.optional("planner")) {
+            d_.error(f.keyLocation("planner"), fmt::format("'{}' is a crew: a crew has no planner (a planner searches for a robot's "
+                                                           "motion); give 'planner' to a robot",
+                                                           name));
+            ok = false;
+        }
         try {
             crew.size = size.as<int>();
         } catch (const YAML::Exception&) {
@@ -351,6 +423,11 @@ private:
             std::optional<double> cost = hourlyCost(*n);
             if (cost) robot.hourlyCost = *cost;
             ok = ok && cost;
+        }
+        robot.planner.seed = plan.plannerSeed;
+        if (auto n = f.optional("planner")) {
+            if (auto settings = readPlanner(*n, plan.plannerSeed)) robot.planner = *settings;
+            else ok = false;
         }
         f.finish();
         if (ok && robot.model && !robot.model->load()) {

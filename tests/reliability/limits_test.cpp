@@ -36,6 +36,13 @@ constexpr long kMiB = 1024L * 1024L;
 
 fs::path catalogue() { return test::sourceRoot() / "tests/data/bad-input"; }
 
+// The good plan with its crane's planner off: what the script alone does.
+std::string scriptOnly(std::string plan) {
+    const std::string cost = "hourly_cost: 25000";
+    plan.replace(plan.find(cost), cost.size(), cost + "\n    planner: none");
+    return plan;
+}
+
 std::string summaryReason(const test::ProcessResult& r) {
     const std::size_t at = r.out.find("  T-panel: ");
     return at == std::string::npos ? r.out : r.out.substr(at, r.out.find('\n', at) - at);
@@ -46,12 +53,18 @@ TEST(Limits, ABehaviourThatComesBackToWhereItWasIsStoppedAtOnceWithItsPlace) {
     // again: a livelock, found the first time the crane comes back.
     const fs::path work = test::temporaryFolder();
     test::writeBytes(work / "tower-crane.swing.motion", "chain { move_dir (θ, 1), move_dir (θ, -1) };\n");
-    test::writeBytes(work / "swing.plan.yaml", test::goodPlan("behaviours/tower-crane.paper.motion", (work / "tower-crane.swing.motion").string()));
+    const std::string plan = test::goodPlan("behaviours/tower-crane.paper.motion", (work / "tower-crane.swing.motion").string());
+    test::writeBytes(work / "swing.plan.yaml", scriptOnly(plan));
     const auto r = test::runRubicon({"simulate", (work / "swing.plan.yaml").string(), "-o", (work / "out").string()});
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(summaryReason(r).find("tower-crane.swing.motion:1: livelock: the behaviour came back to a configuration"), std::string::npos)
         << r.out;
     EXPECT_LT(r.seconds, 20 * kSlower);
+    // With the planner behind it, the livelock is where the search starts, and the panel is placed.
+    test::writeBytes(work / "planned.plan.yaml", plan);
+    const auto planned = test::runRubicon({"simulate", (work / "planned.plan.yaml").string(), "-o", (work / "planned").string(), "-q"});
+    EXPECT_EQ(planned.status, 0) << planned.out << planned.err;
+    EXPECT_NE(test::readBytes(work / "planned/report.json").find("\"moved_by\": \"script and planner\""), std::string::npos);
 }
 
 TEST(Limits, ABehaviourThatWouldTakeMillionsOfStepsIsStoppedByTheStepBudget) {
@@ -63,7 +76,7 @@ TEST(Limits, ABehaviourThatWouldTakeMillionsOfStepsIsStoppedByTheStepBudget) {
     ASSERT_NE(robot.find(from), std::string::npos);
     robot.replace(robot.find(from), from.size(), "theta: {initial: 0, step: 0.001 deg,");
     test::writeBytes(work / "slow.robot.yaml", robot);
-    test::writeBytes(work / "slow.plan.yaml", test::goodPlan("robots/tower-crane.robot.yaml", (work / "slow.robot.yaml").string()));
+    test::writeBytes(work / "slow.plan.yaml", scriptOnly(test::goodPlan("robots/tower-crane.robot.yaml", (work / "slow.robot.yaml").string())));
     const auto r = test::runRubicon({"simulate", (work / "slow.plan.yaml").string(), "-o", (work / "out").string()});
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(summaryReason(r).find("tower-crane.paper.motion:14: step budget exhausted: 100000 steps committed without finishing"),

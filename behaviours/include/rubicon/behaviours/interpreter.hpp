@@ -56,11 +56,26 @@ public:
     virtual void chose(const BoundStatement& /*which*/, const BoundModule&) {}
 };
 
+// What answers a script's `search` command: the planner behind it (the runner's), which may look
+// at the world as the interpreter never does.
+class SearchProvider {
+public:
+    struct Answer {
+        enum class Kind : std::uint8_t { step, done, cannot } kind = Kind::done;
+        engine::MotionStep step;
+        std::string why;  // cannot: what the planner tried
+    };
+    virtual ~SearchProvider() = default;
+    // The next step of a way from `configuration` to the phase's goal; done at the goal.
+    virtual Answer searchStep(std::span<const double> configuration) = 0;
+};
+
 class Interpreter {
 public:
-    // `goals` holds goal(p) for every parameter (NaN where there is none).
+    // `goals` holds goal(p) for every parameter (NaN where there is none). `search` answers the
+    // script's search commands (none: they cannot move).
     Interpreter(const Program& program, std::span<const double> goals, Situation situation, Budget budget = {},
-                Observer* observer = nullptr);
+                Observer* observer = nullptr, SearchProvider* search = nullptr);
 
     // From the current configuration, the next step to test, or the end of the script.
     std::variant<Proposal, Finished> next(std::span<const double> configuration);
@@ -108,6 +123,7 @@ private:
     Situation situation_;
     Budget budget_;
     Observer* observer_;
+    SearchProvider* search_;
     std::vector<double> slots_;
     std::vector<Frame> stack_;
     std::optional<Finished> finished_;

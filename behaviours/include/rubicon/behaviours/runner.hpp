@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rubicon/behaviours/interpreter.hpp"
+#include "rubicon/behaviours/planner.hpp"
 #include "rubicon/engine/audit.hpp"
 #include "rubicon/engine/collision_world.hpp"
 
@@ -27,7 +28,8 @@ struct CommittedStep {
     double duration = 0.0;
     bool resting = false;      // resting contact was allowed (lift-off, set-down)
     Phase phase = Phase::transport;
-    const BoundCommand* command = nullptr;  // what proposed it (robot steps)
+    const BoundCommand* command = nullptr;  // what proposed it (robot steps; none: the planner, after the script)
+    bool planned = false;                   // the planner proposed it (after the script, or for a search command)
     engine::Pose turnFrom = engine::Pose::Identity(), turnTo = engine::Pose::Identity();  // load turns: T_O
 };
 
@@ -37,6 +39,19 @@ struct RunOptions {
     // A vertical step of the tool within this height above or below a pick-up or placement point,
     // and within 1 mm of it sideways, is a lift-off or set-down: resting contact is allowed.
     double restingReach = 0.35;
+    // The planner behind the script: when a phase's script fails, it searches for a way from where
+    // the script stopped to the phase's goal, and answers the script's search commands. "none"
+    // (the default here; task plans default to RRTConnect) runs the script alone, as the paper did.
+    PlannerSettings planner{"none"};
+    std::uint64_t planSeed = 1;  // the task's: each search mixes in its phase and its turn
+};
+
+// One search of the planner in a phase.
+struct PlannerAttempt {
+    bool solved = false;
+    bool forCommand = false;  // for a script's search command (not after the script failed)
+    std::size_t checks = 0, states = 0, steps = 0;
+    std::string summary;  // PlanOutcome::describe
 };
 
 struct BehaviourRun {
@@ -46,6 +61,10 @@ struct BehaviourRun {
     std::size_t refused = 0;
     double duration = 0.0;  // seconds from its start to its end
     double waited = 0.0;    // of which spent waiting for another robot or a closing zone
+    std::size_t planned = 0;  // of the committed steps, those the planner proposed
+    std::vector<PlannerAttempt> searches;
+    // Who moved the phase: "script", "planner", "script and planner" (or "" when nothing moved).
+    std::string movedBy() const;
 };
 
 // Runs `program` from the robot's current configuration towards `goals` (goal(p) per parameter).

@@ -8,7 +8,7 @@
 //   each      := 'each' '{' member { ',' member } '}'      member := command | statement
 //   which     := 'which' '{' { label ':' { statement } } '}'
 //   assignment:= name '=' expr  |  'var' '(' parameter ')' '=' expr
-//   command   := ('move_to' | 'move_dir') '(' parameter ',' expr ')'
+//   command   := ('move_to' | 'move_dir') '(' parameter ',' expr ')'  |  'search'
 
 #include <filesystem>
 #include <memory>
@@ -28,7 +28,9 @@ struct ParameterName {
 };
 
 struct Command {
-    enum class Kind : std::uint8_t { move_to, move_dir };
+    // search: a step of a way to the phase's goal that the planner behind the script finds
+    // (docs/motion-language.md, "Search"); it has no parameter or argument.
+    enum class Kind : std::uint8_t { move_to, move_dir, search };
     Kind kind = Kind::move_to;
     ParameterName parameter;
     text::ExprNode argument;

@@ -146,6 +146,12 @@ public:
     // Generate and test, the test half: sweeps every moving piece of the robot (and its load) over
     // the step from the current configuration, then checks the end pose. Commits nothing.
     StepVerdict checkStep(RobotId id, const MotionStep& step, ContactPolicy policy) const;
+    // The same from another configuration of the robot (a planner's), everything else where it is
+    // now. The robot's own bodies, at its committed configuration, are not obstacles to it.
+    StepVerdict checkStepFrom(RobotId id, std::span<const double> from, const MotionStep& step, ContactPolicy policy) const;
+    // Whether the robot (and its load) could stand at `values`: its limits, its load chart, and its
+    // bodies against everything else, as a step's end pose is checked. Commits nothing.
+    StepVerdict checkConfiguration(RobotId id, std::span<const double> values, ContactPolicy policy) const;
 
     // The same test for a crew turning (or shifting) the carried load on the hook: sweeps the load
     // from its current T_O to `toolToObject`, the robot standing still. Commits nothing.

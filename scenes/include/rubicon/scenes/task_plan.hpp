@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "rubicon/behaviours/planner.hpp"
 #include "rubicon/behaviours/program.hpp"
 #include "rubicon/engine/collision_world.hpp"
 #include "rubicon/engine/diagnostics.hpp"
@@ -21,6 +22,7 @@ namespace rubicon::scenes {
 inline constexpr double kMaxDuration = 365.0 * 86400.0;  // seconds: a crew step, a crew task, the wait limit
 inline constexpr double kMaxHourlyCost = 1e9;            // per robot, per person of a crew
 inline constexpr std::size_t kMaxPlanPieces = 1'000'000; // convex pieces of all components together
+inline constexpr std::uint64_t kMaxPlannerBudget = 100'000'000;  // step checks of one search
 
 struct ComponentSpec {
     std::string id;
@@ -44,6 +46,9 @@ struct RobotAgent {
     std::optional<engine::Pose> home;                   // where its tool goes after its last task
     bool homeAfterEachTask = false;                     // ... or after every task (out of others' way)
     double hourlyCost = 0.0;                            // per hour engaged in tasks
+    // The planner behind its behaviour (docs/task-plans.md, "Agents"): RRTConnect with the default
+    // budget unless the plan says otherwise; "none" runs the script alone, as the paper did.
+    behaviours::PlannerSettings planner;
     SourceLocation where;
 };
 
@@ -95,6 +100,7 @@ struct TaskPlan {
     std::vector<KeepOutZone> zones;
     std::vector<TaskSpec> tasks;
     double waitLimit = 600.0;  // seconds a step may wait for another robot or a zone
+    std::uint64_t plannerSeed = 1;  // the searches' seed (each task and phase mixes in its own)
     // What loading found that is not an error (a mesh replaced by a shape that covers it), with
     // its place; for the caller to show.
     Diagnostics warnings;

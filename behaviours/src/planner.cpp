@@ -1,0 +1,367 @@
+// The motion planner behind the behaviours: OMPL's geometric planners over the robot's control
+// parameters, every state and motion checked by the engine (planner.hpp).
+#include "rubicon/behaviours/planner.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "resting.hpp"
+#include "rubicon/engine/kinematics.hpp"
+#include "rubicon/engine/steering.hpp"
+
+namespace rubicon::behaviours {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+using Allocator = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+
+const std::vector<std::pair<std::string, Allocator>>& allocators() {
+    static const std::vector<std::pair<std::string, Allocator>> all{
+        {"RRTConnect", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTConnect>(si); }},
+        {"RRT", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRT>(si); }},
+        {"RRTstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTstar>(si); }},
+        {"BiTRRT", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BiTRRT>(si); }},
+        {"KPIECE1", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::KPIECE1>(si); }},
+        {"BKPIECE1", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BKPIECE1>(si); }},
+        {"LBKPIECE1", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::LBKPIECE1>(si); }},
+        {"EST", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::EST>(si); }},
+        {"BiEST", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BiEST>(si); }},
+        {"SBL", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::SBL>(si); }},
+        {"STRIDE", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::STRIDE>(si); }},
+        {"LazyPRM", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::LazyPRM>(si); }},
+        {"LazyPRMstar", [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::LazyPRMstar>(si); }},
+    };
+    return all;
+}
+
+// How far a tree grows towards a sample at once, in steps (search distances are in steps).
+constexpr double kRange = 40.0;
+
+// OMPL's random numbers are drawn from one process-wide sequence of seeds, which OMPL lets be
+// reset (it logs that it was already in use, to a log rubicon silences): each search resets it
+// with its own seed and makes all its OMPL objects under this lock, so that what it finds depends
+// on its seed alone, whatever ran before it or beside it in another thread.
+std::mutex& planningLock() {
+    static std::mutex lock;
+    return lock;
+}
+
+std::uint32_t seed32(std::uint64_t seed) {
+    std::uint64_t x = seed + 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    x ^= x >> 31;
+    return static_cast<std::uint32_t>(x % 4294967291ull) + 1u;
+}
+
+// What the search shares with its checks: the robot, the rules, the counts.
+struct Search {
+    const engine::CollisionWorld& world;
+    engine::RobotId robot;
+    const engine::RobotModel& model;
+    engine::Steering steering;
+    detail::RestingRule resting;
+    std::vector<double> fixed;  // every parameter where it is now (those not searched stay so)
+    std::uint64_t checks = 0;
+    // Checks may not go past this: a motion is refused once the budget is spent, so that one long
+    // motion cannot overrun it (a planner looks at its termination condition between motions).
+    std::uint64_t limit = 0;
+    std::size_t refusals = 0;
+    std::map<std::string, std::size_t> blockers;
+    std::string lastRefusal;
+
+    Search(const engine::CollisionWorld& w, engine::RobotId r, const PlanRequest& request)
+        : world(w), robot(r), model(w.model(r)), steering(model),
+          resting(model, w.placement(r), w.configuration(r), request.restingPoints, request.restingReach),
+          fixed(w.configuration(r).begin(), w.configuration(r).end()) {}
+
+    std::vector<double> configuration(const ob::State* state) const {
+        const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+        std::vector<double> values = fixed;
+        const auto& searched = steering.searched();
+        for (std::size_t i = 0; i < searched.size(); ++i) values[searched[i]] = s->values[i] * steering.scale(searched[i]);
+        return values;
+    }
+    void store(std::span<const double> values, ob::State* state) const {
+        auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+        const auto& searched = steering.searched();
+        for (std::size_t i = 0; i < searched.size(); ++i) s->values[i] = values[searched[i]] / steering.scale(searched[i]);
+    }
+    Eigen::Vector3d toolAt(std::span<const double> values) const {
+        std::vector<engine::Pose> frames(model.frames().size());
+        engine::computeFramePoses(model, world.placement(robot), values, frames);
+        return frames[engine::RobotModel::toolFrame].translation();
+    }
+    void refused(const engine::StepVerdict& v) {
+        ++refusals;
+        lastRefusal = !v.obstacle.empty()                                ? v.obstacle
+                      : v.outcome == engine::StepOutcome::over_capacity  ? std::string("the load chart")
+                      : v.outcome == engine::StepOutcome::outside_limits ? std::string("the robot's limits")
+                                                                         : std::string("something");
+        ++blockers[lastRefusal];
+    }
+    bool stateValid(std::span<const double> values) {
+        if (checks >= limit) return false;
+        ++checks;
+        const engine::StepVerdict v = world.checkConfiguration(robot, values, engine::ContactPolicy{resting.allowsStanding(toolAt(values))});
+        if (!v.valid()) refused(v);
+        return v.valid();
+    }
+    // Checks the steps from `a` to `b`; the last configuration reached without a refusal, and
+    // the share of the steps taken, go to `last` and `share`.
+    bool motionValid(std::span<const double> a, std::span<const double> b, std::vector<double>* last = nullptr, double* share = nullptr) {
+        std::vector<engine::MotionStep> steps;
+        std::vector<double> reached;
+        if (!steering.steer(a, b, steps, reached)) {
+            if (last) last->assign(a.begin(), a.end());
+            if (share) *share = 0.0;
+            ++refusals;
+            ++blockers["the robot's motion rules"];
+            return false;
+        }
+        std::vector<double> cur(a.begin(), a.end());
+        for (std::size_t k = 0; k < steps.size(); ++k) {
+            if (checks >= limit) {
+                if (last) *last = cur;
+                if (share) *share = static_cast<double>(k) / static_cast<double>(steps.size());
+                return false;
+            }
+            ++checks;
+            const engine::StepVerdict v =
+                world.checkStepFrom(robot, cur, steps[k], engine::ContactPolicy{resting.allowsStep(steps[k].parameter, toolAt(cur))});
+            if (!v.valid()) {
+                refused(v);
+                if (last) *last = cur;
+                if (share) *share = static_cast<double>(k) / static_cast<double>(steps.size());
+                return false;
+            }
+            cur = v.values;
+        }
+        return true;
+    }
+};
+
+class SteeredMotionValidator : public ob::MotionValidator {
+public:
+    SteeredMotionValidator(ob::SpaceInformation* si, Search& search) : ob::MotionValidator(si), search_(search) {}
+    bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+        const bool ok = search_.motionValid(search_.configuration(s1), search_.configuration(s2));
+        (ok ? valid_ : invalid_)++;
+        return ok;
+    }
+    bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
+        std::vector<double> last;
+        double share = 0.0;
+        const bool ok = search_.motionValid(search_.configuration(s1), search_.configuration(s2), &last, &share);
+        if (!ok) {
+            if (lastValid.first) search_.store(last, lastValid.first);
+            lastValid.second = share;
+        }
+        (ok ? valid_ : invalid_)++;
+        return ok;
+    }
+
+private:
+    Search& search_;
+};
+
+std::string grouped(std::uint64_t n) {
+    std::string digits = std::to_string(n), out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+        out += digits[i];
+    }
+    return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& plannerAlgorithms() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (const auto& [name, allocate] : allocators()) n.push_back(name);
+        return n;
+    }();
+    return names;
+}
+
+std::string PlanOutcome::describe(const PlannerSettings& settings) const {
+    const std::string which = fmt::format("the planner ({}, a budget of {} step checks)", settings.algorithm, grouped(settings.budget));
+    if (solved)
+        return fmt::format("{} found a way of {} steps through {} waypoints, after {} checks", which, grouped(steps.size()), waypoints,
+                           grouped(checks));
+    std::string out = fmt::format("{} found no way: {}; it kept {} states and spent {} checks", which, why, grouped(states), grouped(checks));
+    if (std::isfinite(nearest)) out += fmt::format(", and came within {:.2f} m of the goal (the tool)", nearest);
+    if (!blocker.empty())
+        out += fmt::format("; what refused it most: '{}' ({} of {} refused steps and states)", blocker, grouped(blockerRefusals), grouped(refusals));
+    return out;
+}
+
+PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robot, const PlanRequest& request,
+                       const PlannerSettings& settings) {
+    PlanOutcome outcome;
+    Search search(world, robot, request);
+    const engine::RobotModel& model = search.model;
+    const std::vector<std::size_t>& searched = search.steering.searched();
+    const std::span<const double> now = world.configuration(robot);
+
+    // The goal, and its equals a whole turn away where an angle's limits allow (a slew the other
+    // way round): the search may reach any of them.
+    std::vector<double> goal(now.begin(), now.end());
+    for (std::size_t p = 0; p < goal.size() && p < request.goal.size(); ++p)
+        if (std::isfinite(request.goal[p])) goal[p] = request.goal[p];
+    std::vector<std::vector<double>> goals{goal};
+    for (std::size_t p : searched) {
+        const engine::ParameterSpec& spec = model.parameter(p);
+        if (!spec.angular() || !spec.steppable()) continue;
+        std::vector<std::vector<double>> more;
+        for (const std::vector<double>& g : goals)
+            for (int k = -2; k <= 2; ++k) {
+                if (k == 0) continue;
+                const double turned = g[p] + k * 2.0 * std::numbers::pi;
+                if (turned < spec.minimum - engine::kLimitSlack || turned > spec.maximum + engine::kLimitSlack) continue;
+                std::vector<double> alternative = g;
+                alternative[p] = std::clamp(turned, spec.minimum, spec.maximum);
+                more.push_back(std::move(alternative));
+            }
+        for (auto& g : more)
+            if (goals.size() < 16) goals.push_back(std::move(g));
+    }
+    const Eigen::Vector3d goalTool = search.toolAt(goal);
+
+    const auto allocator = std::find_if(allocators().begin(), allocators().end(), [&](const auto& a) { return a.first == settings.algorithm; });
+    if (allocator == allocators().end()) throw std::invalid_argument(fmt::format("no planner '{}'", settings.algorithm));
+
+    const std::lock_guard lock(planningLock());
+    static std::once_flag quiet;
+    std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
+    ompl::RNG::setSeed(seed32(request.seed));
+
+    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(searched.size()));
+    ob::RealVectorBounds bounds(static_cast<unsigned>(searched.size()));
+    for (std::size_t i = 0; i < searched.size(); ++i) {
+        const engine::ParameterSpec& spec = model.parameter(searched[i]);
+        const double scale = search.steering.scale(searched[i]);
+        bounds.setLow(static_cast<unsigned>(i), spec.minimum / scale);
+        bounds.setHigh(static_cast<unsigned>(i), std::max(spec.minimum, spec.maximum) / scale + (spec.maximum > spec.minimum ? 0.0 : 1e-9));
+    }
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([&search](const ob::State* s) { return search.stateValid(search.configuration(s)); });
+    si->setMotionValidator(std::make_shared<SteeredMotionValidator>(si.get(), search));
+    si->setup();
+
+    const std::uint64_t budget = settings.budget;
+    search.limit = budget;
+    auto problem = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(space);
+    search.store(now, start.get());
+    problem->addStartState(start);
+    if (!search.stateValid(now)) {
+        outcome.why = "it cannot start where the script stopped, for the robot is not free there";
+        outcome.checks = search.checks;
+        return outcome;
+    }
+    auto goalStates = std::make_shared<ob::GoalStates>(si);
+    std::string takenBy;
+    for (const std::vector<double>& g : goals) {
+        if (!search.stateValid(g)) {
+            if (takenBy.empty()) takenBy = search.lastRefusal;
+            continue;
+        }
+        ob::ScopedState<> state(space);
+        search.store(g, state.get());
+        goalStates->addState(state);
+    }
+    if (goalStates->getStateCount() == 0) {
+        outcome.why = fmt::format("the goal itself is not free ({})", takenBy == "the load chart" ? "the load is over the load chart there"
+                                                                      : takenBy == "the robot's limits" ? "it is outside the robot's limits"
+                                                                                                        : fmt::format("'{}' is there", takenBy));
+        outcome.checks = search.checks;
+        outcome.nearest = (search.toolAt(now) - goalTool).norm();
+        return outcome;
+    }
+    problem->setGoal(goalStates);
+
+    ob::PlannerPtr planner = allocator->second(si);
+    if (planner->params().hasParam("range")) planner->params().setParam("range", fmt::format("{}", kRange));
+    planner->setProblemDefinition(problem);
+    planner->setup();
+    const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition([&search, budget] { return search.checks >= budget; }));
+
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    outcome.states = data.numVertices();
+    outcome.nearest = (search.toolAt(now) - goalTool).norm();
+    for (unsigned v = 0; v < data.numVertices(); ++v) {
+        const ob::State* s = data.getVertex(v).getState();
+        if (s) outcome.nearest = std::min(outcome.nearest, (search.toolAt(search.configuration(s)) - goalTool).norm());
+    }
+
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+        auto* path = problem->getSolutionPath()->as<og::PathGeometric>();
+        // Shortened within a quarter more of the budget.
+        const std::uint64_t simplifyBudget = search.checks + budget / 4;
+        search.limit = simplifyBudget;
+        og::PathSimplifier simplifier(si);
+        simplifier.simplify(*path, ob::PlannerTerminationCondition([&search, simplifyBudget] { return search.checks >= simplifyBudget; }));
+        outcome.waypoints = path->getStateCount();
+        // The way as the robot's own steps, from where it is.
+        std::vector<double> cur(now.begin(), now.end());
+        bool whole = true;
+        for (std::size_t i = 1; i < path->getStateCount() && whole; ++i) {
+            std::vector<engine::MotionStep> steps;
+            std::vector<double> reached;
+            whole = search.steering.steer(cur, search.configuration(path->getState(static_cast<unsigned>(i))), steps, reached);
+            outcome.steps.insert(outcome.steps.end(), steps.begin(), steps.end());
+            cur = reached;
+        }
+        outcome.solved = whole;
+        if (!whole) outcome.why = "its way could not be followed by the robot's steps";
+    } else {
+        outcome.why = status == ob::PlannerStatus::INVALID_START ? "it cannot start where the script stopped"
+                      : status == ob::PlannerStatus::INVALID_GOAL ? "the goal is not free"
+                                                                  : "no way within the budget";
+    }
+    outcome.checks = search.checks;
+    outcome.refusals = search.refusals;
+    for (const auto& [name, count] : search.blockers)
+        if (count > outcome.blockerRefusals) {
+            outcome.blocker = name;
+            outcome.blockerRefusals = count;
+        }
+    return outcome;
+}
+
+}  // namespace rubicon::behaviours
