@@ -67,6 +67,8 @@ const std::vector<std::pair<std::string, Allocator>>& allocators() {
 
 // How far a tree grows towards a sample at once, in steps (search distances are in steps).
 constexpr double kRange = 40.0;
+// Steps of one parameter a way out of a tight place may take.
+constexpr std::size_t kWayOutSteps = 40;
 
 // OMPL's random numbers are drawn from one process-wide sequence of seeds, which OMPL lets be
 // reset (it logs that it was already in use, to a log rubicon silences): each search resets it
@@ -171,6 +173,98 @@ struct Search {
         return true;
     }
 };
+
+// A way out of a tight place, in the robot's own steps: off what the tool touches (the reverse of a
+// lift-off or a set-down), then along one parameter until every step of the robot is free. A
+// search starts and ends where the robot has room to move; the way in and out of the tight place
+// (a hook down onto a panel, forks into a pallet's pockets) is this, the way the robot can leave it.
+struct WayOut {
+    std::vector<engine::MotionStep> steps;
+    std::vector<double> end;
+};
+
+// Steps of one parameter in one direction from `from`, each checked, until `done` holds (at most
+// `most` steps); none when a step is refused first.
+std::optional<WayOut> walk(Search& search, std::span<const double> from, std::size_t p, int direction, std::size_t most,
+                           const std::function<bool(std::span<const double>)>& done) {
+    const engine::RobotModel& model = search.model;
+    const engine::ParameterSpec& spec = model.parameter(p);
+    WayOut out{{}, {from.begin(), from.end()}};
+    std::vector<double> after(from.size());
+    for (std::size_t k = 0; k < most; ++k) {
+        if (search.checks >= search.limit) return std::nullopt;
+        engine::MotionStep step = engine::fullStep(model, p, direction);
+        // To its limit, at most.
+        engine::applyStep(model, out.end, step, after);
+        if (after[p] > spec.maximum && out.end[p] < spec.maximum) step.magnitude = engine::landingMagnitude(model, out.end, step, p, spec.maximum);
+        if (after[p] < spec.minimum && out.end[p] > spec.minimum) step.magnitude = engine::landingMagnitude(model, out.end, step, p, spec.minimum);
+        ++search.checks;
+        const engine::StepVerdict v =
+            search.world.checkStepFrom(search.robot, out.end, step, engine::ContactPolicy{search.resting.allowsStep(p, search.toolAt(out.end))});
+        if (!v.valid()) return std::nullopt;
+        out.end = v.values;
+        out.steps.push_back(step);
+        if (done(out.end)) return out;
+    }
+    return std::nullopt;
+}
+
+// Whether every step of the robot's own, one way and the other, is free from `values` (steps
+// outside its limits aside).
+bool roomy(Search& search, std::span<const double> values) {
+    const engine::RobotModel& model = search.model;
+    for (std::size_t p = 0; p < model.parameterCount(); ++p) {
+        if (!model.parameter(p).steppable()) continue;
+        for (int direction : {+1, -1}) {
+            if (search.checks >= search.limit) return false;
+            ++search.checks;
+            const engine::StepVerdict v = search.world.checkStepFrom(search.robot, values, engine::fullStep(model, p, direction), {});
+            if (!v.valid() && v.outcome != engine::StepOutcome::outside_limits) return false;
+        }
+    }
+    return true;
+}
+
+WayOut wayOut(Search& search, std::span<const double> from) {
+    const engine::RobotModel& model = search.model;
+    WayOut out{{}, {from.begin(), from.end()}};
+    auto strictlyFree = [&](std::span<const double> values) {
+        ++search.checks;
+        return search.world.checkConfiguration(search.robot, values, {}).valid();
+    };
+    // Off what it touches: the vertical step, up or down, that frees it in the fewest steps.
+    if (!strictlyFree(out.end) && search.resting.lifter()) {
+        const std::size_t p = search.resting.lifter()->first;
+        const auto most = static_cast<std::size_t>(std::ceil(search.resting.reach() / model.parameter(p).step)) + 1;
+        std::optional<WayOut> best;
+        for (int direction : {+1, -1})
+            if (auto w = walk(search, out.end, p, direction, most, strictlyFree); w && (!best || w->steps.size() < best->steps.size())) best = w;
+        if (!best) return out;
+        out = std::move(*best);
+    }
+    // Then along the one parameter that gives it room soonest.
+    if (roomy(search, out.end)) return out;
+    std::optional<WayOut> best;
+    for (std::size_t p = 0; p < model.parameterCount(); ++p) {
+        if (!model.parameter(p).steppable()) continue;
+        for (int direction : {+1, -1}) {
+            auto w = walk(search, out.end, p, direction, kWayOutSteps, [&](std::span<const double> v) { return roomy(search, v); });
+            if (w && (!best || w->steps.size() < best->steps.size())) best = std::move(w);
+        }
+    }
+    if (best) {
+        out.steps.insert(out.steps.end(), best->steps.begin(), best->steps.end());
+        out.end = std::move(best->end);
+    }
+    return out;
+}
+
+// The steps of a way back: in reverse order, each the other way.
+std::vector<engine::MotionStep> reversed(const std::vector<engine::MotionStep>& steps) {
+    std::vector<engine::MotionStep> back(steps.rbegin(), steps.rend());
+    for (engine::MotionStep& s : back) s.direction = -s.direction;
+    return back;
+}
 
 class SteeredMotionValidator : public ob::MotionValidator {
 public:
@@ -284,25 +378,31 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
 
     const std::uint64_t budget = settings.budget;
     search.limit = budget;
-    auto problem = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<> start(space);
-    search.store(now, start.get());
-    problem->addStartState(start);
     if (!search.stateValid(now)) {
-        outcome.why = "it cannot start where the script stopped, for the robot is not free there";
+        outcome.why = fmt::format("it cannot start where the script stopped, for the robot is not free there ('{}')", search.lastRefusal);
         outcome.checks = search.checks;
         return outcome;
     }
+    // The search runs between places where the robot has room to move: the way out of where it
+    // is first, and the way into the goal (the way out of it, reversed) last.
+    const WayOut departure = wayOut(search, now);
+    auto problem = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(space);
+    search.store(departure.end, start.get());
+    problem->addStartState(start);
     auto goalStates = std::make_shared<ob::GoalStates>(si);
+    std::vector<WayOut> approaches;  // per goal state added: its way out
     std::string takenBy;
     for (const std::vector<double>& g : goals) {
         if (!search.stateValid(g)) {
             if (takenBy.empty()) takenBy = search.lastRefusal;
             continue;
         }
+        WayOut approach = wayOut(search, g);
         ob::ScopedState<> state(space);
-        search.store(g, state.get());
+        search.store(approach.end, state.get());
         goalStates->addState(state);
+        approaches.push_back(std::move(approach));
     }
     if (goalStates->getStateCount() == 0) {
         outcome.why = fmt::format("the goal itself is not free ({})", takenBy == "the load chart" ? "the load is over the load chart there"
@@ -337,8 +437,10 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
         og::PathSimplifier simplifier(si);
         simplifier.simplify(*path, ob::PlannerTerminationCondition([&search, simplifyBudget] { return search.checks >= simplifyBudget; }));
         outcome.waypoints = path->getStateCount();
-        // The way as the robot's own steps, from where it is.
-        std::vector<double> cur(now.begin(), now.end());
+        // The way as the robot's own steps, from where it is: out of where it was, the search's
+        // way, and into the goal it reached.
+        outcome.steps = departure.steps;
+        std::vector<double> cur = departure.end;
         bool whole = true;
         for (std::size_t i = 1; i < path->getStateCount() && whole; ++i) {
             std::vector<engine::MotionStep> steps;
@@ -347,6 +449,13 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
             outcome.steps.insert(outcome.steps.end(), steps.begin(), steps.end());
             cur = reached;
         }
+        const ob::State* last = path->getState(static_cast<unsigned>(path->getStateCount() - 1));
+        for (std::size_t g = 0; g < approaches.size(); ++g)
+            if (space->distance(last, goalStates->getState(static_cast<unsigned>(g))) < 1e-9) {
+                const std::vector<engine::MotionStep> in = reversed(approaches[g].steps);
+                outcome.steps.insert(outcome.steps.end(), in.begin(), in.end());
+                break;
+            }
         outcome.solved = whole;
         if (!whole) outcome.why = "its way could not be followed by the robot's steps";
     } else {

@@ -20,6 +20,7 @@ RestingRule::RestingRule(const engine::RobotModel& model, const engine::Pose& pl
         const engine::Pose& b = after[engine::RobotModel::toolFrame];
         const Eigen::Vector3d d = b.translation() - a.translation();
         vertical_[p] = d.head<2>().norm() < 1e-9 && std::abs(d.z()) > 0.0 && (a.linear() - b.linear()).norm() < 1e-12;
+        if (vertical_[p] && !lifter_) lifter_ = std::make_pair(p, d.z() > 0.0 ? +1 : -1);
     }
 }
 

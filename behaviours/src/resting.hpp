@@ -5,7 +5,9 @@
 // and the planner's are judged by the same rule.
 
 #include <Eigen/Core>
+#include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "rubicon/engine/kinematics.hpp"
@@ -23,9 +25,13 @@ public:
     // a set-down's end).
     bool allowsStanding(const Eigen::Vector3d& tool) const;
     const std::vector<Eigen::Vector3d>& points() const { return points_; }
+    double reach() const { return reach_; }
+    // The parameter whose step raises the tool straight up (+1) or lowers it (-1), if any.
+    std::optional<std::pair<std::size_t, int>> lifter() const { return lifter_; }
 
 private:
     std::vector<bool> vertical_;  // per parameter: its step moves the tool straight up or down
+    std::optional<std::pair<std::size_t, int>> lifter_;
     std::vector<Eigen::Vector3d> points_;
     double reach_;
 };

@@ -79,9 +79,20 @@ struct PhaseDriver : SearchProvider {
 
     Eigen::Vector3d tool() const { return world.framePoses(robot)[engine::RobotModel::toolFrame].translation(); }
 
+    // Where the planner goes: the phase's goal; a transport stops clear above it for the crew.
+    std::vector<double> searchGoal() const {
+        std::vector<double> g = goals;
+        if (situation.phase == Phase::transport && resting.lifter()) {
+            const auto [p, up] = *resting.lifter();
+            const engine::ParameterSpec& spec = world.model(robot).parameter(p);
+            if (std::isfinite(g[p])) g[p] = std::clamp(g[p] + up * options.transportClearance, spec.minimum, spec.maximum);
+        }
+        return g;
+    }
+
     PlanOutcome search(bool forCommand) {
         const int turn = searchesAfterScript + searchesForCommands;
-        PlanRequest request{goals, resting.points(), options.restingReach, mixed(seed, static_cast<std::uint64_t>(turn))};
+        PlanRequest request{searchGoal(), resting.points(), options.restingReach, mixed(seed, static_cast<std::uint64_t>(turn))};
         PlanOutcome outcome = planMotion(world, robot, request, options.planner);
         run.searches.push_back({outcome.solved, forCommand, outcome.checks, outcome.states, outcome.steps.size(), outcome.describe(options.planner)});
         return outcome;
@@ -108,9 +119,10 @@ struct PhaseDriver : SearchProvider {
     }
 
     Answer searchStep(std::span<const double> configuration) override {
+        const std::vector<double> target = searchGoal();
         bool atGoal = true;
         for (std::size_t p = 0; p < configuration.size(); ++p)
-            if (std::isfinite(goals[p]) && std::abs(configuration[p] - goals[p]) > 1e-9) atGoal = false;
+            if (std::isfinite(target[p]) && std::abs(configuration[p] - target[p]) > 1e-9) atGoal = false;
         if (atGoal) return {Answer::Kind::done, {}, {}};
         const bool onWay = nextOnCommandWay < commandWay.size() && expected.size() == configuration.size() &&
                            std::equal(expected.begin(), expected.end(), configuration.begin(), [](double a, double b) { return std::abs(a - b) < 1e-12; });

@@ -110,8 +110,11 @@ namespace {
 // everything the robot does not pass through. A piece whose sweep met nothing in the broadphase
 // cannot overlap anything where it ends, and is skipped. (A strict step sweeps slightly grown
 // shapes, so that a face it touches is met in the broadphase too.)
+// `guarded`: strict checks use the pieces grown by kGuardInflation, as strict sweeps do (Bullet's
+// box-box test reports only touching and overlap, so the grown shape is how "within 0.1 mm" is
+// seen), for a configuration that must be one the robot can leave by a strict step.
 void checkEndPoses(const CollisionWorld::Impl& w, const RobotSlot& robot, std::span<const Pose> endFrames, ContactPolicy policy,
-                   StepVerdict& verdict) {
+                   StepVerdict& verdict, bool guarded = false) {
     StepScratch& s = w.scratch;
     const std::size_t count = s.moving.size();
     const double tolerance = w.settings.restingTolerance;
@@ -119,11 +122,13 @@ void checkEndPoses(const CollisionWorld::Impl& w, const RobotSlot& robot, std::s
         const MovingPiece& m = s.moving[i];
         if (!m.hadCandidates) continue;
         std::optional<btCylinderShapeZ> ropeShapeHere;
-        const btConvexShape* shape = m.piece->exact.get();
+        const bool grown = guarded && !policy.allowResting;
+        const btConvexShape* shape = grown ? m.piece->guarded.get() : m.piece->exact.get();
         Pose end = s.piecePoses[2 * i + 1];
         if (m.piece->rope) {
             const RopeGeometry g = ropeGeometry(*m.piece->rope, endFrames);
-            ropeShapeHere.emplace(btVector3(m.piece->ropeRadius, m.piece->ropeRadius, std::max(1e-4, 0.5 * g.length)));
+            const double r = m.piece->ropeRadius + (grown ? kGuardInflation : 0.0);
+            ropeShapeHere.emplace(btVector3(r, r, std::max(1e-4, 0.5 * g.length)));
             ropeShapeHere->setMargin(std::min(w.settings.shapeMargin, 0.5 * m.piece->ropeRadius));
             shape = &*ropeShapeHere;
             end = g.pose;
@@ -392,10 +397,16 @@ StepVerdict CollisionWorld::checkConfiguration(RobotId id, std::span<const doubl
             return verdict;
         }
     }
-    // Every piece where it would be (ropes from the frames), checked as a step's end is.
+    // Every piece that any step can move, where it would be (ropes from the frames), checked as a
+    // step's end is. What no step moves (a crane's foundation and mast) is where the robot was
+    // placed whatever the configuration.
+    std::uint64_t movable = 0;
+    for (std::size_t p = 0; p < model.parameterCount(); ++p) movable |= model.stepEffect(p).movedFrames;
+    auto moves = [movable](std::size_t frame) { return ((movable >> frame) & 1u) != 0; };
     s.moving.clear();
     s.piecePoses.clear();
     auto add = [&](const BodyPiece& piece) {
+        if (!piece.isLoad && (piece.rope ? !moves(piece.rope->fromFrame) && !moves(piece.rope->toFrame) : !moves(piece.frame))) return;
         MovingPiece m{&piece};
         m.hadCandidates = true;
         const Pose pose = piece.rope ? Pose::Identity() : w.piecePose(robot, piece, s.endFrames);
@@ -405,7 +416,9 @@ StepVerdict CollisionWorld::checkConfiguration(RobotId id, std::span<const doubl
     };
     for (const BodyPiece& piece : robot.loadPieces) add(piece);
     for (const BodyPiece& piece : robot.pieces) add(piece);
-    checkEndPoses(w, robot, s.endFrames, policy, verdict);
+    // Strictly, as a strict step's grown shapes see it: a configuration the robot can leave by a
+    // strict step.
+    checkEndPoses(w, robot, s.endFrames, policy, verdict, /*guarded=*/true);
     return verdict;
 }
 

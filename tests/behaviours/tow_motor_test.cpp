@@ -51,9 +51,21 @@ TEST(TowMotor, TakesAPalletTwentyMetresPastAnObstacle) {
     auto task = test::palletTask("P1", at(0, 0, 0.072), at(20, 0, 0.072));
     task.returnTool = at(14, -6, 0.3, 180);
 
+    // The script alone drives straight at the stack and stops there.
+    {
+        engine::CollisionWorld alone;
+        for (const auto& o : obstacles) alone.addObstacle(o);
+        const auto robot = alone.addRobot("tow", tow, engine::Pose::Identity(), start);
+        const auto stuck = behaviours::runPickAndPlace(alone, robot, program, task, 0.0, {});
+        EXPECT_FALSE(stuck.success);
+        EXPECT_NE(stuck.reason.find("P1: transport: " + (test::sourceRoot() / "behaviours/tow-motor.motion").string()), std::string::npos)
+            << stuck.reason;
+        EXPECT_NE(stuck.reason.find("would hit 'stack'"), std::string::npos) << stuck.reason;
+    }
     Refused refused;
     behaviours::RunOptions options;
     options.observer = &refused;
+    options.planner = behaviours::PlannerSettings{};  // RRTConnect, as task plans have it
     const auto run = behaviours::runPickAndPlace(world, id, program, task, 0.0, options);
     const auto runs = test::runsOf(run);
     SCOPED_TRACE(test::describe(runs));
@@ -63,13 +75,14 @@ TEST(TowMotor, TakesAPalletTwentyMetresPastAnObstacle) {
     EXPECT_LT(run.positionError, 1e-3);
     EXPECT_LT(run.angleError, 0.01 * units::degree);
     EXPECT_NEAR((run.finalPose.translation() - task.pickPose.translation()).norm(), 20.0, 1e-3);
-    // The stack blocked the straight way and the truck went round it: while carrying the pallet
-    // it turned away from its straight course (a turn proposed by a drive's fallback).
+    // The stack blocked the script's straight way, and the planner took the truck round it: the
+    // transport's later steps are the planner's.
     EXPECT_NE(std::find(refused.obstacles.begin(), refused.obstacles.end(), "stack"), refused.obstacles.end());
-    bool turnedAside = false;
-    for (const auto& r : runs)
-        turnedAside = turnedAside || (r.phase == Phase::transport && r.command && r.command->text.starts_with("move_dir(θ, "));
-    EXPECT_TRUE(turnedAside);
+    std::size_t planned = 0;
+    for (const auto& step : run.trajectory) planned += step.phase == Phase::transport && step.planned ? 1 : 0;
+    EXPECT_GT(planned, 10u);
+    ASSERT_GE(run.phases.size(), 2u);
+    EXPECT_EQ(run.phases[1].run.movedBy(), "script and planner");
     // It backed out of the pallet and drove to where it was sent.
     const auto tool = world.framePoses(id)[engine::RobotModel::toolFrame];
     EXPECT_LT((tool.translation() - task.returnTool->translation()).head<2>().norm(), 1e-3);
@@ -88,9 +101,10 @@ TEST(TowMotor, TakesAPalletTwentyMetresPastAnObstacle) {
 // The demonstration building's site (docs/demo-building.md, crane 1 at (24, -8)): the tow-motor
 // stages a pallet from the yard at its spot on the staging line, facing south with its forks in
 // it, and goes for the next, 3.5 m west and 20 m south in the yard, with the delivery truck east
-// of its way. Its way out starts through the pallet it has just set down. The script used to turn
-// east round it and drive on along that heading, to beside the truck, where it could neither turn
-// nor back (a generated building of 7 stories and more lost its upper floors so).
+// of its way. Its way out starts through the pallet it has just set down. The script once had its
+// turns in an order chosen for this site; now it only turns and drives straight, and where it is
+// stuck the planner behind it finds the way (it must not box the truck in beside the delivery
+// truck, where it could neither turn nor back).
 TEST(TowMotor, GoesFromAStagedPalletToTheNextInTheYardWithoutBeingBoxedInByTheTruck) {
     auto tow = test::shippedRobot("tow-motor.robot.yaml");
     auto program = behaviours::loadProgram(test::sourceRoot() / "behaviours/tow-motor.motion", tow);
@@ -105,11 +119,13 @@ TEST(TowMotor, GoesFromAStagedPalletToTheNextInTheYardWithoutBeingBoxedInByTheTr
     const auto second = sitePallet("P2", at(11.5, -28, 0.072, -90), at(11.5, -8, 0.072, -90));
     const auto waiting = world.addObstacle({second.component, engine::ObstacleKind::component, second.pieces, second.pickPose, 0.0, {}});
 
-    const auto staged = behaviours::runPickAndPlace(world, id, program, first, 0.0, {});
+    behaviours::RunOptions options;
+    options.planner = behaviours::PlannerSettings{};
+    const auto staged = behaviours::runPickAndPlace(world, id, program, first, 0.0, options);
     ASSERT_TRUE(staged.success) << staged.reason;
     world.addObstacle({first.component, engine::ObstacleKind::component, first.pieces, staged.finalPose, 0.0, {}});
     world.removeObstacle(waiting);
-    const auto next = behaviours::runPickAndPlace(world, id, program, second, 0.0, {});
+    const auto next = behaviours::runPickAndPlace(world, id, program, second, 0.0, options);
     SCOPED_TRACE(test::describe(test::runsOf(next)));
     ASSERT_TRUE(next.success) << next.reason;
     EXPECT_LT(next.positionError, 1e-3);

@@ -30,10 +30,13 @@ namespace {
 
 #if defined(__SANITIZE_ADDRESS__)
 // The bounds of sizes are the same in an instrumented build, but reading a 64 MiB plan or a
-// million-vertex mesh there takes minutes: the first run of the suite checks them.
+// million-vertex mesh there takes minutes: the first run of the suite checks them, and the
+// instrumented one gives inputs past the bounds of what is printed a fifth as big.
 #define SKIP_WHEN_INSTRUMENTED() GTEST_SKIP() << "sizes at their bounds are checked by the uninstrumented run"
+constexpr int kShrink = 5;
 #else
 #define SKIP_WHEN_INSTRUMENTED() (void)0
+constexpr int kShrink = 1;
 #endif
 
 std::string firstError(const test::ProcessResult& r) {
@@ -291,7 +294,7 @@ TEST(Bounds, AnErrorOnALongLineQuotesAWindowOfIt) {
     // A 20 MB line where a number belongs: the message quotes what it found, cut; the line is
     // quoted around its place only.
     std::string plan = test::goodPlan();
-    plan.replace(plan.find("hourly_cost: 25000"), 18, "hourly_cost: " + std::string(20 << 20, 'x'));
+    plan.replace(plan.find("hourly_cost: 25000"), 18, "hourly_cost: " + std::string((20 << 20) / kShrink, 'x'));
     test::writeBytes(work / "long.plan.yaml", plan);
     const auto r = validate(work / "long.plan.yaml");
     EXPECT_EQ(r.status, 2);
@@ -301,7 +304,7 @@ TEST(Bounds, AnErrorOnALongLineQuotesAWindowOfIt) {
     EXPECT_NE(r.err.find("more characters)"), std::string::npos) << r.err.substr(0, 3000);
     EXPECT_NE(r.err.find("   22 |     hourly_cost: xxx"), std::string::npos) << r.err.substr(0, 3000);
     // A syntax error at the end of a 20 MB line: the window is where the error is.
-    plan = test::goodPlan() + "oops: " + std::string(20 << 20, 'y') + ": 1\n";
+    plan = test::goodPlan() + "oops: " + std::string((20 << 20) / kShrink, 'y') + ": 1\n";
     test::writeBytes(work / "syntax.plan.yaml", plan);
     const auto syntax = validate(work / "syntax.plan.yaml");
     EXPECT_EQ(syntax.status, 2);
@@ -314,7 +317,8 @@ TEST(Bounds, OfAHundredThousandErrorsTheFirstFiftyArePrintedAndTheRestCounted) {
     const fs::path work = test::temporaryFolder();
     std::string plan = test::goodPlan();
     std::string tasks;
-    for (int i = 0; i < 100000; ++i) tasks += fmt::format("  - {{id: X-{}, component: nothing, robot: crane}}\n", i);
+    const int errors = 100000 / kShrink;
+    for (int i = 0; i < errors; ++i) tasks += fmt::format("  - {{id: X-{}, component: nothing, robot: crane}}\n", i);
     plan += tasks;
     test::writeBytes(work / "many.plan.yaml", plan);
     const auto r = validate(work / "many.plan.yaml");
@@ -322,7 +326,7 @@ TEST(Bounds, OfAHundredThousandErrorsTheFirstFiftyArePrintedAndTheRestCounted) {
     std::size_t printed = 0;
     for (std::size_t at = 0; (at = r.err.find(": error: ", at)) != std::string::npos; ++at) ++printed;
     EXPECT_EQ(printed, 50u);
-    EXPECT_NE(r.err.find("many.plan.yaml: ... and 99950 more errors not shown (the first 50 are)"), std::string::npos)
+    EXPECT_NE(r.err.find(fmt::format("many.plan.yaml: ... and {} more errors not shown (the first 50 are)", errors - 50)), std::string::npos)
         << r.err.substr(r.err.size() > 400 ? r.err.size() - 400 : 0);
     EXPECT_LT(r.err.size(), 64u * 1024u);
 }

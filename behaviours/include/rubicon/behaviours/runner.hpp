@@ -44,6 +44,9 @@ struct RunOptions {
     // (the default here; task plans default to RRTConnect) runs the script alone, as the paper did.
     PlannerSettings planner{"none"};
     std::uint64_t planSeed = 1;  // the task's: each search mixes in its phase and its turn
+    // Where the planner ends a transport: this far above the placement, where the crew turns the
+    // load before it is set down (the paper's "stop clear of the goal", 30 cm).
+    double transportClearance = 0.3;
 };
 
 // One search of the planner in a phase.
