@@ -43,6 +43,7 @@ rubicon_test(scenes_tests
   scenes/task_plan_test.cpp
   scenes/simulation_test.cpp
   scenes/replay_test.cpp
+  scenes/planner_scene_test.cpp
 )
 
 rubicon_test(render_tests

@@ -103,10 +103,16 @@ struct Search {
     std::map<std::string, std::size_t> blockers;
     std::string lastRefusal;
 
+    std::optional<Eigen::AlignedBox2d> ground;  // where parts that stand on the ground may be
+    std::vector<std::size_t> groundedFrames;
+
     Search(const engine::CollisionWorld& w, engine::RobotId r, const PlanRequest& request)
         : world(w), robot(r), model(w.model(r)), steering(model),
           resting(model, w.placement(r), w.configuration(r), request.restingPoints, request.restingReach),
-          fixed(w.configuration(r).begin(), w.configuration(r).end()) {}
+          fixed(w.configuration(r).begin(), w.configuration(r).end()), ground(w.groundExtent()) {
+        for (const engine::PartSpec& part : model.parts())
+            if (part.onGround && !part.rope) groundedFrames.push_back(part.frame);
+    }
 
     std::vector<double> configuration(const ob::State* state) const {
         const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
@@ -133,9 +139,25 @@ struct Search {
                                                                          : std::string("something");
         ++blockers[lastRefusal];
     }
+    // A search keeps what stands on the ground (wheels, legs) over the ground: it does not drive a
+    // vehicle off the site round the end of a wall.
+    bool overGround(std::span<const double> values) const {
+        if (!ground || groundedFrames.empty()) return true;
+        std::vector<engine::Pose> frames(model.frames().size());
+        engine::computeFramePoses(model, world.placement(robot), values, frames);
+        for (std::size_t f : groundedFrames)
+            if (!ground->contains(frames[f].translation().head<2>())) return false;
+        return true;
+    }
     bool stateValid(std::span<const double> values) {
         if (checks >= limit) return false;
         ++checks;
+        if (!overGround(values)) {
+            ++refusals;
+            lastRefusal = "the edge of the ground";
+            ++blockers[lastRefusal];
+            return false;
+        }
         const engine::StepVerdict v = world.checkConfiguration(robot, values, engine::ContactPolicy{resting.allowsStanding(toolAt(values))});
         if (!v.valid()) refused(v);
         return v.valid();
@@ -266,6 +288,41 @@ std::vector<engine::MotionStep> reversed(const std::vector<engine::MotionStep>& 
     return back;
 }
 
+// The search's space: the searched parameters, each in its steps. A vehicle's heading (a parameter
+// that turns a driver's direction) follows the way it drives: a state made between two others
+// faces along the drive, and headings weigh little in distances, so that a tree grows over the
+// ground rather than turning on the spot.
+class SteeredSpace : public ob::RealVectorStateSpace {
+public:
+    static constexpr double kHeadingWeight = 0.1;
+    SteeredSpace(Search& search, unsigned dimensions) : ob::RealVectorStateSpace(dimensions), search_(search), weight_(dimensions, 1.0) {
+        const auto& searched = search.steering.searched();
+        for (std::size_t o : search.steering.orienting())
+            for (std::size_t i = 0; i < searched.size(); ++i)
+                if (searched[i] == o) weight_[i] = kHeadingWeight;
+        heading_ = search.steering.orienting().size() > 0;
+    }
+    double distance(const ob::State* a, const ob::State* b) const override {
+        const double* x = a->as<StateType>()->values;
+        const double* y = b->as<StateType>()->values;
+        double d = 0.0;
+        for (std::size_t i = 0; i < weight_.size(); ++i) d += weight_[i] * weight_[i] * (x[i] - y[i]) * (x[i] - y[i]);
+        return std::sqrt(d);
+    }
+    void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
+        ob::RealVectorStateSpace::interpolate(from, to, t, state);
+        if (!heading_) return;
+        const std::vector<double> a = search_.configuration(from);
+        std::vector<double> m = search_.configuration(state);
+        if (search_.steering.headingTowards(a, m, m)) search_.store(m, state);
+    }
+
+private:
+    Search& search_;
+    std::vector<double> weight_;
+    bool heading_ = false;
+};
+
 class SteeredMotionValidator : public ob::MotionValidator {
 public:
     SteeredMotionValidator(ob::SpaceInformation* si, Search& search) : ob::MotionValidator(si), search_(search) {}
@@ -362,15 +419,30 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
     std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
     ompl::RNG::setSeed(seed32(request.seed));
 
-    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(searched.size()));
+    auto space = std::make_shared<SteeredSpace>(search, static_cast<unsigned>(searched.size()));
     ob::RealVectorBounds bounds(static_cast<unsigned>(searched.size()));
+    const std::vector<std::size_t> orienting = search.steering.orienting();
+    std::vector<double> low(model.parameterCount()), high(model.parameterCount());
     for (std::size_t i = 0; i < searched.size(); ++i) {
-        const engine::ParameterSpec& spec = model.parameter(searched[i]);
-        const double scale = search.steering.scale(searched[i]);
-        bounds.setLow(static_cast<unsigned>(i), spec.minimum / scale);
-        bounds.setHigh(static_cast<unsigned>(i), std::max(spec.minimum, spec.maximum) / scale + (spec.maximum > spec.minimum ? 0.0 : 1e-9));
+        const std::size_t p = searched[i];
+        const engine::ParameterSpec& spec = model.parameter(p);
+        low[p] = spec.minimum;
+        high[p] = spec.maximum;
+        // A heading needs no more than a turn either way of where it is.
+        if (std::find(orienting.begin(), orienting.end(), p) != orienting.end() && spec.angular()) {
+            low[p] = std::max(spec.minimum, now[p] - 2.0 * std::numbers::pi);
+            high[p] = std::min(spec.maximum, now[p] + 2.0 * std::numbers::pi);
+        }
+        const double scale = search.steering.scale(p);
+        bounds.setLow(static_cast<unsigned>(i), low[p] / scale);
+        bounds.setHigh(static_cast<unsigned>(i), std::max(low[p], high[p]) / scale + (high[p] > low[p] ? 0.0 : 1e-9));
     }
     space->setBounds(bounds);
+    std::erase_if(goals, [&](const std::vector<double>& g) {
+        for (std::size_t p : searched)
+            if (g[p] < low[p] - engine::kLimitSlack || g[p] > high[p] + engine::kLimitSlack) return true;
+        return false;
+    });
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker([&search](const ob::State* s) { return search.stateValid(search.configuration(s)); });
     si->setMotionValidator(std::make_shared<SteeredMotionValidator>(si.get(), search));
@@ -423,10 +495,31 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
     ob::PlannerData data(si);
     planner->getPlannerData(data);
     outcome.states = data.numVertices();
+    // How near it came: of the states reached from the start (a bidirectional planner also grows
+    // from the goal), the tool's closest to its goal.
     outcome.nearest = (search.toolAt(now) - goalTool).norm();
-    for (unsigned v = 0; v < data.numVertices(); ++v) {
-        const ob::State* s = data.getVertex(v).getState();
-        if (s) outcome.nearest = std::min(outcome.nearest, (search.toolAt(search.configuration(s)) - goalTool).norm());
+    {
+        std::vector<std::vector<unsigned>> next(data.numVertices());
+        for (unsigned v = 0; v < data.numVertices(); ++v) {
+            std::vector<unsigned> out;
+            data.getEdges(v, out);
+            for (unsigned w : out) {
+                next[v].push_back(w);
+                next[w].push_back(v);
+            }
+        }
+        std::vector<bool> seen(data.numVertices(), false);
+        std::vector<unsigned> queue;
+        for (unsigned i = 0; i < data.numStartVertices(); ++i) {
+            const unsigned v = data.getStartIndex(i);
+            if (v < seen.size() && !seen[v]) seen[v] = true, queue.push_back(v);
+        }
+        for (std::size_t k = 0; k < queue.size(); ++k) {
+            const ob::State* s = data.getVertex(queue[k]).getState();
+            if (s) outcome.nearest = std::min(outcome.nearest, (search.toolAt(search.configuration(s)) - goalTool).norm());
+            for (unsigned w : next[queue[k]])
+                if (!seen[w]) seen[w] = true, queue.push_back(w);
+        }
     }
 
     if (status == ob::PlannerStatus::EXACT_SOLUTION) {

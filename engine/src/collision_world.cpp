@@ -182,6 +182,27 @@ bool CollisionWorld::contains(ObstacleId id) const {
 const ObstacleSpec& CollisionWorld::obstacle(ObstacleId id) const { return impl_->obstacleSlot(id).spec; }
 double CollisionWorld::obstacleMass(ObstacleId id) const { return impl_->obstacleSlot(id).mass; }
 
+std::optional<Eigen::AlignedBox2d> CollisionWorld::groundExtent() const {
+    std::optional<Eigen::AlignedBox2d> extent;
+    for (const auto& slot : impl_->obstacles) {
+        if (!slot->alive || slot->spec.kind != ObstacleKind::ground) continue;
+        for (const ShapePiece& piece : slot->spec.pieces) {
+            const Pose pose = slot->spec.pose * piece.offset;
+            const double r = boundingRadius(piece.shape);
+            Eigen::Vector2d half(r, r);
+            if (const auto* box = std::get_if<BoxShape>(&piece.shape)) {
+                // A box's corners, turned as it stands.
+                const Eigen::Matrix3d& R = pose.linear();
+                half = (R.cwiseAbs() * box->halfExtents).head<2>();
+            }
+            const Eigen::Vector2d c = pose.translation().head<2>();
+            if (!extent) extent = Eigen::AlignedBox2d(c - half, c + half);
+            else extent->extend(Eigen::AlignedBox2d(c - half, c + half));
+        }
+    }
+    return extent;
+}
+
 std::vector<ObstacleId> CollisionWorld::obstacles() const {
     std::vector<ObstacleId> ids;
     for (std::size_t i = 0; i < impl_->obstacles.size(); ++i)

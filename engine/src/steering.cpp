@@ -108,6 +108,87 @@ void Steering::staircase(std::vector<double>& cur, std::span<const double> to, c
     }
 }
 
+std::optional<double> Steering::alignment(std::size_t i, std::span<const double> cur, const std::vector<double>& delta) const {
+    const std::size_t o = *orients_[i];
+    const std::vector<std::size_t>& moves = moves_[i];
+    // Turn the driver's direction onto the displacement, either way along it: the turn that
+    // aligns it, of the candidates the least turning (forwards on a tie).
+    const ParameterSpec& spec = model_.parameter(o);
+    std::vector<double> u;
+    driveDirection(i, cur, u);
+    std::optional<double> best;
+    auto consider = [&](double value) {
+        if (value < spec.minimum - kLimitSlack || value > spec.maximum + kLimitSlack) return;
+        std::vector<double> q(cur.begin(), cur.end());
+        q[o] = value;
+        std::vector<double> w;
+        driveDirection(i, q, w);
+        const double angle = angleBetween(w, delta);
+        if (std::min(angle, std::numbers::pi - angle) > kAligned * 1e3) return;
+        if (!best || std::abs(value - cur[o]) < std::abs(*best - cur[o]) - 1e-12) best = value;
+    };
+    if (moves.size() == 2 && spec.angular()) {
+        // A direction that turns with the parameter (rules 3 and 4): the turn is the angle between
+        // them, or that less half a turn (backwards).
+        const double turn = std::atan2(delta[1], delta[0]) - std::atan2(u[1], u[0]);
+        for (int k = -3; k <= 3; ++k) consider(cur[o] + turn + k * std::numbers::pi);
+    }
+    if (best) return best;
+    // Otherwise: search the parameter's range for where it points that way.
+    const double lo = spec.angular() ? std::max(spec.minimum, cur[o] - std::numbers::pi) : spec.minimum;
+    const double hi = spec.angular() ? std::min(spec.maximum, cur[o] + std::numbers::pi) : spec.maximum;
+    constexpr int samples = 720;
+    double bestAngle = std::numbers::pi, bestValue = cur[o];
+    auto off = [&](double value) {
+        std::vector<double> q(cur.begin(), cur.end()), w;
+        q[o] = value;
+        driveDirection(i, q, w);
+        const double angle = angleBetween(w, delta);
+        return std::min(angle, std::numbers::pi - angle);
+    };
+    for (int k = 0; k <= samples; ++k) {
+        const double value = lo + (hi - lo) * k / samples;
+        if (const double a = off(value); a < bestAngle) bestAngle = a, bestValue = value;
+    }
+    // Refine by halving the bracket around the best sample.
+    double step = (hi - lo) / samples;
+    for (int it = 0; it < 60 && step > 1e-15; ++it) {
+        step *= 0.5;
+        for (double value : {bestValue - step, bestValue + step}) {
+            if (value < lo || value > hi) continue;
+            if (const double a = off(value); a < bestAngle) bestAngle = a, bestValue = value;
+        }
+    }
+    consider(bestValue);
+    return best;
+}
+
+std::vector<std::size_t> Steering::orienting() const {
+    std::vector<std::size_t> out;
+    for (const auto& o : orients_)
+        if (o && std::find(out.begin(), out.end(), *o) == out.end()) out.push_back(*o);
+    return out;
+}
+
+bool Steering::headingTowards(std::span<const double> a, std::span<const double> b, std::span<double> out) const {
+    bool any = false;
+    for (std::size_t i = 0; i < drivers_.size(); ++i) {
+        if (!orients_[i]) continue;
+        std::vector<double> delta(moves_[i].size());
+        double size = 0.0;
+        for (std::size_t j = 0; j < moves_[i].size(); ++j) {
+            delta[j] = b[moves_[i][j]] - a[moves_[i][j]];
+            size = std::max(size, std::abs(delta[j]) / scale_[drivers_[i]]);
+        }
+        if (size < 1e-6) continue;
+        if (const std::optional<double> v = alignment(i, a, delta)) {
+            out[*orients_[i]] = *v;
+            any = true;
+        }
+    }
+    return any;
+}
+
 bool Steering::steerForward(std::span<const double> a, std::span<const double> b, std::vector<MotionStep>& steps,
                             std::vector<double>& reached) const {
     std::vector<double> cur(a.begin(), a.end()), next(a.size()), u;
@@ -121,60 +202,7 @@ bool Steering::steerForward(std::span<const double> a, std::span<const double> b
         }
         if (size < kNothing) continue;
         if (const std::optional<std::size_t> o = orients_[i]) {
-            // Turn the driver's direction onto the displacement, either way along it: the turn that
-            // aligns it, of the candidates the least turning (forwards on a tie).
-            const ParameterSpec& spec = model_.parameter(*o);
-            driveDirection(i, cur, u);
-            std::optional<double> best;
-            auto consider = [&](double value) {
-                if (value < spec.minimum - kLimitSlack || value > spec.maximum + kLimitSlack) return;
-                std::vector<double> q = cur;
-                q[*o] = value;
-                std::vector<double> w;
-                driveDirection(i, q, w);
-                const double angle = angleBetween(w, delta);
-                if (std::min(angle, std::numbers::pi - angle) > kAligned * 1e3) return;
-                if (!best || std::abs(value - cur[*o]) < std::abs(*best - cur[*o]) - 1e-12) best = value;
-            };
-            if (moves.size() == 2 && spec.angular()) {
-                // A direction that turns with the parameter (rules 3 and 4): the turn is the angle
-                // between them, or that less half a turn (backwards).
-                const double turn = std::atan2(delta[1], delta[0]) - std::atan2(u[1], u[0]);
-                for (int k = -3; k <= 3; ++k) {
-                    consider(cur[*o] + turn + k * std::numbers::pi);
-                }
-            }
-            if (!best) {
-                // Otherwise: search the parameter's range for where it points that way.
-                const double lo = spec.angular() ? std::max(spec.minimum, cur[*o] - std::numbers::pi) : spec.minimum;
-                const double hi = spec.angular() ? std::min(spec.maximum, cur[*o] + std::numbers::pi) : spec.maximum;
-                constexpr int samples = 720;
-                double bestAngle = std::numbers::pi, bestValue = cur[*o];
-                for (int k = 0; k <= samples; ++k) {
-                    const double value = lo + (hi - lo) * k / samples;
-                    std::vector<double> q = cur, w;
-                    q[*o] = value;
-                    driveDirection(i, q, w);
-                    const double angle = angleBetween(w, delta);
-                    const double off = std::min(angle, std::numbers::pi - angle);
-                    if (off < bestAngle) bestAngle = off, bestValue = value;
-                }
-                // Refine by halving the bracket around the best sample.
-                double step = (hi - lo) / samples;
-                for (int it = 0; it < 60 && step > 1e-15; ++it) {
-                    step *= 0.5;
-                    for (double value : {bestValue - step, bestValue + step}) {
-                        if (value < lo || value > hi) continue;
-                        std::vector<double> q = cur, w;
-                        q[*o] = value;
-                        driveDirection(i, q, w);
-                        const double angle = angleBetween(w, delta);
-                        const double off = std::min(angle, std::numbers::pi - angle);
-                        if (off < bestAngle) bestAngle = off, bestValue = value;
-                    }
-                }
-                consider(bestValue);
-            }
+            const std::optional<double> best = alignment(i, cur, delta);
             if (!best) return false;
             std::vector<double> target(cur);
             target[*o] = *best;

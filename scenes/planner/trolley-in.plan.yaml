@@ -1,6 +1,6 @@
 # A crane that must take its load in towards the mast to pass a tower: the tower (48 m high,
-# between 25 m and 35 m from the mast) stands on the short way from the pick-up (30 m east) to the
-# placement (30 m north), and a radial wall of the same height closes the long way round. The
+# from 25 m from the mast to beyond the jib's reach) stands on the short way from the pick-up (30 m
+# east) to the placement (30 m north), and a radial wall of the same height closes the long way. The
 # hook cannot lift the panel over either (it rises to 50 m, the panel hangs 2.7 m below it); the
 # jib, the counter-jib and the counterweight pass over both. The way is inside the tower: trolley
 # in to less than 25 m, slew, trolley out. The paper's script takes the trolley in only as far as
@@ -9,7 +9,7 @@ plan: trolley-in
 site:
   ground: {size: [140, 140]}
   obstacles:
-    tower: {kind: site, box: [10, 6, 48], pose: "rotate_z(45) * translate(30, 0, 24)"}
+    tower: {kind: site, box: [32, 6, 48], pose: "rotate_z(45) * translate(41, 0, 24)"}
     wall: {kind: site, box: [50, 0.6, 48], pose: "rotate_z(225) * translate(31, 0, 24)"}
 components:
   W-panel:

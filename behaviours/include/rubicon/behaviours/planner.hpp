@@ -25,7 +25,7 @@
 namespace rubicon::behaviours {
 
 // Step checks a search may use by default (and a quarter more to shorten what it found).
-inline constexpr std::uint64_t kDefaultPlannerBudget = 20000;
+inline constexpr std::uint64_t kDefaultPlannerBudget = 100000;
 
 struct PlannerSettings {
     std::string algorithm = "RRTConnect";  // one of plannerAlgorithms(), or "none"

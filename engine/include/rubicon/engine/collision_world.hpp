@@ -3,6 +3,7 @@
 // stays behind this header; callers hold value ids, never Bullet pointers. One world is used by
 // one thread at a time (Debian's Bullet is not built thread-safe): give each thread its own.
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -126,6 +127,8 @@ public:
     const ObstacleSpec& obstacle(ObstacleId id) const;
     double obstacleMass(ObstacleId id) const;  // kg, from volume and density
     std::vector<ObstacleId> obstacles() const;
+    // The horizontal extent of the ground obstacles (what vehicles stand on), if there are any.
+    std::optional<Eigen::AlignedBox2d> groundExtent() const;
 
     RobotId addRobot(std::string name, std::shared_ptr<const RobotModel> model, const Pose& placement,
                      std::span<const double> values);

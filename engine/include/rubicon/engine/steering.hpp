@@ -17,6 +17,7 @@
 // Each step is at most the parameter's step and shortened to land on its target. The steps from
 // `b` to `a` are those from `a` to `b` reversed: a segment sweeps the same space either way.
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -45,9 +46,20 @@ public:
     // neighbours): each direct parameter's distance in its steps, and each driver's drive.
     double distance(std::span<const double> a, std::span<const double> b) const;
 
+    // The parameters that turn a driver's direction (a tow-motor's heading): a search treats them
+    // as following the way it drives.
+    std::vector<std::size_t> orienting() const;
+    // Where each orienting parameter would be to drive from `a` straight towards `b` (the turn
+    // from `a`'s the least, forwards or backwards), written into `out`; false where `a` and `b`
+    // differ in nothing a driver moves.
+    bool headingTowards(std::span<const double> a, std::span<const double> b, std::span<double> out) const;
+
 private:
     enum class Kind : unsigned char { fixed, direct, driver, driven };
     bool steerForward(std::span<const double> a, std::span<const double> b, std::vector<MotionStep>& steps, std::vector<double>& reached) const;
+    // The value of driver i's orienting parameter at which its step points along `delta` from
+    // `cur` (nearest `cur`'s), if there is one.
+    std::optional<double> alignment(std::size_t i, std::span<const double> cur, const std::vector<double>& delta) const;
     // Appends steps taking the direct parameters in `which` from `cur` to their values in `to`,
     // interleaved in proportion; `cur` is updated.
     void staircase(std::vector<double>& cur, std::span<const double> to, const std::vector<std::size_t>& which,
