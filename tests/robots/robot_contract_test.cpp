@@ -4,9 +4,11 @@
 
 #include <cmath>
 
+#include "rubicon/behaviours/planner.hpp"
 #include "rubicon/engine/collision_world.hpp"
 #include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/motion.hpp"
+#include "rubicon/engine/steering.hpp"
 #include "rubicon/robots/robot_file.hpp"
 #include "test_support.hpp"
 
@@ -32,6 +34,34 @@ std::vector<double> middle(const engine::RobotModel& m) {
         if (spec.steppable()) v[p] = 0.5 * (spec.minimum + spec.maximum);
     }
     return v;
+}
+
+// Takes a planner's steps one at a time as the runner does: each committed only when its sweep
+// is free. Returns the number taken before the first refused one (all of them when none is).
+std::size_t follow(engine::CollisionWorld& world, engine::RobotId id, const std::vector<engine::MotionStep>& steps) {
+    std::size_t taken = 0;
+    for (const engine::MotionStep& step : steps) {
+        const engine::StepVerdict verdict = world.checkStep(id, step, {});
+        if (!verdict.valid()) break;
+        world.setConfiguration(id, verdict.values);
+        ++taken;
+    }
+    return taken;
+}
+
+// Whether the robot's every frame stands where it would at `goal` (an angle a whole turn away
+// from the goal's value is the same place).
+::testing::AssertionResult framesAt(const engine::CollisionWorld& world, engine::RobotId id, const engine::RobotModel& model,
+                                    const std::vector<double>& goal) {
+    std::vector<engine::Pose> expected(model.frames().size());
+    engine::computeFramePoses(model, world.placement(id), goal, expected);
+    const auto actual = world.framePoses(id);
+    for (std::size_t f = 0; f < expected.size(); ++f)
+        if (!actual[f].isApprox(expected[f], 1e-6))
+            return ::testing::AssertionFailure() << "frame " << model.frames()[f].name << " is at "
+                                                 << actual[f].translation().transpose() << ", not "
+                                                 << expected[f].translation().transpose();
+    return ::testing::AssertionSuccess();
 }
 
 class RobotContract : public ::testing::TestWithParam<fs::path> {};
@@ -115,6 +145,41 @@ TEST_P(RobotContract, MovesFreelyInAnEmptyWorldWithALoad) {
     }
 }
 
+// The planner has no code per robot type either: from the robot file alone it finds a way between
+// two free configurations, made of the robot's own steps, and every step passes its sweep.
+TEST_P(RobotContract, ThePlannerFindsAWayOfItsOwnStepsBetweenTwoConfigurations) {
+    auto model = robots::loadRobotFile(GetParam());
+    engine::CollisionWorld world;
+    world.addObstacle(test::box("ground", {400, 400, 1}, {0, 0, -0.5}, engine::ObstacleKind::ground));
+    const std::vector<double> start = middle(*model);
+    const auto id = world.addRobot("robot", model, engine::Pose::Identity(), start);
+    const engine::Steering steering(*model);
+    ASSERT_FALSE(steering.searched().empty());
+    // Every searched parameter a fifth of its range (or five of its steps) away from the middle.
+    std::vector<double> goal = start;
+    for (std::size_t p : steering.searched()) {
+        const auto& spec = model->parameter(p);
+        const double span = spec.maximum - spec.minimum;
+        goal[p] += std::isfinite(span) && span > 0 ? 0.2 * span : 5 * steering.scale(p);
+    }
+    ASSERT_TRUE(world.checkConfiguration(id, goal, {}).valid()) << "the goal this test chose is free";
+
+    behaviours::PlanRequest request;
+    request.goal = goal;
+    request.seed = 7;
+    const behaviours::PlanOutcome outcome = behaviours::planMotion(world, id, request, {});
+    ASSERT_TRUE(outcome.solved) << outcome.describe({});
+    EXPECT_GT(outcome.checks, 0u);
+    for (const engine::MotionStep& step : outcome.steps) {
+        ASSERT_LT(step.parameter, model->parameterCount());
+        EXPECT_TRUE(model->parameter(step.parameter).steppable()) << "a step of the robot's own";
+        EXPECT_GT(step.magnitude, 0.0);
+        EXPECT_LE(step.magnitude, model->parameter(step.parameter).step + 1e-12) << "no longer than its step";
+    }
+    EXPECT_EQ(follow(world, id, outcome.steps), outcome.steps.size());
+    EXPECT_TRUE(framesAt(world, id, *model, goal));
+}
+
 TEST_P(RobotContract, LoadChartNeverRisesWithRadius) {
     auto model = robots::loadRobotFile(GetParam());
     const auto& load = *model->load();
@@ -164,4 +229,34 @@ TEST(GantryCrane, ARobotTypeDefinedOnlyByAFileMovesAsItsRulesSay) {
     EXPECT_NEAR(tool.z(), 2.0, 1e-9);
     EXPECT_LT(tool.x(), 6.0 - 1.5 - 0.2 + 1e-9);
     EXPECT_GT(tool.x(), 6.0 - 1.5 - 0.2 - 0.4 - 1e-9);
+}
+
+TEST(GantryCrane, ThePlannerLiftsTheHookOverWhatStandsInTheWay) {
+    auto gantry = robots::loadRobotFile(test::sourceRoot() / "tests/data/gantry-crane.robot.yaml");
+    engine::CollisionWorld world;
+    world.addObstacle(test::box("ground", {100, 100, 1}, {0, 0, -0.5}, engine::ObstacleKind::ground));
+    world.addObstacle(test::box("wall", {3, 19, 4}, {6, 0, 2}));
+    const std::size_t x = *gantry->findParameter("x"), z = *gantry->findParameter("z");
+    std::vector<double> start = gantry->initialValues();
+    start[z] = 2.0;  // the hook low, before a wall
+    const auto id = world.addRobot("gantry", gantry, engine::Pose::Identity(), start);
+    std::vector<double> goal = start;
+    goal[x] = 12.0;  // low on its other side
+    behaviours::PlanRequest request;
+    request.goal = goal;
+    const behaviours::PlanOutcome outcome = behaviours::planMotion(world, id, request, {});
+    ASSERT_TRUE(outcome.solved) << outcome.describe({});
+    double highest = 0.0;
+    engine::CollisionWorld replayed;
+    replayed.addObstacle(test::box("ground", {100, 100, 1}, {0, 0, -0.5}, engine::ObstacleKind::ground));
+    replayed.addObstacle(test::box("wall", {3, 19, 4}, {6, 0, 2}));
+    const auto again = replayed.addRobot("gantry", gantry, engine::Pose::Identity(), start);
+    for (const engine::MotionStep& step : outcome.steps) {
+        const engine::StepVerdict verdict = replayed.checkStep(again, step, {});
+        ASSERT_TRUE(verdict.valid()) << engine::describe(*gantry, step, verdict);
+        replayed.setConfiguration(again, verdict.values);
+        highest = std::max(highest, verdict.values[z]);
+    }
+    EXPECT_GT(highest, 4.0) << "over the 4 m wall: it spans the bridge between its legs, so no way leads beside it";
+    EXPECT_TRUE(framesAt(replayed, again, *gantry, goal));
 }
