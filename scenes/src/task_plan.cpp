@@ -93,9 +93,16 @@ private:
             }
             const auto& names = behaviours::plannerAlgorithms();
             if (std::find(names.begin(), names.end(), *text) == names.end()) {
-                std::string all;
-                for (const std::string& k : names) all += (all.empty() ? "" : ", ") + k;
-                d_.error(at(name), fmt::format("no planner '{}'; {}. The planners are {}, or none", *text, text::suggestion(*text, names), all));
+                std::vector<std::string> choices = names;
+                choices.push_back("none");
+                std::string message = fmt::format("no planner '{}'; {}", *text, text::suggestion(*text, choices));
+                if (text::closestMatch(*text, choices)) {
+                    message += " (the planners are ";
+                    for (std::size_t i = 0; i < choices.size(); ++i)
+                        message += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+                    message += ")";
+                }
+                d_.error(at(name), message);
                 return false;
             }
             settings.algorithm = *text;
