@@ -1,6 +1,7 @@
 // report.html: a simulated run as one self-contained page (inline CSS and SVG, no scripts).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <system_error>
@@ -70,6 +71,14 @@ std::string reportHtml(const fs::path& run) {
     html += card("Tasks", fmt::format("{} / {}", r.feasible, r.tasks.size()), "feasible", r.rejected ? "" : "good");
     html += card("Rejected", std::to_string(r.rejected), r.rejected ? "see below for why" : "none", r.rejected ? "bad" : "good");
     html += card("Motion steps", grouped(static_cast<double>(r.steps)), "committed, collision-free");
+    std::size_t searched = 0;
+    long long plannedSteps = 0;
+    for (const viewer::RunTask& t : r.tasks)
+        for (const viewer::RunPhase& p : t.phases) plannedSteps += p.plannedSteps;
+    for (const viewer::RunTask& t : r.tasks)
+        if (std::any_of(t.phases.begin(), t.phases.end(), [](const viewer::RunPhase& p) { return p.plannedSteps > 0; })) ++searched;
+    html += card("Moved by search", fmt::format("{} task{}", searched, searched == 1 ? "" : "s"),
+                 searched ? fmt::format("{} steps found by the planner", grouped(static_cast<double>(plannedSteps))) : "every step from the scripts");
     html += card("Tool travel", length(r.distance), fmt::format("waiting {}", clock(r.waited)));
     html += "</section>\n";
 
@@ -120,19 +129,20 @@ std::string reportHtml(const fs::path& run) {
     // Every task.
     html += "<section>\n<h2>Every task <span class=\"sub\">in the plan's order</span></h2>\n<table>\n<thead><tr><th>task</th><th>kind</th><th>component</th>"
             "<th>agent</th><th>crew</th><th class=\"n\">start</th><th class=\"n\">end</th><th class=\"n\">duration</th><th class=\"n\">steps</th>"
-            "<th class=\"n\">cost</th><th>status</th></tr></thead>\n<tbody>\n";
+            "<th class=\"n\">cost</th><th>moved by</th><th>status</th></tr></thead>\n<tbody>\n";
     for (const viewer::RunTask& t : r.tasks) {
         std::string phases;
         for (const viewer::RunPhase& p : t.phases)
             phases += fmt::format("{}{} {}", phases.empty() ? "" : "; ", phaseName(p.name), clock(p.end - p.start));
         html += fmt::format(
             "<tr id=\"task-{0}\"{1}><td><strong>{0}</strong></td><td>{2}</td><td>{3}</td><td>{4}</td><td>{5}</td><td class=\"n\">{6}</td>"
-            "<td class=\"n\">{7}</td><td class=\"n\"{8}>{9}</td><td class=\"n\">{10}</td><td class=\"n\">{11}</td><td>{12}</td></tr>\n",
+            "<td class=\"n\">{7}</td><td class=\"n\"{8}>{9}</td><td class=\"n\">{10}</td><td class=\"n\">{11}</td><td>{13}</td><td>{12}</td></tr>\n",
             escapeHtml(t.id), t.feasible ? "" : " class=\"rejected\"", escapeHtml(t.kind), escapeHtml(t.component), escapeHtml(t.agent),
             escapeHtml(t.crew), clock(t.start), clock(t.end), phases.empty() ? "" : fmt::format(" title=\"{}\"", escapeHtml(phases)),
             clock(t.end - t.start), t.steps, grouped(t.cost),
             t.feasible ? "<span class=\"status ok\">feasible</span>"
-                       : fmt::format("<span class=\"status no\">rejected</span> <code>{}</code>", escapeHtml(t.reasonCode)));
+                       : fmt::format("<span class=\"status no\">rejected</span> <code>{}</code>", escapeHtml(t.reasonCode)),
+            escapeHtml(viewer::movedBy(t)));
     }
     html += "</tbody>\n</table>\n</section>\n";
     html += fmt::format(

@@ -364,8 +364,9 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
         task["cost"] = t.cost;
         task["steps"] = t.steps;
         task["waited"] = t.waited;
+        task["movedBy"] = viewer::movedBy(t);
         ordered_json phases = ordered_json::array();
-        for (const viewer::RunPhase& p : t.phases) phases.push_back({p.name, p.start, p.end});
+        for (const viewer::RunPhase& p : t.phases) phases.push_back({p.name, p.start, p.end, p.movedBy, p.plannedSteps});
         task["phases"] = std::move(phases);
         tasks.push_back(std::move(task));
     }

@@ -91,7 +91,9 @@ RunReport readRunReport(const fs::path& reportJson) {
             task.waited = numberOr(t, "waited_s", 0.0);
             task.steps = t.at("steps").get<long long>();
             for (const auto& p : t.at("phases"))
-                task.phases.push_back({p.at("phase").get<std::string>(), p.at("start_s").get<double>(), p.at("end_s").get<double>()});
+                task.phases.push_back({p.at("phase").get<std::string>(), p.at("start_s").get<double>(), p.at("end_s").get<double>(),
+                                       p.contains("moved_by") ? textOr(p, "moved_by") : std::string(),
+                                       p.contains("planned_steps") ? p.at("planned_steps").get<long long>() : 0});
             run.tasks.push_back(std::move(task));
         }
         const ordered_json& totals = j.at("totals");
@@ -139,6 +141,25 @@ std::string escapeHtml(const std::string& text) {
         }
     }
     return out;
+}
+
+std::string movedBy(const RunTask& task) {
+    long long planned = 0;
+    bool script = false, any = false;
+    std::string where;
+    for (const RunPhase& p : task.phases) {
+        if (p.movedBy.empty()) continue;
+        any = true;
+        script = script || p.movedBy != "planner";
+        if (p.plannedSteps > 0) {
+            planned += p.plannedSteps;
+            where += (where.empty() ? "" : ", ") + (p.name == "to_pickup" ? std::string("to pick-up") : p.name);
+        }
+    }
+    if (!any) return "";
+    if (planned == 0) return "script";
+    return fmt::format("{}: {} of {} steps found by search ({})", script ? "script and planner" : "planner", grouped(static_cast<double>(planned)),
+                       grouped(static_cast<double>(task.steps)), where);
 }
 
 }  // namespace rubicon::render::viewer

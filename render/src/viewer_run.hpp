@@ -14,6 +14,10 @@ namespace rubicon::render::viewer {
 struct RunPhase {
     std::string name;  // to_pickup, transport, placing, returning
     double start = 0.0, end = 0.0;
+    // "script", "planner" or "script and planner"; "" where no step was taken or the report
+    // predates the planner.
+    std::string movedBy;
+    long long plannedSteps = 0;
 };
 
 struct RunTask {
@@ -26,6 +30,11 @@ struct RunTask {
     long long steps = 0;
     std::vector<RunPhase> phases;
 };
+
+// Who moved a robot task: "script" where its script took every step, "script and planner: 412
+// of 1,300 steps found by search (transport, placing)" where the planner took some, "" for a
+// crew's task or a report from before the planner.
+std::string movedBy(const RunTask& task);
 
 struct RunReport {
     std::string plan, currency;

@@ -316,5 +316,25 @@ TEST(ReportHtml, RejectedTasksAreMarkedWithTheirReasons) {
     }
 }
 
+// Who moved each robot task: the report and the viewer say where the planner took steps, and how
+// many, and that the script took every step where it did.
+TEST(ReportHtml, SaysWhoMovedEachRobotTask) {
+    const fs::path run = simulated("scenes/planner/gap-on-the-other-side.plan.yaml", "gap");
+    const json report = json::parse(readFile(run / "report.json"));
+    long long planned = 0, steps = 0;
+    for (const json& p : report.at("tasks").at(0).at("phases")) planned += p.at("planned_steps").get<long long>();
+    steps = report.at("tasks").at(0).at("steps").get<long long>();
+    ASSERT_GT(planned, 0) << "the scene's script is stuck where the planner finds a way";
+    const std::string said = fmt::format("script and planner: {} of {} steps found by search", planned, steps);
+    EXPECT_NE(render::reportHtml(run).find(said), std::string::npos) << said;
+    EXPECT_NE(render::reportHtml(run).find("Moved by search</div><div class=\"v\">1 task</div>"), std::string::npos);
+    const json data = parseData(render::viewerData(run));
+    EXPECT_EQ(data.at("tasks").at(0).at("movedBy").get<std::string>().rfind(said, 0), 0u);
+
+    const std::string paper = render::reportHtml(test::paperPanelRun());
+    EXPECT_NE(paper.find("<td>script</td>"), std::string::npos) << "the paper's script moves its panel alone";
+    EXPECT_NE(paper.find("every step from the scripts"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rubicon

@@ -226,6 +226,7 @@ class Viewer {
       row('time', `${clock(t.start)} – ${clock(t.end)} (${clock(t.end - t.start)})`);
       row('cost', `${grouped(t.cost)} ${this.data.currency}`);
       if (t.steps) row('steps', String(t.steps));
+      if (t.movedBy) row('moved by', t.movedBy);
       if (t.waited > 0) row('waited', `${t.waited.toFixed(0)} s`);
     } else {
       row('rejected', `at ${clock(t.start)}: ${t.reasonCode}`);
