@@ -36,6 +36,7 @@ rubicon_test(behaviours_tests
   behaviours/constructs_test.cpp
   behaviours/crane_paper_test.cpp
   behaviours/script_errors_test.cpp
+  behaviours/search_command_test.cpp
   behaviours/tow_motor_test.cpp
 )
 rubicon_test(scenes_tests

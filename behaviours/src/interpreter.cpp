@@ -122,12 +122,12 @@ void Interpreter::finishTop(bool success, std::string reason) {
 
 Interpreter::Plan Interpreter::plan(const BoundCommand& command) {
     if (command.kind == Command::Kind::search) {
-        if (!search_) return {Plan::Kind::cannot, {}, "search: no planner is behind this script (its agent's planner is none)"};
+        if (!search_) return {Plan::Kind::cannot, {}, "no planner is behind this script (its agent's planner is none)"};
         const SearchProvider::Answer answer = search_->searchStep(std::span<const double>(slots_.data(), model_.parameterCount()));
         switch (answer.kind) {
             case SearchProvider::Answer::Kind::step: return {Plan::Kind::step, answer.step, {}};
             case SearchProvider::Answer::Kind::done: return {Plan::Kind::done, {}, {}};
-            case SearchProvider::Answer::Kind::cannot: return {Plan::Kind::cannot, {}, fmt::format("search: {}", answer.why)};
+            case SearchProvider::Answer::Kind::cannot: return {Plan::Kind::cannot, {}, answer.why};
         }
     }
     const std::size_t p = command.parameter;
@@ -238,6 +238,12 @@ std::variant<Proposal, Finished> Interpreter::next(std::span<const double> confi
                 const BoundCommand& command = commands[f.index];
                 Plan p = plan(command);
                 if (p.kind == Plan::Kind::done) {
+                    if (f.searching && f.index > 0) {  // its way has ended at the goal: back to the previous command
+                        f.searching = false;
+                        --f.index;
+                        if (observer_) observer_->fellBack(*f.statement, f.index);
+                        continue;
+                    }
                     if (f.index == 0) {
                         finishTop(true, {});
                         continue;
@@ -292,10 +298,14 @@ void Interpreter::committed() {
     if (!pending_ || stack_.empty() || stack_.back().kind != Frame::Kind::chain) return;
     ++committed_;
     if (observer_) observer_->committed(*pending_);
+    const Command::Kind committedKind = pending_->command ? pending_->command->kind : Command::Kind::move_to;
     pending_.reset();
     Frame& f = stack_.back();
-    // Whenever possible, try the previous command again.
-    if (f.index > 0) {
+    // Whenever possible, try the previous command again; but a search, once it has taken a step,
+    // keeps the chain until its way ends at the goal or is refused (a script retaking each step
+    // would pull the robot off the way it found, and undo it).
+    f.searching = committedKind == Command::Kind::search;
+    if (f.index > 0 && !f.searching) {
         --f.index;
         if (observer_) observer_->fellBack(*f.statement, f.index);
     }
@@ -311,6 +321,7 @@ void Interpreter::refused(engine::StepVerdict verdict) {
     if (f.notes.size() < f.statement->commands.size()) f.notes.resize(f.statement->commands.size());
     f.notes[f.index] = Note{{}, pending_->step, std::move(verdict)};
     pending_.reset();
+    f.searching = false;
     ++f.index;
 }
 

@@ -68,6 +68,9 @@ struct PhaseDriver : SearchProvider {
     std::size_t nextOnCommandWay = 0;
     std::vector<double> expected;
     int searchesForCommands = 0;
+    // Where a search command last found no way: a search after the script fails from there
+    // would ask the same question again.
+    std::vector<double> failedSearchAt;
 
     PhaseDriver(engine::CollisionWorld& w, engine::RobotId r, const Program& program, std::span<const double> g, Situation s,
                 std::vector<Eigen::Vector3d> restingPoints, const RunOptions& o, double startTime, std::uint64_t phaseSeed)
@@ -131,7 +134,10 @@ struct PhaseDriver : SearchProvider {
                 return {Answer::Kind::cannot, {}, fmt::format("the planner has searched {} times in this phase already", searchesForCommands)};
             ++searchesForCommands;
             PlanOutcome outcome = search(true);
-            if (!outcome.solved) return {Answer::Kind::cannot, {}, outcome.describe(options.planner)};
+            if (!outcome.solved) {
+                failedSearchAt.assign(configuration.begin(), configuration.end());
+                return {Answer::Kind::cannot, {}, outcome.describe(options.planner)};
+            }
             commandWay = std::move(outcome.steps);
             nextOnCommandWay = 0;
             if (commandWay.empty()) return {Answer::Kind::done, {}, {}};
@@ -160,6 +166,9 @@ struct PhaseDriver : SearchProvider {
                 if (finished->success || !options.planner.enabled()) return finish(finished->success, finished->reason, time);
                 // The script is stuck: the planner searches from where it stopped.
                 scriptReason = finished->reason;
+                const auto here = world.configuration(robot);
+                if (std::equal(here.begin(), here.end(), failedSearchAt.begin(), failedSearchAt.end()))
+                    return finish(false, scriptReason, time);
                 if (searchAfterScript()) return true;
                 return finish(false, fmt::format("{}; then {}", scriptReason, run.searches.back().summary), time);
             }

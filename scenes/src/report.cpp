@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <nlohmann/json.hpp>
@@ -184,19 +185,31 @@ std::string summaryText(const TaskPlan& plan, const SimulationResult& result) {
         }
         out += fmt::format("waiting: {:.0f} s in all; {} task{} met a keep-out zone\n", waited, metZones, metZones == 1 ? "" : "s");
         // Where the planner moved the robot: the script alone did not find the way.
-        std::size_t plannedPhases = 0, plannedTasks = 0, plannedSteps = 0;
+        std::size_t plannedPhases = 0, plannedTasks = 0, plannedSteps = 0, searches = 0, found = 0;
         for (const TaskOutcome& t : result.tasks) {
             std::size_t here = 0;
-            for (const behaviours::PhaseRun& p : t.phases)
+            for (const behaviours::PhaseRun& p : t.phases) {
                 if (p.run.planned > 0) {
                     ++here;
                     plannedSteps += p.run.planned;
                 }
+                searches += p.run.searches.size();
+                for (const behaviours::PlannerAttempt& a : p.run.searches) found += a.solved ? 1 : 0;
+            }
             plannedPhases += here;
             plannedTasks += here > 0 ? 1 : 0;
         }
-        out += fmt::format("planner: {} phase{} of {} task{} moved by the planner ({} steps); the scripts moved the rest\n", plannedPhases,
-                           plannedPhases == 1 ? "" : "s", plannedTasks, plannedTasks == 1 ? "" : "s", plannedSteps);
+        const bool anyPlanner = std::any_of(plan.robots.begin(), plan.robots.end(), [](const RobotAgent& r) { return r.planner.enabled(); });
+        if (!anyPlanner)
+            out += "planner: none (every robot's script runs alone)\n";
+        else if (searches == 0)
+            out += "planner: not needed (the scripts moved every phase)\n";
+        else if (plannedPhases == 0)
+            out += fmt::format("planner: {} search{}, {} of which found a way; it moved no phase\n", searches, searches == 1 ? "" : "es", found);
+        else
+            out += fmt::format("planner: {} phase{} of {} task{} moved in part by the planner ({} steps); {} search{}, {} of which found a way\n",
+                               plannedPhases, plannedPhases == 1 ? "" : "s", plannedTasks, plannedTasks == 1 ? "" : "s", grouped(static_cast<double>(plannedSteps)),
+                               searches, searches == 1 ? "" : "es", found);
     } else {
         out += "feasibility only: no motion was simulated (rubicon simulate finds collision-free motion)\n";
     }

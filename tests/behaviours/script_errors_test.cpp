@@ -44,6 +44,8 @@ TEST(Scripts, SyntaxErrorsAreLocated) {
     EXPECT_EQ(first("chain { move_to(z 1) };"), "1:19: expected ',' after the parameter, found '1'");
     EXPECT_EQ(first("chain { move_to(z, 1) ;"), "1:23: expected ',' or '}' after a command of the chain, found ';'");
     EXPECT_EQ(first("chain { jump(z, 1) };"), "1:9: expected a command (move_to, move_dir or search), found 'jump'");
+    EXPECT_EQ(first("chain { search(z) };"), "1:16: search takes nothing: it goes to the phase's goal; found 'z'");
+    EXPECT_EQ(first("chain { search(), search };"), "(no error)");
     EXPECT_EQ(first("move_to(z, 1);"), "1:1: a command must be inside chain { ... } or each { ... }, like chain { move_to(...) }");
     EXPECT_EQ(first("which { transprt: chain { move_to(z, 1) }; };"), "1:9: unknown label 'transprt'; did you mean 'transport'?");
     EXPECT_EQ(first("units length deg;"), "1:14: 'deg' is not a unit of length");

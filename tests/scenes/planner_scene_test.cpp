@@ -152,8 +152,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, WhereTheScriptIsStuck,
                                                                     "move_to (θ, goal(θ)): load 'W-panel' would hit 'wall'"},
                                            Stuck{"gap-on-the-other-side", "tow-motor.motion:"},
                                            Stuck{"dead-end", "tow-motor.motion:"}),
-                         [](const auto& info) {
-                             std::string name = info.param.scene;
+                         [](const auto& param) {
+                             std::string name = param.param.scene;
                              std::replace(name.begin(), name.end(), '-', '_');
                              return name;
                          });
