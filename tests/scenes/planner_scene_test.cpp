@@ -272,3 +272,29 @@ TEST(PlannerScenes, EveryPlannerOffered) {
     }
     EXPECT_GE(solved, behaviours::plannerAlgorithms().size() - 3) << "most planners should find the long way round";
 }
+
+// The demonstration building: the tow-motor's simple script with the planner behind it builds it
+// in the same time as the script tuned for its site did alone (kept as test data), with nothing
+// rejected; the crane's script is never stuck there.
+TEST(DemonstrationBuilding, TheSimpleScriptWithThePlannerTakesAsLongAsTheTunedOneAlone) {
+    const scenes::TaskPlan shipped = scenes::loadTaskPlan(test::sourceRoot() / "scenes/demo-building/building.plan.yaml");
+    scenes::TaskPlan tuned = scriptOnly(shipped);
+    for (scenes::RobotAgent& r : tuned.robots)
+        if (r.behaviourFile.filename() == "tow-motor.motion")
+            r.behaviour = std::make_shared<const behaviours::Program>(
+                behaviours::loadProgram(test::sourceRoot() / "tests/data/tow-motor.site-tuned.motion", r.model));
+    scenes::SimulationOptions options;
+    options.recordReplay = false;
+    const scenes::SimulationResult withPlanner = scenes::simulate(shipped, options), alone = scenes::simulate(tuned, options);
+    EXPECT_EQ(alone.rejected, 0u);
+    EXPECT_EQ(withPlanner.rejected, 0u);
+    EXPECT_DOUBLE_EQ(withPlanner.makespan, alone.makespan);
+    std::size_t cranePlanned = 0, towPlanned = 0;
+    for (const scenes::TaskOutcome& t : withPlanner.tasks)
+        for (const behaviours::PhaseRun& p : t.phases) {
+            const scenes::RobotAgent& agent = shipped.robots[shipped.tasks[t.task].robot];
+            (agent.behaviourFile.filename() == "tow-motor.motion" ? towPlanned : cranePlanned) += p.run.planned;
+        }
+    EXPECT_EQ(cranePlanned, 0u) << "the crane's script is never stuck on the demonstration site";
+    EXPECT_GT(towPlanned, 0u) << "the simple tow-motor script is, and the planner finds its way";
+}
