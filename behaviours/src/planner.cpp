@@ -67,6 +67,8 @@ const std::vector<std::pair<std::string, Allocator>>& allocators() {
 
 // How far a tree grows towards a sample at once, in steps (search distances are in steps).
 constexpr double kRange = 40.0;
+// A lazy roadmap may hold one milestone for every this many step checks of its budget.
+constexpr std::uint64_t kChecksPerMilestone = 20;
 // Steps of one parameter a way out of a tight place may take.
 constexpr std::size_t kWayOutSteps = 40;
 
@@ -490,7 +492,12 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
     if (planner->params().hasParam("range")) planner->params().setParam("range", fmt::format("{}", kRange));
     planner->setProblemDefinition(problem);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition([&search, budget] { return search.checks >= budget; }));
+    // The lazy roadmaps check nothing as they grow (only the edges of a path they would take), so
+    // step checks alone do not bound their work: their milestones are counted too.
+    const auto lazy = std::dynamic_pointer_cast<og::LazyPRM>(planner);
+    const std::size_t milestones = std::max<std::size_t>(static_cast<std::size_t>(budget / kChecksPerMilestone), 1);
+    const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition(
+        [&search, budget, &lazy, milestones] { return search.checks >= budget || (lazy && lazy->milestoneCount() >= milestones); }));
 
     ob::PlannerData data(si);
     planner->getPlannerData(data);

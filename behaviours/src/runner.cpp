@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -96,8 +97,11 @@ struct PhaseDriver : SearchProvider {
     PlanOutcome search(bool forCommand) {
         const int turn = searchesAfterScript + searchesForCommands;
         PlanRequest request{searchGoal(), resting.points(), options.restingReach, mixed(seed, static_cast<std::uint64_t>(turn))};
+        const auto began = std::chrono::steady_clock::now();
         PlanOutcome outcome = planMotion(world, robot, request, options.planner);
-        run.searches.push_back({outcome.solved, forCommand, outcome.checks, outcome.states, outcome.steps.size(), outcome.describe(options.planner)});
+        const std::chrono::duration<double> took = std::chrono::steady_clock::now() - began;
+        run.searches.push_back({outcome.solved, forCommand, outcome.checks, outcome.states, outcome.steps.size(), outcome.describe(options.planner),
+                                took.count()});
         return outcome;
     }
 

@@ -16,3 +16,8 @@ target_link_libraries(encode_bench PRIVATE rubicon::render benchmark::benchmark 
 add_executable(render_bench render_bench.cpp)
 target_compile_definitions(render_bench PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 target_link_libraries(render_bench PRIVATE rubicon::render rubicon::scenes rubicon_test_support fmt::fmt benchmark::benchmark rubicon_warnings)
+
+# The planner behind the scripts on seeded obstacle courses (docs/performance.md).
+add_executable(planner_bench planner_bench.cpp)
+target_compile_definitions(planner_bench PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+target_link_libraries(planner_bench PRIVATE rubicon::scenes rubicon::behaviours fmt::fmt rubicon_warnings)

@@ -55,6 +55,9 @@ struct PlannerAttempt {
     bool forCommand = false;  // for a script's search command (not after the script failed)
     std::size_t checks = 0, states = 0, steps = 0;
     std::string summary;  // PlanOutcome::describe
+    // Wall-clock seconds the search took, for benchmarks (tests/benchmarks/planner_bench.cpp): it
+    // varies from run to run, so no output ever writes it.
+    double seconds = 0.0;
 };
 
 struct BehaviourRun {
