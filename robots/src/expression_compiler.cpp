@@ -47,7 +47,8 @@ public:
                 std::optional<NameBinding> binding = resolve_(n, d_);
                 if (!binding) return std::nullopt;
                 Typed t;
-                t.code.push_back({Op::slot, binding->slot, 0.0});
+                if (binding->constant) t.code.push_back({Op::constant, 0, *binding->constant});
+                else t.code.push_back({Op::slot, binding->slot, 0.0});
                 t.dimension = binding->dimension;
                 return t;
             }

@@ -26,6 +26,27 @@ NameResolver constantsOnly() {
     };
 }
 
+const NamedConstant* findConstant(const Constants& constants, std::string_view name) {
+    for (const NamedConstant& c : constants)
+        if (c.name == name) return &c;
+    return nullptr;
+}
+
+NameResolver constantResolver(const Constants& constants) {
+    return [&constants](const ExprNode& name, Diagnostics& d) -> std::optional<NameBinding> {
+        if (const NamedConstant* c = findConstant(constants, name.name)) return NameBinding::constantValue(c->value, c->dimension);
+        if (constants.empty()) {
+            d.error(name.where, fmt::format("'{}' cannot be used here; this transform must be constant", name.name));
+            return std::nullopt;
+        }
+        std::vector<std::string> names;
+        for (const NamedConstant& c : constants) names.push_back(c.name);
+        d.error(name.where, fmt::format("'{}' cannot be used here: this must be constant, made of numbers and the robot's dimensions; {}",
+                                        name.name, suggestion(name.name, names)));
+        return std::nullopt;
+    };
+}
+
 std::optional<TransformText> readTransform(const YamlFile& file, const YAML::Node& node, bool allowParent,
                                            const NameResolver& resolve, const units::DefaultUnits& defaults,
                                            Diagnostics& diagnostics) {
@@ -112,8 +133,10 @@ engine::Pose evaluateConstantChain(const std::vector<ElementaryTransform>& chain
 }
 
 std::optional<engine::Pose> readConstantPose(const YamlFile& file, const YAML::Node& node,
-                                             const units::DefaultUnits& defaults, Diagnostics& diagnostics) {
-    std::optional<TransformText> t = readTransform(file, node, false, constantsOnly(), defaults, diagnostics);
+                                             const units::DefaultUnits& defaults, Diagnostics& diagnostics,
+                                             const Constants* constants) {
+    std::optional<TransformText> t =
+        readTransform(file, node, false, constants ? constantResolver(*constants) : constantsOnly(), defaults, diagnostics);
     if (!t) return std::nullopt;
     engine::Pose pose = evaluateConstantChain(t->chain);
     if (const double far = pose.translation().norm(); far > kMaxLength) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "rubicon/io/input_file.hpp"
@@ -214,7 +215,7 @@ std::vector<Token> scalarTokens(const YamlFile& file, const YAML::Node& node, Di
 
 std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node, units::Dimension expected,
                                    const units::DefaultUnits& defaults, std::string_view what,
-                                   Diagnostics& diagnostics) {
+                                   Diagnostics& diagnostics, const Constants* constants) {
     const std::string kind = units::describe(expected);
     const bool vowel = !kind.empty() && std::string_view("aeiou").find(kind[0]) != std::string_view::npos;
     const std::string expectation = fmt::format("{} must be {}", what,
@@ -234,6 +235,29 @@ std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node,
     }
     const bool shaped = !lexing.hasErrors() && i + 2 == tokens.size() && tokens[i].kind == TokenKind::number &&
                         tokens[i + 1].kind == TokenKind::end;
+    const bool named = std::any_of(tokens.begin(), tokens.end(), [](const Token& t) { return t.kind == TokenKind::identifier; });
+    if (!shaped && named && constants && !constants->empty() && !lexing.hasErrors()) {
+        // An expression of the file's constants.
+        TokenStream stream(std::move(tokens), diagnostics);
+        std::optional<ExprNode> expression = parseExpression(stream);
+        if (!expression) return std::nullopt;
+        if (!stream.at(TokenKind::end)) {
+            diagnostics.error(stream.peek().where, fmt::format("expected an operator or the end of {}, found {}", what, quoted(stream.peek())));
+            return std::nullopt;
+        }
+        std::optional<CompiledExpression> compiled = compileExpression(*expression, constantResolver(*constants), defaults, expected, diagnostics);
+        if (!compiled) return std::nullopt;
+        const double value = compiled->expression.constantResult().value_or(std::numeric_limits<double>::quiet_NaN());
+        if (!std::isfinite(value)) {
+            diagnostics.error(file.locate(node), fmt::format("{} is not a finite number: '{}'", what, node.Scalar()));
+            return std::nullopt;
+        }
+        if (expected == units::length && std::abs(value) > kMaxLength) {
+            diagnostics.error(file.locate(node), fmt::format("{} is {:g} m; rubicon takes lengths of at most {:g} km", what, value, kMaxLength / 1000));
+            return std::nullopt;
+        }
+        return value;
+    }
     if (!shaped) {
         const char* example = expected == units::angle ? "'90 deg' or '1.5 rad'"
                               : expected == units::mass ? "'6 t' or '500 kg'"

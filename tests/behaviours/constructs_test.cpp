@@ -35,10 +35,10 @@ struct Box {
         auto source = std::make_shared<SourceText>(SourceText{"test.motion", script});
         auto parsed = behaviours::parseScript(source, d);
         EXPECT_TRUE(parsed) << d.formatAll();
-        if (!parsed) return {false, "did not parse"};
+        if (!parsed) return failed("did not parse");
         program_ = behaviours::bindScript(*parsed, model, d);
         EXPECT_TRUE(program_) << d.formatAll();
-        if (!program_) return {false, "did not bind"};
+        if (!program_) return failed("did not bind");
         std::vector<double> goals(model->parameterCount(), 0.0);
         behaviours::RunOptions options;
         options.observer = &log;
@@ -47,6 +47,12 @@ struct Box {
     }
 
 private:
+    static behaviours::BehaviourRun failed(std::string why) {
+        behaviours::BehaviourRun run;
+        run.success = false;
+        run.reason = std::move(why);
+        return run;
+    }
     std::optional<behaviours::Program> program_;
 };
 

@@ -21,3 +21,7 @@ target_link_libraries(render_bench PRIVATE rubicon::render rubicon::scenes rubic
 add_executable(planner_bench planner_bench.cpp)
 target_compile_definitions(planner_bench PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 target_link_libraries(planner_bench PRIVATE rubicon::scenes rubicon::behaviours fmt::fmt rubicon_warnings)
+# A few courses of each kind, so that the benchmark cannot rot between its runs: it must run them
+# all and print both tables.
+add_test(NAME planner_bench_runs COMMAND planner_bench --crane 3 --tow 3)
+set_tests_properties(planner_bench_runs PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "### crane: 3 courses.*### tow: 3 courses")

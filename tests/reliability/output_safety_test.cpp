@@ -234,12 +234,16 @@ TEST_P(OutputPolicy, AFolderOfSomeoneElsesIsNeverEmptiedOrWrittenIntoUnasked) {
     EXPECT_EQ(forced.status, 0) << forced.command << "\n" << forced.err;
     EXPECT_TRUE(fs::exists(folder / o.writes)) << o.writes;
     for (const auto& [name, bytes] : before)
-        if (!name.ends_with("/")) EXPECT_EQ(test::readBytes(folder / name), bytes) << name;
+        if (!name.ends_with("/")) {
+            EXPECT_EQ(test::readBytes(folder / name), bytes) << name;
+        }
     // ... and a later run there replaces only what it wrote.
     const auto again = test::runRubicon(args(folder));
     EXPECT_EQ(again.status, 0) << again.err;
     for (const auto& [name, bytes] : before)
-        if (!name.ends_with("/")) EXPECT_EQ(test::readBytes(folder / name), bytes) << name;
+        if (!name.ends_with("/")) {
+            EXPECT_EQ(test::readBytes(folder / name), bytes) << name;
+        }
     if (o.fixedPlace) fs::remove_all(folder);
 }
 

@@ -101,8 +101,8 @@ private:
         const BoundStatement* statement = nullptr;          // chain, each, which
         std::size_t index = 0;  // sequence: next statement; chain: current command; each: active member
         bool entered = false;   // each, which: the member or module frame is on the stack
-        bool searching = false; // chain: its search command has taken a step and keeps the chain
         std::vector<Note> notes;  // chain: per command; each: per failed member
+        bool searching = false;   // chain: its search command has taken a step and keeps the chain
     };
     struct Plan {
         enum class Kind : std::uint8_t { step, done, cannot } kind = Kind::done;

@@ -42,10 +42,31 @@ std::optional<ExprNode> parseExpression(TokenStream& tokens);
 struct NameBinding {
     std::uint32_t slot = 0;
     units::Dimension dimension;
+    std::optional<double> constant;  // a named constant (a robot file's dimension): its SI value, and no slot
+
+    NameBinding() = default;
+    NameBinding(std::uint32_t slotIndex, units::Dimension of) : slot(slotIndex), dimension(of) {}
+    static NameBinding constantValue(double value, units::Dimension of) {
+        NameBinding b(0, of);
+        b.constant = value;
+        return b;
+    }
 };
+
+// Named constants a file declares, which its quantities, shapes and transforms may use: a robot
+// file's dimensions (docs/robot-files.md, "Dimensions").
+struct NamedConstant {
+    std::string name;
+    double value = 0.0;  // SI
+    units::Dimension dimension;
+};
+using Constants = std::vector<NamedConstant>;
+const NamedConstant* findConstant(const Constants& constants, std::string_view name);
 
 // Resolves names; reports its own errors (unknown, ambiguous) and returns nothing for them.
 using NameResolver = std::function<std::optional<NameBinding>(const ExprNode& name, Diagnostics& diagnostics)>;
+// Resolves the constants' names (it keeps a reference to them), and refuses every other name.
+NameResolver constantResolver(const Constants& constants);
 
 // Calls a language resolves to a value slot (the motion language's goal(p), min(p), var(p) ...).
 struct CallBinding {

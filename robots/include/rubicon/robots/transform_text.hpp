@@ -27,8 +27,10 @@ std::optional<TransformText> readTransform(const YamlFile& file, const YAML::Nod
                                            Diagnostics& diagnostics);
 
 // A constant transform (no names) as a pose, e.g. a part's pose in its frame or an obstacle's pose.
+// With `constants`, its arguments may use them (a robot file's dimensions).
 std::optional<engine::Pose> readConstantPose(const YamlFile& file, const YAML::Node& node,
-                                             const units::DefaultUnits& defaults, Diagnostics& diagnostics);
+                                             const units::DefaultUnits& defaults, Diagnostics& diagnostics,
+                                             const Constants* constants = nullptr);
 
 // A resolver that accepts no names: "'x' cannot be used here; this transform must be constant".
 NameResolver constantsOnly();

@@ -14,6 +14,7 @@
 
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/units.hpp"
+#include "rubicon/robots/expression.hpp"
 #include "rubicon/robots/lexer.hpp"
 
 namespace rubicon::text {
@@ -83,10 +84,11 @@ std::optional<bool> readBool(const YamlFile& file, const YAML::Node& node, std::
 
 // A number with an optional unit ("0.25 m", "-360", "1 deg", "16 t"), converted to SI. A bare
 // number takes the default unit of `expected`; a unit of another dimension is an error. NaN and
-// infinities are refused.
+// infinities are refused. Where the file declares `constants` (a robot file's dimensions), the
+// quantity may also be an expression of them: "height + 0.5 m", "jib / 2".
 std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node, units::Dimension expected,
                                    const units::DefaultUnits& defaults, std::string_view what,
-                                   Diagnostics& diagnostics);
+                                   Diagnostics& diagnostics, const Constants* constants = nullptr);
 
 // The tokens of an expression written in a scalar, located in the file.
 std::vector<Token> scalarTokens(const YamlFile& file, const YAML::Node& node, Diagnostics& diagnostics);
