@@ -20,6 +20,11 @@ if(RUBICON_SANITIZE)
   # and the leak suppressions (docs/reliability.md). Third-party libraries are not instrumented.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen takes its own aligned allocator when __SANITIZE_ADDRESS__ is defined; OMPL, built without
+  # it, frees with plain free() what the instrumented program's Eigen templates (which the dynamic
+  # linker shares with it) allocated: a bad free. glibc's and ASan's malloc align to 16 bytes on
+  # x86-64, which is all Eigen needs here, so both sides keep to malloc and free.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   # Libraries stay loaded until exit, so that LeakSanitizer can name the library a leak comes from
   # (tests/sanitizer/keep_libraries_loaded.cpp): one source in every program.
   add_library(rubicon_keep_libraries_loaded INTERFACE)

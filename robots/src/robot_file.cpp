@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <map>
 
 #include "robot_loader.hpp"
@@ -33,6 +35,7 @@ std::pair<std::string, std::string> splitSuffix(const std::string& name) {
 
 std::vector<std::string> RobotLoader::knownNames() const {
     std::vector<std::string> names;
+    for (const text::NamedConstant& c : constants) names.push_back(c.name);
     for (const ParameterSpec& p : def.parameters) {
         const std::string bare(engine::name(p.axis));
         for (const std::string& base : {bare, p.qualifiedName()}) {
@@ -48,6 +51,7 @@ std::vector<std::string> RobotLoader::knownNames() const {
 
 text::NameResolver RobotLoader::parameterResolver() const {
     return [this](const text::ExprNode& node, Diagnostics& diagnostics) -> std::optional<text::NameBinding> {
+        if (const text::NamedConstant* c = text::findConstant(constants, node.name)) return text::NameBinding::constantValue(c->value, c->dimension);
         const auto [parameterName, suffix] = splitSuffix(node.name);
         std::vector<std::size_t> matches;
         for (std::size_t i = 0; i < def.parameters.size(); ++i) {
@@ -107,7 +111,7 @@ void RobotLoader::readParameters(TransformId transform, const YAML::Node& node) 
             std::optional<YAML::Node> n = fields.required(field);
             if (!n) return std::nullopt;
             valueAt[std::string(field)] = file.locate(*n);
-            return text::readQuantity(file, *n, dimension, defaults, fmt::format("{} of {}", field, qualified), d);
+            return text::readQuantity(file, *n, dimension, defaults, fmt::format("{} of {}", field, qualified), d, &constants);
         };
         std::optional<double> initial = quantity("initial");
         std::optional<double> step = quantity("step");
@@ -151,6 +155,122 @@ void RobotLoader::readParameters(TransformId transform, const YAML::Node& node) 
         else brokenParameters.push_back(qualified);
     }
     map.finish();
+}
+
+namespace {
+// A dimension's value in the unit its messages use.
+std::string shownIn(units::Dimension kind, double value) {
+    if (kind == units::angle) return fmt::format("{:g} deg", value / units::degree);
+    if (kind == units::mass) return fmt::format("{:g} t", value / units::tonne);
+    if (kind == units::time) return fmt::format("{:g} s", value);
+    if (kind == units::length) return fmt::format("{:g} m", value);
+    return fmt::format("{:g}", value);
+}
+}  // namespace
+
+void RobotLoader::readDimensions(const std::optional<YAML::Node>& node, const Configuration& configuration) {
+    struct Declared {
+        text::NamedConstant constant;
+        double minimum = 0.0, maximum = 0.0;
+    };
+    std::vector<Declared> declared;
+    if (node) {
+        MapReader map(file, *node, "'dimensions'", d);
+        if (map.valid()) {
+            for (const auto& [key, value] : map.entries()) {
+                map.optional(key.Scalar());
+                const std::string name = key.Scalar();
+                const std::string canonical = text::canonicalName(name);
+                const bool identifier = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+                                        std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+                if (!identifier) {
+                    d.error(file.locate(key), fmt::format("a dimension's name is a word of letters, digits and '_' (like 'height' or "
+                                                          "'jib_length'); '{}' is not",
+                                                          name));
+                    continue;
+                }
+                if (engine::axisFromName(canonical) || name.ends_with("_step") || name.ends_with("_initial")) {
+                    d.error(file.locate(key), fmt::format("'{}' is the name of a parameter (or of its step or initial value); give the "
+                                                          "dimension another name",
+                                                          name));
+                    continue;
+                }
+                MapReader fields(file, value, fmt::format("dimension '{}'", name), d);
+                if (!fields.valid()) continue;
+                // Its kind is that of its default's unit: a length unless the default says otherwise.
+                std::optional<units::Dimension> kind;
+                std::optional<YAML::Node> defaultNode = fields.required("default");
+                if (defaultNode) {
+                    Diagnostics lexing;
+                    for (const text::Token& t : text::scalarTokens(file, *defaultNode, lexing))
+                        if (t.kind == text::TokenKind::number && t.unit) kind = t.unit->dimension;
+                }
+                const units::Dimension dimension = kind.value_or(units::length);
+                auto quantity = [&](std::optional<YAML::Node> n, std::string_view field) -> std::optional<double> {
+                    if (!n) return std::nullopt;
+                    return text::readQuantity(file, *n, dimension, defaults, fmt::format("the {} of dimension '{}'", field, name), d);
+                };
+                std::optional<double> byDefault = quantity(defaultNode, "default");
+                std::optional<double> minimum = quantity(fields.required("min"), "min");
+                std::optional<double> maximum = quantity(fields.required("max"), "max");
+                if (auto about = fields.optional("description")) text::readString(file, *about, "a dimension's description", d);
+                fields.finish();
+                if (!byDefault || !minimum || !maximum) continue;
+                if (*minimum > *maximum) {
+                    d.error(file.locate(key), fmt::format("the min of dimension '{}' ({}) is greater than its max ({})", name,
+                                                          shownIn(dimension, *minimum), shownIn(dimension, *maximum)));
+                    continue;
+                }
+                if (*byDefault < *minimum || *byDefault > *maximum) {
+                    d.error(file.locate(*defaultNode), fmt::format("the default of dimension '{}' ({}) is outside its range [{}, {}]", name,
+                                                                   shownIn(dimension, *byDefault), shownIn(dimension, *minimum),
+                                                                   shownIn(dimension, *maximum)));
+                    continue;
+                }
+                if (text::findConstant(constants, name)) continue;  // a duplicate key is reported by the YAML reader
+                declared.push_back({{name, *byDefault, dimension}, *minimum, *maximum});
+                constants.push_back(declared.back().constant);
+            }
+            map.finish();
+        }
+    }
+    // The plan's settings.
+    std::vector<std::string> names;
+    for (const text::NamedConstant& c : constants) names.push_back(c.name);
+    std::vector<bool> set(constants.size(), false);
+    for (const DimensionSetting& setting : configuration) {
+        const auto it = std::find(names.begin(), names.end(), setting.name);
+        if (it == names.end()) {
+            d.error(setting.nameWhere,
+                    names.empty() ? fmt::format("robot file '{}' declares no dimensions, so it has none called '{}' to set",
+                                                file.source()->path, setting.name)
+                                  : fmt::format("robot file '{}' has no dimension '{}'; {}", file.source()->path, setting.name,
+                                                text::suggestion(setting.name, names)));
+            continue;
+        }
+        const std::size_t i = static_cast<std::size_t>(it - names.begin());
+        const Declared& dim = declared[i];
+        const units::Dimension kind = dim.constant.dimension;
+        if (setting.unit && *setting.unit != kind) {
+            d.error(setting.where, fmt::format("dimension '{}' is {}, not {}", setting.name, units::describeWithArticle(kind),
+                                               units::describeWithArticle(*setting.unit)));
+            continue;
+        }
+        const double value = setting.unit ? setting.value : setting.value * setting.defaults.factorFor(kind);
+        if (!std::isfinite(value) || value < dim.minimum || value > dim.maximum) {
+            d.error(setting.where, fmt::format("dimension '{}' = {} is outside its range [{}, {}] (robot file '{}')", setting.name,
+                                               shownIn(kind, value), shownIn(kind, dim.minimum), shownIn(kind, dim.maximum), file.source()->path));
+            continue;
+        }
+        if (set[i]) {
+            d.error(setting.nameWhere, fmt::format("dimension '{}' is set twice", setting.name));
+            continue;
+        }
+        set[i] = true;
+        constants[i].value = value;
+    }
+    for (std::size_t i = 0; i < constants.size(); ++i)
+        def.dimensions.push_back({constants[i].name, constants[i].value, declared[i].minimum, declared[i].maximum, constants[i].dimension, set[i]});
 }
 
 void RobotLoader::readRules(const YAML::Node& node) {
@@ -311,7 +431,7 @@ void RobotLoader::readLoad(const YAML::Node& node) {
         }
     }
     if (std::optional<YAML::Node> max = map.required("max")) {
-        std::optional<double> m = text::readQuantity(file, *max, units::mass, defaults, "load.max", d);
+        std::optional<double> m = text::readQuantity(file, *max, units::mass, defaults, "load.max", d, &constants);
         if (m && *m <= 0.0) {
             d.error(file.locate(*max), "load.max must be positive");
             ok = false;
@@ -332,8 +452,8 @@ void RobotLoader::readLoad(const YAML::Node& node) {
                     ok = false;
                     continue;
                 }
-                std::optional<double> r = text::readQuantity(file, point[0], units::length, defaults, "a chart radius", d);
-                std::optional<double> c = text::readQuantity(file, point[1], units::mass, defaults, "a chart capacity", d);
+                std::optional<double> r = text::readQuantity(file, point[0], units::length, defaults, "a chart radius", d, &constants);
+                std::optional<double> c = text::readQuantity(file, point[1], units::mass, defaults, "a chart capacity", d, &constants);
                 if (!r || !c) {
                     ok = false;
                     continue;
@@ -420,17 +540,19 @@ void RobotLoader::readGoals(const YAML::Node& node) {
 
 }  // namespace detail
 
-std::shared_ptr<const engine::RobotModel> loadRobotFile(const std::filesystem::path& path, Diagnostics& diagnostics) {
+std::shared_ptr<const engine::RobotModel> loadRobotFile(const std::filesystem::path& path, Diagnostics& diagnostics,
+                                                        const Configuration& configuration) {
     Diagnostics d;
     std::optional<YamlFile> file = YamlFile::load(path, d);
     if (!file) {
         diagnostics.append(d);
         return nullptr;
     }
-    return loadRobotFile(*file, diagnostics);
+    return loadRobotFile(*file, diagnostics, configuration);
 }
 
-std::shared_ptr<const engine::RobotModel> loadRobotFile(const text::YamlFile& parsed, Diagnostics& diagnostics) {
+std::shared_ptr<const engine::RobotModel> loadRobotFile(const text::YamlFile& parsed, Diagnostics& diagnostics,
+                                                        const Configuration& configuration) {
     Diagnostics d;
     const YamlFile* file = &parsed;
     MapReader root(*file, file->root(), "a robot file", d);
@@ -438,7 +560,7 @@ std::shared_ptr<const engine::RobotModel> loadRobotFile(const text::YamlFile& pa
         diagnostics.append(d);
         return nullptr;
     }
-    detail::RobotLoader loader{*file, d, {}, {}, {}, {}};
+    detail::RobotLoader loader{*file, d, {}, {}, {}, {}, {}};
     engine::RobotDefinition& def = loader.def;
     def.where = file->locate(file->root());
     if (auto n = root.required("robot")) def.name = text::readString(*file, *n, "'robot' (the robot's name)", d).value_or("");
@@ -451,8 +573,9 @@ std::shared_ptr<const engine::RobotModel> loadRobotFile(const text::YamlFile& pa
                 if (auto text = text::readString(*file, s, "a source", d)) def.sources.push_back(*text);
     }
     loader.defaults = text::readDefaultUnits(*file, root.optional("units"), d);
+    loader.readDimensions(root.optional("dimensions"), configuration);
     if (auto n = root.optional("time_step")) {
-        if (auto dt = text::readQuantity(*file, *n, units::time, loader.defaults, "'time_step'", d)) {
+        if (auto dt = text::readQuantity(*file, *n, units::time, loader.defaults, "'time_step'", d, &loader.constants)) {
             if (*dt <= 0.0) d.error(file->locate(*n), "'time_step' must be positive");
             else if (*dt > kMaxTimeStep)
                 d.error(file->locate(*n), fmt::format("'time_step' is {:g} s; rubicon takes time steps of at most {:g} s (an hour)", *dt, kMaxTimeStep));

@@ -6,6 +6,7 @@
 
 #include "rubicon/engine/robot_model.hpp"
 #include "rubicon/robots/expression.hpp"
+#include "rubicon/robots/robot_file.hpp"
 #include "rubicon/robots/yaml_reader.hpp"
 
 namespace rubicon::robots::detail {
@@ -18,6 +19,11 @@ struct RobotLoader {
     std::vector<std::string> frameNames;  // index -> name, as frames are declared
     // Parameters that were declared but had errors: names of them are not reported again.
     std::vector<std::string> brokenParameters;
+    // The file's dimensions at the values they take in this robot (docs/robot-files.md).
+    text::Constants constants;
+
+    // `dimensions:`, then the plan's settings of them.
+    void readDimensions(const std::optional<YAML::Node>& node, const Configuration& configuration);
 
     // Resolves p, base.p, tool.p, p_step, p_initial (and Greek spellings) to slots.
     text::NameResolver parameterResolver() const;

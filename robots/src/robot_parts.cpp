@@ -59,7 +59,7 @@ void RobotLoader::readParts(const YAML::Node& node) {
             if (index) part.frame = *index;
         }
         if (auto pose = fields.optional("pose")) {
-            std::optional<engine::Pose> p = text::readConstantPose(file, *pose, defaults, d);
+            std::optional<engine::Pose> p = text::readConstantPose(file, *pose, defaults, d, &constants);
             ok = ok && p;
             if (p) part.offset = *p;
         }
@@ -80,11 +80,11 @@ void RobotLoader::readParts(const YAML::Node& node) {
             continue;
         }
         if (box) {
-            std::optional<engine::BoxShape> shape = text::readBox(file, *box, defaults, d);
+            std::optional<engine::BoxShape> shape = text::readBox(file, *box, defaults, d, &constants);
             ok = ok && shape;
             if (shape) part.pieces.push_back({*shape, engine::Pose::Identity()});
         } else if (cylinder) {
-            std::optional<engine::CylinderShape> shape = text::readCylinder(file, *cylinder, defaults, d);
+            std::optional<engine::CylinderShape> shape = text::readCylinder(file, *cylinder, defaults, d, &constants);
             ok = ok && shape;
             if (shape) part.pieces.push_back({*shape, engine::Pose::Identity()});
         } else if (mesh) {
@@ -101,7 +101,7 @@ void RobotLoader::readParts(const YAML::Node& node) {
             std::optional<double> radius;
             if (auto f = r.required("from")) from = frameIndex(*this, *f, "a rope's upper frame");
             if (auto t = r.required("to")) to = frameIndex(*this, *t, "a rope's lower frame");
-            if (auto rr = r.required("radius")) radius = text::readQuantity(file, *rr, units::length, defaults, "a rope's radius", d);
+            if (auto rr = r.required("radius")) radius = text::readQuantity(file, *rr, units::length, defaults, "a rope's radius", d, &constants);
             r.finish();
             if (radius && *radius <= 0.0) d.error(file.locate(*rope), "a rope's radius must be greater than zero");
             if (from && to && radius && *radius > 0.0) {

@@ -163,7 +163,7 @@ MapReader::MapReader(const YamlFile& file, const YAML::Node& node, std::string w
 }
 
 std::optional<YAML::Node> MapReader::optional(std::string_view key) {
-    asked_.emplace_back(key);
+    if (std::find(asked_.begin(), asked_.end(), key) == asked_.end()) asked_.emplace_back(key);
     const auto it = index_.find(std::string(key));
     if (it == index_.end()) return std::nullopt;
     used_[it->second] = true;

@@ -96,32 +96,9 @@ SimulationResult checkFeasibility(const TaskPlan& plan) {
     result.plan = plan.name;
     result.currency = plan.currency;
     result.motionSimulated = false;
-    // In an order that respects the predecessors (the plan's order where it does).
-    std::vector<int> state(plan.tasks.size(), 0);
-    // Depth first, each task after its predecessors, with a stack of its own (as the loader's
-    // cycle search in task_plan.cpp): a chain of a million tasks must not overflow the program's.
-    std::vector<std::size_t> order;
-    std::vector<std::pair<std::size_t, std::size_t>> stack;  // a task, and the next of its predecessors to visit
-    for (std::size_t root = 0; root < plan.tasks.size(); ++root) {
-        if (state[root] != 0) continue;
-        state[root] = 1;
-        stack.emplace_back(root, 0);
-        while (!stack.empty()) {
-            auto& [t, next] = stack.back();
-            const std::vector<std::size_t>& predecessors = plan.tasks[t].predecessors;
-            if (next == predecessors.size()) {
-                state[t] = 2;
-                order.push_back(t);
-                stack.pop_back();
-                continue;
-            }
-            const std::size_t p = predecessors[next++];
-            if (state[p] == 0) {
-                state[p] = 1;
-                stack.emplace_back(p, 0);
-            }
-        }
-    }
+    // In the order the simulation offers tasks their agents (startOrder): each after its
+    // predecessors, the plan's order breaking ties; so check and simulate agree on what can start.
+    const std::vector<std::size_t> order = startOrder(plan);
 
     result.tasks.resize(plan.tasks.size());
     for (std::size_t t : order) {

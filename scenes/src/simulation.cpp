@@ -86,9 +86,10 @@ public:
         result_.tasks.resize(plan.tasks.size());
         for (std::size_t t = 0; t < plan.tasks.size(); ++t) result_.tasks[t] = detail::blankOutcome(plan, t);
         for (std::size_t r = 0; r < plan.robots.size(); ++r) lastTool_[r] = toolPosition(r);
-        // The robot's last task sends it home.
+        // The robot's last task (in the order it does them) sends it home.
+        startOrder_ = startOrder(plan);
         lastTaskOf_.assign(plan.robots.size(), std::numeric_limits<std::size_t>::max());
-        for (std::size_t t = 0; t < plan.tasks.size(); ++t)
+        for (std::size_t t : startOrder_)
             if (plan.tasks[t].kind == TaskSpec::Kind::robot) lastTaskOf_[plan.tasks[t].robot] = t;
         if (options.recordReplay) {
             bodies_ = describeBodies(plan, result_.replayHeader);
@@ -184,11 +185,14 @@ private:
         return w_.world.framePoses(w_.robots[robot])[engine::RobotModel::toolFrame].translation();
     }
 
-    // A task may start when its predecessors have ended, its agents are free, and no earlier task
-    // of the plan waits for the same agent (each agent does its tasks in the plan's order).
+    // A task may start when its predecessors have ended, its agents are free, and no task before
+    // it in the start order waits for the same agent: each agent does its tasks in that order,
+    // every task after its predecessors, the plan's order breaking ties (startOrder). A waiting
+    // task therefore only ever holds an agent back from tasks after it, and the first pending task
+    // waits only on running ones: no file order can leave a task never started.
     void startReadyTasks(double now) {
         std::vector<bool> robotClaimed(plan_.robots.size(), false), crewClaimed(plan_.crews.size(), false);
-        for (std::size_t t = 0; t < plan_.tasks.size(); ++t) {
+        for (std::size_t t : startOrder_) {
             if (status_[t] != Status::pending) continue;
             const TaskSpec& task = plan_.tasks[t];
             bool predecessorRejected = false, predecessorsDone = true;
@@ -546,6 +550,7 @@ private:
     std::vector<std::optional<engine::ObstacleId>> componentObstacle_, zoneObstacle_;
     std::vector<Eigen::Vector3d> lastTool_;
     std::vector<std::size_t> lastTaskOf_;
+    std::vector<std::size_t> startOrder_;
     std::vector<Running> running_;
     std::vector<Running> completions_;  // finished executions whose end time has not come yet
     std::vector<CrewWork> crewWork_;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <queue>
 
 #include "rubicon/robots/mesh_import.hpp"
 #include "rubicon/robots/robot_file.hpp"
@@ -14,6 +15,7 @@
 #include "rubicon/robots/transform_text.hpp"
 #include "rubicon/robots/yaml_reader.hpp"
 #include "rubicon/scenes/site.hpp"
+#include "plan_world.hpp"
 
 namespace rubicon::scenes {
 
@@ -53,6 +55,8 @@ public:
         if (zones) readZones(*zones, plan);
         root.finish();
         if (!d_.hasErrors()) checkPlan(plan);
+        if (!d_.hasErrors()) checkStartStates(plan);
+        if (!d_.hasErrors()) warnOfZonesOnTheirOwnRobot(plan);
         if (!d_.hasErrors()) resolveStagedPickUps(plan);
         return plan;
     }
@@ -356,10 +360,14 @@ private:
         crew.where = at(key);
         const YAML::Node size = *f.optional("crew");
         bool ok = true;
-        if (auto n = f.optional("planner")) {
-            d_.error(f.keyLocation("planner"), fmt::format("'{}' is a crew: a crew has no planner (a planner searches for a robot's "
-                                                           "motion); give 'planner' to a robot",
-                                                           name));
+        // Keys only a robot takes: said so, rather than "unknown key".
+        static constexpr std::pair<std::string_view, std::string_view> kRobotOnly[] = {
+            {"planner", "a crew has no planner (a planner searches for a robot's motion); give 'planner' to a robot"},
+            {"configure", "a crew has no dimensions to configure (a robot file declares them); give 'configure' to a robot"},
+        };
+        for (const auto& [robotKey, why] : kRobotOnly) {
+            if (!f.optional(robotKey)) continue;
+            d_.error(f.keyLocation(robotKey), fmt::format("'{}' is a crew: {}", name, why));
             ok = false;
         }
         try {
@@ -392,17 +400,25 @@ private:
         bool ok = true;
         std::optional<YAML::Node> robotNode = f.required("robot");
         std::optional<YAML::Node> behaviourNode = f.required("behaviour");
+        robots::Configuration configuration;
+        if (auto n = f.optional("configure")) {
+            if (auto settings = readConfigure(*n)) configuration = std::move(*settings);
+            else ok = false;
+        }
+        std::string robotKey;
         if (robotNode) {
             if (auto path = text::readString(file_, *robotNode, "a robot file", d_)) {
                 robot.robotFile = (file_.directory() / *path).lexically_normal();
-                robot.model = loadRobot(robot.robotFile, *robotNode);
+                robotKey = fs::weakly_canonical(robot.robotFile).string();
+                for (const robots::DimensionSetting& s : configuration) robotKey += fmt::format("|{}={:a}", s.name, s.value);
+                robot.model = loadRobot(robot.robotFile, robotKey, configuration, *robotNode);
             }
         }
         ok = ok && robot.model;
         if (behaviourNode && robot.model) {
             if (auto path = text::readString(file_, *behaviourNode, "a behaviour script", d_)) {
                 robot.behaviourFile = (file_.directory() / *path).lexically_normal();
-                robot.behaviour = loadBehaviour(robot.behaviourFile, robot.robotFile, robot.model, *behaviourNode);
+                robot.behaviour = loadBehaviour(robot.behaviourFile, robotKey, robot.model, *behaviourNode);
             }
             ok = ok && robot.behaviour;
         }
@@ -450,25 +466,67 @@ private:
         }
     }
 
-    std::shared_ptr<const engine::RobotModel> loadRobot(const fs::path& path, const YAML::Node& where) {
-        const std::string key = fs::weakly_canonical(path).string();
+    // `configure: {height: 40 m, jib: 45 m}`: the robot file's dimensions this agent sets.
+    std::optional<robots::Configuration> readConfigure(const YAML::Node& node) {
+        MapReader map(file_, node, "'configure'", d_);
+        if (!map.valid()) return std::nullopt;
+        robots::Configuration settings;
+        bool ok = true;
+        for (const auto& [key, value] : map.entries()) {
+            map.optional(key.Scalar());
+            robots::DimensionSetting s;
+            s.name = key.Scalar();
+            s.nameWhere = at(key);
+            s.where = at(value);
+            s.defaults = defaults_;
+            // A number with or without a unit; its kind is checked against the dimension's.
+            Diagnostics lexing;
+            const std::vector<text::Token> tokens = value.IsScalar() ? text::scalarTokens(file_, value, lexing) : std::vector<text::Token>{};
+            std::size_t i = 0;
+            double sign = 1.0;
+            if (i < tokens.size() && (tokens[i].kind == text::TokenKind::minus || tokens[i].kind == text::TokenKind::plus)) {
+                sign = tokens[i].kind == text::TokenKind::minus ? -1.0 : 1.0;
+                ++i;
+            }
+            if (lexing.hasErrors() || i + 2 != tokens.size() || tokens[i].kind != text::TokenKind::number || tokens[i + 1].kind != text::TokenKind::end) {
+                d_.error(at(value), fmt::format("a dimension's value is a number with its unit, like '40 m'; found '{}'",
+                                                value.IsScalar() ? value.Scalar() : std::string("a list or a mapping")));
+                ok = false;
+                continue;
+            }
+            s.value = sign * tokens[i].value;
+            if (tokens[i].unit) s.unit = tokens[i].unit->dimension;
+            settings.push_back(std::move(s));
+        }
+        map.finish();
+        if (!ok) return std::nullopt;
+        return settings;
+    }
+
+    std::shared_ptr<const engine::RobotModel> loadRobot(const fs::path& path, const std::string& key, const robots::Configuration& configuration,
+                                                        const YAML::Node& where) {
         if (auto it = robots_.find(key); it != robots_.end()) return it->second;
         if (!fs::is_regular_file(path)) {
             d_.error(at(where), fmt::format("robot file '{}' does not exist (paths are relative to the plan's folder)", path.string()));
             return robots_[key] = nullptr;
         }
         Diagnostics robotErrors;
-        auto model = robots::loadRobotFile(path, robotErrors);
+        auto model = robots::loadRobotFile(path, robotErrors, configuration);
         d_.append(robotErrors);
-        if (!model) d_.note(at(where), fmt::format("robot file '{}' named here has errors", path.string()));
+        // Where the errors are the plan's own (its settings of the robot's dimensions), the robot
+        // file is not to blame.
+        const bool fileErrors = std::any_of(robotErrors.all().begin(), robotErrors.all().end(), [&](const Diagnostic& e) {
+            return e.severity == Severity::error && e.where.source != file_.source();
+        });
+        if (!model && fileErrors) d_.note(at(where), fmt::format("robot file '{}' named here has errors", path.string()));
         robots_[key] = model;
         return model;
     }
 
-    std::shared_ptr<const behaviours::Program> loadBehaviour(const fs::path& path, const fs::path& robotFile,
+    std::shared_ptr<const behaviours::Program> loadBehaviour(const fs::path& path, const std::string& robotKey,
                                                              std::shared_ptr<const engine::RobotModel> model,
                                                              const YAML::Node& where) {
-        const std::string key = fs::weakly_canonical(path).string() + "|" + fs::weakly_canonical(robotFile).string();
+        const std::string key = fs::weakly_canonical(path).string() + "|" + robotKey;
         if (auto it = programs_.find(key); it != programs_.end()) return it->second;
         if (!fs::is_regular_file(path)) {
             d_.error(at(where), fmt::format("behaviour script '{}' does not exist (paths are relative to the plan's folder)", path.string()));
@@ -693,7 +751,8 @@ private:
     // set down, unless that task says otherwise.
     static void resolveStagedPickUps(TaskPlan& plan) {
         std::vector<std::optional<engine::Pose>> setDownAt(plan.components.size());
-        for (TaskSpec& t : plan.tasks) {
+        for (std::size_t index : startOrder(plan)) {  // the order the tasks are done in
+            TaskSpec& t = plan.tasks[index];
             if (t.kind != TaskSpec::Kind::robot) continue;
             if (!t.pick && setDownAt[t.component]) t.pick = setDownAt[t.component];
             if (t.final) setDownAt[t.component].reset();
@@ -749,6 +808,44 @@ private:
         }
     }
 
+    // Robots that start in each other, in the site or in an always-active keep-out zone, deeper than
+    // the resting tolerance, could never make a step (every end pose would penetrate): refused here,
+    // before any run, rather than found as hours of waiting. Each pair of robots is named once, at
+    // the later agent of the two.
+    void checkStartStates(const TaskPlan& plan) {
+        detail::PlanWorld w(plan);
+        const double tolerance = w.world.settings().restingTolerance;
+        for (std::size_t r = 0; r < plan.robots.size(); ++r) {
+            const RobotAgent& robot = plan.robots[r];
+            for (const engine::BodyContact& c : w.world.contactsAt(w.robots[r], robot.initial, tolerance)) {
+                std::size_t other = plan.robots.size();
+                for (std::size_t j = 0; j < plan.robots.size(); ++j)
+                    if (j != r && c.obstacle.starts_with(plan.robots[j].id + " ")) other = j;
+                if (other < plan.robots.size() && other > r) continue;  // named at the later of the two
+                const bool aRobot = other < plan.robots.size();
+                d_.error(robot.where,
+                         fmt::format("robot '{}' starts inside {}: its part '{}' overlaps '{}' by {:.0f} mm (more than the "
+                                     "resting tolerance, {:.0f} mm); move it ('placement') or start it elsewhere ('initial')",
+                                     robot.id, aRobot ? fmt::format("robot '{}'", plan.robots[other].id) : fmt::format("'{}'", c.obstacle),
+                                     c.movingBody, c.obstacle, 1000.0 * c.depth, 1000.0 * tolerance));
+                break;  // the deepest contact is enough to say where
+            }
+        }
+    }
+
+    // A zone active during a robot's task is no obstacle to that robot (it is where its own crew
+    // works): legal, and often meant, but a zone meant to keep that robot's load out does nothing.
+    void warnOfZonesOnTheirOwnRobot(const TaskPlan& plan) {
+        for (const KeepOutZone& zone : plan.zones)
+            for (std::size_t t : zone.duringTasks) {
+                const TaskSpec& task = plan.tasks[t];
+                if (task.kind != TaskSpec::Kind::robot) continue;
+                d_.warning(zone.where, fmt::format("keep-out zone '{}' is active during '{}', a task of robot '{}': it keeps other "
+                                                   "robots' loads out, not that robot's own (docs/task-plans.md, \"keep_out\")",
+                                                   zone.id, task.id, plan.robots[task.robot].id));
+            }
+    }
+
     const YamlFile& file_;
     Diagnostics& d_;
     units::DefaultUnits defaults_;
@@ -761,6 +858,30 @@ private:
 };
 
 }  // namespace
+
+std::vector<std::size_t> startOrder(const TaskPlan& plan) {
+    const std::size_t n = plan.tasks.size();
+    std::vector<std::size_t> waitingOn(n, 0);
+    std::vector<std::vector<std::size_t>> successors(n);
+    for (std::size_t t = 0; t < n; ++t)
+        for (std::size_t p : plan.tasks[t].predecessors) {
+            ++waitingOn[t];
+            successors[p].push_back(t);
+        }
+    std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;
+    for (std::size_t t = 0; t < n; ++t)
+        if (waitingOn[t] == 0) ready.push(t);
+    std::vector<std::size_t> order;
+    order.reserve(n);
+    while (!ready.empty()) {
+        const std::size_t t = ready.top();
+        ready.pop();
+        order.push_back(t);
+        for (std::size_t s : successors[t])
+            if (--waitingOn[s] == 0) ready.push(s);
+    }
+    return order;
+}
 
 TaskPlan loadTaskPlan(const fs::path& path) {
     Diagnostics d;

@@ -17,13 +17,49 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> robotFiles() {
+// A robot file, at its dimensions' defaults or with a plan's settings of them.
+struct RobotVariant {
+    fs::path file;
+    std::string label;  // "" at the defaults
+    robots::Configuration configuration;
+};
+
+std::shared_ptr<const engine::RobotModel> load(const RobotVariant& v, Diagnostics& d) {
+    return robots::loadRobotFile(v.file, d, v.configuration);
+}
+std::shared_ptr<const engine::RobotModel> load(const RobotVariant& v) {
+    Diagnostics d;
+    auto model = load(v, d);
+    if (!model) throw InputError(std::move(d));
+    return model;
+}
+
+// Every shipped robot file and the gantry, each at its defaults and, where it declares
+// dimensions, with all of them at their least and at their greatest.
+std::vector<RobotVariant> robotVariants() {
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(test::sourceRoot() / "robots"))
         if (entry.path().string().ends_with(".robot.yaml")) files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     files.push_back(test::sourceRoot() / "tests/data/gantry-crane.robot.yaml");
-    return files;
+    std::vector<RobotVariant> variants;
+    for (const fs::path& file : files) {
+        variants.push_back({file, "", {}});
+        const auto model = robots::loadRobotFile(file);
+        if (model->definition().dimensions.empty()) continue;
+        for (const char* end : {"least", "greatest"}) {
+            RobotVariant v{file, end, {}};
+            for (const engine::DimensionValue& dim : model->definition().dimensions) {
+                robots::DimensionSetting setting;
+                setting.name = dim.name;
+                setting.value = std::string(end) == "least" ? dim.minimum : dim.maximum;
+                setting.unit = dim.dimension;
+                v.configuration.push_back(setting);
+            }
+            variants.push_back(std::move(v));
+        }
+    }
+    return variants;
 }
 
 // A configuration in the middle of every range, where each parameter can step both ways.
@@ -64,13 +100,13 @@ std::size_t follow(engine::CollisionWorld& world, engine::RobotId id, const std:
     return ::testing::AssertionSuccess();
 }
 
-class RobotContract : public ::testing::TestWithParam<fs::path> {};
+class RobotContract : public ::testing::TestWithParam<RobotVariant> {};
 
 }  // namespace
 
 TEST_P(RobotContract, LoadsWithoutErrorsOrWarnings) {
     Diagnostics d;
-    auto model = robots::loadRobotFile(GetParam(), d);
+    auto model = load(GetParam(), d);
     ASSERT_TRUE(model) << d.formatAll();
     EXPECT_TRUE(d.all().empty()) << d.formatAll();
     EXPECT_FALSE(model->name().empty());
@@ -79,12 +115,12 @@ TEST_P(RobotContract, LoadsWithoutErrorsOrWarnings) {
 }
 
 TEST_P(RobotContract, InitialConfigurationIsWithinLimits) {
-    auto model = robots::loadRobotFile(GetParam());
+    auto model = load(GetParam());
     EXPECT_FALSE(engine::findLimitViolation(*model, model->initialValues()));
 }
 
 TEST_P(RobotContract, EveryParameterStepsBothWaysAndBack) {
-    auto model = robots::loadRobotFile(GetParam());
+    auto model = load(GetParam());
     const std::vector<double> start = middle(*model);
     std::vector<engine::Pose> before(model->frames().size()), after(model->frames().size()), back(model->frames().size());
     engine::computeFramePoses(*model, engine::Pose::Identity(), start, before);
@@ -115,7 +151,7 @@ TEST_P(RobotContract, EveryParameterStepsBothWaysAndBack) {
 }
 
 TEST_P(RobotContract, ForwardKinematicsComposesTheTransforms) {
-    auto model = robots::loadRobotFile(GetParam());
+    auto model = load(GetParam());
     engine::Pose placement = engine::Pose::Identity();
     placement.translation() = Eigen::Vector3d(12, -7, 0);
     placement.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -128,7 +164,7 @@ TEST_P(RobotContract, ForwardKinematicsComposesTheTransforms) {
 }
 
 TEST_P(RobotContract, MovesFreelyInAnEmptyWorldWithALoad) {
-    auto model = robots::loadRobotFile(GetParam());
+    auto model = load(GetParam());
     engine::CollisionWorld world;
     auto id = world.addRobot("robot", model, engine::Pose::Identity(), middle(*model));
     engine::CarriedLoad load{"pallet", {{engine::BoxShape{Eigen::Vector3d(0.5, 0.4, 0.3)}, engine::Pose::Identity()}},
@@ -148,7 +184,7 @@ TEST_P(RobotContract, MovesFreelyInAnEmptyWorldWithALoad) {
 // The planner has no code per robot type either: from the robot file alone it finds a way between
 // two free configurations, made of the robot's own steps, and every step passes its sweep.
 TEST_P(RobotContract, ThePlannerFindsAWayOfItsOwnStepsBetweenTwoConfigurations) {
-    auto model = robots::loadRobotFile(GetParam());
+    auto model = load(GetParam());
     engine::CollisionWorld world;
     world.addObstacle(test::box("ground", {400, 400, 1}, {0, 0, -0.5}, engine::ObstacleKind::ground));
     const std::vector<double> start = middle(*model);
@@ -181,7 +217,7 @@ TEST_P(RobotContract, ThePlannerFindsAWayOfItsOwnStepsBetweenTwoConfigurations) 
 }
 
 TEST_P(RobotContract, LoadChartNeverRisesWithRadius) {
-    auto model = robots::loadRobotFile(GetParam());
+    auto model = load(GetParam());
     const auto& load = *model->load();
     double previous = load.capacityAt(0.0);
     EXPECT_GT(previous, 0.0);
@@ -193,10 +229,11 @@ TEST_P(RobotContract, LoadChartNeverRisesWithRadius) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryRobotFile, RobotContract, ::testing::ValuesIn(robotFiles()),
-                         [](const ::testing::TestParamInfo<fs::path>& param) {
-                             std::string name = param.param.filename().string();
+INSTANTIATE_TEST_SUITE_P(EveryRobotFile, RobotContract, ::testing::ValuesIn(robotVariants()),
+                         [](const ::testing::TestParamInfo<RobotVariant>& param) {
+                             std::string name = param.param.file.filename().string();
                              name = name.substr(0, name.find('.'));
+                             if (!param.param.label.empty()) name += "_at_its_" + param.param.label;
                              for (char& c : name)
                                  if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name;

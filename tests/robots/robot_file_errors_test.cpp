@@ -89,7 +89,7 @@ TEST(RobotFileErrors, AmbiguousBareName) {
 
 TEST(RobotFileErrors, UnknownAndDuplicateKeys) {
     EXPECT_EQ(firstError(robotWith(kGood, "colour: red\n")), "7:1: unknown key 'colour' in a robot file; expected robot, kind, "
-                                                             "description, sources, units, time_step, base, tool, rules, frames, parts, load or goals");
+                                                             "description, sources, units, dimensions, time_step, base, tool, rules, frames, parts, load or goals");
     EXPECT_EQ(firstError(robotWith(kGood, "", "  hook: {frame: tool, box: [1, 1, 1], frame: base}\n")),
               "8:39: duplicate key 'frame' in part 'hook'");
 }

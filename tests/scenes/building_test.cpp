@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "rubicon/engine/units.hpp"
+#include "rubicon/robots/robot_file.hpp"
 #include "rubicon/robots/transform_text.hpp"
 #include "rubicon/robots/yaml_reader.hpp"
 #include "rubicon/scenes/building.hpp"
@@ -273,27 +274,30 @@ struct CraneFile {
     }
 };
 
+// A crane's figures, from its model (so from the robot file at the dimensions its plan gave it).
+CraneFile craneFigures(const engine::RobotModel& model) {
+    CraneFile c;
+    const engine::LoadSpec& load = *model.load();
+    for (const engine::LoadChartPoint& point : load.chart) c.chart.emplace_back(point.radius, point.capacity);
+    c.maxLoad = load.maximumMass;
+    for (const engine::ParameterSpec& p : model.parameters()) {
+        if (p.transform != engine::TransformId::tool) continue;
+        if (p.axis == engine::Axis::x) {
+            c.minRadius = p.minimum;
+            c.maxRadius = p.maximum;
+        }
+        if (p.axis == engine::Axis::z) c.hookRange = p.maximum;
+    }
+    for (const engine::PartSpec& part : model.parts()) {
+        if (part.name != "hook") continue;
+        const auto& box = std::get<engine::BoxShape>(part.pieces.front().shape);
+        c.hook = {"hook", box.halfExtents, part.offset * part.pieces.front().offset};
+    }
+    return c;
+}
+
 const CraneFile& craneFile() {
-    static const CraneFile crane = [] {
-        CraneFile c;
-        Diagnostics d;
-        auto file = text::YamlFile::load(test::sourceRoot() / "robots/tower-crane.robot.yaml", d);
-        EXPECT_TRUE(file) << d.formatAll();
-        if (!file) return c;
-        auto q = [&](const YAML::Node& n, units::Dimension dim) { return text::readQuantity(*file, n, dim, {}, "a figure", d).value_or(0.0); };
-        const YAML::Node& root = file->root();
-        for (const auto& point : root["load"]["chart"]) c.chart.emplace_back(q(point[0], units::length), q(point[1], units::mass));
-        c.maxLoad = q(root["load"]["max"], units::mass);
-        const YAML::Node& parameters = root["tool"]["parameters"];
-        c.minRadius = q(parameters["x"]["min"], units::length);
-        c.maxRadius = q(parameters["x"]["max"], units::length);
-        c.hookRange = q(parameters["z"]["max"], units::length);
-        const YAML::Node& hook = root["parts"]["hook"];
-        c.hook = {"hook", Eigen::Vector3d(q(hook["box"][0], units::length), q(hook["box"][1], units::length), q(hook["box"][2], units::length)) / 2,
-                  text::readConstantPose(*file, hook["pose"], {}, d).value_or(engine::Pose::Identity())};
-        EXPECT_FALSE(d.hasErrors()) << d.formatAll();
-        return c;
-    }();
+    static const CraneFile crane = craneFigures(*robots::loadRobotFile(test::sourceRoot() / "robots/tower-crane.robot.yaml"));
     return crane;
 }
 

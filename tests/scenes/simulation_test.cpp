@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -14,6 +17,7 @@
 
 using namespace rubicon;
 using scenes::Rejection;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -266,4 +270,30 @@ TEST(Simulation, TheDemonstrationBuildingIsBuiltWithNothingRejected) {
         EXPECT_GT(r.makespan, 50 * 3600.0);
         EXPECT_LT(r.makespan, 200 * 3600.0);
     }
+}
+
+// A task listed before its own predecessor, both on the same crane, once made every task wait for
+// ever (the waiting task held the crane in file order). Tasks now start in the start order
+// (scenes::startOrder): the plan's file order cannot decide whether it is built.
+TEST(Simulation, ATaskListedBeforeItsPredecessorOnTheSameCraneStillRuns) {
+    const fs::path source = test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml";
+    std::ifstream in(source);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t standing = text.find("  - {id: T-standing");
+    const std::size_t panel = text.find("  - {id: T-panel");
+    ASSERT_LT(standing, panel);
+    const std::string standingLine = text.substr(standing, panel - standing);
+    text.erase(standing, standingLine.size());
+    text += standingLine;  // T-panel (after: [T-standing]) is now listed first
+    const std::string root = test::sourceRoot().string();
+    for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, root + "/");
+    const auto swapped = scenes::loadTaskPlan(test::writeFile("panel-swapped.plan.yaml", text));
+    ASSERT_EQ(swapped.tasks[0].id, "T-panel");
+    const auto original = scenes::simulate(shippedPlan("scenes/paper-panel/panel.plan.yaml"));
+    const auto r = scenes::simulate(swapped);
+    EXPECT_EQ(r.rejected, 0u) << r.tasks[0].reason;
+    EXPECT_DOUBLE_EQ(r.makespan, original.makespan);
+    EXPECT_DOUBLE_EQ(outcome(r, "T-panel").start, outcome(original, "T-panel").start);
+    // check agrees: nothing it would refuse, in the same order.
+    EXPECT_EQ(scenes::checkFeasibility(swapped).rejected, 0u);
 }

@@ -317,3 +317,141 @@ TEST(TaskPlanErrors, AMissingMeshFile) {
     const auto errors = errorsOf(text);
     EXPECT_TRUE(hasError(errors, lineOf(text, "nowhere.obj"), "nowhere.obj"));
 }
+
+// ---- Configured robots (docs/robot-files.md, "Dimensions") --------------------------------------
+
+namespace {
+
+const engine::ParameterSpec& toolParameter(const engine::RobotModel& model, engine::Axis axis) {
+    for (const engine::ParameterSpec& p : model.parameters())
+        if (p.transform == engine::TransformId::tool && p.axis == axis) return p;
+    throw std::logic_error("no such parameter");
+}
+
+const engine::PartSpec& part(const engine::RobotModel& model, const std::string& name) {
+    for (const engine::PartSpec& p : model.parts())
+        if (p.name == name) return p;
+    throw std::logic_error("no such part");
+}
+
+// A second crane beside the first, 60 m away, whose `configure:` line is `settings`.
+PlanText withSecondCrane(const std::string& settings) {
+    PlanText p;
+    const std::string root = test::sourceRoot().string();
+    p.agents.replace(p.agents.find("  crew:\n"), 0,
+                     "  crane-2:\n"
+                     "    robot: " + root + "/robots/tower-crane.robot.yaml\n"
+                     "    behaviour: " + root + "/behaviours/tower-crane.site.motion\n"
+                     "    placement: \"translate(60, 0, 0)\"\n" + settings);
+    return p;
+}
+
+}  // namespace
+
+TEST(ConfiguredRobots, TwoCranesOfOneRobotFileStandAtTheHeightsTheirPlanGives) {
+    PlanText p = withSecondCrane("    configure: {height: 30 m, jib: 40 m}\n    initial: {z: 20}\n");
+    p.agents.replace(p.agents.find("    hourly_cost: 25000\n"), 0, "    configure: {height: 70 m}\n");
+    const scenes::TaskPlan plan = load(p.text());
+    ASSERT_EQ(plan.robots.size(), 3u);
+    const engine::RobotModel& high = *plan.robots[0].model;
+    const engine::RobotModel& low = *plan.robots[2].model;
+    EXPECT_EQ(plan.robots[2].id, "crane-2");
+    // The hook's range, the trolley's radius, the mast and the jib all follow the two figures.
+    EXPECT_DOUBLE_EQ(toolParameter(high, engine::Axis::z).maximum, 70.0);
+    EXPECT_DOUBLE_EQ(toolParameter(low, engine::Axis::z).maximum, 30.0);
+    EXPECT_DOUBLE_EQ(toolParameter(high, engine::Axis::x).maximum, 50.0);  // its jib at the default
+    EXPECT_DOUBLE_EQ(toolParameter(low, engine::Axis::x).maximum, 40.0);
+    const auto mastHeight = [](const engine::RobotModel& m) {
+        const engine::PartSpec& mast = part(m, "mast");
+        return 2.0 * std::get<engine::BoxShape>(mast.pieces.front().shape).halfExtents.z();
+    };
+    EXPECT_DOUBLE_EQ(mastHeight(high), 70.5);
+    EXPECT_DOUBLE_EQ(mastHeight(low), 30.5);
+    EXPECT_DOUBLE_EQ(std::get<engine::BoxShape>(part(low, "jib").pieces.front().shape).halfExtents.x(), 20.25);
+    // Each knows what it was given and what it kept.
+    ASSERT_EQ(low.definition().dimensions.size(), 2u);
+    EXPECT_TRUE(low.definition().dimensions[0].setByPlan);
+    EXPECT_DOUBLE_EQ(low.definition().dimensions[0].value, 30.0);
+    EXPECT_TRUE(high.definition().dimensions[0].setByPlan);
+    EXPECT_FALSE(high.definition().dimensions[1].setByPlan);
+    // The unconfigured tow-motor and the default crane of the same file are untouched.
+    EXPECT_DOUBLE_EQ(toolParameter(*load(PlanText().text()).robots[0].model, engine::Axis::z).maximum, 50.0);
+}
+
+TEST(ConfiguredRobots, ADimensionTheFileDoesNotDeclareOrOutOfItsRangeIsLocated) {
+    {
+        const PlanText p = withSecondCrane("    configure: {heigth: 30 m}\n");
+        const std::string text = p.text();
+        EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "heigth"), "did you mean 'height'"));
+    }
+    {
+        const PlanText p = withSecondCrane("    configure: {jib: 55 m}\n");
+        const std::string text = p.text();
+        EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "jib: 55"), "outside its range [30 m, 50 m]"));
+    }
+    {
+        const PlanText p = withSecondCrane("    configure: {height: 40 deg}\n");
+        const std::string text = p.text();
+        EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "40 deg"), "is a length, not an angle"));
+    }
+    {
+        PlanText p;
+        p.agents.replace(p.agents.find("    placement: \"translate(-18, -20, 0)\"\n"), 0, "    configure: {height: 3 m}\n");
+        const std::string text = p.text();
+        EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "height: 3 m"), "declares no dimensions"));
+    }
+}
+
+// ---- Start states: robots must not start inside each other or the site ---------------------------
+
+TEST(StartStates, TwoRobotsThatStartInsideEachOtherAreALocatedErrorNamingBothParts) {
+    // The second crane 20 m off, its jib (50 m, slewed towards the first) through the first's mast.
+    PlanText p = withSecondCrane("    initial: {theta: 180}\n");
+    p.agents.replace(p.agents.find("translate(60, 0, 0)"), 19, "translate(20, 0, 0)");
+    const std::string text = p.text();
+    const std::vector<std::string> errors = errorsOf(text);
+    EXPECT_TRUE(hasError(errors, lineOf(text, "crane-2:"), "robot 'crane-2' starts inside robot 'crane'"));
+    EXPECT_TRUE(hasError(errors, lineOf(text, "crane-2:"), "its part 'jib' overlaps 'crane "));
+    EXPECT_EQ(errors.size(), 1u) << "the pair is named once";
+    // Slewed away from each other, the same two cranes are fine.
+    p.agents.replace(p.agents.find("theta: 180"), 10, "theta: 0");
+    EXPECT_NO_THROW(load(p.text()));
+}
+
+TEST(StartStates, ARobotThatStartsInsideASiteObstacleIsALocatedError) {
+    PlanText p;
+    p.components.replace(0, 0, "  obstacles:\n    container: {kind: site, box: [6, 3, 3], pose: \"translate(-18, -20, 1.5)\"}\n");
+    const std::string text = p.text();
+    EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "  tow:"), "robot 'tow' starts inside 'container'"));
+}
+
+// ---- The start order: predecessors first, the plan's order only breaking ties --------------------
+
+TEST(StartOrder, EveryTaskComesAfterItsPredecessorsAndOtherwiseInThePlansOrder) {
+    PlanText p;
+    // T-1 listed last, after the crew task that comes after it in the original.
+    p.tasks = R"yaml(tasks:
+  - {id: G-1, crew: crew, duration: 1.5 h, after: [T-1]}
+  - {id: L-1, component: P-1, robot: crane, hold: "translate(0, 0, 0.072)", after: [S-1]}
+  - {id: S-1, component: P-1, robot: tow, place: "translate(5, -20, 0.072)", final: false}
+  - {id: T-1, component: W-1, robot: crane, crew: crew, connect: 3 min, align: 2 min, disconnect: 4 min}
+)yaml";
+    const scenes::TaskPlan plan = load(p.text());
+    std::vector<std::string> ids;
+    for (std::size_t t : scenes::startOrder(plan)) ids.push_back(plan.tasks[t].id);
+    EXPECT_EQ(ids, (std::vector<std::string>{"S-1", "L-1", "T-1", "G-1"}));
+    // The staged pallet is still picked up where the tow-motor set it down.
+    ASSERT_TRUE(plan.tasks[1].pick.has_value());
+    EXPECT_LT((plan.tasks[1].pick->translation() - Eigen::Vector3d(5, -20, 0.072)).norm(), 1e-12);
+}
+
+// ---- Keep-out zones tied to a robot's own task ----------------------------------------------------
+
+TEST(KeepOutZones, AZoneActiveDuringARobotsOwnTaskIsWarnedOf) {
+    PlanText p;
+    p.zones.replace(p.zones.find("during: [G-1]"), 13, "during: [T-1]");
+    const scenes::TaskPlan plan = load(p.text());
+    const std::string warnings = plan.warnings.formatAll();
+    EXPECT_NE(warnings.find("keep-out zone 'grouting' is active during 'T-1', a task of robot 'crane'"), std::string::npos) << warnings;
+    EXPECT_EQ(load(PlanText().text()).warnings.formatAll().find("keep-out zone"), std::string::npos);
+}

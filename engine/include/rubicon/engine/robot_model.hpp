@@ -13,6 +13,7 @@
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/expression.hpp"
 #include "rubicon/engine/shapes.hpp"
+#include "rubicon/engine/units.hpp"
 
 namespace rubicon::engine {
 
@@ -113,6 +114,16 @@ struct LoadSpec {
 };
 
 // Everything a robot file says, before the engine derives its lookup tables.
+// A named dimension of a robot type (a tower crane's height under the hook, its jib), as a task
+// plan set it or at its default: docs/robot-files.md, "Dimensions".
+struct DimensionValue {
+    std::string name;
+    double value = 0.0;  // SI
+    double minimum = 0.0, maximum = 0.0;  // the range the file allows
+    units::Dimension dimension = units::length;
+    bool setByPlan = false;
+};
+
 struct RobotDefinition {
     std::string name;
     std::string kind;
@@ -129,6 +140,7 @@ struct RobotDefinition {
     // parameter, an expression of the current values and the target tool pose in the base frame
     // (GoalSlots). Empty: goals are solved numerically.
     std::vector<std::optional<Expression>> goalFormulas;
+    std::vector<DimensionValue> dimensions;  // in the order the file declares them
 };
 
 // Slots goal formulas read: the parameters' current values, then the target's x, y, z and yaw.

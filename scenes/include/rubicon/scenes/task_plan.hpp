@@ -106,6 +106,11 @@ struct TaskPlan {
     Diagnostics warnings;
 };
 
+// The order tasks are offered their agents in: every task after its predecessors, the plan's own
+// order only breaking ties (Kahn's algorithm, the earliest listed ready task first). A plan's file
+// order therefore never decides whether it can be built. Assumes no cycle (the loader refuses one).
+std::vector<std::size_t> startOrder(const TaskPlan& plan);
+
 // Loads and checks a plan (YAML, or JSON) with the robot files and behaviour scripts it names;
 // throws InputError with every problem found.
 TaskPlan loadTaskPlan(const std::filesystem::path& path);
