@@ -489,6 +489,13 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
     problem->setGoal(goalStates);
 
     ob::PlannerPtr planner = allocator->second(si);
+    // OMPL 1.5's LazyPRM frees its roadmap's states in clear() but not in its destructor (OMPL
+    // issue 833, CVE-2021-41490: every search leaked its roadmap): cleared on every way out, after
+    // the planner data below (which points into the roadmap) is gone.
+    struct ClearedOnExit {
+        ob::Planner& planner;
+        ~ClearedOnExit() { planner.clear(); }
+    } clearedOnExit{*planner};
     if (planner->params().hasParam("range")) planner->params().setParam("range", fmt::format("{}", kRange));
     planner->setProblemDefinition(problem);
     planner->setup();
