@@ -70,6 +70,14 @@ HitKind CollisionWorld::Impl::kindOf(const btCollisionObject* object) const {
     return HitKind::none;
 }
 
+std::optional<RobotId> CollisionWorld::Impl::robotIdOf(const btCollisionObject* object) const {
+    const int owner = object->getUserIndex();
+    if (owner == kObstacleOwner || owner < 1) return std::nullopt;
+    const auto index = static_cast<std::uint32_t>(owner - 1);
+    if (index >= robots.size()) return std::nullopt;
+    return RobotId{index, robots[index]->generation};
+}
+
 ObstacleId CollisionWorld::Impl::obstacleIdOf(const btCollisionObject* object) const {
     if (object->getUserIndex() != kObstacleOwner) return {};
     const auto index = static_cast<std::uint32_t>(object->getUserIndex2());

@@ -153,6 +153,7 @@ void checkEndPoses(const CollisionWorld::Impl& w, const RobotSlot& robot, std::s
                 verdict.obstacle = w.labelOf(other);
                 verdict.hitKind = w.kindOf(other);
                 verdict.hitObstacle = w.obstacleIdOf(other);
+                verdict.hitRobot = w.robotIdOf(other);
             }
         }
     }
@@ -270,6 +271,7 @@ void sweepMoving(const CollisionWorld::Impl& w, const RobotSlot& robot, bool str
         verdict.obstacle = w.labelOf(hitObject);
         verdict.hitKind = w.kindOf(hitObject);
         verdict.hitObstacle = w.obstacleIdOf(hitObject);
+        verdict.hitRobot = w.robotIdOf(hitObject);
         return;
     }
 

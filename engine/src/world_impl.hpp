@@ -110,6 +110,7 @@ struct CollisionWorld::Impl {
     std::string labelOf(const btCollisionObject* object) const;
     // What kind of thing it is, and its obstacle id when it is one.
     HitKind kindOf(const btCollisionObject* object) const;
+    std::optional<RobotId> robotIdOf(const btCollisionObject* object) const;
     ObstacleId obstacleIdOf(const btCollisionObject* object) const;
     // Whether a robot (by owner tag) passes through this object: its own parts and load, and
     // keep-out zones where its own crew works.

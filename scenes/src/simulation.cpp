@@ -451,9 +451,12 @@ private:
             return;
         }
         // Rejected after it started: the component goes away again (it was never part of the
-        // building), and the robot stays where it stopped.
+        // building), and the robot stays where it stopped. That holds even where it was set down
+        // before the robot failed (on its way home): the replay hides it (component_released), so
+        // the world drops it too, and no later task is refused against a panel nobody can see.
         const engine::RobotId id = w_.robots[task.robot];
         if (w_.world.load(id)) w_.world.detachLoad(id);
+        if (run.placed && w_.world.contains(*run.placed)) w_.world.removeObstacle(*run.placed);
         if (execution.task().standing && w_.world.contains(*execution.task().standing)) {
             w_.world.removeObstacle(*execution.task().standing);
             componentObstacle_[task.component].reset();

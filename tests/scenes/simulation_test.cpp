@@ -297,3 +297,46 @@ TEST(Simulation, ATaskListedBeforeItsPredecessorOnTheSameCraneStillRuns) {
     // check agrees: nothing it would refuse, in the same order.
     EXPECT_EQ(scenes::checkFeasibility(swapped).rejected, 0u);
 }
+
+// A task rejected after its component was set down (its crane could not get home) leaves nothing
+// behind that the replay does not show: the component goes from the world as from the replay,
+// and the next task for the same place is not refused against a panel nobody can see.
+TEST(Simulation, ARejectedTaskThatSetItsComponentDownLeavesNothingBehind) {
+    std::ifstream in(test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string root = test::sourceRoot().string();
+    for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, root + "/");
+    // Home inside the truck's deck: no way there, so every task fails on its way home.
+    text.replace(text.find("    home: \"translate(-15, 10, 12)\""), 34, "    home: \"translate(-15, 10, 0.6)\"\n    go_home: after_each_task\n    planner: none");
+    // A second panel for the standing wall's place, by the same crane, after it (no predecessor).
+    const std::size_t panel = text.find("  W-panel:");
+    text.insert(panel, "  W-again:\n    kind: wall_panel\n    box: [6, 0.18, 2.7]\n    density: 2400 kg/m3\n"
+                       "    delivery: \"translate(-15, 10, 2.55) * rotate_z(146.31)\"\n"
+                       "    placement: \"translate(1.6211, 18.5292, 1.55) * rotate_z(85)\"\n    hold: \"translate(0, 0, 1.35)\"\n");
+    text.replace(text.find("  - {id: T-panel"), text.size() - text.find("  - {id: T-panel"),
+                 "  - {id: T-again, component: W-again, robot: crane, crew: crew, connect: 3 min, align: 2 min, disconnect: 4 min}\n"
+                 "  - {id: T-panel, component: W-panel, robot: crane, crew: crew, connect: 3 min, align: 2 min, disconnect: 4 min, after: [T-standing]}\n");
+    const auto plan = scenes::loadTaskPlan(test::writeFile("home-in-the-truck.plan.yaml", text));
+    scenes::SimulationOptions options;
+    const auto r = scenes::simulate(plan, options);
+    const auto& standing = outcome(r, "T-standing");
+    ASSERT_FALSE(standing.feasible);
+    EXPECT_EQ(standing.rejection, Rejection::no_collision_free_motion) << standing.reason;
+    ASSERT_FALSE(standing.phases.empty());
+    EXPECT_EQ(standing.phases.back().phase, behaviours::Phase::returning) << "it failed on its way home, after setting down";
+    // The next panel for that place is set down there too (and fails only on its own way home).
+    const auto& again = outcome(r, "T-again");
+    EXPECT_NE(again.rejection, Rejection::placement_occupied) << again.reason;
+    ASSERT_FALSE(again.phases.empty());
+    EXPECT_EQ(again.phases.back().phase, behaviours::Phase::returning) << again.reason;
+    // The replay shows neither panel at the end.
+    std::istringstream bytes(replayBytes(plan, r), std::ios::binary);
+    scenes::ReplayReader reader(bytes, "home-in-the-truck replay");
+    scenes::ReplayState state(reader.header());
+    while (auto frame = reader.next()) state.apply(*frame);
+    const auto& bodies = reader.header().bodies;
+    for (std::uint32_t b = 0; b < bodies.size(); ++b)
+        if (bodies[b].name == "W-standing" || bodies[b].name == "W-again") {
+            EXPECT_FALSE(state.visible(b)) << bodies[b].name;
+        }
+}

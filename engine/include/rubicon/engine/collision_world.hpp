@@ -94,6 +94,7 @@ struct StepVerdict {
     std::string obstacle;                // what it would touch
     HitKind hitKind = HitKind::none;     // what kind of thing that is (another robot or its load: robot)
     ObstacleId hitObstacle;              // when it is an obstacle
+    std::optional<RobotId> hitRobot;     // when it is another robot (or the load it carries)
     double capacity = 0.0, radius = 0.0;  // over_capacity: the capacity (kg) at that radius (m)
     double fraction = 1.0;               // where along the step the contact is found, 0..1
     double depth = 0.0;                  // penetration depth at the end pose, metres
