@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -50,10 +52,16 @@ struct PhaseDriver : SearchProvider {
     Interpreter interpreter;
     std::optional<Proposal> pending;  // a proposal waiting for another robot or a zone
     bool pendingPlanned = false;
-    // Waiting since the last committed step: once it reaches the limit, what blocks is reported
-    // to the behaviour at once, so that a behaviour trying one blocked step after another does
-    // not wait the limit out for each of them.
-    double waitedSinceCommit = 0.0;
+    // The wait under way, if any (run.waits.back() while open): from the first try of a held step
+    // until it is committed, or until the behaviour is told it is blocked (the limit was reached,
+    // or the step now meets something that will not move).
+    std::optional<engine::MotionStep> waitingToTake;  // the held step, while a wait is open
+    double waitedThisWait = 0.0;
+    // Whom a wait of this phase gave up on: the phase does not wait for them again, and the
+    // behaviour hears at once that they block. So `wait_limit` bounds all the waiting for one robot
+    // or zone in a phase, however many fallback steps the behaviour commits and tries again
+    // between (a script that raises the hook a step and waits again must not restart the clock).
+    std::vector<std::string> gaveUpOn;
     BehaviourRun run;
     double start;
     std::uint64_t seed;
@@ -118,7 +126,17 @@ struct PhaseDriver : SearchProvider {
         return true;
     }
 
+    void endWait(double time, bool gaveUp) {
+        if (!waitingToTake) return;
+        run.waits.back().end = time;
+        run.waits.back().gaveUp = gaveUp;
+        if (gaveUp) gaveUpOn.push_back(run.waits.back().forWhom);
+        waitingToTake.reset();
+        waitedThisWait = 0.0;
+    }
+
     bool finish(bool success, std::string reason, double time) {
+        endWait(time, !success);
         run.success = success;
         run.reason = std::move(reason);
         run.duration = time - start;
@@ -183,14 +201,25 @@ struct PhaseDriver : SearchProvider {
         const bool restingStep = resting.allowsStep(proposal.step.parameter, tool());
         engine::StepVerdict verdict = world.checkStep(robot, proposal.step, engine::ContactPolicy{restingStep});
         if (!verdict.valid()) {
-            if (hooks.transient && waitedSinceCommit < hooks.waitLimit && hooks.transient(verdict)) {
+            const std::string blocker = verdict.hitRobot ? world.robotName(*verdict.hitRobot) : verdict.obstacle;
+            const bool givenUpOn = std::find(gaveUpOn.begin(), gaveUpOn.end(), blocker) != gaveUpOn.end();
+            if (hooks.transient && !givenUpOn && waitedThisWait < hooks.waitLimit && hooks.transient(verdict)) {
+                if (!waitingToTake) {
+                    waitingToTake = proposal.step;
+                    Wait wait;
+                    wait.start = time;
+                    wait.forWhom = blocker;
+                    wait.why = engine::describe(model, proposal.step, verdict);
+                    run.waits.push_back(std::move(wait));
+                }
                 pending = proposal;
                 pendingPlanned = planned;
-                waitedSinceCommit += hooks.waitQuantum;
+                waitedThisWait += hooks.waitQuantum;
                 run.waited += hooks.waitQuantum;
                 time += hooks.waitQuantum;
                 return true;
             }
+            endWait(time, waitedThisWait >= hooks.waitLimit);  // the behaviour hears of it now
             pending.reset();
             ++run.refused;
             if (following) {
@@ -207,7 +236,7 @@ struct PhaseDriver : SearchProvider {
             return true;
         }
         pending.reset();
-        waitedSinceCommit = 0.0;
+        endWait(time, false);  // the held step goes ahead
         CommittedStep committed;
         committed.step = proposal.step;
         committed.from.assign(world.configuration(robot).begin(), world.configuration(robot).end());

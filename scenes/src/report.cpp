@@ -104,6 +104,15 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
             const std::string moved = p.run.movedBy();
             phase["moved_by"] = moved.empty() ? ordered_json(nullptr) : ordered_json(moved);
             phase["planned_steps"] = p.run.planned;
+            // Each wait: whom for, why, and whether the limit ran out (docs/cli.md, "waits").
+            ordered_json waits = ordered_json::array();
+            for (const behaviours::Wait& w : p.run.waits)
+                waits.push_back({{"for", w.forWhom},
+                                 {"start_s", seconds(w.start)},
+                                 {"end_s", seconds(w.end)},
+                                 {"why", w.why},
+                                 {"gave_up", w.gaveUp}});
+            phase["waits"] = std::move(waits);
             if (!p.run.searches.empty()) {
                 ordered_json searches = ordered_json::array();
                 for (const behaviours::PlannerAttempt& a : p.run.searches)
@@ -154,10 +163,10 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
 }
 
 std::string timelineCsv(const SimulationResult& result) {
-    std::string csv = "task,agent,activity,start_s,end_s,duration_s\n";
+    std::string csv = "task,agent,activity,start_s,end_s,duration_s,detail\n";
     for (const TimelineRow& row : result.timeline)
-        csv += fmt::format("{},{},{},{:.3f},{:.3f},{:.3f}\n", csvField(row.task), csvField(row.agent), csvField(row.activity), row.start,
-                           row.end, row.end - row.start);
+        csv += fmt::format("{},{},{},{:.3f},{:.3f},{:.3f},{}\n", csvField(row.task), csvField(row.agent), csvField(row.activity), row.start,
+                           row.end, row.end - row.start, csvField(row.detail));
     return csv;
 }
 

@@ -282,7 +282,7 @@ private:
         const CrewAgent& crew = plan_.crews[*task.crew];
         out.cost = crew.hourlyCost() * task.duration / 3600.0;
         result_.costByAgent[crew.id] += out.cost;
-        result_.timeline.push_back({task.id, crew.id, "work", work.start, work.end});
+        result_.timeline.push_back({task.id, crew.id, "work", work.start, work.end, {}});
         event(work.end, ReplayEventKind::task_ended, work.task, kNoBody);
         progress(work.end);
     }
@@ -473,16 +473,17 @@ private:
         const std::string robot = plan_.robots[task.robot].id;
         const std::string crew = task.crew ? plan_.crews[*task.crew].id : std::string();
         for (const behaviours::PhaseRun& phase : run.phases) {
-            result_.timeline.push_back({task.id, robot, std::string(behaviours::name(phase.phase)), phase.start, phase.end});
-            if (phase.run.waited > 0.0)
-                result_.timeline.push_back({task.id, robot, "waiting", phase.start, phase.start + phase.run.waited});
+            result_.timeline.push_back({task.id, robot, std::string(behaviours::name(phase.phase)), phase.start, phase.end, {}});
+            for (const behaviours::Wait& wait : phase.run.waits)
+                result_.timeline.push_back({task.id, robot, "waiting", wait.start, wait.end,
+                                            fmt::format("for {}: {}{}", wait.forWhom, wait.why, wait.gaveUp ? " (gave up at the wait limit)" : "")});
             if (crew.empty()) continue;
             if (phase.phase == behaviours::Phase::to_pickup && task.connectTime > 0.0)
-                result_.timeline.push_back({task.id, crew, "connect", phase.end, phase.end + task.connectTime});
+                result_.timeline.push_back({task.id, crew, "connect", phase.end, phase.end + task.connectTime, {}});
             if (phase.phase == behaviours::Phase::transport && task.alignTime > 0.0)
-                result_.timeline.push_back({task.id, crew, "align", phase.end, phase.end + task.alignTime});
+                result_.timeline.push_back({task.id, crew, "align", phase.end, phase.end + task.alignTime, {}});
             if (phase.phase == behaviours::Phase::placing && task.disconnectTime > 0.0)
-                result_.timeline.push_back({task.id, crew, "disconnect", phase.end, phase.end + task.disconnectTime});
+                result_.timeline.push_back({task.id, crew, "disconnect", phase.end, phase.end + task.disconnectTime, {}});
         }
     }
 

@@ -3,6 +3,7 @@
 // feasibility check, the outputs, and determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -85,10 +86,49 @@ TEST(Simulation, AgentsWorkInParallelAndARobotWaitsForAnother) {
     EXPECT_LT(first.positionError, 1e-3);
     EXPECT_LT(second.positionError, 1e-3);
     EXPECT_LT(r.makespan, first.end + second.end);  // in parallel, not one after the other
-    // The timeline shows the wait.
+    // The timeline and the report show the wait: whom for, why, and when.
     bool waitingRow = false;
-    for (const auto& row : r.timeline) waitingRow = waitingRow || (row.task == "T-1" && row.activity == "waiting");
+    for (const auto& row : r.timeline)
+        if (row.task == "T-1" && row.activity == "waiting") {
+            waitingRow = true;
+            EXPECT_EQ(row.detail.rfind("for tow-2: ", 0), 0u) << row.detail;
+            EXPECT_NE(row.detail.find("would hit 'tow-2 "), std::string::npos) << row.detail;
+            EXPECT_GT(row.end, row.start);
+        }
     EXPECT_TRUE(waitingRow);
+    const auto report = nlohmann::json::parse(scenes::reportJson(plan, r));
+    double reported = 0.0;
+    const auto& t1 = *std::find_if(report["tasks"].begin(), report["tasks"].end(), [](const auto& t) { return t["id"] == "T-1"; });
+    for (const auto& phase : t1["phases"])
+        for (const auto& wait : phase["waits"]) {
+            EXPECT_EQ(wait["for"], "tow-2");
+            EXPECT_FALSE(wait["gave_up"].get<bool>());
+            reported += wait["end_s"].get<double>() - wait["start_s"].get<double>();
+        }
+    EXPECT_NEAR(reported, first.waited, 1.0) << "each wait runs from its first try to the step going ahead";
+}
+
+// A behaviour that commits a fallback step each time it is told it is blocked and then tries the
+// blocked step again once waited wait_limit for each try (10 minutes per 25 cm of hoist: 31 hours
+// a task). Now a wait that reaches the limit gives up on that robot for the rest of the phase.
+TEST(Simulation, AWaitThatReachesTheLimitGivesUpOnThatRobotForTheRestOfThePhase) {
+    auto plan = scenes::loadTaskPlan(test::sourceRoot() / "tests/data/plans/two-tow-motors.plan.yaml");
+    plan.waitLimit = 5.0;
+    const auto r = scenes::simulate(plan);
+    const auto& first = outcome(r, "T-1");
+    bool gaveUp = false;
+    for (const auto& phase : first.phases) {
+        double waitedForTow2 = 0.0;
+        bool givenUp = false;
+        for (const auto& wait : phase.run.waits) {
+            EXPECT_FALSE(givenUp && wait.forWhom == "tow-2") << "waited for tow-2 again after giving up on it";
+            if (wait.forWhom == "tow-2") waitedForTow2 += wait.end - wait.start;
+            givenUp = givenUp || (wait.gaveUp && wait.forWhom == "tow-2");
+        }
+        gaveUp = gaveUp || givenUp;
+        EXPECT_LE(waitedForTow2, 5.0 + 1e-9) << "the whole of the waiting for one robot in a phase";
+    }
+    EXPECT_TRUE(gaveUp) << "tow-2 stands in the way for a minute, longer than the limit";
 }
 
 TEST(Simulation, KeepOutZonesMakeLoadsWaitOrGoRound) {
@@ -205,7 +245,7 @@ TEST(Simulation, TheReportHoldsEveryTaskAndTheTotals) {
     EXPECT_NE(summary.find("rejected: 2 of 3 tasks"), std::string::npos) << summary;
     EXPECT_NE(summary.find("T-east: out_of_reach:"), std::string::npos) << summary;
     const std::string csv = scenes::timelineCsv(r);
-    EXPECT_EQ(csv.rfind("task,agent,activity,start_s,end_s,duration_s\n", 0), 0u);
+    EXPECT_EQ(csv.rfind("task,agent,activity,start_s,end_s,duration_s,detail\n", 0), 0u);
     EXPECT_NE(csv.find("T-west,crane,to_pickup,"), std::string::npos);
 }
 

@@ -60,6 +60,16 @@ struct PlannerAttempt {
     double seconds = 0.0;
 };
 
+// One wait: a step held back for another robot, or for a keep-out zone that will close, from the
+// first try to the moment that step is committed (or the wait is given up). Fallback steps the
+// behaviour commits in between belong to the same wait; `wait_limit` bounds the whole of it.
+struct Wait {
+    double start = 0.0, end = 0.0;  // seconds
+    std::string forWhom;            // the robot it waited for, or the keep-out zone
+    std::string why;                // the held step and what it would hit
+    bool gaveUp = false;            // the limit came first: the behaviour was told it is blocked
+};
+
 struct BehaviourRun {
     bool success = true;
     std::string reason;
@@ -69,6 +79,7 @@ struct BehaviourRun {
     double waited = 0.0;    // of which spent waiting for another robot or a closing zone
     std::size_t planned = 0;  // of the committed steps, those the planner proposed
     std::vector<PlannerAttempt> searches;
+    std::vector<Wait> waits;
     // Who moved the phase: "script", "planner", "script and planner" (or "" when nothing moved).
     std::string movedBy() const;
 };
@@ -122,7 +133,7 @@ struct ExecutionHooks {
     // robot or by a keep-out zone that will close) rather than be reported to the behaviour.
     std::function<bool(const engine::StepVerdict&)> transient;
     double waitQuantum = 1.0;  // seconds between tries
-    double waitLimit = 600.0;  // waiting in all between two committed steps; then the behaviour is told it is blocked
+    double waitLimit = 600.0;  // the whole of one wait (fallback steps in it included); then the behaviour is told it is blocked
     std::function<void(const CommittedStep&)> committed;  // after each committed motion
     std::function<void(double time)> attached;            // the crew has connected the component
     std::function<void(double time)> released;            // the crew has disconnected it

@@ -63,6 +63,7 @@ struct TimelineRow {
     std::string agent;
     std::string activity;  // to_pickup, connect, transport, align, placing, disconnect, returning, work, waiting
     double start = 0.0, end = 0.0;
+    std::string detail;  // a wait's: whom it waited for and why
 };
 
 struct SimulationResult {
