@@ -435,16 +435,30 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
             low[p] = std::max(spec.minimum, now[p] - 2.0 * std::numbers::pi);
             high[p] = std::min(spec.maximum, now[p] + 2.0 * std::numbers::pi);
         }
-        const double scale = search.steering.scale(p);
-        bounds.setLow(static_cast<unsigned>(i), low[p] / scale);
-        bounds.setHigh(static_cast<unsigned>(i), std::max(low[p], high[p]) / scale + (high[p] > low[p] ? 0.0 : 1e-9));
     }
-    space->setBounds(bounds);
     std::erase_if(goals, [&](const std::vector<double>& g) {
         for (std::size_t p : searched)
             if (g[p] < low[p] - engine::kLimitSlack || g[p] > high[p] + engine::kLimitSlack) return true;
         return false;
     });
+    // The robot may stand, and a goal may lie, up to the limits' slack outside them: the bounds
+    // then take in the slack on that side, or OMPL's samplers, drawing near a state outside the
+    // bounds, would be asked for a number between a greater and a smaller one (an assertion that
+    // ends the program). Inside the limits, as nearly always, the bounds are the limits.
+    for (std::size_t i = 0; i < searched.size(); ++i) {
+        const std::size_t p = searched[i];
+        bool below = now[p] < low[p], above = now[p] > high[p];
+        for (const std::vector<double>& g : goals) {
+            below = below || g[p] < low[p];
+            above = above || g[p] > high[p];
+        }
+        const double least = low[p] - (below ? engine::kLimitSlack : 0.0);
+        const double most = std::max(low[p], high[p]) + (above ? engine::kLimitSlack : 0.0);
+        const double scale = search.steering.scale(p);
+        bounds.setLow(static_cast<unsigned>(i), least / scale);
+        bounds.setHigh(static_cast<unsigned>(i), most / scale + (most > least ? 0.0 : 1e-9));
+    }
+    space->setBounds(bounds);
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker([&search](const ob::State* s) { return search.stateValid(search.configuration(s)); });
     si->setMotionValidator(std::make_shared<SteeredMotionValidator>(si.get(), search));
