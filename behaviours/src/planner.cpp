@@ -294,8 +294,28 @@ std::vector<engine::MotionStep> reversed(const std::vector<engine::MotionStep>& 
 // that turns a driver's direction) follows the way it drives: a state made between two others
 // faces along the drive, and headings weigh little in distances, so that a tree grows over the
 // ground rather than turning on the spot.
+// OMPL's sampler draws "near" a state between max(low, x - d) and min(high, x + d): for a state
+// outside the bounds (a steered interpolation's heading, one the path simplifier's smoothing made)
+// that asks for a number between a greater and a smaller one, and OMPL asserts, ending the
+// program. Here the state is first brought inside the bounds; inside them nothing changes.
+class NearInsideSampler : public ob::RealVectorStateSampler {
+public:
+    using ob::RealVectorStateSampler::RealVectorStateSampler;
+    void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+        if (space_->satisfiesBounds(near)) {
+            ob::RealVectorStateSampler::sampleUniformNear(state, near, distance);
+            return;
+        }
+        ob::State* inside = space_->cloneState(near);
+        space_->enforceBounds(inside);
+        ob::RealVectorStateSampler::sampleUniformNear(state, inside, distance);
+        space_->freeState(inside);
+    }
+};
+
 class SteeredSpace : public ob::RealVectorStateSpace {
 public:
+    ob::StateSamplerPtr allocDefaultStateSampler() const override { return std::make_shared<NearInsideSampler>(this); }
     static constexpr double kHeadingWeight = 0.1;
     SteeredSpace(Search& search, unsigned dimensions) : ob::RealVectorStateSpace(dimensions), search_(search), weight_(dimensions, 1.0) {
         const auto& searched = search.steering.searched();

@@ -62,6 +62,14 @@ struct PhaseDriver : SearchProvider {
     // or zone in a phase, however many fallback steps the behaviour commits and tries again
     // between (a script that raises the hook a step and waits again must not restart the clock).
     std::vector<std::string> gaveUpOn;
+    // Who holds the pending step back, when it is another robot.
+    std::optional<engine::RobotId> heldBy;
+    // Giving way: the way from the phase's start to here as a stack of the steps that made it
+    // (steps taken back while giving way are popped from it, not pushed), so that each yield backs
+    // off further along the way the robot came, never forward again.
+    std::vector<engine::MotionStep> wayHere;
+    bool yielding = false;
+    bool searchAgain = false;  // it gave way while following the planner's way
     BehaviourRun run;
     double start;
     std::uint64_t seed;
@@ -172,7 +180,79 @@ struct PhaseDriver : SearchProvider {
 
     // One action: propose (or re-try a waiting proposal), test, commit or refuse or wait.
     // Returns false once the behaviour has finished (run.success says how).
+    // The next step back along the way the robot came in this phase, if there is one.
+    std::optional<engine::MotionStep> stepBack() const {
+        if (wayHere.empty()) return std::nullopt;
+        engine::MotionStep back = wayHere.back();
+        back.direction = -back.direction;
+        return back;
+    }
+
+    bool startYield(const std::string& other, double time) {
+        if (yielding) return true;
+        if (!stepBack()) return false;
+        endWait(time, false);
+        // The held step stays pending (the script's proposal is retried from wherever the robot
+        // ends up); a step of the planner's way does not: the way is searched again afterwards.
+        if (following) pending.reset();
+        heldBy.reset();
+        yielding = true;
+        run.yields.push_back(Yield{time, time, other, 0, {}});
+        return true;
+    }
+
+    void stopYield(double time, std::string why) {
+        if (!yielding) return;
+        yielding = false;
+        run.yields.back().end = time;
+        run.yields.back().why = std::move(why);
+        // Where the robot now is came from no proposal of the script's; a planner's way no longer
+        // starts here.
+        interpreter.displaced();
+        if (following) {
+            following = false;
+            searchAgain = true;
+        }
+    }
+
+    // One step back while giving way.
+    void yieldStep(double& time, std::vector<CommittedStep>& trajectory, const ExecutionHooks& hooks) {
+        const std::optional<engine::MotionStep> back = stepBack();
+        if (!back) {
+            stopYield(time, "it had no more steps of its own to take back");
+            return;
+        }
+        const engine::RobotModel& model = world.model(robot);
+        engine::StepVerdict verdict = world.checkStep(robot, *back, engine::ContactPolicy{false});
+        if (!verdict.valid()) {
+            stopYield(time, fmt::format("its way back was blocked: {}", engine::describe(model, *back, verdict)));
+            return;
+        }
+        CommittedStep committed;
+        committed.step = *back;
+        committed.from.assign(world.configuration(robot).begin(), world.configuration(robot).end());
+        committed.start = time;
+        committed.duration = engine::stepDuration(model, *back);
+        committed.phase = situation.phase;
+        time += committed.duration;
+        world.setConfiguration(robot, verdict.values);
+        ++run.committed;
+        ++run.yields.back().stepsBack;
+        wayHere.pop_back();
+        trajectory.push_back(std::move(committed));
+        if (hooks.committed) hooks.committed(trajectory.back());
+    }
+
     bool step(double& time, std::vector<CommittedStep>& trajectory, const ExecutionHooks& hooks) {
+        if (yielding) {
+            yieldStep(time, trajectory, hooks);
+            return true;
+        }
+        if (searchAgain) {
+            searchAgain = false;
+            if (searchAfterScript()) return true;
+            return finish(false, fmt::format("{}; then, after giving way, {}", scriptReason, run.searches.back().summary), time);
+        }
         Proposal proposal;
         bool planned = false;
         if (pending) {
@@ -214,6 +294,7 @@ struct PhaseDriver : SearchProvider {
                 }
                 pending = proposal;
                 pendingPlanned = planned;
+                heldBy = verdict.hitRobot;
                 waitedThisWait += hooks.waitQuantum;
                 run.waited += hooks.waitQuantum;
                 time += hooks.waitQuantum;
@@ -221,6 +302,7 @@ struct PhaseDriver : SearchProvider {
             }
             endWait(time, waitedThisWait >= hooks.waitLimit);  // the behaviour hears of it now
             pending.reset();
+            heldBy.reset();
             ++run.refused;
             if (following) {
                 // The world is not what the planner saw (another robot stands in its way for
@@ -236,6 +318,7 @@ struct PhaseDriver : SearchProvider {
             return true;
         }
         pending.reset();
+        heldBy.reset();
         endWait(time, false);  // the held step goes ahead
         CommittedStep committed;
         committed.step = proposal.step;
@@ -248,6 +331,8 @@ struct PhaseDriver : SearchProvider {
         committed.planned = planned;
         time += committed.duration;
         world.setConfiguration(robot, verdict.values);
+        if (restingStep) wayHere.clear();  // never back down onto where a load was lifted from or set
+        else wayHere.push_back(proposal.step);
         ++run.committed;
         if (planned) ++run.planned;
         if (following) ++nextOnWay;
@@ -316,6 +401,21 @@ bool PickAndPlaceExecution::startPhase(Phase p, const engine::Pose& toolTarget, 
     phase_ = std::make_unique<ActivePhase>(PhaseRun{p, {}, time_, time_}, world_, robot_, program_, goal.values, situation, std::move(resting),
                                            options_, time_, mixed(options_.planSeed, static_cast<std::uint64_t>(p)));
     return true;
+}
+
+std::optional<engine::RobotId> PickAndPlaceExecution::heldBy() const {
+    if (!phase_ || phase_->driver.yielding) return std::nullopt;
+    return phase_->driver.heldBy;
+}
+
+bool PickAndPlaceExecution::yieldTo(const std::string& other) {
+    return phase_ && phase_->driver.startYield(other, time_);
+}
+
+bool PickAndPlaceExecution::yielding() const { return phase_ && phase_->driver.yielding; }
+
+void PickAndPlaceExecution::endYield(const std::string& why) {
+    if (phase_) phase_->driver.stopYield(time_, why);
 }
 
 void PickAndPlaceExecution::stepPhase() {

@@ -113,6 +113,14 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
                                  {"why", w.why},
                                  {"gave_up", w.gaveUp}});
             phase["waits"] = std::move(waits);
+            ordered_json yields = ordered_json::array();
+            for (const behaviours::Yield& y : p.run.yields)
+                yields.push_back({{"to", y.toWhom},
+                                  {"start_s", seconds(y.start)},
+                                  {"end_s", seconds(y.end)},
+                                  {"steps_back", y.stepsBack},
+                                  {"why_it_ended", y.why}});
+            phase["yields"] = std::move(yields);
             if (!p.run.searches.empty()) {
                 ordered_json searches = ordered_json::array();
                 for (const behaviours::PlannerAttempt& a : p.run.searches)

@@ -88,6 +88,8 @@ public:
         for (std::size_t r = 0; r < plan.robots.size(); ++r) lastTool_[r] = toolPosition(r);
         // The robot's last task (in the order it does them) sends it home.
         startOrder_ = startOrder(plan);
+        startPosition_.resize(plan.tasks.size());
+        for (std::size_t k = 0; k < startOrder_.size(); ++k) startPosition_[startOrder_[k]] = k;
         lastTaskOf_.assign(plan.robots.size(), std::numeric_limits<std::size_t>::max());
         for (std::size_t t : startOrder_)
             if (plan.tasks[t].kind == TaskSpec::Kind::robot) lastTaskOf_[plan.tasks[t].robot] = t;
@@ -175,6 +177,7 @@ private:
         std::size_t task;
         std::unique_ptr<KeepOutLog> keepOut;  // outlives the execution that reports to it
         std::unique_ptr<PickAndPlaceExecution> execution;
+        std::optional<std::size_t> givingWayTo;  // the robot (plan index) it backs off for
     };
     struct CrewWork {
         std::size_t task;
@@ -366,7 +369,7 @@ private:
         // Each task's searches have a seed of their own, from the plan's and the task's place in it.
         run.planSeed = agent.planner.seed * 0x9e3779b97f4a7c15ull + t + 1;
         running_.push_back({t, std::move(keepOut), std::make_unique<PickAndPlaceExecution>(w_.world, robot, *agent.behaviour, std::move(job), now, run,
-                                                                       std::move(hooks))});
+                                                                       std::move(hooks)), std::nullopt});
     }
 
     // A committed motion: the tool's path, and the replay frame of what moved.
@@ -403,9 +406,81 @@ private:
         }
     }
 
+    // The plan index of a robot of the world.
+    std::optional<std::size_t> robotIndex(const engine::RobotId& id) const {
+        for (std::size_t r = 0; r < w_.robots.size(); ++r)
+            if (w_.robots[r] == id) return r;
+        return std::nullopt;
+    }
+    // Which running task moves a robot (running_ index).
+    std::optional<std::size_t> runningOf(std::size_t robot) const {
+        for (std::size_t i = 0; i < running_.size(); ++i)
+            if (plan_.tasks[running_[i].task].robot == robot) return i;
+        return std::nullopt;
+    }
+    // Lower is more right of way: the plan's priority list, then the earlier task in the start order.
+    std::pair<std::size_t, std::size_t> rightOfWay(std::size_t runningIndex) const {
+        const std::size_t t = running_[runningIndex].task;
+        return {plan_.robotPriority[plan_.tasks[t].robot], startPosition_[t]};
+    }
+
+    // The wait-for graph, as tower-crane anti-collision systems keep it: each running robot waits
+    // for at most one other (the one its held step would hit). Where they wait on each other in a
+    // cycle, the one with the least right of way gives way at once: it backs off along its own
+    // steps for the one waiting for it, and goes on once that one could move. One whose steps
+    // cannot be taken back leaves it to the next lowest. A robot giving way stops once the one it
+    // gives way to is held by it no longer.
+    void resolveWaits() {
+        for (Running& r : running_) {
+            if (!r.givingWayTo || !r.execution->yielding()) {
+                r.givingWayTo.reset();
+                continue;
+            }
+            const auto other = runningOf(*r.givingWayTo);
+            const std::size_t self = plan_.tasks[r.task].robot;
+            const auto held = other ? running_[*other].execution->heldBy() : std::nullopt;
+            const auto heldByRobot = held ? robotIndex(*held) : std::nullopt;
+            if (!other || heldByRobot != self) {
+                r.execution->endYield(fmt::format("'{}' could go on", plan_.robots[*r.givingWayTo].id));
+                r.givingWayTo.reset();
+            }
+        }
+        for (std::size_t start = 0; start < running_.size(); ++start) {
+            std::vector<std::size_t> chain{start};  // running_ indices, each waiting for the next
+            bool cycle = false;
+            while (chain.size() <= running_.size()) {
+                const auto held = running_[chain.back()].execution->heldBy();
+                const auto robot = held ? robotIndex(*held) : std::nullopt;
+                const auto next = robot ? runningOf(*robot) : std::nullopt;
+                if (!next || running_[*next].execution->yielding()) break;
+                if (*next == start) {
+                    cycle = true;
+                    break;
+                }
+                if (std::find(chain.begin(), chain.end(), *next) != chain.end()) break;  // a cycle not through start
+                chain.push_back(*next);
+            }
+            if (!cycle) continue;
+            std::vector<std::size_t> byRight(chain.size());
+            for (std::size_t k = 0; k < chain.size(); ++k) byRight[k] = k;
+            std::sort(byRight.begin(), byRight.end(), [&](std::size_t a, std::size_t b) { return rightOfWay(chain[a]) > rightOfWay(chain[b]); });
+            for (std::size_t k : byRight) {
+                // It gives way to the one waiting for it: the one before it in the chain.
+                const std::size_t waiter = chain[(k + chain.size() - 1) % chain.size()];
+                const std::size_t waiterRobot = plan_.tasks[running_[waiter].task].robot;
+                Running& yielder = running_[chain[k]];
+                if (yielder.execution->yieldTo(plan_.robots[waiterRobot].id)) {
+                    yielder.givingWayTo = waiterRobot;
+                    break;
+                }
+            }
+        }
+    }
+
     void advanceRobot(std::size_t index) {
         PickAndPlaceExecution& execution = *running_[index].execution;
         execution.advance();
+        resolveWaits();
         if (!execution.finished()) return;
         completions_.push_back(std::move(running_[index]));
         running_.erase(running_.begin() + static_cast<std::ptrdiff_t>(index));
@@ -477,6 +552,9 @@ private:
             for (const behaviours::Wait& wait : phase.run.waits)
                 result_.timeline.push_back({task.id, robot, "waiting", wait.start, wait.end,
                                             fmt::format("for {}: {}{}", wait.forWhom, wait.why, wait.gaveUp ? " (gave up at the wait limit)" : "")});
+            for (const behaviours::Yield& y : phase.run.yields)
+                result_.timeline.push_back({task.id, robot, "giving_way", y.start, y.end,
+                                            fmt::format("to {}: {} step{} back; {}", y.toWhom, y.stepsBack, y.stepsBack == 1 ? "" : "s", y.why)});
             if (crew.empty()) continue;
             if (phase.phase == behaviours::Phase::to_pickup && task.connectTime > 0.0)
                 result_.timeline.push_back({task.id, crew, "connect", phase.end, phase.end + task.connectTime, {}});
@@ -555,6 +633,7 @@ private:
     std::vector<Eigen::Vector3d> lastTool_;
     std::vector<std::size_t> lastTaskOf_;
     std::vector<std::size_t> startOrder_;
+    std::vector<std::size_t> startPosition_;  // each task's place in startOrder_
     std::vector<Running> running_;
     std::vector<Running> completions_;  // finished executions whose end time has not come yet
     std::vector<CrewWork> crewWork_;

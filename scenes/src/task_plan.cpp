@@ -50,6 +50,8 @@ public:
         if (auto n = root.required("site")) readSite(*n, plan);
         if (auto n = root.required("components")) readComponents(*n, plan);
         if (auto n = root.required("agents")) readAgents(*n, plan);
+        plan.robotPriority.assign(plan.robots.size(), plan.robots.size());
+        if (auto n = root.optional("priority")) readPriority(*n, plan);
         std::optional<YAML::Node> zones = root.optional("keep_out");
         if (auto n = root.required("tasks")) readTasks(*n, plan);
         if (zones) readZones(*zones, plan);
@@ -352,6 +354,35 @@ private:
             }
         }
         map.finish();
+    }
+
+    // `priority: [crane-1, crane-2]`: robots, highest first.
+    void readPriority(const YAML::Node& node, TaskPlan& plan) {
+        if (!node.IsSequence()) {
+            d_.error(at(node), "'priority' is a list of robots, the one with right of way first, like [crane-1, crane-2]");
+            return;
+        }
+        std::vector<std::string> robots;
+        for (const RobotAgent& r : plan.robots) robots.push_back(r.id);
+        std::size_t rank = 0;
+        for (const YAML::Node& item : node) {
+            const std::string name = item.IsScalar() ? item.Scalar() : std::string();
+            if (crewIndex_.count(name)) {
+                d_.error(at(item), fmt::format("'{}' is a crew: priority is between robots (a crew never stands in a robot's way)", name));
+                continue;
+            }
+            auto it = robotIndex_.find(name);
+            if (it == robotIndex_.end()) {
+                if (std::find(brokenAgents_.begin(), brokenAgents_.end(), name) != brokenAgents_.end()) continue;
+                d_.error(at(item), fmt::format("no robot '{}' among the agents; {}", name, text::suggestion(name, robots)));
+                continue;
+            }
+            if (plan.robotPriority[it->second] != plan.robots.size()) {
+                d_.error(at(item), fmt::format("robot '{}' is listed twice in 'priority'", name));
+                continue;
+            }
+            plan.robotPriority[it->second] = rank++;
+        }
     }
 
     void readCrew(const std::string& name, const YAML::Node& key, MapReader& f, TaskPlan& plan) {

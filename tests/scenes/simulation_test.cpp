@@ -380,3 +380,44 @@ TEST(Simulation, ARejectedTaskThatSetItsComponentDownLeavesNothingBehind) {
             EXPECT_FALSE(state.visible(b)) << bodies[b].name;
         }
 }
+
+// Two cranes whose jibs meet head-on each wait for the other: the wait-for graph finds the cycle
+// and the one with less right of way backs off along its own steps, at once, until the other can
+// go on; both finish, and the report and the timeline name each yield. The plan's `priority`
+// turns it round.
+TEST(Simulation, TwoCranesThatMeetHeadOnGiveWayByPriorityAndBothFinish) {
+    auto plan = shippedPlan("tests/data/plans/two-cranes-head-on.plan.yaml");
+    for (const std::string first : {"crane-1", "crane-2"}) {
+        SCOPED_TRACE("priority to " + first);
+        const std::string second = first == "crane-1" ? "crane-2" : "crane-1";
+        if (first == "crane-2") plan.robotPriority = {1, 0};  // priority: [crane-2, crane-1]
+        const auto r = scenes::simulate(plan);
+        ASSERT_EQ(r.rejected, 0u) << r.tasks[0].reason << "\n" << r.tasks[1].reason;
+        std::size_t yieldsOfFirst = 0, yieldsOfSecond = 0, stepsBack = 0;
+        for (const auto& t : r.tasks)
+            for (const auto& phase : t.phases)
+                for (const auto& y : phase.run.yields) {
+                    (t.agents.front() == first ? yieldsOfFirst : yieldsOfSecond) += 1;
+                    EXPECT_EQ(y.toWhom, t.agents.front() == first ? second : first);
+                    stepsBack += y.stepsBack;
+                }
+        EXPECT_EQ(yieldsOfFirst, 0u) << "the one with right of way never gives way";
+        EXPECT_GT(yieldsOfSecond, 0u);
+        EXPECT_GT(stepsBack, 0u);
+        // Neither waited out the limit: they gave way instead.
+        for (const auto& t : r.tasks) EXPECT_LT(t.waited, plan.waitLimit) << t.id;
+        bool row = false;
+        for (const auto& line : r.timeline)
+            if (line.activity == "giving_way") {
+                row = true;
+                EXPECT_EQ(line.agent, second);
+                EXPECT_EQ(line.detail.rfind("to " + first + ": ", 0), 0u) << line.detail;
+            }
+        EXPECT_TRUE(row);
+        const auto report = nlohmann::json::parse(scenes::reportJson(plan, r));
+        std::size_t reported = 0;
+        for (const auto& t : report["tasks"])
+            for (const auto& phase : t["phases"]) reported += phase["yields"].size();
+        EXPECT_EQ(reported, yieldsOfSecond);
+    }
+}

@@ -455,3 +455,32 @@ TEST(KeepOutZones, AZoneActiveDuringARobotsOwnTaskIsWarnedOf) {
     EXPECT_NE(warnings.find("keep-out zone 'grouting' is active during 'T-1', a task of robot 'crane'"), std::string::npos) << warnings;
     EXPECT_EQ(load(PlanText().text()).warnings.formatAll().find("keep-out zone"), std::string::npos);
 }
+
+// ---- priority: right of way between robots ---------------------------------------------------------
+
+TEST(Priority, TheListGivesEachRobotItsRankAndTheUnlistedComeLast) {
+    PlanText p = withSecondCrane("");
+    const scenes::TaskPlan plan = load(p.text() + "priority: [crane-2, crane]\n");
+    ASSERT_EQ(plan.robots.size(), 3u);
+    EXPECT_EQ(plan.robotPriority, (std::vector<std::size_t>{1, 3, 0}));  // crane, tow (unlisted), crane-2
+}
+
+TEST(Priority, AnUnknownRobotACrewOrARobotListedTwiceIsLocated) {
+    const PlanText p;
+    {
+        const std::string text = p.text() + "priority: [crane, crame]\n";
+        EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "priority:"), "no robot 'crame' among the agents; did you mean 'crane'"));
+    }
+    {
+        const std::string text = p.text() + "priority: [crew]\n";
+        EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "priority:"), "'crew' is a crew"));
+    }
+    {
+        const std::string text = p.text() + "priority: [tow, tow]\n";
+        EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "priority:"), "listed twice"));
+    }
+    {
+        const std::string text = p.text() + "priority: crane\n";
+        EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "priority:"), "is a list of robots"));
+    }
+}

@@ -83,6 +83,9 @@ public:
     void committed();
     // The last proposal was refused; the verdict says why.
     void refused(engine::StepVerdict verdict);
+    // Something other than the script moved the robot (it gave way to another): configurations
+    // seen before no longer mean the script goes round in a circle.
+    void displaced() { visited_.clear(); }
 
     std::size_t committedSteps() const { return committed_; }
     std::size_t proposals() const { return proposals_; }

@@ -70,6 +70,15 @@ struct Wait {
     bool gaveUp = false;            // the limit came first: the behaviour was told it is blocked
 };
 
+// One yield: the robot, in a cycle of robots waiting for each other and of lower priority than
+// the one waiting for it, backed off along its own committed steps to let that one pass.
+struct Yield {
+    double start = 0.0, end = 0.0;  // seconds
+    std::string toWhom;             // the robot it made way for
+    std::size_t stepsBack = 0;      // steps it took back
+    std::string why;                // what ended it: "it passed", or why it could back off no further
+};
+
 struct BehaviourRun {
     bool success = true;
     std::string reason;
@@ -80,6 +89,7 @@ struct BehaviourRun {
     std::size_t planned = 0;  // of the committed steps, those the planner proposed
     std::vector<PlannerAttempt> searches;
     std::vector<Wait> waits;
+    std::vector<Yield> yields;
     // Who moved the phase: "script", "planner", "script and planner" (or "" when nothing moved).
     std::string movedBy() const;
 };
@@ -157,6 +167,16 @@ public:
     const TaskRun& result() const { return result_; }
     TaskRun& result() { return result_; }
     const PickAndPlaceTask& task() const { return task_; }
+
+    // Giving way (docs/task-plans.md, "Several robots in one space"). The robot whose step is
+    // held back for this one now, if any.
+    std::optional<engine::RobotId> heldBy() const;
+    // Backs off along its own committed steps of the phase, one a step, to let `other` pass;
+    // false where it has none to take back (or is not moving).
+    bool yieldTo(const std::string& other);
+    bool yielding() const;
+    // The other has passed (or can no longer be helped): the behaviour goes on from here.
+    void endYield(const std::string& why);
 
 private:
     enum class Stage : std::uint8_t { to_pickup, connect, transport, turn, placing, disconnect, returning, done };

@@ -99,6 +99,9 @@ struct TaskPlan {
     std::vector<CrewAgent> crews;
     std::vector<KeepOutZone> zones;
     std::vector<TaskSpec> tasks;
+    // Right of way between robots that wait for each other (docs/task-plans.md, "priority"): per
+    // robot, its place in the plan's `priority` list, the unlisted after all the listed.
+    std::vector<std::size_t> robotPriority;
     double waitLimit = 600.0;  // seconds a step may wait for another robot or a zone
     std::uint64_t plannerSeed = 1;  // the searches' seed (each task and phase mixes in its own)
     // What loading found that is not an error (a mesh replaced by a shape that covers it), with
