@@ -421,3 +421,20 @@ TEST(Simulation, TwoCranesThatMeetHeadOnGiveWayByPriorityAndBothFinish) {
         EXPECT_EQ(reported, yieldsOfSecond);
     }
 }
+
+// The demonstration building by two cranes, each with its own crew: crane 2's rope and crane 1's
+// jib once waited on each other until wait_limit ran out, and 416 of the 724 tasks were rejected.
+// Giving way, nothing is, and two cranes build it sooner than one.
+TEST(Simulation, TwoCranesWithTheirOwnCrewsBuildTheDemoBuildingWithNothingRejectedAndSooner) {
+    scenes::SimulationOptions options;
+    options.recordReplay = false;
+    const auto two = scenes::simulate(shippedPlan("scenes/demo-building/variants/two-cranes-two-crews.plan.yaml"), options);
+    const auto one = scenes::simulate(shippedPlan("scenes/demo-building/building.plan.yaml"), options);
+    EXPECT_EQ(two.rejected, 0u);
+    EXPECT_EQ(one.rejected, 0u);
+    EXPECT_LT(two.makespan, one.makespan);
+    std::size_t yields = 0;
+    for (const auto& t : two.tasks)
+        for (const auto& phase : t.phases) yields += phase.run.yields.size();
+    EXPECT_GT(yields, 0u) << "the cranes met, and one gave way";
+}
