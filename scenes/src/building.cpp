@@ -510,7 +510,8 @@ std::vector<Task> schedule(const BuildingParameters& p, const Site& site, const 
         const std::vector<const Component*> slabs = select(components, site, Kind::slab, f, p.order);
         for (const Component* c : slabs) craneTask(c, p.slabSteps, {grouting.id});
         const std::vector<std::string> slabIds = taskIds(slabs);
-        for (const Component* c : select(components, site, Kind::balcony, f, p.order)) craneTask(c, p.balconySteps, slabIds);
+        const std::vector<const Component*> balconies = select(components, site, Kind::balcony, f, p.order);
+        for (const Component* c : balconies) craneTask(c, p.balconySteps, slabIds);
 
         previousPallets.clear();
         if (palletsAbove) {
@@ -522,7 +523,11 @@ std::vector<Task> schedule(const BuildingParameters& p, const Site& site, const 
             }
             for (std::size_t u = 0; u < pallets.size(); ++u) stagingBefore[u] = pallets[u]->task();
         }
+        // The next floor's walls come after this floor's balconies too: a balcony is set on the
+        // walls below before the walls above stand over it (and its crane could no longer lower it
+        // past the balcony above). Without it, only the plan's file order kept them so.
         previousSlabs = slabIds;
+        for (const std::string& id : taskIds(balconies)) previousSlabs.push_back(id);
     }
     return tasks;
 }

@@ -1,6 +1,7 @@
 // Simulating task plans: the paper's panel, agents in parallel, waiting for another robot and
 // for a keep-out zone, a detour round an active zone, each reason a task is rejected, the fast
 // feasibility check, the outputs, and determinism.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,9 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <cstdio>
+#include <random>
+#include <numeric>
 
 #include "rubicon/engine/units.hpp"
 #include "rubicon/scenes/report.hpp"
@@ -437,4 +441,43 @@ TEST(Simulation, TwoCranesWithTheirOwnCrewsBuildTheDemoBuildingWithNothingReject
     for (const auto& t : two.tasks)
         for (const auto& phase : t.phases) yields += phase.run.yields.size();
     EXPECT_GT(yields, 0u) << "the cranes met, and one gave way";
+}
+
+// The demonstration plan with its tasks listed in 20 other orders, the predecessors the same: the
+// file's order only breaks ties in the start order (scenes::startOrder), so every order can be
+// built, and nothing is rejected in any of them. The makespans differ where ties are broken
+// another way (tasks of one crane without predecessors between them change places); they stay
+// within 2% of the plan's own (docs/task-plans.md, "What the simulation does with a plan";
+// measured: 408,190 to 409,572 s against 408,190 s).
+TEST(Simulation, TheDemoPlanInTwentyFileOrdersIsBuiltEveryTimeWithNothingRejected) {
+    const auto shipped = shippedPlan("scenes/demo-building/building.plan.yaml");
+    scenes::SimulationOptions options;
+    options.recordReplay = false;
+    const double own = scenes::simulate(shipped, options).makespan;
+    std::mt19937_64 random(20261216);
+    double least = own, most = own;
+    for (int order = 0; order < 20; ++order) {
+        std::vector<std::size_t> listed(shipped.tasks.size());
+        std::iota(listed.begin(), listed.end(), 0);
+        std::shuffle(listed.begin(), listed.end(), random);
+        std::vector<std::size_t> position(listed.size());
+        for (std::size_t k = 0; k < listed.size(); ++k) position[listed[k]] = k;
+        scenes::TaskPlan plan = shipped;
+        for (std::size_t k = 0; k < listed.size(); ++k) {
+            plan.tasks[k] = shipped.tasks[listed[k]];
+            for (std::size_t& p : plan.tasks[k].predecessors) p = position[p];
+        }
+        for (scenes::KeepOutZone& z : plan.zones)
+            for (std::size_t& t : z.duringTasks) t = position[t];
+        const auto r = scenes::simulate(plan, options);
+        std::string rejected;
+        for (const auto& t : r.tasks)
+            if (!t.feasible) rejected += fmt::format("\n  {}: {}", t.id, t.reason);
+        EXPECT_EQ(r.rejected, 0u) << "order " << order << rejected;
+        least = std::min(least, r.makespan);
+        most = std::max(most, r.makespan);
+    }
+    EXPECT_GE(least, 0.98 * own) << "the plan's own makespan " << own << " s";
+    EXPECT_LE(most, 1.02 * own) << "the plan's own makespan " << own << " s";
+    std::printf("makespans of 20 file orders: %.0f to %.0f s (the plan's own: %.0f s)\n", least, most, own);
 }
