@@ -97,6 +97,7 @@ struct Search {
     engine::Steering steering;
     detail::RestingRule resting;
     std::vector<double> fixed;  // every parameter where it is now (those not searched stay so)
+    std::vector<SlewSector> sectors;  // the plan's slewing sectors for this robot
     std::uint64_t checks = 0;
     // Checks may not go past this: a motion is refused once the budget is spent, so that one long
     // motion cannot overrun it (a planner looks at its termination condition between motions).
@@ -111,7 +112,7 @@ struct Search {
     Search(const engine::CollisionWorld& w, engine::RobotId r, const PlanRequest& request)
         : world(w), robot(r), model(w.model(r)), steering(model),
           resting(model, w.placement(r), w.configuration(r), request.restingPoints, request.restingReach),
-          fixed(w.configuration(r).begin(), w.configuration(r).end()), ground(w.groundExtent()) {
+          fixed(w.configuration(r).begin(), w.configuration(r).end()), sectors(request.sectors), ground(w.groundExtent()) {
         for (const engine::PartSpec& part : model.parts())
             if (part.onGround && !part.rope) groundedFrames.push_back(part.frame);
     }
@@ -160,6 +161,12 @@ struct Search {
             ++blockers[lastRefusal];
             return false;
         }
+        if (const SlewSector* sector = sectorEntered(sectors, world, robot, values, world.load(robot) != nullptr)) {
+            ++refusals;
+            lastRefusal = sector->name;
+            ++blockers[lastRefusal];
+            return false;
+        }
         const engine::StepVerdict v = world.checkConfiguration(robot, values, engine::ContactPolicy{resting.allowsStanding(toolAt(values))});
         if (!v.valid()) refused(v);
         return v.valid();
@@ -186,8 +193,15 @@ struct Search {
             ++checks;
             const engine::StepVerdict v =
                 world.checkStepFrom(robot, cur, steps[k], engine::ContactPolicy{resting.allowsStep(steps[k].parameter, toolAt(cur))});
-            if (!v.valid()) {
-                refused(v);
+            const SlewSector* sector = v.valid() ? sectorEntered(sectors, world, robot, v.values, world.load(robot) != nullptr) : nullptr;
+            if (!v.valid() || sector) {
+                if (sector) {
+                    ++refusals;
+                    lastRefusal = sector->name;
+                    ++blockers[lastRefusal];
+                } else {
+                    refused(v);
+                }
                 if (last) *last = cur;
                 if (share) *share = static_cast<double>(k) / static_cast<double>(steps.size());
                 return false;
@@ -197,6 +211,30 @@ struct Search {
         return true;
     }
 };
+
+}  // namespace
+
+bool SlewSector::contains(double bearing) const {
+    const double turn = 2.0 * std::numbers::pi;
+    const auto wrapped = [turn](double a) { return a - turn * std::floor(a / turn); };
+    const double width = wrapped(to - from), into = wrapped(bearing - from);
+    return into <= width;
+}
+
+const SlewSector* sectorEntered(std::span<const SlewSector> sectors, const engine::CollisionWorld& world, engine::RobotId robot,
+                                std::span<const double> values, bool loaded) {
+    if (sectors.empty()) return nullptr;
+    const engine::RobotModel& model = world.model(robot);
+    std::vector<engine::Pose> frames(model.frames().size());
+    engine::computeFramePoses(model, world.placement(robot), values, frames);
+    const Eigen::Vector3d base = world.placement(robot).translation(), tool = frames[engine::RobotModel::toolFrame].translation();
+    const double bearing = std::atan2(tool.y() - base.y(), tool.x() - base.x());
+    for (const SlewSector& sector : sectors)
+        if ((!sector.loadedOnly || loaded) && sector.contains(bearing)) return &sector;
+    return nullptr;
+}
+
+namespace {
 
 // A way out of a tight place, in the robot's own steps: off what the tool touches (the reverse of a
 // lift-off or a set-down), then along one parameter until every step of the robot is free. A

@@ -112,7 +112,7 @@ struct PhaseDriver : SearchProvider {
 
     PlanOutcome search(bool forCommand) {
         const int turn = searchesAfterScript + searchesForCommands;
-        PlanRequest request{searchGoal(), resting.points(), options.restingReach, mixed(seed, static_cast<std::uint64_t>(turn))};
+        PlanRequest request{searchGoal(), resting.points(), options.restingReach, mixed(seed, static_cast<std::uint64_t>(turn)), options.sectors};
         const auto began = std::chrono::steady_clock::now();
         PlanOutcome outcome = planMotion(world, robot, request, options.planner);
         const std::chrono::duration<double> took = std::chrono::steady_clock::now() - began;
@@ -280,6 +280,16 @@ struct PhaseDriver : SearchProvider {
         const engine::RobotModel& model = world.model(robot);
         const bool restingStep = resting.allowsStep(proposal.step.parameter, tool());
         engine::StepVerdict verdict = world.checkStep(robot, proposal.step, engine::ContactPolicy{restingStep});
+        if (verdict.valid() && !options.sectors.empty()) {
+            if (const SlewSector* sector = sectorEntered(options.sectors, world, robot, verdict.values, world.load(robot) != nullptr)) {
+                // Refused as a step into the site is: no waiting, the behaviour is told.
+                verdict.outcome = engine::StepOutcome::contact;
+                verdict.fraction = 1.0;
+                verdict.movingBody = world.load(robot) ? "its load" : "its jib";
+                verdict.obstacle = sector->name;
+                verdict.hitKind = engine::HitKind::site;  // never waited for: it does not move
+            }
+        }
         if (!verdict.valid()) {
             const std::string blocker = verdict.hitRobot ? world.robotName(*verdict.hitRobot) : verdict.obstacle;
             const bool givenUpOn = std::find(gaveUpOn.begin(), gaveUpOn.end(), blocker) != gaveUpOn.end();

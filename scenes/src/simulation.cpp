@@ -366,6 +366,7 @@ private:
         run.budget = options_.budget;
         run.observer = keepOut.get();
         run.planner = agent.planner;
+        run.sectors = agent.sectors;
         // Each task's searches have a seed of their own, from the plan's and the task's place in it.
         run.planSeed = agent.planner.seed * 0x9e3779b97f4a7c15ull + t + 1;
         running_.push_back({t, std::move(keepOut), std::make_unique<PickAndPlaceExecution>(w_.world, robot, *agent.behaviour, std::move(job), now, run,

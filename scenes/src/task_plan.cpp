@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <queue>
+#include <tuple>
 
 #include "rubicon/robots/mesh_import.hpp"
 #include "rubicon/robots/robot_file.hpp"
@@ -356,6 +357,59 @@ private:
         map.finish();
     }
 
+    // `slewing_sectors: [{from: 200 deg, to: 250 deg}, {from: 90, to: 120, with_load: true}]`: the
+    // bearings (from the site's x, counter-clockwise) a crane's tool may not enter (with a load).
+    std::optional<std::vector<behaviours::SlewSector>> readSectors(const YAML::Node& node, const RobotAgent& robot, SourceLocation where) {
+        bool slews = false;
+        for (const engine::ParameterSpec& p : robot.model->parameters())
+            slews = slews || (p.transform == engine::TransformId::tool && p.axis == engine::Axis::theta && p.steppable());
+        if (!slews) {
+            d_.error(where, fmt::format("robot '{}' does not slew (its tool has no theta of its own): slewing sectors are for cranes; "
+                                        "keep a robot that drives out of a place with a keep-out zone",
+                                        robot.id));
+            return std::nullopt;
+        }
+        if (!node.IsSequence() || node.size() == 0) {
+            d_.error(at(node), "'slewing_sectors' is a list like [{from: 200 deg, to: 250 deg}, {from: 90, to: 120, with_load: true}]");
+            return std::nullopt;
+        }
+        std::vector<behaviours::SlewSector> sectors;
+        bool ok = true;
+        for (const YAML::Node& item : node) {
+            MapReader f(file_, item, "a slewing sector", d_);
+            if (!f.valid()) {
+                ok = false;
+                continue;
+            }
+            behaviours::SlewSector sector;
+            const auto from = f.required("from"), to = f.required("to");
+            double a = 0.0, b = 0.0;
+            bool bothRead = true;
+            for (auto [field, into, what] : {std::tuple{from, &a, "a sector's 'from'"}, std::tuple{to, &b, "a sector's 'to'"}}) {
+                std::optional<double> angle;
+                if (field) angle = text::readQuantity(file_, *field, units::angle, defaults_, what, d_);
+                if (angle) *into = *angle;
+                else bothRead = false;
+            }
+            if (auto n = f.optional("with_load")) {
+                if (auto loaded = text::readBool(file_, *n, "'with_load'", d_)) sector.loadedOnly = *loaded;
+                else ok = false;
+            }
+            f.finish();
+            if (!bothRead) {
+                ok = false;
+                continue;
+            }
+            sector.from = a;
+            sector.to = b;
+            sector.name = fmt::format("slewing sector {} of {} ({:g} deg to {:g} deg{})", sectors.size() + 1, robot.id, a / units::degree,
+                                      b / units::degree, sector.loadedOnly ? ", with a load" : "");
+            sectors.push_back(std::move(sector));
+        }
+        if (!ok) return std::nullopt;
+        return sectors;
+    }
+
     // `priority: [crane-1, crane-2]`: robots, highest first.
     void readPriority(const YAML::Node& node, TaskPlan& plan) {
         if (!node.IsSequence()) {
@@ -464,6 +518,10 @@ private:
         }
         if (auto n = f.optional("home")) {
             if (auto p = pose(*n)) robot.home = *p;
+            else ok = false;
+        }
+        if (auto n = f.optional("slewing_sectors"); n && robot.model) {
+            if (auto sectors = readSectors(*n, robot, f.keyLocation("slewing_sectors"))) robot.sectors = std::move(*sectors);
             else ok = false;
         }
         if (auto n = f.optional("go_home")) {

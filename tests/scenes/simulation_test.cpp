@@ -15,6 +15,8 @@
 #include <random>
 #include <numeric>
 
+#include "rubicon/engine/kinematics.hpp"
+#include "rubicon/engine/motion.hpp"
 #include "rubicon/engine/units.hpp"
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/simulation.hpp"
@@ -480,4 +482,48 @@ TEST(Simulation, TheDemoPlanInTwentyFileOrdersIsBuiltEveryTimeWithNothingRejecte
     EXPECT_GE(least, 0.98 * own) << "the plan's own makespan " << own << " s";
     EXPECT_LE(most, 1.02 * own) << "the plan's own makespan " << own << " s";
     std::printf("makespans of 20 file orders: %.0f to %.0f s (the plan's own: %.0f s)\n", least, most, own);
+}
+
+// Per-crane zoning: a slewing sector the crane may not enter with a load. The paper's crane,
+// started a turn round (theta -240, the same bearing as 120), may not slew its loads through the
+// sector between the truck and the standing wall's place: its script is refused there, and the
+// planner takes the wall the long way round, within the crane's slewing limits. The panel's way
+// from the truck to its place has no long way round within those limits, so it is rejected,
+// naming the sector. No loaded step ends inside it.
+TEST(Simulation, ACraneNeverSlewsItsLoadIntoASectorItsPlanForbids) {
+    std::ifstream in(test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string root = test::sourceRoot().string();
+    for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, root + "/");
+    text.replace(text.find("initial: {theta: 120,"), 21, "initial: {theta: -240,");
+    text.replace(text.find("    hourly_cost: 25000\n"), 0, "    slewing_sectors: [{from: 100 deg, to: 130 deg, with_load: true}]\n");
+    const auto plan = scenes::loadTaskPlan(test::writeFile("sector.plan.yaml", text));
+    ASSERT_EQ(plan.robots[0].sectors.size(), 1u);
+    scenes::SimulationOptions options;
+    options.keepTrajectories = true;
+    options.recordReplay = false;
+    const auto r = scenes::simulate(plan, options);
+    const auto& standing = outcome(r, "T-standing");
+    EXPECT_TRUE(standing.feasible) << standing.reason;
+    std::size_t planned = 0;
+    for (const auto& phase : standing.phases) planned += phase.run.planned;
+    EXPECT_GT(planned, 0u) << "the planner took it the long way round";
+    const auto& panel = outcome(r, "T-panel");
+    EXPECT_FALSE(panel.feasible);
+    EXPECT_NE(panel.reason.find("slewing sector 1 of crane (100 deg to 130 deg, with a load)"), std::string::npos) << panel.reason;
+    // Replayed: between the crew's connect and disconnect, the tool's bearing from the mast never
+    // lies in the sector at a step's end.
+    const engine::RobotModel& model = *plan.robots[0].model;
+    for (const auto* task : {&standing, &panel})
+        for (const auto& step : task->trajectory) {
+            if (step.kind != behaviours::CommittedStep::Kind::robot_step) continue;
+            if (step.phase != behaviours::Phase::transport && step.phase != behaviours::Phase::placing) continue;
+            std::vector<double> end(step.from);
+            engine::applyStep(model, step.from, step.step, end);
+            std::vector<engine::Pose> frames(model.frames().size());
+            engine::computeFramePoses(model, plan.robots[0].placement, end, frames);
+            const Eigen::Vector3d tool = frames[engine::RobotModel::toolFrame].translation();
+            const double bearing = std::atan2(tool.y(), tool.x()) / units::degree;
+            EXPECT_FALSE(bearing > 100.0 + 1e-6 && bearing < 130.0 - 1e-6) << task->id << " ends a loaded step at " << bearing << " deg";
+        }
 }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <numbers>
 
 #include "rubicon/scenes/task_plan.hpp"
 #include "test_support.hpp"
@@ -482,5 +483,27 @@ TEST(Priority, AnUnknownRobotACrewOrARobotListedTwiceIsLocated) {
     {
         const std::string text = p.text() + "priority: crane\n";
         EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "priority:"), "is a list of robots"));
+    }
+}
+
+TEST(SlewingSectors, AreReadInDegreesAndRefusedForARobotThatDoesNotSlew) {
+    {
+        PlanText p;
+        p.agents.replace(p.agents.find("    hourly_cost: 25000\n"), 0,
+                         "    slewing_sectors: [{from: 200 deg, to: 250 deg}, {from: -30, to: 30, with_load: true}]\n");
+        const scenes::TaskPlan plan = load(p.text());
+        ASSERT_EQ(plan.robots[0].sectors.size(), 2u);
+        const behaviours::SlewSector& across = plan.robots[0].sectors[1];
+        EXPECT_TRUE(across.loadedOnly);
+        EXPECT_TRUE(across.contains(0.0));
+        EXPECT_TRUE(across.contains(2.0 * std::numbers::pi - 0.1));  // -5.7 deg, across the zero
+        EXPECT_FALSE(across.contains(std::numbers::pi));
+        EXPECT_FALSE(plan.robots[0].sectors[0].loadedOnly);
+    }
+    {
+        PlanText p;
+        p.agents.replace(p.agents.find("    placement: \"translate(-18, -20, 0)\"\n"), 0, "    slewing_sectors: [{from: 0, to: 90}]\n");
+        const std::string text = p.text();
+        EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "slewing_sectors"), "robot 'tow' does not slew"));
     }
 }

@@ -37,11 +37,25 @@ struct PlannerSettings {
 // The planners a plan may name, the default first.
 const std::vector<std::string>& plannerAlgorithms();
 
+// A slewing sector a crane may not enter (per-crane zoning, docs/task-plans.md): the bearings of
+// its tool from its base, counter-clockwise from `from` to `to` (radians, 0 along the site's x),
+// entered by no step's end; with `loadedOnly`, only while it carries a load.
+struct SlewSector {
+    std::string name;  // for messages: "slewing sector 1 of crane-2 (200 deg to 250 deg)"
+    double from = 0.0, to = 0.0;
+    bool loadedOnly = false;
+    bool contains(double bearing) const;
+};
+// The first sector the robot's tool is in at `values`, if any (its load counted as `loaded`).
+const SlewSector* sectorEntered(std::span<const SlewSector> sectors, const engine::CollisionWorld& world, engine::RobotId robot,
+                                std::span<const double> values, bool loaded);
+
 struct PlanRequest {
     std::vector<double> goal;  // goal(p) for every parameter (NaN: keep where it is)
     std::vector<Eigen::Vector3d> restingPoints;
     double restingReach = 0.35;
     std::uint64_t seed = 1;  // this search's
+    std::vector<SlewSector> sectors;  // where the robot may not slew
 };
 
 struct PlanOutcome {

@@ -47,6 +47,9 @@ struct RunOptions {
     // Where the planner ends a transport: this far above the placement, where the crew turns the
     // load before it is set down (the paper's "stop clear of the goal", 30 cm).
     double transportClearance = 0.3;
+    // Slewing sectors the robot may not enter (or not with a load): a step ending in one is
+    // refused, as a step into an always-active keep-out zone is, and the planner keeps out too.
+    std::vector<SlewSector> sectors;
 };
 
 // One search of the planner in a phase.

@@ -49,6 +49,8 @@ struct RobotAgent {
     // The planner behind its behaviour (docs/task-plans.md, "Agents"): RRTConnect with the default
     // budget unless the plan says otherwise; "none" runs the script alone, as the paper did.
     behaviours::PlannerSettings planner;
+    // Per-crane zoning: slewing sectors its tool may not enter, or not with a load.
+    std::vector<behaviours::SlewSector> sectors;
     SourceLocation where;
 };
 
