@@ -308,10 +308,20 @@ void runKind(const std::string& kind, int count, const Options& o, std::string (
     std::shared_ptr<const behaviours::Program> searchOnly;
     const auto began = std::chrono::steady_clock::now();
     for (int i = 0; i < count; ++i) {
-        const std::uint64_t seed = o.seed * 1000003ull + static_cast<std::uint64_t>(i);
         const fs::path file = folder / fmt::format("{}-{:03}.plan.yaml", kind, i);
-        std::ofstream(file) << generate(seed);
-        const scenes::TaskPlan course = scenes::loadTaskPlan(file);
+        // A course whose robot would start inside an obstacle (a plan rubicon refuses) is drawn
+        // again, from the next seed of its own: the others stay the courses they always were.
+        std::optional<scenes::TaskPlan> loaded;
+        for (std::uint64_t draw = 0; !loaded; ++draw) {
+            const std::uint64_t seed = o.seed * 1000003ull + static_cast<std::uint64_t>(i) + draw * 7919ull * 1000003ull;
+            std::ofstream(file) << generate(seed);
+            try {
+                loaded = scenes::loadTaskPlan(file);
+            } catch (const InputError&) {
+                if (draw == 100) throw;
+            }
+        }
+        const scenes::TaskPlan& course = *loaded;
         if (!searchOnly)
             searchOnly = std::make_shared<const behaviours::Program>(behaviours::loadProgram(kRoot / "tests/data/search-only.motion", course.robots.front().model));
         bool any = false;
