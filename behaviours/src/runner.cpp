@@ -228,19 +228,27 @@ struct PhaseDriver : SearchProvider {
             stopYield(time, fmt::format("its way back was blocked: {}", engine::describe(model, *back, verdict)));
             return;
         }
-        CommittedStep committed;
-        committed.step = *back;
-        committed.from.assign(world.configuration(robot).begin(), world.configuration(robot).end());
-        committed.start = time;
-        committed.duration = engine::stepDuration(model, *back);
-        committed.phase = situation.phase;
-        time += committed.duration;
-        world.setConfiguration(robot, verdict.values);
-        ++run.committed;
+        CommittedStep committed = commit(*back, verdict, false, time);
         ++run.yields.back().stepsBack;
         wayHere.pop_back();
         trajectory.push_back(std::move(committed));
         if (hooks.committed) hooks.committed(trajectory.back());
+    }
+
+    // Moves the robot over a step its verdict allowed, and advances time by the step's duration:
+    // the committed step, for the caller to record once its own bookkeeping is done.
+    CommittedStep commit(const engine::MotionStep& step, const engine::StepVerdict& verdict, bool restingStep, double& time) {
+        CommittedStep committed;
+        committed.step = step;
+        committed.from.assign(world.configuration(robot).begin(), world.configuration(robot).end());
+        committed.start = time;
+        committed.duration = engine::stepDuration(world.model(robot), step);
+        committed.resting = restingStep;
+        committed.phase = situation.phase;
+        time += committed.duration;
+        world.setConfiguration(robot, verdict.values);
+        ++run.committed;
+        return committed;
     }
 
     bool step(double& time, std::vector<CommittedStep>& trajectory, const ExecutionHooks& hooks) {
@@ -330,20 +338,11 @@ struct PhaseDriver : SearchProvider {
         pending.reset();
         heldBy.reset();
         endWait(time, false);  // the held step goes ahead
-        CommittedStep committed;
-        committed.step = proposal.step;
-        committed.from.assign(world.configuration(robot).begin(), world.configuration(robot).end());
-        committed.start = time;
-        committed.duration = engine::stepDuration(model, proposal.step);
-        committed.resting = restingStep;
-        committed.phase = situation.phase;
+        CommittedStep committed = commit(proposal.step, verdict, restingStep, time);
         committed.command = proposal.command;
         committed.planned = planned;
-        time += committed.duration;
-        world.setConfiguration(robot, verdict.values);
         if (restingStep) wayHere.clear();  // never back down onto where a load was lifted from or set
         else wayHere.push_back(proposal.step);
-        ++run.committed;
         if (planned) ++run.planned;
         if (following) ++nextOnWay;
         else interpreter.committed();

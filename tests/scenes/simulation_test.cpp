@@ -36,6 +36,16 @@ const scenes::TaskOutcome& outcome(const scenes::SimulationResult& r, const std:
     throw std::out_of_range("no task " + id);
 }
 
+// The paper's panel plan as text, its robot and behaviour files named by absolute path, for a test
+// to change and write elsewhere.
+std::string paperPanelText() {
+    std::ifstream in(test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string root = test::sourceRoot().string();
+    for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, root + "/");
+    return text;
+}
+
 std::string replayBytes(const scenes::TaskPlan& plan, const scenes::SimulationResult& result) {
     std::ostringstream out(std::ios::binary);
     scenes::writeReplay(out, plan, result);
@@ -322,17 +332,13 @@ TEST(Simulation, TheDemonstrationBuildingIsBuiltWithNothingRejected) {
 // ever (the waiting task held the crane in file order). Tasks now start in the start order
 // (scenes::startOrder): the plan's file order cannot decide whether it is built.
 TEST(Simulation, ATaskListedBeforeItsPredecessorOnTheSameCraneStillRuns) {
-    const fs::path source = test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml";
-    std::ifstream in(source);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string text = paperPanelText();
     const std::size_t standing = text.find("  - {id: T-standing");
     const std::size_t panel = text.find("  - {id: T-panel");
     ASSERT_LT(standing, panel);
     const std::string standingLine = text.substr(standing, panel - standing);
     text.erase(standing, standingLine.size());
     text += standingLine;  // T-panel (after: [T-standing]) is now listed first
-    const std::string root = test::sourceRoot().string();
-    for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, root + "/");
     const auto swapped = scenes::loadTaskPlan(test::writeFile("panel-swapped.plan.yaml", text));
     ASSERT_EQ(swapped.tasks[0].id, "T-panel");
     const auto original = scenes::simulate(shippedPlan("scenes/paper-panel/panel.plan.yaml"));
@@ -348,10 +354,7 @@ TEST(Simulation, ATaskListedBeforeItsPredecessorOnTheSameCraneStillRuns) {
 // behind that the replay does not show: the component goes from the world as from the replay,
 // and the next task for the same place is not refused against a panel nobody can see.
 TEST(Simulation, ARejectedTaskThatSetItsComponentDownLeavesNothingBehind) {
-    std::ifstream in(test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string root = test::sourceRoot().string();
-    for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, root + "/");
+    std::string text = paperPanelText();
     // Home inside the truck's deck: no way there, so every task fails on its way home.
     text.replace(text.find("    home: \"translate(-15, 10, 12)\""), 34, "    home: \"translate(-15, 10, 0.6)\"\n    go_home: after_each_task\n    planner: none");
     // A second panel for the standing wall's place, by the same crane, after it (no predecessor).
@@ -491,10 +494,7 @@ TEST(Simulation, TheDemoPlanInTwentyFileOrdersIsBuiltEveryTimeWithNothingRejecte
 // from the truck to its place has no long way round within those limits, so it is rejected,
 // naming the sector. No loaded step ends inside it.
 TEST(Simulation, ACraneNeverSlewsItsLoadIntoASectorItsPlanForbids) {
-    std::ifstream in(test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string root = test::sourceRoot().string();
-    for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, root + "/");
+    std::string text = paperPanelText();
     text.replace(text.find("initial: {theta: 120,"), 21, "initial: {theta: -240,");
     text.replace(text.find("    hourly_cost: 25000\n"), 0, "    slewing_sectors: [{from: 100 deg, to: 130 deg, with_load: true}]\n");
     const auto plan = scenes::loadTaskPlan(test::writeFile("sector.plan.yaml", text));
