@@ -11,6 +11,7 @@ add_library(rubicon_engine
   src/collision_world.cpp
   src/step_check.cpp
   src/audit.cpp
+  src/audit_between.cpp
   src/inverse_kinematics.cpp
   src/steering.cpp
 )

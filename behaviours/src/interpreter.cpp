@@ -310,8 +310,10 @@ void Interpreter::committed() {
         if (observer_) observer_->fellBack(*f.statement, f.index);
     }
     // The configuration it led to, at this place in the script, seen before means the behaviour
-    // goes round in a circle (docs/motion-language.md). The next call hashes it.
-    checkLivelock_ = true;
+    // goes round in a circle (docs/motion-language.md). The next call hashes it. Not a search's:
+    // the planner's way is of a length it knows, and may cross itself (a vehicle backing out of
+    // a bay and driving past where it stood).
+    checkLivelock_ = committedKind != Command::Kind::search;
 }
 
 void Interpreter::refused(engine::StepVerdict verdict) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -69,6 +70,8 @@ const std::vector<std::pair<std::string, Allocator>>& allocators() {
 constexpr double kRange = 40.0;
 // A lazy roadmap may hold one milestone for every this many step checks of its budget.
 constexpr std::uint64_t kChecksPerMilestone = 20;
+// A shortened way that ends this near a goal (in steps) ends at it.
+constexpr double kSnapToGoal = 0.01;
 // Steps of one parameter a way out of a tight place may take.
 constexpr std::size_t kWayOutSteps = 40;
 
@@ -151,6 +154,48 @@ struct Search {
         for (std::size_t f : groundedFrames)
             if (!ground->contains(frames[f].translation().head<2>())) return false;
         return true;
+    }
+    // The range of parameter p, the others as in `at`, over which what stands on the ground stays
+    // over it, widened by `margin`; none where p does not move those parts along a straight line
+    // (a slew, a hoist), or nothing stands on the ground.
+    std::optional<std::pair<double, double>> groundRange(std::span<const double> at, std::size_t p, double margin) const {
+        if (!ground || groundedFrames.empty()) return std::nullopt;
+        std::vector<double> values(at.begin(), at.end());
+        std::vector<engine::Pose> frames(model.frames().size());
+        auto positions = [&](double value) {
+            values[p] = value;
+            engine::computeFramePoses(model, world.placement(robot), values, frames);
+            std::vector<Eigen::Vector2d> out;
+            for (std::size_t f : groundedFrames) out.push_back(frames[f].translation().head<2>());
+            return out;
+        };
+        const double origin = at[p];
+        const std::vector<Eigen::Vector2d> here = positions(origin), one = positions(origin + 1.0), two = positions(origin + 2.0);
+        double least = -std::numeric_limits<double>::infinity(), most = std::numeric_limits<double>::infinity();
+        bool moves = false;
+        for (std::size_t f = 0; f < here.size(); ++f) {
+            const Eigen::Vector2d rate = one[f] - here[f];
+            if ((two[f] - here[f] - 2.0 * rate).norm() > 1e-9) return std::nullopt;  // not along a line
+            for (int axis = 0; axis < 2; ++axis) {
+                if (std::abs(rate[axis]) < 1e-12) continue;
+                moves = true;
+                double a = (ground->min()[axis] - here[f][axis]) / rate[axis], b = (ground->max()[axis] - here[f][axis]) / rate[axis];
+                if (a > b) std::swap(a, b);
+                least = std::max(least, origin + a);
+                most = std::min(most, origin + b);
+            }
+        }
+        if (!moves || least > most) return std::nullopt;
+        return std::make_pair(least - margin, most + margin);
+    }
+    // How far what stands on the ground may lie apart: a turn of the robot moves it about that much.
+    double groundedSpan(std::span<const double> at) const {
+        std::vector<engine::Pose> frames(model.frames().size());
+        engine::computeFramePoses(model, world.placement(robot), at, frames);
+        double span = 0.0;
+        for (std::size_t f : groundedFrames)
+            for (std::size_t g : groundedFrames) span = std::max(span, (frames[f].translation() - frames[g].translation()).head<2>().norm());
+        return span;
     }
     bool stateValid(std::span<const double> values) {
         if (checks >= limit) return false;
@@ -479,16 +524,21 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
     std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
     ompl::RNG::setSeed(seed32(request.seed));
 
-    auto space = std::make_shared<SteeredSpace>(search, static_cast<unsigned>(searched.size()));
-    ob::RealVectorBounds bounds(static_cast<unsigned>(searched.size()));
+    const std::uint64_t budget = settings.budget;
+    search.limit = budget;
+    if (!search.stateValid(now)) {
+        outcome.why = fmt::format("it cannot start where the script stopped, for the robot is not free there ('{}')", search.lastRefusal);
+        outcome.checks = search.checks;
+        return outcome;
+    }
+
+    // The bounds: the robot's limits, a heading no more than a turn either way of where it is.
     const std::vector<std::size_t> orienting = search.steering.orienting();
     std::vector<double> low(model.parameterCount()), high(model.parameterCount());
-    for (std::size_t i = 0; i < searched.size(); ++i) {
-        const std::size_t p = searched[i];
+    for (std::size_t p : searched) {
         const engine::ParameterSpec& spec = model.parameter(p);
         low[p] = spec.minimum;
         high[p] = spec.maximum;
-        // A heading needs no more than a turn either way of where it is.
         if (std::find(orienting.begin(), orienting.end(), p) != orienting.end() && spec.angular()) {
             low[p] = std::max(spec.minimum, now[p] - 2.0 * std::numbers::pi);
             high[p] = std::min(spec.maximum, now[p] + 2.0 * std::numbers::pi);
@@ -499,19 +549,59 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
             if (g[p] < low[p] - engine::kLimitSlack || g[p] > high[p] + engine::kLimitSlack) return true;
         return false;
     });
-    // The robot may stand, and a goal may lie, up to the limits' slack outside them: the bounds
-    // then take in the slack on that side, or OMPL's samplers, drawing near a state outside the
-    // bounds, would be asked for a number between a greater and a smaller one (an assertion that
-    // ends the program). Inside the limits, as nearly always, the bounds are the limits.
+
+    // The search runs between places where the robot has room to move: the way out of where it
+    // is first, and the way into the goal (the way out of it, reversed) last.
+    const WayOut departure = wayOut(search, now);
+    std::vector<WayOut> approaches;  // per goal kept: its way out
+    std::string takenBy;
+    for (const std::vector<double>& g : goals) {
+        if (!search.stateValid(g)) {
+            if (takenBy.empty()) takenBy = search.lastRefusal;
+            continue;
+        }
+        approaches.push_back(wayOut(search, g));
+    }
+    if (approaches.empty()) {
+        outcome.why = fmt::format("the goal itself is not free ({})", takenBy == "the load chart" ? "the load is over the load chart there"
+                                                                      : takenBy == "the robot's limits" ? "it is outside the robot's limits"
+                                                                                                        : fmt::format("'{}' is there", takenBy));
+        outcome.checks = search.checks;
+        outcome.nearest = (search.toolAt(now) - goalTool).norm();
+        return outcome;
+    }
+    // Where the search starts and ends: its bounds take them in (below).
+    const std::vector<double> here(now.begin(), now.end());
+    std::vector<const std::vector<double>*> ends{&here, &departure.end};
+    for (const std::vector<double>& g : goals) ends.push_back(&g);
+    for (const WayOut& w : approaches) ends.push_back(&w.end);
+    const double groundMargin = 2.0 * search.groundedSpan(now);
+    for (std::size_t p : searched) {
+        const engine::ParameterSpec& spec = model.parameter(p);
+        // A vehicle is searched for over the ground, not over the whole of its limits (a forklift's
+        // may be a kilometre across, the site 70 m): samples off the ground would be refused, and
+        // a tree grown towards them spends its budget at the ground's edge. The margin takes in
+        // where the parts on the ground lie at other headings.
+        if (!spec.angular())
+            if (const auto range = search.groundRange(now, p, groundMargin + spec.step)) {
+                low[p] = std::max(low[p], range->first);
+                high[p] = std::min(high[p], range->second);
+            }
+    }
+    // The bounds take in where the search starts and ends, wherever that is: the robot may stand,
+    // and a goal lie, up to the limits' slack outside them, and a way out of a tight place may turn
+    // a heading past a turn from where it was. OMPL waits for ever for a goal outside its bounds,
+    // and its samplers, drawing near a state outside them, would be asked for a number between a
+    // greater and a smaller one (an assertion that ends the program).
+    auto space = std::make_shared<SteeredSpace>(search, static_cast<unsigned>(searched.size()));
+    ob::RealVectorBounds bounds(static_cast<unsigned>(searched.size()));
     for (std::size_t i = 0; i < searched.size(); ++i) {
         const std::size_t p = searched[i];
-        bool below = now[p] < low[p], above = now[p] > high[p];
-        for (const std::vector<double>& g : goals) {
-            below = below || g[p] < low[p];
-            above = above || g[p] > high[p];
+        double least = low[p], most = std::max(low[p], high[p]);
+        for (const std::vector<double>* e : ends) {
+            least = std::min(least, (*e)[p]);
+            most = std::max(most, (*e)[p]);
         }
-        const double least = low[p] - (below ? engine::kLimitSlack : 0.0);
-        const double most = std::max(low[p], high[p]) + (above ? engine::kLimitSlack : 0.0);
         const double scale = search.steering.scale(p);
         bounds.setLow(static_cast<unsigned>(i), least / scale);
         bounds.setHigh(static_cast<unsigned>(i), most / scale + (most > least ? 0.0 : 1e-9));
@@ -522,41 +612,15 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
     si->setMotionValidator(std::make_shared<SteeredMotionValidator>(si.get(), search));
     si->setup();
 
-    const std::uint64_t budget = settings.budget;
-    search.limit = budget;
-    if (!search.stateValid(now)) {
-        outcome.why = fmt::format("it cannot start where the script stopped, for the robot is not free there ('{}')", search.lastRefusal);
-        outcome.checks = search.checks;
-        return outcome;
-    }
-    // The search runs between places where the robot has room to move: the way out of where it
-    // is first, and the way into the goal (the way out of it, reversed) last.
-    const WayOut departure = wayOut(search, now);
     auto problem = std::make_shared<ob::ProblemDefinition>(si);
     ob::ScopedState<> start(space);
     search.store(departure.end, start.get());
     problem->addStartState(start);
     auto goalStates = std::make_shared<ob::GoalStates>(si);
-    std::vector<WayOut> approaches;  // per goal state added: its way out
-    std::string takenBy;
-    for (const std::vector<double>& g : goals) {
-        if (!search.stateValid(g)) {
-            if (takenBy.empty()) takenBy = search.lastRefusal;
-            continue;
-        }
-        WayOut approach = wayOut(search, g);
+    for (const WayOut& approach : approaches) {
         ob::ScopedState<> state(space);
         search.store(approach.end, state.get());
         goalStates->addState(state);
-        approaches.push_back(std::move(approach));
-    }
-    if (goalStates->getStateCount() == 0) {
-        outcome.why = fmt::format("the goal itself is not free ({})", takenBy == "the load chart" ? "the load is over the load chart there"
-                                                                      : takenBy == "the robot's limits" ? "it is outside the robot's limits"
-                                                                                                        : fmt::format("'{}' is there", takenBy));
-        outcome.checks = search.checks;
-        outcome.nearest = (search.toolAt(now) - goalTool).norm();
-        return outcome;
     }
     problem->setGoal(goalStates);
 
@@ -610,11 +674,32 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
 
     if (status == ob::PlannerStatus::EXACT_SOLUTION) {
         auto* path = problem->getSolutionPath()->as<og::PathGeometric>();
-        // Shortened within a quarter more of the budget.
+        // Shortened within a quarter more of the budget: shortcuts between its states and the
+        // states it can do without, not OMPL's whole simplify(), whose B-spline smoothing fills a
+        // way with states a vehicle reaches by turning on the spot again and again (and cost five
+        // times the search's own checks on the demonstration site's tow-motor).
         const std::uint64_t simplifyBudget = search.checks + budget / 4;
         search.limit = simplifyBudget;
         og::PathSimplifier simplifier(si);
-        simplifier.simplify(*path, ob::PlannerTerminationCondition([&search, simplifyBudget] { return search.checks >= simplifyBudget; }));
+        const auto spent = [&search, simplifyBudget] { return search.checks >= simplifyBudget; };
+        simplifier.reduceVertices(*path);
+        for (int round = 0; round < 5 && !spent() && simplifier.shortcutPath(*path); ++round) {
+        }
+        if (!spent()) simplifier.reduceVertices(*path);
+        if (!spent()) simplifier.collapseCloseVertices(*path);
+        // A shortcut may end a rounding away from the goal it reached (a state made on the last
+        // segment, snapped to its end): the way ends at that goal exactly, so that the way into
+        // it follows on.
+        {
+            ob::State* end = path->getState(static_cast<unsigned>(path->getStateCount() - 1));
+            std::size_t nearest = 0;
+            for (std::size_t g = 1; g < approaches.size(); ++g)
+                if (space->distance(end, goalStates->getState(static_cast<unsigned>(g))) <
+                    space->distance(end, goalStates->getState(static_cast<unsigned>(nearest))))
+                    nearest = g;
+            if (space->distance(end, goalStates->getState(static_cast<unsigned>(nearest))) < kSnapToGoal)
+                si->copyState(end, goalStates->getState(static_cast<unsigned>(nearest)));
+        }
         outcome.waypoints = path->getStateCount();
         // The way as the robot's own steps, from where it is: out of where it was, the search's
         // way, and into the goal it reached.

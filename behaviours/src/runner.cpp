@@ -615,6 +615,8 @@ engine::AuditTrack auditTrack(const engine::CollisionWorld& world, engine::Robot
         engine::AuditedStep a;
         a.from = s.from;
         a.step = s.step;
+        a.start = s.start;
+        a.duration = s.duration;
         if (loaded) {
             if (!carrying || s.kind == CommittedStep::Kind::load_turn) {
                 if (s.kind == CommittedStep::Kind::load_turn) offset = s.turnTo;

@@ -11,21 +11,13 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "audit_geometry.hpp"
 #include "bullet_bridge.hpp"
 
 namespace rubicon::engine {
 
-namespace {
+namespace audit_detail {
 
-using bullet::toBt;
-
-struct Aabb {
-    Eigen::Vector3d min = Eigen::Vector3d::Constant(1e300);
-    Eigen::Vector3d max = Eigen::Vector3d::Constant(-1e300);
-    bool overlaps(const Aabb& o) const { return (min.array() <= o.max.array()).all() && (o.min.array() <= max.array()).all(); }
-};
-
-// The bounds of a shape at a pose, computed here rather than asked of Bullet.
 Aabb boundsOf(const ConvexShape& shape, const Pose& pose) {
     Aabb box;
     const Eigen::Matrix3d absR = pose.linear().cwiseAbs();
@@ -45,14 +37,73 @@ Aabb boundsOf(const ConvexShape& shape, const Pose& pose) {
     return box;
 }
 
-struct AuditShape {
-    ConvexShape description;
-    std::unique_ptr<btConvexShape> shape;
-    Pose pose;  // for obstacles: world pose; for bodies: offset in the part or object frame
-    Aabb bounds;
-    std::string label;
-    std::size_t fromStep = 0;  // obstacles: present from this step on
-};
+RobotBodies robotBodies(const AuditTrack& track, const std::string& labelPrefix) {
+    RobotBodies bodies;
+    for (const PartSpec& part : track.model->parts()) {
+        if (part.rope) {
+            bodies.ropes.push_back(&part);
+            continue;
+        }
+        for (const ShapePiece& piece : part.pieces)
+            bodies.parts.push_back({AuditShape{piece.shape, bullet::makeShape(piece.shape, kAuditMargin), piece.offset, {}, labelPrefix + part.name},
+                                    &part, boundingRadius(piece.shape) + piece.offset.translation().norm()});
+    }
+    for (const CarriedLoad& load : track.loads) {
+        std::vector<Body> pieces;
+        for (const ShapePiece& piece : load.pieces)
+            pieces.push_back({AuditShape{piece.shape, bullet::makeShape(piece.shape, kAuditMargin), piece.offset, {},
+                                         fmt::format("{}load '{}'", labelPrefix, load.name)},
+                              nullptr, boundingRadius(piece.shape) + piece.offset.translation().norm()});
+        bodies.loads.push_back(std::move(pieces));
+    }
+    return bodies;
+}
+
+double stepDisplacement(const AuditTrack& track, const RobotBodies& bodies, const AuditedStep& s, int loadIndex) {
+    const RobotModel& model = *track.model;
+    std::vector<double> values(model.parameterCount());
+    std::vector<std::vector<Pose>> at(3, std::vector<Pose>(model.frames().size()));
+    for (int k = 0; k < 3; ++k) {
+        MotionStep part = s.step;
+        part.magnitude = s.step.magnitude * k / 2.0;
+        applyStep(model, s.from, part, values);
+        computeFramePoses(model, track.placement, values, at[k]);
+    }
+    double worst = 0.0;
+    auto measure = [&](auto&& poseAt, double radius) {
+        double total = 0.0;
+        for (int k = 0; k < 2; ++k) {
+            const Pose a = poseAt(at[k]), b = poseAt(at[k + 1]);
+            total += (b.translation() - a.translation()).norm() + Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * radius;
+        }
+        worst = std::max(worst, total);
+    };
+    for (const Body& b : bodies.parts) measure([&](const std::vector<Pose>& f) { return partPose(*b.part, f) * b.shape.pose; }, b.radius);
+    if (loadIndex >= 0)
+        for (const Body& b : bodies.loads[static_cast<std::size_t>(loadIndex)])
+            measure([&](const std::vector<Pose>& f) {
+                return f[model.load()->frame] * track.loads[static_cast<std::size_t>(loadIndex)].toolToObject * b.shape.pose;
+            }, b.radius);
+    for (const PartSpec* rope : bodies.ropes) {
+        measure([&](const std::vector<Pose>& f) { return f[rope->rope->fromFrame]; }, 0.0);
+        measure([&](const std::vector<Pose>& f) { return f[rope->rope->toFrame]; }, 0.0);
+    }
+    return 1.01 * worst;
+}
+
+Pose turnAt(const AuditedStep& s, double fraction) {
+    Pose p = Pose::Identity();
+    p.linear() = Eigen::Quaterniond(s.turnFrom.linear()).slerp(fraction, Eigen::Quaterniond(s.turnTo.linear())).toRotationMatrix();
+    p.translation() = (1.0 - fraction) * s.turnFrom.translation() + fraction * s.turnTo.translation();
+    return p;
+}
+
+}  // namespace audit_detail
+
+namespace {
+
+using bullet::toBt;
+using namespace audit_detail;
 
 // Obstacles bucketed by a uniform grid; the largest (the ground) are kept apart and always tested.
 class ObstacleGrid {
@@ -120,14 +171,6 @@ private:
     std::uint64_t generation_ = 0;
 };
 
-constexpr double kAuditMargin = 1e-4;
-
-struct Body {
-    AuditShape shape;
-    const PartSpec* part = nullptr;  // null for the load
-    double radius = 0.0;
-};
-
 }  // namespace
 
 AuditReport audit(std::span<const ObstacleSpec> obstacles, const AuditTrack& track, const AuditSettings& settings) {
@@ -152,26 +195,10 @@ AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& tr
 
     // The robot's bodies: rigid pieces, and per load its pieces. Ropes are checked as cylinders
     // between their frame origins at each sample.
-    std::vector<Body> parts;
-    std::vector<const PartSpec*> ropes;
-    for (const PartSpec& part : model.parts()) {
-        if (part.rope) {
-            ropes.push_back(&part);
-            continue;
-        }
-        for (const ShapePiece& piece : part.pieces)
-            parts.push_back({AuditShape{piece.shape, bullet::makeShape(piece.shape, kAuditMargin), piece.offset, {}, part.name},
-                             &part, boundingRadius(piece.shape) + piece.offset.translation().norm()});
-    }
-    std::vector<std::vector<Body>> loads;
-    for (const CarriedLoad& load : track.loads) {
-        std::vector<Body> bodies;
-        for (const ShapePiece& piece : load.pieces)
-            bodies.push_back({AuditShape{piece.shape, bullet::makeShape(piece.shape, kAuditMargin), piece.offset, {},
-                                         fmt::format("load '{}'", load.name)},
-                              nullptr, boundingRadius(piece.shape) + piece.offset.translation().norm()});
-        loads.push_back(std::move(bodies));
-    }
+    const RobotBodies bodies = robotBodies(track);
+    const std::vector<Body>& parts = bodies.parts;
+    const std::vector<const PartSpec*>& ropes = bodies.ropes;
+    const std::vector<std::vector<Body>>& loads = bodies.loads;
 
     std::vector<Pose> frames(model.frames().size());
     std::vector<double> values(model.parameterCount());
@@ -224,46 +251,6 @@ AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& tr
         }
     };
 
-    // How far any point moves over a step: chord lengths of origins plus turning times radius,
-    // over the two halves of the step (which follows an arc within 1% for the steps rubicon takes).
-    auto displacement = [&](const AuditedStep& s, int loadIndex) {
-        std::vector<std::vector<Pose>> at(3, std::vector<Pose>(frames.size()));
-        for (int k = 0; k < 3; ++k) {
-            MotionStep part = s.step;
-            part.magnitude = s.step.magnitude * k / 2.0;
-            applyStep(model, s.from, part, values);
-            computeFramePoses(model, track.placement, values, at[k]);
-        }
-        double worst = 0.0;
-        auto measure = [&](auto&& poseAt, double radius) {
-            double total = 0.0;
-            for (int k = 0; k < 2; ++k) {
-                const Pose a = poseAt(at[k]), b = poseAt(at[k + 1]);
-                total += (b.translation() - a.translation()).norm() +
-                         Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * radius;
-            }
-            worst = std::max(worst, total);
-        };
-        for (const Body& b : parts) measure([&](const std::vector<Pose>& f) { return partPose(*b.part, f) * b.shape.pose; }, b.radius);
-        if (loadIndex >= 0)
-            for (const Body& b : loads[static_cast<std::size_t>(loadIndex)])
-                measure([&](const std::vector<Pose>& f) {
-                    return f[model.load()->frame] * track.loads[static_cast<std::size_t>(loadIndex)].toolToObject * b.shape.pose;
-                }, b.radius);
-        for (const PartSpec* rope : ropes) {
-            measure([&](const std::vector<Pose>& f) { return f[rope->rope->fromFrame]; }, 0.0);
-            measure([&](const std::vector<Pose>& f) { return f[rope->rope->toFrame]; }, 0.0);
-        }
-        return 1.01 * worst;
-    };
-
-    // A crew turning the load: T_O moves from one offset to the other (origin on a line, slerp).
-    auto turnAt = [](const AuditedStep& s, double fraction) {
-        Pose p = Pose::Identity();
-        p.linear() = Eigen::Quaterniond(s.turnFrom.linear()).slerp(fraction, Eigen::Quaterniond(s.turnTo.linear())).toRotationMatrix();
-        p.translation() = (1.0 - fraction) * s.turnFrom.translation() + fraction * s.turnTo.translation();
-        return p;
-    };
     for (std::size_t i = 0; i < track.steps.size(); ++i) {
         const AuditedStep& s = track.steps[i];
         if (s.load >= 0 && s.kind == AuditedStep::Kind::robot_step) toolToObject = track.loads[static_cast<std::size_t>(s.load)].toolToObject;
@@ -289,7 +276,7 @@ AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& tr
             continue;
         }
         const std::uint64_t moving = model.stepEffect(s.step.parameter).movedFrames;
-        const auto samples = static_cast<std::size_t>(std::max(1.0, std::ceil(displacement(s, s.load) / settings.resolution)));
+        const auto samples = static_cast<std::size_t>(std::max(1.0, std::ceil(stepDisplacement(track, bodies, s, s.load) / settings.resolution)));
         for (std::size_t k = 1; k <= samples; ++k) {
             MotionStep part = s.step;
             const double fraction = static_cast<double>(k) / static_cast<double>(samples);

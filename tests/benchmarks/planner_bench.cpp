@@ -212,6 +212,7 @@ struct Outcome {
     bool searched = false;
     double planning = 0.0;  // wall seconds in searches
     double motion = 0.0;    // process seconds of the robot's phases
+    std::string reason;     // why the task was rejected, when it was
 };
 
 Outcome runTask(const scenes::TaskPlan& course, const Mode& mode, const std::shared_ptr<const behaviours::Program>& searchOnly) {
@@ -228,6 +229,7 @@ Outcome runTask(const scenes::TaskPlan& course, const Mode& mode, const std::sha
     for (const scenes::TaskOutcome& t : result.tasks) {
         if (t.phases.empty() && t.feasible) continue;  // a crew's task
         out.solved = t.feasible;
+        out.reason = t.reason;
         for (const behaviours::PhaseRun& p : t.phases) {
             out.motion += p.run.duration;
             for (const behaviours::PlannerAttempt& a : p.run.searches) {
@@ -253,10 +255,11 @@ struct Options {
     std::vector<std::string> planners;
     double truthFactor = 100;
     std::optional<fs::path> keep;
+    bool failures = false;  // list, per way, the solvable courses it did not solve and why
 };
 
 [[noreturn]] void usage(const std::string& why) {
-    std::fprintf(stderr, "planner_bench: %s\nusage: planner_bench [--crane N] [--tow N] [--seed S] [--planners A,B,...|all] [--truth-factor F] [--keep DIR]\n",
+    std::fprintf(stderr, "planner_bench: %s\nusage: planner_bench [--crane N] [--tow N] [--seed S] [--planners A,B,...|all] [--truth-factor F] [--keep DIR] [--failures]\n",
                  why.c_str());
     std::exit(2);
 }
@@ -276,6 +279,7 @@ Options parse(int argc, char** argv) {
             else if (a == "--seed") o.seed = std::stoull(value());
             else if (a == "--truth-factor") o.truthFactor = std::stod(value());
             else if (a == "--keep") o.keep = value();
+            else if (a == "--failures") o.failures = true;
             else if (a == "--planners") {
                 const std::string list = value();
                 o.planners.clear();
@@ -374,6 +378,13 @@ void runKind(const std::string& kind, int count, const Options& o, std::string (
         const std::string ratio = both && script > 0 ? fmt::format("{:.2f} ({} tasks)", mine / script, both) : "-";
         std::printf("| %s | %s | %d | %s | %s | %s |\n", modes[m].name.c_str(), share.c_str(), ran, median.c_str(), p95.c_str(), ratio.c_str());
     }
+    if (o.failures)
+        for (std::size_t m = 0; m < modes.size(); ++m)
+            for (int i = 0; i < count; ++i) {
+                const Outcome& out = outcomes[m][static_cast<std::size_t>(i)];
+                if (out.solved || !solvable[static_cast<std::size_t>(i)]) continue;
+                std::printf("\n%s, %s-%03d: %s\n", modes[m].name.c_str(), kind.c_str(), i, out.reason.c_str());
+            }
     std::fflush(stdout);
 }
 

@@ -76,3 +76,85 @@ TEST(Audit, ConfirmsThatMotionCommittedBySweepsIsCollisionFree) {
     EXPECT_GT(report.samples, track.steps.size() * 10);
     EXPECT_LT(report.deepest, 1e-3);
 }
+
+// Robots against robots (auditBetween): two boxes whose paths cross. Each is a robot of its own,
+// one driving east along y = 0, the other north along x = 1.25; when both are at the crossing at
+// once they overlap, and the audit says when and which; a minute apart they never meet.
+namespace {
+AuditTrack drive(const std::string& name, const std::shared_ptr<const engine::RobotModel>& model, const engine::Pose& placement,
+                 const std::string& parameter, double start, double length, double speed) {
+    AuditTrack track{name, model, placement, {}, {}};
+    engine::AuditedStep step{MotionStep{*model->findParameter(parameter), +1, length}, model->initialValues(), -1};
+    step.start = start;
+    step.duration = length / speed;
+    track.steps.push_back(step);
+    return track;
+}
+}  // namespace
+
+TEST(AuditBetween, FindsTwoRobotsAtTheCrossingAtOnceAndSaysWhen) {
+    auto model = test::boxRobot({0.5, 0.5, 0.5}, 2.5);
+    engine::Pose southOfCrossing = engine::Pose::Identity();
+    southOfCrossing.translation() = Eigen::Vector3d(1.25, -1.25, 0);
+    // East from x = 0 to 2.5 in 10 s; north from y = -1.25 to 1.25 in 10 s: both at the crossing at 5 s.
+    std::vector<AuditTrack> tracks{drive("east", model, engine::Pose::Identity(), "x", 0.0, 2.5, 0.25),
+                                   drive("north", model, southOfCrossing, "y", 0.0, 2.5, 0.25)};
+    const engine::BetweenReport report = engine::auditBetween(tracks);
+    ASSERT_EQ(report.findings.size(), 1u);
+    const engine::BetweenFinding& f = report.findings[0];
+    EXPECT_EQ(f.body, "east's body");
+    EXPECT_EQ(f.obstacle, "north's body");
+    EXPECT_EQ(f.track, 0u);
+    EXPECT_EQ(f.other, 1u);
+    EXPECT_NEAR(f.depth, 0.5, 0.01);  // both centred on the crossing: overlapping by the whole box
+    EXPECT_NEAR(f.time, 5.0, 0.1);
+    EXPECT_LT(report.nearest, -0.4);
+
+    // The second a minute later: the first has long gone (it stands at x = 2.5, 1.25 m east of the
+    // crossing, 0.75 m clear of the other's path).
+    tracks[1].steps[0].start = 60.0;
+    const engine::BetweenReport apart = engine::auditBetween(tracks);
+    EXPECT_TRUE(apart.clean()) << apart.findings[0].time;
+    EXPECT_NEAR(apart.nearest, 0.75, 0.01);
+}
+
+TEST(AuditBetween, SamplesFewMomentsWhereRobotsAreFarApartAndFineOnesWhereNear) {
+    auto model = test::boxRobot({0.5, 0.5, 0.5}, 10.0);
+    engine::Pose far = engine::Pose::Identity(), near = engine::Pose::Identity();
+    far.translation() = Eigen::Vector3d(0, 100, 0);
+    near.translation() = Eigen::Vector3d(5, 0.6, 0);  // halfway, 0.1 m beside the other's path
+    // The first drives 10 m east in 10 s (1 m/s).
+    std::vector<AuditTrack> distant{drive("mover", model, engine::Pose::Identity(), "x", 0.0, 10.0, 1.0),
+                                    drive("parked", model, far, "z", 0.0, 0.0, 1.0)};
+    distant[1].steps.clear();
+    distant[1].steps.push_back({MotionStep{*model->findParameter("z"), +1, 0.0}, model->initialValues(), -1});
+    const engine::BetweenReport few = engine::auditBetween(distant);
+    EXPECT_TRUE(few.clean());
+    EXPECT_LT(few.samples, 10u);
+    std::vector<AuditTrack> close = distant;
+    close[1].placement = near;
+    const engine::BetweenReport many = engine::auditBetween(close);
+    EXPECT_TRUE(many.clean());
+    EXPECT_NEAR(many.nearest, 0.1, 1e-3);
+    // Never farther between two moments than the distance between them: ever finer towards the
+    // middle, where only 0.1 m parts them.
+    EXPECT_GT(many.samples, few.samples + 10);
+}
+
+TEST(AuditBetween, JoinsARobotsTasksIntoOneTrack) {
+    auto model = test::boxRobot({0.5, 0.5, 0.5}, 2.5);
+    AuditTrack first = drive("east", model, engine::Pose::Identity(), "x", 0.0, 2.5, 0.25);
+    first.loads.push_back(engine::CarriedLoad{"A", {}, engine::Pose::Identity(), 100});
+    first.steps[0].load = 0;
+    AuditTrack second = drive("east", model, engine::Pose::Identity(), "x", 20.0, 2.5, 0.25);
+    second.loads.push_back(engine::CarriedLoad{"B", {}, engine::Pose::Identity(), 100});
+    second.steps[0].load = 0;
+    AuditTrack joined;
+    engine::appendTrack(joined, first);
+    engine::appendTrack(joined, second);
+    ASSERT_EQ(joined.steps.size(), 2u);
+    ASSERT_EQ(joined.loads.size(), 2u);
+    EXPECT_EQ(joined.steps[1].load, 1);
+    EXPECT_EQ(joined.loads[1].name, "B");
+    EXPECT_DOUBLE_EQ(joined.steps[1].start, 20.0);
+}

@@ -151,7 +151,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, WhereTheScriptIsStuck,
                                            Stuck{"other-way-round", "tower-crane.paper.motion:14: chain failed: every command was blocked; "
                                                                     "move_to (θ, goal(θ)): load 'W-panel' would hit 'wall'"},
                                            Stuck{"gap-on-the-other-side", "tow-motor.motion:"},
-                                           Stuck{"dead-end", "tow-motor.motion:"}),
+                                           Stuck{"dead-end", "tow-motor.motion:"},
+                                           Stuck{"two-walls", "tow-motor.motion:"}),
                          [](const auto& param) {
                              std::string name = param.param.scene;
                              std::replace(name.begin(), name.end(), '-', '_');

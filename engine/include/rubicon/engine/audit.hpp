@@ -22,6 +22,8 @@ struct AuditedStep {
     Kind kind = Kind::robot_step;
     // load_turn: the robot stands still at `from` while a crew turns the load from T_O to T_O.
     Pose turnFrom = Pose::Identity(), turnTo = Pose::Identity();
+    // When the step was taken, in process time (seconds): auditBetween places robots in time by it.
+    double start = 0.0, duration = 0.0;
 };
 
 // One robot's committed motion.
@@ -44,6 +46,7 @@ struct AuditFinding {
     std::string body;       // the robot's part or load
     std::string obstacle;
     double depth = 0.0;  // metres
+    double time = 0.0;   // auditBetween: when, in process time (seconds)
 };
 
 struct AuditReport {
@@ -63,5 +66,29 @@ struct AuditObstacle {
 AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& track, const AuditSettings& settings = {});
 // Audits a track against obstacles present all the time.
 AuditReport audit(std::span<const ObstacleSpec> obstacles, const AuditTrack& track, const AuditSettings& settings = {});
+
+// Robots against each other: every robot's parts, ropes and carried load against every other
+// robot's, where both are at the same moment of the run. Each track is one robot's committed
+// motion over the whole run (its tasks' tracks joined, appendTrack), its steps in time order and
+// timed (start, duration). Between two steps a robot stands where the first left it, holding
+// the load both steps carry, if any; before its first step it stands where that step starts. The
+// moments checked are chosen so that two bodies cannot come nearer than the resolution between
+// them: from one moment to the next, no two robots together move farther than their bodies were
+// apart (conservative advancement), so robots far apart cost few samples. A finding's `step` is
+// the index into the first robot's steps (track `track`), `body` and `obstacle` name the robots.
+struct BetweenFinding : AuditFinding {
+    std::size_t track = 0, other = 0;  // indices into the tracks
+};
+struct BetweenReport {
+    std::vector<BetweenFinding> findings;
+    std::size_t samples = 0;    // moments checked
+    std::size_t pairTests = 0;  // GJK tests run
+    double nearest = 0.0;       // the least distance seen between two robots' bodies (negative: overlap), metres
+    bool clean() const { return findings.empty(); }
+};
+BetweenReport auditBetween(std::span<const AuditTrack> tracks, const AuditSettings& settings = {});
+
+// Adds `more` (the same robot's motion, later) to `into`: its steps after into's, its loads too.
+void appendTrack(AuditTrack& into, const AuditTrack& more);
 
 }  // namespace rubicon::engine
