@@ -19,15 +19,21 @@ namespace {
 
 // ---- Figures of the shipped robots and site objects that the layout has to respect --------------
 
-// robots/tower-crane.robot.yaml: trolley radius limits, hook height above the base, load chart.
+// robots/tower-crane.robot.yaml: trolley radius limits, hook heights, load chart. Its `height`
+// (the hook's highest point above the base) is set per crane by the plan (`configure`): the
+// slewing parts stand on the mast, relative to it.
 constexpr double kCraneMinRadius = 2.5;
 constexpr double kCraneMaxRadius = 50.0;
-constexpr double kCraneHookRange = 50.0;
+constexpr double kCraneDefaultHeight = 50.0, kCraneGreatestHeight = 90.0;  // its `height` dimension
 constexpr double kCraneHookLowest = 0.05;       // tool.z stops at 0: keep a goal clear of that limit
 constexpr double kCraneJibTip = 52.0;           // the jib box ends 26.75 + 50.5 / 2 m from the mast axis
 constexpr double kCraneMastHalfDiagonal = 1.415;  // the 2 m square mast
-constexpr double kCraneLowestSlewingPart = 49.0;  // its counterweight hangs down to 49 m above the base
-constexpr double kCraneHighestPart = 53.8;        // the jib's top, 52 + 1.8 m above the base
+constexpr double kCounterweightBelowHeight = 1.0;  // its counterweight hangs down to 1 m below `height`
+constexpr double kJibTopAboveHeight = 3.8;         // the jib's top, 2 + 1.8 m above `height`
+// A crane is as tall as its building needs: its hook this far above the building's top (a wall
+// panel hanging below it, the counterweight above the top floor's walls), and never lower than
+// its default.
+constexpr double kCraneClearanceOverBuilding = 15.0;
 struct ChartPoint {
     double radius, capacity;  // m, kg
 };
@@ -152,7 +158,16 @@ void validate(const BuildingParameters& p) {
     // The lower crane's jib must not reach the higher crane's mast.
     requireWithin(p.craneSeparation, kCraneJibTip + kCraneMastHalfDiagonal + 0.4, 100.0, "craneSeparation");
     // Crane 2's lowest slewing part must pass above crane 1's highest.
-    requireWithin(p.crane2Raise, kCraneHighestPart - kCraneLowestSlewingPart + 0.5, 20.0, "crane2Raise");
+    requireWithin(p.crane2Raise, kJibTopAboveHeight + kCounterweightBelowHeight + 0.5, 20.0, "crane2Raise");
+    {
+        // The cranes grow with the building (craneHeight); the tower crane is made up to 90 m.
+        const double top = p.foundationThickness + p.stories * p.storyHeight;
+        const double tallest = std::max(kCraneDefaultHeight, std::ceil(top + kCraneClearanceOverBuilding)) + (p.cranes == 2 ? p.crane2Raise : 0.0);
+        require(tallest <= kCraneGreatestHeight,
+                fmt::format("a building {:.1f} m tall needs a crane {:.0f} m high (its hook {:.0f} m above the roof{}), above the tower "
+                            "crane's greatest height, {:.0f} m: fewer stories, or lower ones",
+                            top, tallest, kCraneClearanceOverBuilding, p.cranes == 2 ? ", crane 2 higher by crane2Raise" : "", kCraneGreatestHeight));
+    }
     requireWithin(p.stagingOffset, 7.5, 30.0, "stagingOffset");  // clear of the crane's foundation and the truck
     requireWithin(p.stagingSpacing, 3.0, 10.0, "stagingSpacing");
     requireWithin(p.yardOffset, 3.0, 20.0, "yardOffset");
@@ -175,8 +190,9 @@ void validate(const BuildingParameters& p) {
 
 struct Crane {
     std::string id;
-    Point base;     // the mast's foot; z is how high it stands
+    Point base;     // the mast's foot, on the ground
     Point pickAt;   // the middle of the bed it picks from; z is the bed's top
+    double height = kCraneDefaultHeight;  // the hook's highest point above the base (`configure: height`)
 };
 
 struct Site {
@@ -187,6 +203,13 @@ struct Site {
     Point towPark;  // the tow-motor's base at the start, facing +x
 };
 
+double buildingTop(const BuildingParameters& p);
+
+// Crane 1's height: its hook kCraneClearanceOverBuilding above the roof, in whole metres.
+double craneHeight(const BuildingParameters& p) {
+    return std::max(kCraneDefaultHeight, std::ceil(buildingTop(p) + kCraneClearanceOverBuilding));
+}
+
 Site laySite(const BuildingParameters& p) {
     Site site;
     site.length = p.unitsPerFloor * p.unitWidth;
@@ -195,14 +218,13 @@ Site laySite(const BuildingParameters& p) {
     // far apart as craneSeparation asks, each serving the half nearer it.
     const double front = -p.craneSetback, back = site.outerDepth + p.craneSetback;
     const double along = p.cranes == 2 ? std::sqrt(std::max(0.0, p.craneSeparation * p.craneSeparation - (back - front) * (back - front))) : 0.0;
-    Crane first{"crane-1", {site.length / 2 - along / 2, front, 0.0}, {}};
+    Crane first{"crane-1", {site.length / 2 - along / 2, front, 0.0}, {}, craneHeight(p)};
     first.pickAt = {first.base.x, first.base.y - p.truckDistance, kBedHeight};
     site.cranes.push_back(first);
     if (p.cranes == 2) {
-        // Its hook cannot come below its raised base, so its components come on a stage as high
-        // above its base as the truck's bed is above crane 1's.
-        Crane second{"crane-2", {site.length / 2 + along / 2, back, p.crane2Raise}, {}};
-        second.pickAt = {second.base.x, second.base.y + p.truckDistance, p.crane2Raise + kBedHeight};
+        // Its mast is taller by crane2Raise: both stand on the ground, its jib passes above crane 1's.
+        Crane second{"crane-2", {site.length / 2 + along / 2, back, 0.0}, {}, first.height + p.crane2Raise};
+        second.pickAt = {second.base.x, second.base.y + p.truckDistance, kBedHeight};
         site.cranes.push_back(second);
     }
     // Nothing is ever carried there: no component lies in that direction from crane 1, and it is
@@ -263,6 +285,7 @@ struct Component {
 };
 
 double floorLevel(const BuildingParameters& p, int floor) { return p.foundationThickness + floor * p.storyHeight; }
+double buildingTop(const BuildingParameters& p) { return floorLevel(p, p.stories); }
 double wallHeight(const BuildingParameters& p) { return p.storyHeight - p.slabThickness; }
 std::string floorName(int floor) { return fmt::format("F{}", floor + 1); }
 std::string unitName(int unit) { return fmt::format("U{:02}", unit + 1); }
@@ -344,7 +367,7 @@ void addBalconies(const BuildingParameters& p, int layer, std::vector<Component>
 // balcony, between the interior walls' ends, the next cross wall and the balcony wall: at least
 // 0.8 m from each (in the smallest unit with the thickest walls), so clear of them whichever way
 // it is turned (its corners are 0.78 m from its centre). Crane 1 lifts it from its staging spot
-// (crane 2's hook cannot come down to the ground), so it is turned for crane 1's slew.
+// (on its side of the site), so it is turned for crane 1's slew.
 void addPallets(const BuildingParameters& p, const Site& site, int floor, std::vector<Component>& out) {
     const Crane& crane = site.cranes.front();
     for (int u = 0; u < p.unitsPerFloor; ++u) {
@@ -377,7 +400,7 @@ bool canLift(const Crane& crane, const Lift& lift, double mass) {
     for (const Point& hook : {lift.pick, lift.place}) {
         const double r = horizontalDistance(crane.base, hook), above = hook.z - crane.base.z;
         if (r < kCraneMinRadius || r > kCraneMaxRadius || craneCapacity(r) < mass) return false;
-        if (above < kCraneHookLowest || above > kCraneHookRange) return false;
+        if (above < kCraneHookLowest || above > crane.height) return false;
     }
     return true;
 }
@@ -395,7 +418,9 @@ Pose deliveryFor(const Component& c, const Crane& crane) {
 void assignCrane(const Site& site, Component& c) {
     double best = 1e300;
     c.crane = 0;
-    for (std::size_t i = 0; i < site.cranes.size(); ++i) {
+    // A pallet is staged on crane 1's side and turned for its slew (addPallets): crane 1 lifts it.
+    const std::size_t candidates = c.kind == Kind::pallet ? 1 : site.cranes.size();
+    for (std::size_t i = 0; i < candidates; ++i) {
         const Crane& crane = site.cranes[i];
         const Pose pick = c.staging ? *c.staging : deliveryFor(c, crane);
         const Lift lift{c.hookAt(pick), c.hookAt(c.placement)};
@@ -581,8 +606,7 @@ void writeSite(const BuildingParameters& p, const Site& site, std::string& out) 
     obstacle("site-office", {6.0, 3.0, 3.0}, site.office, "");
     if (site.cranes.size() > 1) {
         const Crane& second = site.cranes[1];
-        obstacle("crane-2-base", {6.0, 6.0, second.base.z}, {second.base.x, second.base.y, second.base.z / 2}, "");
-        obstacle("crane-2-stage", {kBedLength, kBedWidth, second.pickAt.z}, {second.pickAt.x, second.pickAt.y, second.pickAt.z / 2}, "");
+        obstacle("truck-2", {kBedLength, kBedWidth, kBedHeight}, {second.pickAt.x, second.pickAt.y, kBedHeight / 2}, "");
     }
 }
 
@@ -621,7 +645,8 @@ void writeAgents(const BuildingParameters& p, const Site& site, std::string& out
         out += fmt::format("  {}:\n    robot: \"{}/tower-crane.robot.yaml\"\n    behaviour: \"{}/tower-crane.site.motion\"\n", crane.id,
                            p.robotsFolder, p.behavioursFolder);
         out += fmt::format("    placement: \"{}\"\n", poseText({crane.base, 0.0}));
-        out += fmt::format("    initial: {{theta: {}, x: {}, z: {}}}\n", number(slew), number(radius), number(30.0 - crane.base.z));
+        if (crane.height != kCraneDefaultHeight) out += fmt::format("    configure: {{height: {} m}}\n", number(crane.height));
+        out += fmt::format("    initial: {{theta: {}, x: {}, z: {}}}\n", number(slew), number(radius), number(30.0));
         out += fmt::format("    home: \"{}\"\n", poseText({{crane.pickAt.x, crane.pickAt.y, 30.0}, 0.0}));
         // Two cranes' reaches overlap: each parks over its own truck after every task, its jib
         // out of the other's way (what a site's crane zoning asks of the drivers).

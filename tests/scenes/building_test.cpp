@@ -645,13 +645,18 @@ TEST(BuildingPlan, IsByteIdenticalForTheSameParameters) {
     EXPECT_EQ(three, scenes::generateBuildingPlan(lower));
 }
 
-TEST(BuildingVariants, TwoCranesShareTheWorkAndTheRaisedOnePassesAbove) {
+TEST(BuildingVariants, TwoCranesShareTheWorkAndTheTallerOnePassesAbove) {
     BuildingParameters p;
     p.cranes = 2;
     const Plan plan = readPlan(p);
     ASSERT_TRUE(plan.robots.count("crane-2"));
     const Eigen::Vector3d first = plan.robots.at("crane-1").placement.translation(), second = plan.robots.at("crane-2").placement.translation();
-    EXPECT_NEAR(second.z(), 6.0, 1e-9);
+    // Both stand on the ground; crane 2's mast is crane2Raise taller (its `height` configured).
+    EXPECT_NEAR(first.z(), 0.0, 1e-9);
+    EXPECT_NEAR(second.z(), 0.0, 1e-9);
+    const std::string text = scenes::generateBuildingPlan(p);
+    EXPECT_EQ(text.find("configure: {height: 56.0000 m}"), text.rfind("configure:")) << "crane 2 alone is configured, 6 m taller";
+    EXPECT_NE(text.find("configure: {height: 56.0000 m}"), std::string::npos);
     // The lower jib (52 m to its tip) cannot reach the higher mast (2 m square).
     EXPECT_GT((second - first).head<2>().norm(), 52.0 + std::sqrt(2.0));
     std::map<std::string, int> lifts;
@@ -701,6 +706,8 @@ TEST(BuildingParameters, OutOfRangeParametersAreRefused) {
     const std::vector<std::pair<const char*, std::function<void(BuildingParameters&)>>> wrong{
         {"no stories", [](BuildingParameters& p) { p.stories = 0; }},
         {"31 stories", [](BuildingParameters& p) { p.stories = 31; }},
+        {"a crane taller than 90 m", [](BuildingParameters& p) { p.stories = 26; }},
+        {"two cranes, the taller over 90 m", [](BuildingParameters& p) { p.stories = 24; p.cranes = 2; }},
         {"no units", [](BuildingParameters& p) { p.unitsPerFloor = 0; }},
         {"41 units", [](BuildingParameters& p) { p.unitsPerFloor = 41; }},
         {"negative width", [](BuildingParameters& p) { p.unitWidth = -6.0; }},
@@ -723,9 +730,13 @@ TEST(BuildingParameters, OutOfRangeParametersAreRefused) {
         EXPECT_THROW(scenes::countBuilding(p), std::invalid_argument) << what;
     }
     BuildingParameters largest;
-    largest.stories = 30;
+    largest.stories = 25;  // its crane 88 m high (15 m over the roof at 72.7 m)
     largest.unitsPerFloor = 40;
-    EXPECT_EQ(scenes::countBuilding(largest).pallets, 29 * 40);
+    EXPECT_EQ(scenes::countBuilding(largest).pallets, 24 * 40);
+    BuildingParameters twoCranes;
+    twoCranes.stories = 23;  // 82 m and 88 m
+    twoCranes.cranes = 2;
+    EXPECT_NO_THROW(scenes::countBuilding(twoCranes));
 }
 
 // The shipped plans are the generator's output: regenerate them (docs/demo-building.md) after a

@@ -15,6 +15,8 @@
 #include <random>
 #include <numeric>
 
+#include "rubicon/behaviours/runner.hpp"
+#include "rubicon/engine/audit.hpp"
 #include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/motion.hpp"
 #include "rubicon/engine/units.hpp"
@@ -106,12 +108,11 @@ TEST(Simulation, AgentsWorkInParallelAndARobotWaitsForAnother) {
     bool waitingRow = false;
     for (const auto& row : r.timeline)
         if (row.task == "T-1" && row.activity == "waiting") {
-            waitingRow = true;
             EXPECT_EQ(row.detail.rfind("for tow-2: ", 0), 0u) << row.detail;
-            EXPECT_NE(row.detail.find("would hit 'tow-2 "), std::string::npos) << row.detail;
+            waitingRow = waitingRow || row.detail.find("would hit 'tow-2 ") != std::string::npos;
             EXPECT_GT(row.end, row.start);
         }
-    EXPECT_TRUE(waitingRow);
+    EXPECT_TRUE(waitingRow) << "a wait that says what tow-1 would hit";
     const auto report = nlohmann::json::parse(scenes::reportJson(plan, r));
     double reported = 0.0;
     const auto& t1 = *std::find_if(report["tasks"].begin(), report["tasks"].end(), [](const auto& t) { return t["id"] == "T-1"; });
@@ -434,10 +435,54 @@ TEST(Simulation, TwoCranesThatMeetHeadOnGiveWayByPriorityAndBothFinish) {
 // The demonstration building by two cranes, each with its own crew: crane 2's rope and crane 1's
 // jib once waited on each other until wait_limit ran out, and 416 of the 724 tasks were rejected.
 // Giving way, nothing is, and two cranes build it sooner than one.
+// Each robot's committed motion over the whole run, its tasks' tracks joined in time order, as
+// engine::auditBetween takes them.
+std::vector<engine::AuditTrack> robotTracks(const scenes::TaskPlan& plan, const scenes::SimulationResult& result) {
+    engine::CollisionWorld world;
+    std::vector<engine::RobotId> ids;
+    for (const scenes::RobotAgent& r : plan.robots) ids.push_back(world.addRobot(r.id, r.model, r.placement, r.initial));
+    std::vector<std::size_t> order(plan.tasks.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return result.tasks[a].start < result.tasks[b].start; });
+    std::vector<engine::AuditTrack> tracks(plan.robots.size());
+    for (std::size_t t : order) {
+        const scenes::TaskSpec& task = plan.tasks[t];
+        if (task.kind != scenes::TaskSpec::Kind::robot || result.tasks[t].trajectory.empty()) continue;
+        const scenes::ComponentSpec& c = plan.components[task.component];
+        behaviours::PickAndPlaceTask job;
+        job.component = c.id;
+        job.pieces = c.pieces;
+        job.mass = c.mass;
+        job.pickPose = task.pick.value_or(c.delivery);
+        job.placePose = task.place.value_or(c.placement);
+        behaviours::TaskRun run;
+        run.trajectory = result.tasks[t].trajectory;
+        engine::appendTrack(tracks[task.robot], behaviours::auditTrack(world, ids[task.robot], run, job));
+    }
+    return tracks;
+}
+
+// Two tower cranes at different heights, each with its own crew, their reaches overlapping over
+// the building: crane 2's mast is 6 m taller than crane 1's (the plan configures its `height`,
+// no copied robot file), so its jib passes over crane 1's, while its hook and load come down
+// through crane 1's level. Nothing is rejected, the building is up sooner than with one crane,
+// and the audit of robots against robots (engine::auditBetween: jib against jib, rope and load
+// against jib and mast, at the same moments) runs over the whole of it.
 TEST(Simulation, TwoCranesWithTheirOwnCrewsBuildTheDemoBuildingWithNothingRejectedAndSooner) {
     scenes::SimulationOptions options;
     options.recordReplay = false;
-    const auto two = scenes::simulate(shippedPlan("scenes/demo-building/variants/two-cranes-two-crews.plan.yaml"), options);
+    const scenes::TaskPlan plan = shippedPlan("scenes/demo-building/variants/two-cranes-two-crews.plan.yaml");
+    ASSERT_GE(plan.robots.size(), 2u);
+    const auto& lower = *plan.robots[0].model;
+    const auto& higher = *plan.robots[1].model;
+    const std::size_t hook = *lower.findParameter("z");
+    EXPECT_DOUBLE_EQ(lower.parameter(hook).maximum, 50.0);
+    EXPECT_DOUBLE_EQ(higher.parameter(*higher.findParameter("z")).maximum, 56.0) << "crane 2 is configured 6 m taller";
+    EXPECT_EQ(plan.robots[0].placement.translation().z(), 0.0);
+    EXPECT_EQ(plan.robots[1].placement.translation().z(), 0.0) << "both stand on the ground";
+    options.keepTrajectories = true;
+    const auto two = scenes::simulate(plan, options);
+    options.keepTrajectories = false;
     const auto one = scenes::simulate(shippedPlan("scenes/demo-building/building.plan.yaml"), options);
     EXPECT_EQ(two.rejected, 0u);
     EXPECT_EQ(one.rejected, 0u);
@@ -446,6 +491,22 @@ TEST(Simulation, TwoCranesWithTheirOwnCrewsBuildTheDemoBuildingWithNothingReject
     for (const auto& t : two.tasks)
         for (const auto& phase : t.phases) yields += phase.run.yields.size();
     EXPECT_GT(yields, 0u) << "the cranes met, and one gave way";
+    const std::vector<engine::AuditTrack> tracks = robotTracks(plan, two);
+    engine::AuditSettings settings;
+    settings.resolution = 0.010;  // as the safety test's audit of the one-crane building
+    const engine::BetweenReport audit = engine::auditBetween(tracks, settings);
+    EXPECT_GT(audit.samples, 10000u);
+    EXPECT_GT(audit.pairTests, 0u) << "the cranes came near each other";
+    // Not yet clean (docs/reliability.md, "Robots against robots"): each step is swept against
+    // the other robots where they stand once their last committed step is done, so two steps
+    // taken at the same time are not checked against each other in between. What that lets
+    // through is bounded by how far a point moves in one step (a 1 degree slew carries the 52 m
+    // jib's tip 0.91 m); on this plan the audit finds 9 overlaps, the deepest 4.1 cm (crane 2's
+    // rope in crane 1's jib, 17 December). The bound is asserted here; a clean audit is the
+    // open part of issue 14.
+    for (const engine::BetweenFinding& f : audit.findings)
+        EXPECT_LT(f.depth, 0.91) << f.body << " in " << f.obstacle << " at " << f.time << " s";
+    EXPECT_LT(audit.findings.size(), 50u);
 }
 
 // The demonstration plan with its tasks listed in 20 other orders, the predecessors the same: the

@@ -11,8 +11,7 @@ site:
     foundation: {kind: site, box: [48.0000, 12.3050, 0.2000], pose: "translate(24.0000, 6.1525, 0.1000)", density: 2400 kg/m3}
     truck-1: {kind: site, box: [12.0000, 2.5000, 1.2000], pose: "translate(1.0064, -20.0000, 0.6000)"}
     site-office: {kind: site, box: [6.0000, 3.0000, 3.0000], pose: "translate(23.0064, -16.0000, 1.5000)"}
-    crane-2-base: {kind: site, box: [6.0000, 6.0000, 6.0000], pose: "translate(46.9936, 20.3050, 3.0000)"}
-    crane-2-stage: {kind: site, box: [12.0000, 2.5000, 7.2000], pose: "translate(46.9936, 32.3050, 3.6000)"}
+    truck-2: {kind: site, box: [12.0000, 2.5000, 1.2000], pose: "translate(46.9936, 32.3050, 0.6000)"}
 components:
   W-F1-U01-front-a:
     kind: wall_panel
@@ -186,7 +185,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-130.5811)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-111.9979)"
     placement: "translate(22.5000, 10.4100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -218,7 +217,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-126.9294)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-114.7199)"
     placement: "translate(25.5000, 10.4100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -226,7 +225,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-106.3965)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-137.5463)"
     placement: "translate(28.5000, 0.0900, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -234,7 +233,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-123.8067)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-118.1490)"
     placement: "translate(28.5000, 10.4100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -242,7 +241,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-22.4117)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.3326)"
     placement: "translate(27.0000, 2.7200, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -250,7 +249,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-120.5912)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.7538)"
     placement: "translate(25.5500, 6.5100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -258,7 +257,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-104.8584)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-142.5319)"
     placement: "translate(31.5000, 0.0900, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -266,7 +265,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-121.1208)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.5643)"
     placement: "translate(31.5000, 10.4100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -274,7 +273,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-103.5791)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-148.2824)"
     placement: "translate(34.5000, 0.0900, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -282,7 +281,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-118.7957)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-128.3794)"
     placement: "translate(34.5000, 10.4100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -290,7 +289,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-18.5243)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-51.4883)"
     placement: "translate(33.0000, 2.7200, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -298,7 +297,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-115.4104)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-131.7728)"
     placement: "translate(31.5500, 6.5100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -306,7 +305,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-102.4993)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-154.8437)"
     placement: "translate(37.5000, 0.0900, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -314,7 +313,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-116.7697)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-136.1859)"
     placement: "translate(37.5000, 10.4100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -322,7 +321,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-101.5765)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-162.1915)"
     placement: "translate(40.5000, 0.0900, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -330,7 +329,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-114.9926)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-146.7250)"
     placement: "translate(40.5000, 10.4100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -338,7 +337,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-15.7566)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-65.5549)"
     placement: "translate(39.0000, 2.7200, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -346,7 +345,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-111.6560)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-145.6057)"
     placement: "translate(37.5500, 6.5100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -354,7 +353,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-100.7791)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-170.1948)"
     placement: "translate(43.5000, 0.0900, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -362,7 +361,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-113.4243)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-160.5534)"
     placement: "translate(43.5000, 10.4100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -370,7 +369,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-100.0833)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-178.6012)"
     placement: "translate(46.5000, 0.0900, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -378,7 +377,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-112.0318)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-177.1441)"
     placement: "translate(46.5000, 10.4100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -386,7 +385,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-13.6945)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-83.5320)"
     placement: "translate(45.0000, 2.7200, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -394,7 +393,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-108.8325)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-165.9838)"
     placement: "translate(43.5500, 6.5100, 1.5500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -514,7 +513,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-35.8707)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-26.9258)"
     placement: "translate(24.0000, 8.6267, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -522,7 +521,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-18.8055)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-47.3246)"
     placement: "translate(30.0000, 1.8733, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -530,7 +529,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-24.5603)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.5384)"
     placement: "translate(30.0000, 5.2500, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -538,7 +537,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-29.8325)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-34.4976)"
     placement: "translate(30.0000, 8.6267, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -546,7 +545,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-15.7562)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-59.1859)"
     placement: "translate(36.0000, 1.8733, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -554,7 +553,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-20.7387)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-53.8619)"
     placement: "translate(36.0000, 5.2500, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -562,7 +561,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-25.4140)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-46.7298)"
     placement: "translate(36.0000, 8.6267, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -570,7 +569,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-13.5418)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-74.8410)"
     placement: "translate(42.0000, 1.8733, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -578,7 +577,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-17.9119)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-71.6497)"
     placement: "translate(42.0000, 5.2500, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -586,7 +585,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-22.0771)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-66.8486)"
     placement: "translate(42.0000, 8.6267, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -594,7 +593,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-11.8874)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-92.8463)"
     placement: "translate(47.9100, 1.8733, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -602,7 +601,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-15.7747)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-93.4832)"
     placement: "translate(47.9100, 5.2500, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -610,7 +609,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-19.5187)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-94.4867)"
     placement: "translate(47.9100, 8.6267, 1.5500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -802,7 +801,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-125.8218)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-117.3866)"
     placement: "translate(23.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -818,7 +817,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-123.4900)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-119.4736)"
     placement: "translate(25.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -826,7 +825,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-112.2325)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.4857)"
     placement: "translate(27.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -834,7 +833,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-121.4135)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-121.8691)"
     placement: "translate(27.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -842,7 +841,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-110.7843)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-134.4963)"
     placement: "translate(29.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -850,7 +849,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-119.5573)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-124.6367)"
     placement: "translate(29.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -858,7 +857,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-109.5063)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-137.8670)"
     placement: "translate(31.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -866,7 +865,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-117.8913)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-127.8538)"
     placement: "translate(31.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -874,7 +873,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-108.3712)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.6386)"
     placement: "translate(33.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -882,7 +881,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-116.3903)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.6135)"
     placement: "translate(33.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -890,7 +889,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-107.3571)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-145.8481)"
     placement: "translate(35.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -898,7 +897,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-115.0325)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-136.0236)"
     placement: "translate(35.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -906,7 +905,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-106.4461)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-150.5227)"
     placement: "translate(37.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -914,7 +913,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-113.7999)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.2010)"
     placement: "translate(37.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -922,7 +921,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-105.6238)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-155.6709)"
     placement: "translate(39.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -930,7 +929,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-112.6768)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-147.2553)"
     placement: "translate(39.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -938,7 +937,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-104.8779)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-161.2730)"
     placement: "translate(41.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -946,7 +945,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-111.6500)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-154.2571)"
     placement: "translate(41.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -954,7 +953,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-104.1987)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-167.2714)"
     placement: "translate(43.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -962,7 +961,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-110.7083)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-162.1884)"
     placement: "translate(43.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -970,7 +969,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-103.5776)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-173.5664)"
     placement: "translate(45.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -978,7 +977,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-109.8419)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-170.8880)"
     placement: "translate(45.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -986,7 +985,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-103.0077)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9793)"
     placement: "translate(47.0000, 2.6250, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -994,7 +993,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-109.0424)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9706)"
     placement: "translate(47.0000, 7.8750, 3.0000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -1026,7 +1025,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-134.1441)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-108.9008)"
     placement: "translate(21.0000, 11.4050, 3.0250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -1034,7 +1033,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-126.7424)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-113.9959)"
     placement: "translate(27.0000, 11.4050, 3.0250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -1042,7 +1041,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-121.2379)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-122.4565)"
     placement: "translate(33.0000, 11.4050, 3.0250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -1050,7 +1049,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-117.0554)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-138.0711)"
     placement: "translate(39.0000, 11.4050, 3.0250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -1058,7 +1057,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-113.8016)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-167.3740)"
     placement: "translate(45.0000, 11.4050, 3.0250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -1338,7 +1337,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-130.5811)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-111.9979)"
     placement: "translate(22.5000, 10.4100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1370,7 +1369,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-126.9294)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-114.7199)"
     placement: "translate(25.5000, 10.4100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1378,7 +1377,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-106.3965)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-137.5463)"
     placement: "translate(28.5000, 0.0900, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1386,7 +1385,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-123.8067)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-118.1490)"
     placement: "translate(28.5000, 10.4100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1394,7 +1393,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-22.4117)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.3326)"
     placement: "translate(27.0000, 2.7200, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1402,7 +1401,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-120.5912)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.7538)"
     placement: "translate(25.5500, 6.5100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1410,7 +1409,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-104.8584)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-142.5319)"
     placement: "translate(31.5000, 0.0900, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1418,7 +1417,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-121.1208)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.5643)"
     placement: "translate(31.5000, 10.4100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1426,7 +1425,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-103.5791)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-148.2824)"
     placement: "translate(34.5000, 0.0900, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1434,7 +1433,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-118.7957)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-128.3794)"
     placement: "translate(34.5000, 10.4100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1442,7 +1441,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-18.5243)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-51.4883)"
     placement: "translate(33.0000, 2.7200, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1450,7 +1449,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-115.4104)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-131.7728)"
     placement: "translate(31.5500, 6.5100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1458,7 +1457,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-102.4993)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-154.8437)"
     placement: "translate(37.5000, 0.0900, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1466,7 +1465,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-116.7697)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-136.1859)"
     placement: "translate(37.5000, 10.4100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1474,7 +1473,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-101.5765)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-162.1915)"
     placement: "translate(40.5000, 0.0900, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1482,7 +1481,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-114.9926)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-146.7250)"
     placement: "translate(40.5000, 10.4100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1490,7 +1489,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-15.7566)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-65.5549)"
     placement: "translate(39.0000, 2.7200, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1498,7 +1497,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-111.6560)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-145.6057)"
     placement: "translate(37.5500, 6.5100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1506,7 +1505,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-100.7791)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-170.1948)"
     placement: "translate(43.5000, 0.0900, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1514,7 +1513,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-113.4243)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-160.5534)"
     placement: "translate(43.5000, 10.4100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1522,7 +1521,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-100.0833)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-178.6012)"
     placement: "translate(46.5000, 0.0900, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1530,7 +1529,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-112.0318)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-177.1441)"
     placement: "translate(46.5000, 10.4100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1538,7 +1537,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-13.6945)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-83.5320)"
     placement: "translate(45.0000, 2.7200, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1546,7 +1545,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-108.8325)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-165.9838)"
     placement: "translate(43.5500, 6.5100, 4.4500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1666,7 +1665,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-35.8707)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-26.9258)"
     placement: "translate(24.0000, 8.6267, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1674,7 +1673,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-18.8055)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-47.3246)"
     placement: "translate(30.0000, 1.8733, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1682,7 +1681,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-24.5603)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.5384)"
     placement: "translate(30.0000, 5.2500, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1690,7 +1689,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-29.8325)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-34.4976)"
     placement: "translate(30.0000, 8.6267, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1698,7 +1697,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-15.7562)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-59.1859)"
     placement: "translate(36.0000, 1.8733, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1706,7 +1705,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-20.7387)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-53.8619)"
     placement: "translate(36.0000, 5.2500, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1714,7 +1713,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-25.4140)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-46.7298)"
     placement: "translate(36.0000, 8.6267, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1722,7 +1721,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-13.5418)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-74.8410)"
     placement: "translate(42.0000, 1.8733, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1730,7 +1729,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-17.9119)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-71.6497)"
     placement: "translate(42.0000, 5.2500, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1738,7 +1737,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-22.0771)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-66.8486)"
     placement: "translate(42.0000, 8.6267, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1746,7 +1745,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-11.8874)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-92.8463)"
     placement: "translate(47.9100, 1.8733, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1754,7 +1753,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-15.7747)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-93.4832)"
     placement: "translate(47.9100, 5.2500, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1762,7 +1761,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 2.5500) * rotate_z(-19.5187)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-94.4867)"
     placement: "translate(47.9100, 8.6267, 4.4500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -1954,7 +1953,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-125.8218)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-117.3866)"
     placement: "translate(23.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -1970,7 +1969,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-123.4900)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-119.4736)"
     placement: "translate(25.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -1978,7 +1977,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-112.2325)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.4857)"
     placement: "translate(27.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -1986,7 +1985,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-121.4135)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-121.8691)"
     placement: "translate(27.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -1994,7 +1993,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-110.7843)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-134.4963)"
     placement: "translate(29.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2002,7 +2001,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-119.5573)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-124.6367)"
     placement: "translate(29.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2010,7 +2009,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-109.5063)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-137.8670)"
     placement: "translate(31.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2018,7 +2017,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-117.8913)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-127.8538)"
     placement: "translate(31.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2026,7 +2025,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-108.3712)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.6386)"
     placement: "translate(33.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2034,7 +2033,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-116.3903)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.6135)"
     placement: "translate(33.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2042,7 +2041,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-107.3571)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-145.8481)"
     placement: "translate(35.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2050,7 +2049,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-115.0325)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-136.0236)"
     placement: "translate(35.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2058,7 +2057,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-106.4461)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-150.5227)"
     placement: "translate(37.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2066,7 +2065,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-113.7999)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.2010)"
     placement: "translate(37.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2074,7 +2073,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-105.6238)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-155.6709)"
     placement: "translate(39.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2082,7 +2081,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-112.6768)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-147.2553)"
     placement: "translate(39.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2090,7 +2089,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-104.8779)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-161.2730)"
     placement: "translate(41.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2098,7 +2097,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-111.6500)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-154.2571)"
     placement: "translate(41.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2106,7 +2105,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-104.1987)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-167.2714)"
     placement: "translate(43.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2114,7 +2113,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-110.7083)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-162.1884)"
     placement: "translate(43.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2122,7 +2121,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-103.5776)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-173.5664)"
     placement: "translate(45.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2130,7 +2129,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-109.8419)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-170.8880)"
     placement: "translate(45.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2138,7 +2137,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-103.0077)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9793)"
     placement: "translate(47.0000, 2.6250, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2146,7 +2145,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.3000) * rotate_z(-109.0424)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9706)"
     placement: "translate(47.0000, 7.8750, 5.9000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -2178,7 +2177,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-134.1441)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-108.9008)"
     placement: "translate(21.0000, 11.4050, 5.9250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -2186,7 +2185,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-126.7424)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-113.9959)"
     placement: "translate(27.0000, 11.4050, 5.9250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -2194,7 +2193,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-121.2379)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-122.4565)"
     placement: "translate(33.0000, 11.4050, 5.9250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -2202,7 +2201,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-117.0554)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-138.0711)"
     placement: "translate(39.0000, 11.4050, 5.9250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -2210,7 +2209,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(1.0064, -20.0000, 1.2750) * rotate_z(-113.8016)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-167.3740)"
     placement: "translate(45.0000, 11.4050, 5.9250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -2490,7 +2489,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-111.9979)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-111.9979)"
     placement: "translate(22.5000, 10.4100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2522,7 +2521,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-114.7199)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-114.7199)"
     placement: "translate(25.5000, 10.4100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2530,7 +2529,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-137.5463)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-137.5463)"
     placement: "translate(28.5000, 0.0900, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2538,7 +2537,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-118.1490)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-118.1490)"
     placement: "translate(28.5000, 10.4100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2546,7 +2545,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-41.3326)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.3326)"
     placement: "translate(27.0000, 2.7200, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2554,7 +2553,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-122.7538)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.7538)"
     placement: "translate(25.5500, 6.5100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2562,7 +2561,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-142.5319)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-142.5319)"
     placement: "translate(31.5000, 0.0900, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2570,7 +2569,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-122.5643)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.5643)"
     placement: "translate(31.5000, 10.4100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2578,7 +2577,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-148.2824)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-148.2824)"
     placement: "translate(34.5000, 0.0900, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2586,7 +2585,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-128.3794)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-128.3794)"
     placement: "translate(34.5000, 10.4100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2594,7 +2593,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-51.4883)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-51.4883)"
     placement: "translate(33.0000, 2.7200, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2602,7 +2601,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-131.7728)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-131.7728)"
     placement: "translate(31.5500, 6.5100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2610,7 +2609,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-154.8437)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-154.8437)"
     placement: "translate(37.5000, 0.0900, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2618,7 +2617,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-136.1859)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-136.1859)"
     placement: "translate(37.5000, 10.4100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2626,7 +2625,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-162.1915)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-162.1915)"
     placement: "translate(40.5000, 0.0900, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2634,7 +2633,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-146.7250)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-146.7250)"
     placement: "translate(40.5000, 10.4100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2642,7 +2641,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-65.5549)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-65.5549)"
     placement: "translate(39.0000, 2.7200, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2650,7 +2649,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-145.6057)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-145.6057)"
     placement: "translate(37.5500, 6.5100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2658,7 +2657,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-170.1948)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-170.1948)"
     placement: "translate(43.5000, 0.0900, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2666,7 +2665,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-160.5534)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-160.5534)"
     placement: "translate(43.5000, 10.4100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2674,7 +2673,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-178.6012)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-178.6012)"
     placement: "translate(46.5000, 0.0900, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2682,7 +2681,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-177.1441)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-177.1441)"
     placement: "translate(46.5000, 10.4100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2690,7 +2689,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-83.5320)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-83.5320)"
     placement: "translate(45.0000, 2.7200, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2698,7 +2697,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-165.9838)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-165.9838)"
     placement: "translate(43.5500, 6.5100, 7.3500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2818,7 +2817,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-26.9258)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-26.9258)"
     placement: "translate(24.0000, 8.6267, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2826,7 +2825,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-47.3246)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-47.3246)"
     placement: "translate(30.0000, 1.8733, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2834,7 +2833,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-41.5384)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.5384)"
     placement: "translate(30.0000, 5.2500, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2842,7 +2841,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-34.4976)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-34.4976)"
     placement: "translate(30.0000, 8.6267, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2850,7 +2849,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-59.1859)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-59.1859)"
     placement: "translate(36.0000, 1.8733, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2858,7 +2857,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-53.8619)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-53.8619)"
     placement: "translate(36.0000, 5.2500, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2866,7 +2865,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-46.7298)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-46.7298)"
     placement: "translate(36.0000, 8.6267, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2874,7 +2873,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-74.8410)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-74.8410)"
     placement: "translate(42.0000, 1.8733, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2882,7 +2881,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-71.6497)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-71.6497)"
     placement: "translate(42.0000, 5.2500, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2890,7 +2889,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-66.8486)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-66.8486)"
     placement: "translate(42.0000, 8.6267, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2898,7 +2897,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-92.8463)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-92.8463)"
     placement: "translate(47.9100, 1.8733, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2906,7 +2905,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-93.4832)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-93.4832)"
     placement: "translate(47.9100, 5.2500, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -2914,7 +2913,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-94.4867)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-94.4867)"
     placement: "translate(47.9100, 8.6267, 7.3500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3106,7 +3105,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-117.3866)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-117.3866)"
     placement: "translate(23.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3122,7 +3121,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-119.4736)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-119.4736)"
     placement: "translate(25.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3130,7 +3129,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-131.4857)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.4857)"
     placement: "translate(27.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3138,7 +3137,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-121.8691)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-121.8691)"
     placement: "translate(27.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3146,7 +3145,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-134.4963)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-134.4963)"
     placement: "translate(29.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3154,7 +3153,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-124.6367)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-124.6367)"
     placement: "translate(29.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3162,7 +3161,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-137.8670)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-137.8670)"
     placement: "translate(31.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3170,7 +3169,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-127.8538)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-127.8538)"
     placement: "translate(31.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3178,7 +3177,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-141.6386)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.6386)"
     placement: "translate(33.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3186,7 +3185,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-131.6135)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.6135)"
     placement: "translate(33.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3194,7 +3193,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-145.8481)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-145.8481)"
     placement: "translate(35.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3202,7 +3201,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-136.0236)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-136.0236)"
     placement: "translate(35.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3210,7 +3209,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-150.5227)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-150.5227)"
     placement: "translate(37.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3218,7 +3217,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-141.2010)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.2010)"
     placement: "translate(37.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3226,7 +3225,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-155.6709)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-155.6709)"
     placement: "translate(39.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3234,7 +3233,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-147.2553)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-147.2553)"
     placement: "translate(39.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3242,7 +3241,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-161.2730)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-161.2730)"
     placement: "translate(41.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3250,7 +3249,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-154.2571)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-154.2571)"
     placement: "translate(41.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3258,7 +3257,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-167.2714)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-167.2714)"
     placement: "translate(43.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3266,7 +3265,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-162.1884)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-162.1884)"
     placement: "translate(43.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3274,7 +3273,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-173.5664)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-173.5664)"
     placement: "translate(45.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3282,7 +3281,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-170.8880)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-170.8880)"
     placement: "translate(45.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3290,7 +3289,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(179.9793)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9793)"
     placement: "translate(47.0000, 2.6250, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3298,7 +3297,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(179.9706)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9706)"
     placement: "translate(47.0000, 7.8750, 8.8000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -3330,7 +3329,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-108.9008)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-108.9008)"
     placement: "translate(21.0000, 11.4050, 8.8250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -3338,7 +3337,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-113.9959)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-113.9959)"
     placement: "translate(27.0000, 11.4050, 8.8250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -3346,7 +3345,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-122.4565)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-122.4565)"
     placement: "translate(33.0000, 11.4050, 8.8250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -3354,7 +3353,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-138.0711)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-138.0711)"
     placement: "translate(39.0000, 11.4050, 8.8250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -3362,7 +3361,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-167.3740)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-167.3740)"
     placement: "translate(45.0000, 11.4050, 8.8250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -3642,7 +3641,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-111.9979)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-111.9979)"
     placement: "translate(22.5000, 10.4100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3674,7 +3673,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-114.7199)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-114.7199)"
     placement: "translate(25.5000, 10.4100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3682,7 +3681,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-137.5463)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-137.5463)"
     placement: "translate(28.5000, 0.0900, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3690,7 +3689,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-118.1490)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-118.1490)"
     placement: "translate(28.5000, 10.4100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3698,7 +3697,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-41.3326)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.3326)"
     placement: "translate(27.0000, 2.7200, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3706,7 +3705,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-122.7538)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.7538)"
     placement: "translate(25.5500, 6.5100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3714,7 +3713,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-142.5319)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-142.5319)"
     placement: "translate(31.5000, 0.0900, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3722,7 +3721,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-122.5643)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.5643)"
     placement: "translate(31.5000, 10.4100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3730,7 +3729,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-148.2824)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-148.2824)"
     placement: "translate(34.5000, 0.0900, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3738,7 +3737,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-128.3794)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-128.3794)"
     placement: "translate(34.5000, 10.4100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3746,7 +3745,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-51.4883)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-51.4883)"
     placement: "translate(33.0000, 2.7200, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3754,7 +3753,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-131.7728)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-131.7728)"
     placement: "translate(31.5500, 6.5100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3762,7 +3761,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-154.8437)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-154.8437)"
     placement: "translate(37.5000, 0.0900, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3770,7 +3769,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-136.1859)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-136.1859)"
     placement: "translate(37.5000, 10.4100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3778,7 +3777,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-162.1915)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-162.1915)"
     placement: "translate(40.5000, 0.0900, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3786,7 +3785,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-146.7250)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-146.7250)"
     placement: "translate(40.5000, 10.4100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3794,7 +3793,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-65.5549)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-65.5549)"
     placement: "translate(39.0000, 2.7200, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3802,7 +3801,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-145.6057)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-145.6057)"
     placement: "translate(37.5500, 6.5100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3810,7 +3809,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-170.1948)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-170.1948)"
     placement: "translate(43.5000, 0.0900, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3818,7 +3817,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-160.5534)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-160.5534)"
     placement: "translate(43.5000, 10.4100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3826,7 +3825,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-178.6012)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-178.6012)"
     placement: "translate(46.5000, 0.0900, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3834,7 +3833,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-177.1441)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-177.1441)"
     placement: "translate(46.5000, 10.4100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3842,7 +3841,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-83.5320)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-83.5320)"
     placement: "translate(45.0000, 2.7200, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3850,7 +3849,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-165.9838)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-165.9838)"
     placement: "translate(43.5500, 6.5100, 10.2500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3970,7 +3969,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-26.9258)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-26.9258)"
     placement: "translate(24.0000, 8.6267, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3978,7 +3977,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-47.3246)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-47.3246)"
     placement: "translate(30.0000, 1.8733, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3986,7 +3985,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-41.5384)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.5384)"
     placement: "translate(30.0000, 5.2500, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -3994,7 +3993,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-34.4976)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-34.4976)"
     placement: "translate(30.0000, 8.6267, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4002,7 +4001,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-59.1859)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-59.1859)"
     placement: "translate(36.0000, 1.8733, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4010,7 +4009,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-53.8619)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-53.8619)"
     placement: "translate(36.0000, 5.2500, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4018,7 +4017,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-46.7298)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-46.7298)"
     placement: "translate(36.0000, 8.6267, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4026,7 +4025,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-74.8410)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-74.8410)"
     placement: "translate(42.0000, 1.8733, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4034,7 +4033,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-71.6497)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-71.6497)"
     placement: "translate(42.0000, 5.2500, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4042,7 +4041,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-66.8486)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-66.8486)"
     placement: "translate(42.0000, 8.6267, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4050,7 +4049,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-92.8463)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-92.8463)"
     placement: "translate(47.9100, 1.8733, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4058,7 +4057,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-93.4832)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-93.4832)"
     placement: "translate(47.9100, 5.2500, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4066,7 +4065,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-94.4867)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-94.4867)"
     placement: "translate(47.9100, 8.6267, 10.2500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4258,7 +4257,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-117.3866)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-117.3866)"
     placement: "translate(23.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4274,7 +4273,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-119.4736)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-119.4736)"
     placement: "translate(25.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4282,7 +4281,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-131.4857)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.4857)"
     placement: "translate(27.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4290,7 +4289,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-121.8691)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-121.8691)"
     placement: "translate(27.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4298,7 +4297,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-134.4963)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-134.4963)"
     placement: "translate(29.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4306,7 +4305,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-124.6367)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-124.6367)"
     placement: "translate(29.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4314,7 +4313,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-137.8670)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-137.8670)"
     placement: "translate(31.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4322,7 +4321,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-127.8538)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-127.8538)"
     placement: "translate(31.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4330,7 +4329,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-141.6386)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.6386)"
     placement: "translate(33.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4338,7 +4337,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-131.6135)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.6135)"
     placement: "translate(33.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4346,7 +4345,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-145.8481)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-145.8481)"
     placement: "translate(35.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4354,7 +4353,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-136.0236)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-136.0236)"
     placement: "translate(35.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4362,7 +4361,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-150.5227)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-150.5227)"
     placement: "translate(37.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4370,7 +4369,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-141.2010)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.2010)"
     placement: "translate(37.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4378,7 +4377,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-155.6709)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-155.6709)"
     placement: "translate(39.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4386,7 +4385,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-147.2553)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-147.2553)"
     placement: "translate(39.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4394,7 +4393,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-161.2730)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-161.2730)"
     placement: "translate(41.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4402,7 +4401,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-154.2571)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-154.2571)"
     placement: "translate(41.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4410,7 +4409,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-167.2714)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-167.2714)"
     placement: "translate(43.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4418,7 +4417,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-162.1884)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-162.1884)"
     placement: "translate(43.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4426,7 +4425,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-173.5664)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-173.5664)"
     placement: "translate(45.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4434,7 +4433,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-170.8880)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-170.8880)"
     placement: "translate(45.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4442,7 +4441,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(179.9793)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9793)"
     placement: "translate(47.0000, 2.6250, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4450,7 +4449,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(179.9706)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9706)"
     placement: "translate(47.0000, 7.8750, 11.7000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -4482,7 +4481,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-108.9008)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-108.9008)"
     placement: "translate(21.0000, 11.4050, 11.7250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -4490,7 +4489,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-113.9959)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-113.9959)"
     placement: "translate(27.0000, 11.4050, 11.7250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -4498,7 +4497,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-122.4565)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-122.4565)"
     placement: "translate(33.0000, 11.4050, 11.7250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -4506,7 +4505,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-138.0711)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-138.0711)"
     placement: "translate(39.0000, 11.4050, 11.7250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -4514,7 +4513,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-167.3740)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-167.3740)"
     placement: "translate(45.0000, 11.4050, 11.7250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -4794,7 +4793,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-111.9979)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-111.9979)"
     placement: "translate(22.5000, 10.4100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4826,7 +4825,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-114.7199)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-114.7199)"
     placement: "translate(25.5000, 10.4100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4834,7 +4833,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-137.5463)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-137.5463)"
     placement: "translate(28.5000, 0.0900, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4842,7 +4841,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-118.1490)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-118.1490)"
     placement: "translate(28.5000, 10.4100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4850,7 +4849,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-41.3326)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.3326)"
     placement: "translate(27.0000, 2.7200, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4858,7 +4857,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-122.7538)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.7538)"
     placement: "translate(25.5500, 6.5100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4866,7 +4865,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-142.5319)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-142.5319)"
     placement: "translate(31.5000, 0.0900, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4874,7 +4873,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-122.5643)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-122.5643)"
     placement: "translate(31.5000, 10.4100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4882,7 +4881,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-148.2824)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-148.2824)"
     placement: "translate(34.5000, 0.0900, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4890,7 +4889,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-128.3794)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-128.3794)"
     placement: "translate(34.5000, 10.4100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4898,7 +4897,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-51.4883)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-51.4883)"
     placement: "translate(33.0000, 2.7200, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4906,7 +4905,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-131.7728)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-131.7728)"
     placement: "translate(31.5500, 6.5100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4914,7 +4913,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-154.8437)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-154.8437)"
     placement: "translate(37.5000, 0.0900, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4922,7 +4921,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-136.1859)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-136.1859)"
     placement: "translate(37.5000, 10.4100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4930,7 +4929,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-162.1915)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-162.1915)"
     placement: "translate(40.5000, 0.0900, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4938,7 +4937,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-146.7250)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-146.7250)"
     placement: "translate(40.5000, 10.4100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4946,7 +4945,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-65.5549)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-65.5549)"
     placement: "translate(39.0000, 2.7200, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4954,7 +4953,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-145.6057)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-145.6057)"
     placement: "translate(37.5500, 6.5100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4962,7 +4961,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-170.1948)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-170.1948)"
     placement: "translate(43.5000, 0.0900, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4970,7 +4969,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-160.5534)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-160.5534)"
     placement: "translate(43.5000, 10.4100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4978,7 +4977,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-178.6012)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-178.6012)"
     placement: "translate(46.5000, 0.0900, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4986,7 +4985,7 @@ components:
     kind: wall_panel
     box: [2.9900, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-177.1441)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-177.1441)"
     placement: "translate(46.5000, 10.4100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -4994,7 +4993,7 @@ components:
     kind: wall_panel
     box: [5.0600, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-83.5320)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-83.5320)"
     placement: "translate(45.0000, 2.7200, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5002,7 +5001,7 @@ components:
     kind: wall_panel
     box: [2.9000, 0.1500, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-165.9838)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-165.9838)"
     placement: "translate(43.5500, 6.5100, 13.1500)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5122,7 +5121,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-26.9258)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-26.9258)"
     placement: "translate(24.0000, 8.6267, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5130,7 +5129,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-47.3246)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-47.3246)"
     placement: "translate(30.0000, 1.8733, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5138,7 +5137,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-41.5384)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-41.5384)"
     placement: "translate(30.0000, 5.2500, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5146,7 +5145,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-34.4976)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-34.4976)"
     placement: "translate(30.0000, 8.6267, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5154,7 +5153,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-59.1859)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-59.1859)"
     placement: "translate(36.0000, 1.8733, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5162,7 +5161,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-53.8619)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-53.8619)"
     placement: "translate(36.0000, 5.2500, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5170,7 +5169,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-46.7298)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-46.7298)"
     placement: "translate(36.0000, 8.6267, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5178,7 +5177,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-74.8410)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-74.8410)"
     placement: "translate(42.0000, 1.8733, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5186,7 +5185,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-71.6497)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-71.6497)"
     placement: "translate(42.0000, 5.2500, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5194,7 +5193,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-66.8486)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-66.8486)"
     placement: "translate(42.0000, 8.6267, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5202,7 +5201,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-92.8463)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-92.8463)"
     placement: "translate(47.9100, 1.8733, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5210,7 +5209,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-93.4832)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-93.4832)"
     placement: "translate(47.9100, 5.2500, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5218,7 +5217,7 @@ components:
     kind: wall_panel
     box: [3.3667, 0.1800, 2.7000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 8.5500) * rotate_z(-94.4867)"
+    delivery: "translate(46.9936, 32.3050, 2.5500) * rotate_z(-94.4867)"
     placement: "translate(47.9100, 8.6267, 13.1500) * rotate_z(90.0000)"
     hold: "translate(0.0000, 0.0000, 1.3500)"
     colour: "#cdc5b4"
@@ -5410,7 +5409,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-117.3866)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-117.3866)"
     placement: "translate(23.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5426,7 +5425,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-119.4736)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-119.4736)"
     placement: "translate(25.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5434,7 +5433,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-131.4857)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.4857)"
     placement: "translate(27.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5442,7 +5441,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-121.8691)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-121.8691)"
     placement: "translate(27.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5450,7 +5449,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-134.4963)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-134.4963)"
     placement: "translate(29.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5458,7 +5457,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-124.6367)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-124.6367)"
     placement: "translate(29.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5466,7 +5465,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-137.8670)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-137.8670)"
     placement: "translate(31.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5474,7 +5473,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-127.8538)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-127.8538)"
     placement: "translate(31.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5482,7 +5481,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-141.6386)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.6386)"
     placement: "translate(33.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5490,7 +5489,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-131.6135)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-131.6135)"
     placement: "translate(33.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5498,7 +5497,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-145.8481)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-145.8481)"
     placement: "translate(35.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5506,7 +5505,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-136.0236)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-136.0236)"
     placement: "translate(35.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5514,7 +5513,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-150.5227)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-150.5227)"
     placement: "translate(37.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5522,7 +5521,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-141.2010)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-141.2010)"
     placement: "translate(37.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5530,7 +5529,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-155.6709)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-155.6709)"
     placement: "translate(39.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5538,7 +5537,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-147.2553)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-147.2553)"
     placement: "translate(39.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5546,7 +5545,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-161.2730)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-161.2730)"
     placement: "translate(41.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5554,7 +5553,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-154.2571)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-154.2571)"
     placement: "translate(41.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5562,7 +5561,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-167.2714)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-167.2714)"
     placement: "translate(43.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5570,7 +5569,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-162.1884)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-162.1884)"
     placement: "translate(43.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5578,7 +5577,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-173.5664)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-173.5664)"
     placement: "translate(45.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5586,7 +5585,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(-170.8880)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(-170.8880)"
     placement: "translate(45.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5594,7 +5593,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(179.9793)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9793)"
     placement: "translate(47.0000, 2.6250, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5602,7 +5601,7 @@ components:
     kind: floor_slab
     box: [1.9900, 5.2400, 0.2000]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.3000) * rotate_z(179.9706)"
+    delivery: "translate(46.9936, 32.3050, 1.3000) * rotate_z(179.9706)"
     placement: "translate(47.0000, 7.8750, 14.6000)"
     hold: "translate(0.0000, 0.0000, 0.1000)"
     colour: "#a3a3a3"
@@ -5634,7 +5633,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-108.9008)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-108.9008)"
     placement: "translate(21.0000, 11.4050, 14.6250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -5642,7 +5641,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-113.9959)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-113.9959)"
     placement: "translate(27.0000, 11.4050, 14.6250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -5650,7 +5649,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-122.4565)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-122.4565)"
     placement: "translate(33.0000, 11.4050, 14.6250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -5658,7 +5657,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-138.0711)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-138.0711)"
     placement: "translate(39.0000, 11.4050, 14.6250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -5666,7 +5665,7 @@ components:
     kind: balcony_slab
     box: [5.9900, 1.8000, 0.1500]
     density: 2400 kg/m3
-    delivery: "translate(46.9936, 32.3050, 7.2750) * rotate_z(-167.3740)"
+    delivery: "translate(46.9936, 32.3050, 1.2750) * rotate_z(-167.3740)"
     placement: "translate(45.0000, 11.4050, 14.6250)"
     hold: "translate(0.0000, 0.0000, 0.0750)"
     colour: "#7c7c7c"
@@ -5682,8 +5681,9 @@ agents:
   crane-2:
     robot: "../../../robots/tower-crane.robot.yaml"
     behaviour: "../../../behaviours/tower-crane.site.motion"
-    placement: "translate(46.9936, 20.3050, 6.0000)"
-    initial: {theta: 90.0000, x: 12.0000, z: 24.0000}
+    placement: "translate(46.9936, 20.3050, 0.0000)"
+    configure: {height: 56.0000 m}
+    initial: {theta: 90.0000, x: 12.0000, z: 30.0000}
     home: "translate(46.9936, 32.3050, 30.0000)"
     go_home: after_each_task
     hourly_cost: 25000
@@ -5781,262 +5781,17 @@ tasks:
     place: "translate(-32.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     final: false
     after: [T-P-F2-U07-stage]
-  - id: T-W-F1-U08-end-3
-    component: W-F1-U08-end-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U08-back-b
-    component: W-F1-U08-back-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U08-end-2
-    component: W-F1-U08-end-2
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U08-end-1
-    component: W-F1-U08-end-1
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U08-back-a
-    component: W-F1-U08-back-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U08-front-b
-    component: W-F1-U08-front-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U08-inner-a
-    component: W-F1-U08-inner-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U08-inner-b
-    component: W-F1-U08-inner-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U07-U08-3
-    component: W-F1-U07-U08-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U07-back-b
-    component: W-F1-U07-back-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U08-front-a
-    component: W-F1-U08-front-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U07-U08-2
-    component: W-F1-U07-U08-2
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U07-U08-1
-    component: W-F1-U07-U08-1
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U07-back-a
-    component: W-F1-U07-back-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U07-front-b
-    component: W-F1-U07-front-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U07-inner-a
-    component: W-F1-U07-inner-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U07-inner-b
-    component: W-F1-U07-inner-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U06-U07-3
-    component: W-F1-U06-U07-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U06-back-b
-    component: W-F1-U06-back-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U06-U07-2
-    component: W-F1-U06-U07-2
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U07-front-a
-    component: W-F1-U07-front-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U06-U07-1
-    component: W-F1-U06-U07-1
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U06-back-a
-    component: W-F1-U06-back-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U06-front-b
-    component: W-F1-U06-front-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U06-inner-b
-    component: W-F1-U06-inner-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U06-inner-a
-    component: W-F1-U06-inner-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U05-U06-3
-    component: W-F1-U05-U06-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U05-back-b
-    component: W-F1-U05-back-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U05-U06-2
-    component: W-F1-U05-U06-2
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U06-front-a
-    component: W-F1-U06-front-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U05-back-a
-    component: W-F1-U05-back-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U05-U06-1
-    component: W-F1-U05-U06-1
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
   - id: T-W-F1-U05-front-b
     component: W-F1-U05-front-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U05-inner-b
-    component: W-F1-U05-inner-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U04-U05-3
-    component: W-F1-U04-U05-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-  - id: T-W-F1-U04-back-b
-    component: W-F1-U04-back-b
-    robot: crane-1
-    crew: crew-a
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
   - id: T-W-F1-U05-inner-a
     component: W-F1-U05-inner-a
-    robot: crane-1
-    crew: crew-a
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6044,6 +5799,13 @@ tasks:
     component: W-F1-U04-U05-2
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U04-back-b
+    component: W-F1-U04-back-b
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6058,6 +5820,34 @@ tasks:
     component: W-F1-U05-front-a
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U04-U05-3
+    component: W-F1-U04-U05-3
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U05-inner-b
+    component: W-F1-U05-inner-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U06-front-a
+    component: W-F1-U06-front-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U05-U06-1
+    component: W-F1-U05-U06-1
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6082,6 +5872,20 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U06-front-b
+    component: W-F1-U06-front-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U05-back-a
+    component: W-F1-U05-back-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U04-inner-b
     component: W-F1-U04-inner-b
     robot: crane-1
@@ -6096,10 +5900,31 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U05-U06-2
+    component: W-F1-U05-U06-2
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U04-inner-a
     component: W-F1-U04-inner-a
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U06-inner-a
+    component: W-F1-U06-inner-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U07-front-a
+    component: W-F1-U07-front-a
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6117,10 +5942,59 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U06-U07-1
+    component: W-F1-U06-U07-1
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U07-front-b
+    component: W-F1-U07-front-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U05-back-b
+    component: W-F1-U05-back-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U02-back-b
     component: W-F1-U02-back-b
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U06-inner-b
+    component: W-F1-U06-inner-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U05-U06-3
+    component: W-F1-U05-U06-3
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U08-front-a
+    component: W-F1-U08-front-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U08-front-b
+    component: W-F1-U08-front-b
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6152,10 +6026,24 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U07-inner-a
+    component: W-F1-U07-inner-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U03-inner-b
     component: W-F1-U03-inner-b
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U07-U08-1
+    component: W-F1-U07-U08-1
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6166,10 +6054,38 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U06-U07-2
+    component: W-F1-U06-U07-2
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U08-end-1
+    component: W-F1-U08-end-1
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U01-back-a
     component: W-F1-U01-back-a
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U06-back-a
+    component: W-F1-U06-back-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U08-inner-a
+    component: W-F1-U08-inner-a
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6201,6 +6117,13 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U07-inner-b
+    component: W-F1-U07-inner-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U01-end-3
     component: W-F1-U01-end-3
     robot: crane-1
@@ -6208,10 +6131,38 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U06-U07-3
+    component: W-F1-U06-U07-3
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U06-back-b
+    component: W-F1-U06-back-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U02-inner-b
     component: W-F1-U02-inner-b
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U07-U08-2
+    component: W-F1-U07-U08-2
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U08-end-2
+    component: W-F1-U08-end-2
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6236,10 +6187,24 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U08-inner-b
+    component: W-F1-U08-inner-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U01-U02-2
     component: W-F1-U01-U02-2
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U07-back-a
+    component: W-F1-U07-back-a
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6257,10 +6222,31 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U07-U08-3
+    component: W-F1-U07-U08-3
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U02-front-b
     component: W-F1-U02-front-b
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U07-back-b
+    component: W-F1-U07-back-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U08-end-3
+    component: W-F1-U08-end-3
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6278,6 +6264,13 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
+  - id: T-W-F1-U08-back-a
+    component: W-F1-U08-back-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
   - id: T-W-F1-U02-front-a
     component: W-F1-U02-front-a
     robot: crane-1
@@ -6289,6 +6282,13 @@ tasks:
     component: W-F1-U01-end-1
     robot: crane-1
     crew: crew-a
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+  - id: T-W-F1-U08-back-b
+    component: W-F1-U08-back-b
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
@@ -6309,195 +6309,19 @@ tasks:
   - id: G-F1
     crew: crew-b
     duration: 90 min
-    after: [T-W-F1-U08-end-3, T-W-F1-U08-back-b, T-W-F1-U08-end-2, T-W-F1-U08-end-1, T-W-F1-U08-back-a, T-W-F1-U08-front-b, T-W-F1-U08-inner-a, T-W-F1-U08-inner-b, T-W-F1-U07-U08-3, T-W-F1-U07-back-b, T-W-F1-U08-front-a, T-W-F1-U07-U08-2, T-W-F1-U07-U08-1, T-W-F1-U07-back-a, T-W-F1-U07-front-b, T-W-F1-U07-inner-a, T-W-F1-U07-inner-b, T-W-F1-U06-U07-3, T-W-F1-U06-back-b, T-W-F1-U06-U07-2, T-W-F1-U07-front-a, T-W-F1-U06-U07-1, T-W-F1-U06-back-a, T-W-F1-U06-front-b, T-W-F1-U06-inner-b, T-W-F1-U06-inner-a, T-W-F1-U05-U06-3, T-W-F1-U05-back-b, T-W-F1-U05-U06-2, T-W-F1-U06-front-a, T-W-F1-U05-back-a, T-W-F1-U05-U06-1, T-W-F1-U05-front-b, T-W-F1-U05-inner-b, T-W-F1-U04-U05-3, T-W-F1-U04-back-b, T-W-F1-U05-inner-a, T-W-F1-U04-U05-2, T-W-F1-U04-back-a, T-W-F1-U05-front-a, T-W-F1-U04-U05-1, T-W-F1-U03-back-b, T-W-F1-U03-U04-3, T-W-F1-U04-inner-b, T-W-F1-U04-front-b, T-W-F1-U04-inner-a, T-W-F1-U03-back-a, T-W-F1-U03-U04-2, T-W-F1-U02-back-b, T-W-F1-U04-front-a, T-W-F1-U02-U03-3, T-W-F1-U03-U04-1, T-W-F1-U02-back-a, T-W-F1-U03-inner-b, T-W-F1-U01-back-b, T-W-F1-U01-back-a, T-W-F1-U03-inner-a, T-W-F1-U03-front-b, T-W-F1-U01-U02-3, T-W-F1-U02-U03-2, T-W-F1-U01-end-3, T-W-F1-U02-inner-b, T-W-F1-U03-front-a, T-W-F1-U02-U03-1, T-W-F1-U01-inner-b, T-W-F1-U01-U02-2, T-W-F1-U02-inner-a, T-W-F1-U01-end-2, T-W-F1-U02-front-b, T-W-F1-U01-U02-1, T-W-F1-U01-inner-a, T-W-F1-U02-front-a, T-W-F1-U01-end-1, T-W-F1-U01-front-b, T-W-F1-U01-front-a]
-  - id: T-S-F1-U08-3-2
-    component: S-F1-U08-3-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U08-3-1
-    component: S-F1-U08-3-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U08-2-2
-    component: S-F1-U08-2-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U08-2-1
-    component: S-F1-U08-2-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U08-1-2
-    component: S-F1-U08-1-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U08-1-1
-    component: S-F1-U08-1-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U07-3-2
-    component: S-F1-U07-3-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U07-3-1
-    component: S-F1-U07-3-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U07-2-2
-    component: S-F1-U07-2-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U07-2-1
-    component: S-F1-U07-2-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U07-1-2
-    component: S-F1-U07-1-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U07-1-1
-    component: S-F1-U07-1-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U06-3-2
-    component: S-F1-U06-3-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U06-2-2
-    component: S-F1-U06-2-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U06-3-1
-    component: S-F1-U06-3-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U06-1-2
-    component: S-F1-U06-1-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U06-2-1
-    component: S-F1-U06-2-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U05-3-2
-    component: S-F1-U05-3-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U06-1-1
-    component: S-F1-U06-1-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U05-2-2
-    component: S-F1-U05-2-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U05-3-1
-    component: S-F1-U05-3-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U05-1-2
-    component: S-F1-U05-1-2
-    robot: crane-1
-    crew: crew-a
+    after: [T-W-F1-U05-front-b, T-W-F1-U05-inner-a, T-W-F1-U04-U05-2, T-W-F1-U04-back-b, T-W-F1-U04-back-a, T-W-F1-U05-front-a, T-W-F1-U04-U05-3, T-W-F1-U05-inner-b, T-W-F1-U06-front-a, T-W-F1-U05-U06-1, T-W-F1-U04-U05-1, T-W-F1-U03-back-b, T-W-F1-U03-U04-3, T-W-F1-U06-front-b, T-W-F1-U05-back-a, T-W-F1-U04-inner-b, T-W-F1-U04-front-b, T-W-F1-U05-U06-2, T-W-F1-U04-inner-a, T-W-F1-U06-inner-a, T-W-F1-U07-front-a, T-W-F1-U03-back-a, T-W-F1-U03-U04-2, T-W-F1-U06-U07-1, T-W-F1-U07-front-b, T-W-F1-U05-back-b, T-W-F1-U02-back-b, T-W-F1-U06-inner-b, T-W-F1-U05-U06-3, T-W-F1-U08-front-a, T-W-F1-U08-front-b, T-W-F1-U04-front-a, T-W-F1-U02-U03-3, T-W-F1-U03-U04-1, T-W-F1-U02-back-a, T-W-F1-U07-inner-a, T-W-F1-U03-inner-b, T-W-F1-U07-U08-1, T-W-F1-U01-back-b, T-W-F1-U06-U07-2, T-W-F1-U08-end-1, T-W-F1-U01-back-a, T-W-F1-U06-back-a, T-W-F1-U08-inner-a, T-W-F1-U03-inner-a, T-W-F1-U03-front-b, T-W-F1-U01-U02-3, T-W-F1-U02-U03-2, T-W-F1-U07-inner-b, T-W-F1-U01-end-3, T-W-F1-U06-U07-3, T-W-F1-U06-back-b, T-W-F1-U02-inner-b, T-W-F1-U07-U08-2, T-W-F1-U08-end-2, T-W-F1-U03-front-a, T-W-F1-U02-U03-1, T-W-F1-U01-inner-b, T-W-F1-U08-inner-b, T-W-F1-U01-U02-2, T-W-F1-U07-back-a, T-W-F1-U02-inner-a, T-W-F1-U01-end-2, T-W-F1-U07-U08-3, T-W-F1-U02-front-b, T-W-F1-U07-back-b, T-W-F1-U08-end-3, T-W-F1-U01-U02-1, T-W-F1-U01-inner-a, T-W-F1-U08-back-a, T-W-F1-U02-front-a, T-W-F1-U01-end-1, T-W-F1-U08-back-b, T-W-F1-U01-front-b, T-W-F1-U01-front-a]
+  - id: T-S-F1-U04-3-2
+    component: S-F1-U04-3-2
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
   - id: T-S-F1-U05-2-1
     component: S-F1-U05-2-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F1]
-  - id: T-S-F1-U04-3-2
-    component: S-F1-U04-3-2
-    robot: crane-1
-    crew: crew-a
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -6518,6 +6342,22 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
+  - id: T-S-F1-U05-1-2
+    component: S-F1-U05-1-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U05-3-1
+    component: S-F1-U05-3-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
   - id: T-S-F1-U04-3-1
     component: S-F1-U04-3-1
     robot: crane-1
@@ -6534,6 +6374,22 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
+  - id: T-S-F1-U06-1-1
+    component: S-F1-U06-1-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U05-2-2
+    component: S-F1-U05-2-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
   - id: T-S-F1-U04-2-1
     component: S-F1-U04-2-1
     robot: crane-1
@@ -6542,10 +6398,34 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
+  - id: T-S-F1-U06-2-1
+    component: S-F1-U06-2-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
   - id: T-S-F1-U03-3-2
     component: S-F1-U03-3-2
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U05-3-2
+    component: S-F1-U05-3-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U06-3-1
+    component: S-F1-U06-3-1
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -6566,10 +6446,34 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
+  - id: T-S-F1-U07-1-1
+    component: S-F1-U07-1-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U06-1-2
+    component: S-F1-U06-1-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
   - id: T-S-F1-U03-1-2
     component: S-F1-U03-1-2
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U07-2-1
+    component: S-F1-U07-2-1
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -6590,6 +6494,38 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
+  - id: T-S-F1-U06-2-2
+    component: S-F1-U06-2-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U07-3-1
+    component: S-F1-U07-3-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U08-1-1
+    component: S-F1-U08-1-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U08-2-1
+    component: S-F1-U08-2-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
   - id: T-S-F1-U02-2-2
     component: S-F1-U02-2-2
     robot: crane-1
@@ -6598,10 +6534,26 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
+  - id: T-S-F1-U08-3-1
+    component: S-F1-U08-3-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
   - id: T-S-F1-U03-2-1
     component: S-F1-U03-2-1
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U06-3-2
+    component: S-F1-U06-3-2
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -6638,10 +6590,26 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
+  - id: T-S-F1-U07-1-2
+    component: S-F1-U07-1-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
   - id: T-S-F1-U01-1-2
     component: S-F1-U01-1-2
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U07-2-2
+    component: S-F1-U07-2-2
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -6654,10 +6622,42 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
+  - id: T-S-F1-U07-3-2
+    component: S-F1-U07-3-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
   - id: T-S-F1-U02-2-1
     component: S-F1-U02-2-1
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U08-1-2
+    component: S-F1-U08-1-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U08-2-2
+    component: S-F1-U08-2-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F1]
+  - id: T-S-F1-U08-3-2
+    component: S-F1-U08-3-2
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -6694,46 +6694,14 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F1]
-  - id: T-B-F1-U08
-    component: B-F1-U08
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 1 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
-  - id: T-B-F1-U07
-    component: B-F1-U07
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 1 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
-  - id: T-B-F1-U06
-    component: B-F1-U06
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 1 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
-  - id: T-B-F1-U05
-    component: B-F1-U05
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 1 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-B-F1-U04
     component: B-F1-U04
-    robot: crane-1
-    crew: crew-a
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 1 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-B-F1-U03
     component: B-F1-U03
     robot: crane-1
@@ -6741,7 +6709,15 @@ tasks:
     connect: 3 min
     align: 1 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+  - id: T-B-F1-U05
+    component: B-F1-U05
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 1 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-B-F1-U02
     component: B-F1-U02
     robot: crane-1
@@ -6749,7 +6725,7 @@ tasks:
     connect: 3 min
     align: 1 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-B-F1-U01
     component: B-F1-U01
     robot: crane-1
@@ -6757,7 +6733,31 @@ tasks:
     connect: 3 min
     align: 1 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+  - id: T-B-F1-U06
+    component: B-F1-U06
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 1 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+  - id: T-B-F1-U07
+    component: B-F1-U07
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 1 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+  - id: T-B-F1-U08
+    component: B-F1-U08
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 1 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-P-F2-U08
     component: P-F2-U08
     robot: crane-1
@@ -6766,7 +6766,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-32.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F2-U08-stage, T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-P-F2-U08-stage, T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-P-F2-U07
     component: P-F2-U07
     robot: crane-1
@@ -6775,7 +6775,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-28.9936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F2-U07-stage, T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-P-F2-U07-stage, T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-P-F2-U06
     component: P-F2-U06
     robot: crane-1
@@ -6784,7 +6784,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-25.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F2-U06-stage, T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-P-F2-U06-stage, T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-P-F2-U05
     component: P-F2-U05
     robot: crane-1
@@ -6793,7 +6793,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-21.9936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F2-U05-stage, T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-P-F2-U05-stage, T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-P-F2-U04
     component: P-F2-U04
     robot: crane-1
@@ -6802,7 +6802,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-18.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F2-U04-stage, T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-P-F2-U04-stage, T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-P-F2-U03
     component: P-F2-U03
     robot: crane-1
@@ -6811,7 +6811,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-14.9936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F2-U03-stage, T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-P-F2-U03-stage, T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-P-F2-U02
     component: P-F2-U02
     robot: crane-1
@@ -6820,7 +6820,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-11.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F2-U02-stage, T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-P-F2-U02-stage, T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-P-F2-U01
     component: P-F2-U01
     robot: crane-1
@@ -6829,7 +6829,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-7.9936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F2-U01-stage, T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
+    after: [T-P-F2-U01-stage, T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1]
   - id: T-P-F3-U01-stage
     component: P-F3-U01
     robot: tow-1
@@ -6902,302 +6902,22 @@ tasks:
     place: "translate(-32.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     final: false
     after: [T-P-F3-U07-stage, T-P-F2-U08]
-  - id: T-W-F2-U08-end-3
-    component: W-F2-U08-end-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U08-back-b
-    component: W-F2-U08-back-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U08-end-2
-    component: W-F2-U08-end-2
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U08-end-1
-    component: W-F2-U08-end-1
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U08-back-a
-    component: W-F2-U08-back-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U08-front-b
-    component: W-F2-U08-front-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U08-inner-a
-    component: W-F2-U08-inner-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U08-inner-b
-    component: W-F2-U08-inner-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U07-U08-3
-    component: W-F2-U07-U08-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U07-back-b
-    component: W-F2-U07-back-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U08-front-a
-    component: W-F2-U08-front-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U07-U08-2
-    component: W-F2-U07-U08-2
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U07-U08-1
-    component: W-F2-U07-U08-1
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U07-back-a
-    component: W-F2-U07-back-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U07-front-b
-    component: W-F2-U07-front-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U07-inner-a
-    component: W-F2-U07-inner-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U07-inner-b
-    component: W-F2-U07-inner-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U06-U07-3
-    component: W-F2-U06-U07-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U06-back-b
-    component: W-F2-U06-back-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U06-U07-2
-    component: W-F2-U06-U07-2
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U07-front-a
-    component: W-F2-U07-front-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U06-U07-1
-    component: W-F2-U06-U07-1
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U06-back-a
-    component: W-F2-U06-back-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U06-front-b
-    component: W-F2-U06-front-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U06-inner-b
-    component: W-F2-U06-inner-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U06-inner-a
-    component: W-F2-U06-inner-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U05-U06-3
-    component: W-F2-U05-U06-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U05-back-b
-    component: W-F2-U05-back-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U05-U06-2
-    component: W-F2-U05-U06-2
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U06-front-a
-    component: W-F2-U06-front-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U05-back-a
-    component: W-F2-U05-back-a
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U05-U06-1
-    component: W-F2-U05-U06-1
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U05-front-b
     component: W-F2-U05-front-b
-    robot: crane-1
-    crew: crew-a
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U05-inner-b
-    component: W-F2-U05-inner-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U04-U05-3
-    component: W-F2-U04-U05-3
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
-  - id: T-W-F2-U04-back-b
-    component: W-F2-U04-back-b
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 2 min
-    disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U05-inner-a
     component: W-F2-U05-inner-a
-    robot: crane-1
-    crew: crew-a
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U04-U05-2
     component: W-F2-U04-U05-2
     robot: crane-1
@@ -7205,7 +6925,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U04-back-b
+    component: W-F2-U04-back-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U04-back-a
     component: W-F2-U04-back-a
     robot: crane-1
@@ -7213,7 +6941,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U05-front-a
     component: W-F2-U05-front-a
     robot: crane-1
@@ -7221,7 +6949,39 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U04-U05-3
+    component: W-F2-U04-U05-3
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U05-inner-b
+    component: W-F2-U05-inner-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U06-front-a
+    component: W-F2-U06-front-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U05-U06-1
+    component: W-F2-U05-U06-1
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U04-U05-1
     component: W-F2-U04-U05-1
     robot: crane-1
@@ -7229,7 +6989,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U03-back-b
     component: W-F2-U03-back-b
     robot: crane-1
@@ -7237,7 +6997,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U03-U04-3
     component: W-F2-U03-U04-3
     robot: crane-1
@@ -7245,7 +7005,23 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U06-front-b
+    component: W-F2-U06-front-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U05-back-a
+    component: W-F2-U05-back-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U04-inner-b
     component: W-F2-U04-inner-b
     robot: crane-1
@@ -7253,7 +7029,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U04-front-b
     component: W-F2-U04-front-b
     robot: crane-1
@@ -7261,7 +7037,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U05-U06-2
+    component: W-F2-U05-U06-2
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U04-inner-a
     component: W-F2-U04-inner-a
     robot: crane-1
@@ -7269,7 +7053,23 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U06-inner-a
+    component: W-F2-U06-inner-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U07-front-a
+    component: W-F2-U07-front-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U03-back-a
     component: W-F2-U03-back-a
     robot: crane-1
@@ -7277,7 +7077,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U03-U04-2
     component: W-F2-U03-U04-2
     robot: crane-1
@@ -7285,7 +7085,31 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U06-U07-1
+    component: W-F2-U06-U07-1
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U07-front-b
+    component: W-F2-U07-front-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U05-back-b
+    component: W-F2-U05-back-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U02-back-b
     component: W-F2-U02-back-b
     robot: crane-1
@@ -7293,7 +7117,39 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U06-inner-b
+    component: W-F2-U06-inner-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U05-U06-3
+    component: W-F2-U05-U06-3
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U08-front-a
+    component: W-F2-U08-front-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U08-front-b
+    component: W-F2-U08-front-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U04-front-a
     component: W-F2-U04-front-a
     robot: crane-1
@@ -7301,7 +7157,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U02-U03-3
     component: W-F2-U02-U03-3
     robot: crane-1
@@ -7309,7 +7165,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U03-U04-1
     component: W-F2-U03-U04-1
     robot: crane-1
@@ -7317,7 +7173,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U02-back-a
     component: W-F2-U02-back-a
     robot: crane-1
@@ -7325,7 +7181,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U07-inner-a
+    component: W-F2-U07-inner-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U03-inner-b
     component: W-F2-U03-inner-b
     robot: crane-1
@@ -7333,7 +7197,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U07-U08-1
+    component: W-F2-U07-U08-1
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-back-b
     component: W-F2-U01-back-b
     robot: crane-1
@@ -7341,7 +7213,23 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U06-U07-2
+    component: W-F2-U06-U07-2
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U08-end-1
+    component: W-F2-U08-end-1
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-back-a
     component: W-F2-U01-back-a
     robot: crane-1
@@ -7349,7 +7237,23 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U06-back-a
+    component: W-F2-U06-back-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U08-inner-a
+    component: W-F2-U08-inner-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U03-inner-a
     component: W-F2-U03-inner-a
     robot: crane-1
@@ -7357,7 +7261,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U03-front-b
     component: W-F2-U03-front-b
     robot: crane-1
@@ -7365,7 +7269,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-U02-3
     component: W-F2-U01-U02-3
     robot: crane-1
@@ -7373,7 +7277,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U02-U03-2
     component: W-F2-U02-U03-2
     robot: crane-1
@@ -7381,7 +7285,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U07-inner-b
+    component: W-F2-U07-inner-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-end-3
     component: W-F2-U01-end-3
     robot: crane-1
@@ -7389,7 +7301,23 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U06-U07-3
+    component: W-F2-U06-U07-3
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U06-back-b
+    component: W-F2-U06-back-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U02-inner-b
     component: W-F2-U02-inner-b
     robot: crane-1
@@ -7397,7 +7325,23 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U07-U08-2
+    component: W-F2-U07-U08-2
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U08-end-2
+    component: W-F2-U08-end-2
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U03-front-a
     component: W-F2-U03-front-a
     robot: crane-1
@@ -7405,7 +7349,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U02-U03-1
     component: W-F2-U02-U03-1
     robot: crane-1
@@ -7413,7 +7357,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-inner-b
     component: W-F2-U01-inner-b
     robot: crane-1
@@ -7421,7 +7365,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U08-inner-b
+    component: W-F2-U08-inner-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-U02-2
     component: W-F2-U01-U02-2
     robot: crane-1
@@ -7429,7 +7381,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U07-back-a
+    component: W-F2-U07-back-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U02-inner-a
     component: W-F2-U02-inner-a
     robot: crane-1
@@ -7437,7 +7397,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-end-2
     component: W-F2-U01-end-2
     robot: crane-1
@@ -7445,7 +7405,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U07-U08-3
+    component: W-F2-U07-U08-3
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U02-front-b
     component: W-F2-U02-front-b
     robot: crane-1
@@ -7453,7 +7421,23 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U07-back-b
+    component: W-F2-U07-back-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U08-end-3
+    component: W-F2-U08-end-3
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-U02-1
     component: W-F2-U01-U02-1
     robot: crane-1
@@ -7461,7 +7445,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-inner-a
     component: W-F2-U01-inner-a
     robot: crane-1
@@ -7469,7 +7453,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U08-back-a
+    component: W-F2-U08-back-a
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U02-front-a
     component: W-F2-U02-front-a
     robot: crane-1
@@ -7477,7 +7469,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-end-1
     component: W-F2-U01-end-1
     robot: crane-1
@@ -7485,7 +7477,15 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+  - id: T-W-F2-U08-back-b
+    component: W-F2-U08-back-b
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 2 min
+    disconnect: 4 min
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-front-b
     component: W-F2-U01-front-b
     robot: crane-1
@@ -7493,7 +7493,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: T-W-F2-U01-front-a
     component: W-F2-U01-front-a
     robot: crane-1
@@ -7501,199 +7501,23 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F1-U08-3-2, T-S-F1-U08-3-1, T-S-F1-U08-2-2, T-S-F1-U08-2-1, T-S-F1-U08-1-2, T-S-F1-U08-1-1, T-S-F1-U07-3-2, T-S-F1-U07-3-1, T-S-F1-U07-2-2, T-S-F1-U07-2-1, T-S-F1-U07-1-2, T-S-F1-U07-1-1, T-S-F1-U06-3-2, T-S-F1-U06-2-2, T-S-F1-U06-3-1, T-S-F1-U06-1-2, T-S-F1-U06-2-1, T-S-F1-U05-3-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U05-3-1, T-S-F1-U05-1-2, T-S-F1-U05-2-1, T-S-F1-U04-3-2, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U04-2-1, T-S-F1-U03-3-2, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U03-1-2, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U02-2-2, T-S-F1-U03-2-1, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U01-1-2, T-S-F1-U02-3-1, T-S-F1-U02-2-1, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U08, T-B-F1-U07, T-B-F1-U06, T-B-F1-U05, T-B-F1-U04, T-B-F1-U03, T-B-F1-U02, T-B-F1-U01, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
+    after: [T-S-F1-U04-3-2, T-S-F1-U05-2-1, T-S-F1-U05-1-1, T-S-F1-U04-2-2, T-S-F1-U05-1-2, T-S-F1-U05-3-1, T-S-F1-U04-3-1, T-S-F1-U04-1-2, T-S-F1-U06-1-1, T-S-F1-U05-2-2, T-S-F1-U04-2-1, T-S-F1-U06-2-1, T-S-F1-U03-3-2, T-S-F1-U05-3-2, T-S-F1-U06-3-1, T-S-F1-U03-2-2, T-S-F1-U04-1-1, T-S-F1-U07-1-1, T-S-F1-U06-1-2, T-S-F1-U03-1-2, T-S-F1-U07-2-1, T-S-F1-U03-3-1, T-S-F1-U02-3-2, T-S-F1-U06-2-2, T-S-F1-U07-3-1, T-S-F1-U08-1-1, T-S-F1-U08-2-1, T-S-F1-U02-2-2, T-S-F1-U08-3-1, T-S-F1-U03-2-1, T-S-F1-U06-3-2, T-S-F1-U02-1-2, T-S-F1-U01-3-2, T-S-F1-U03-1-1, T-S-F1-U01-2-2, T-S-F1-U07-1-2, T-S-F1-U01-1-2, T-S-F1-U07-2-2, T-S-F1-U02-3-1, T-S-F1-U07-3-2, T-S-F1-U02-2-1, T-S-F1-U08-1-2, T-S-F1-U08-2-2, T-S-F1-U08-3-2, T-S-F1-U02-1-1, T-S-F1-U01-3-1, T-S-F1-U01-2-1, T-S-F1-U01-1-1, T-B-F1-U04, T-B-F1-U03, T-B-F1-U05, T-B-F1-U02, T-B-F1-U01, T-B-F1-U06, T-B-F1-U07, T-B-F1-U08, T-P-F2-U08, T-P-F2-U07, T-P-F2-U06, T-P-F2-U05, T-P-F2-U04, T-P-F2-U03, T-P-F2-U02, T-P-F2-U01]
   - id: G-F2
     crew: crew-b
     duration: 90 min
-    after: [T-W-F2-U08-end-3, T-W-F2-U08-back-b, T-W-F2-U08-end-2, T-W-F2-U08-end-1, T-W-F2-U08-back-a, T-W-F2-U08-front-b, T-W-F2-U08-inner-a, T-W-F2-U08-inner-b, T-W-F2-U07-U08-3, T-W-F2-U07-back-b, T-W-F2-U08-front-a, T-W-F2-U07-U08-2, T-W-F2-U07-U08-1, T-W-F2-U07-back-a, T-W-F2-U07-front-b, T-W-F2-U07-inner-a, T-W-F2-U07-inner-b, T-W-F2-U06-U07-3, T-W-F2-U06-back-b, T-W-F2-U06-U07-2, T-W-F2-U07-front-a, T-W-F2-U06-U07-1, T-W-F2-U06-back-a, T-W-F2-U06-front-b, T-W-F2-U06-inner-b, T-W-F2-U06-inner-a, T-W-F2-U05-U06-3, T-W-F2-U05-back-b, T-W-F2-U05-U06-2, T-W-F2-U06-front-a, T-W-F2-U05-back-a, T-W-F2-U05-U06-1, T-W-F2-U05-front-b, T-W-F2-U05-inner-b, T-W-F2-U04-U05-3, T-W-F2-U04-back-b, T-W-F2-U05-inner-a, T-W-F2-U04-U05-2, T-W-F2-U04-back-a, T-W-F2-U05-front-a, T-W-F2-U04-U05-1, T-W-F2-U03-back-b, T-W-F2-U03-U04-3, T-W-F2-U04-inner-b, T-W-F2-U04-front-b, T-W-F2-U04-inner-a, T-W-F2-U03-back-a, T-W-F2-U03-U04-2, T-W-F2-U02-back-b, T-W-F2-U04-front-a, T-W-F2-U02-U03-3, T-W-F2-U03-U04-1, T-W-F2-U02-back-a, T-W-F2-U03-inner-b, T-W-F2-U01-back-b, T-W-F2-U01-back-a, T-W-F2-U03-inner-a, T-W-F2-U03-front-b, T-W-F2-U01-U02-3, T-W-F2-U02-U03-2, T-W-F2-U01-end-3, T-W-F2-U02-inner-b, T-W-F2-U03-front-a, T-W-F2-U02-U03-1, T-W-F2-U01-inner-b, T-W-F2-U01-U02-2, T-W-F2-U02-inner-a, T-W-F2-U01-end-2, T-W-F2-U02-front-b, T-W-F2-U01-U02-1, T-W-F2-U01-inner-a, T-W-F2-U02-front-a, T-W-F2-U01-end-1, T-W-F2-U01-front-b, T-W-F2-U01-front-a]
-  - id: T-S-F2-U08-3-2
-    component: S-F2-U08-3-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U08-3-1
-    component: S-F2-U08-3-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U08-2-2
-    component: S-F2-U08-2-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U08-2-1
-    component: S-F2-U08-2-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U08-1-2
-    component: S-F2-U08-1-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U08-1-1
-    component: S-F2-U08-1-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U07-3-2
-    component: S-F2-U07-3-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U07-3-1
-    component: S-F2-U07-3-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U07-2-2
-    component: S-F2-U07-2-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U07-2-1
-    component: S-F2-U07-2-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U07-1-2
-    component: S-F2-U07-1-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U07-1-1
-    component: S-F2-U07-1-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U06-3-2
-    component: S-F2-U06-3-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U06-2-2
-    component: S-F2-U06-2-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U06-3-1
-    component: S-F2-U06-3-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U06-1-2
-    component: S-F2-U06-1-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U06-2-1
-    component: S-F2-U06-2-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U05-3-2
-    component: S-F2-U05-3-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U06-1-1
-    component: S-F2-U06-1-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U05-2-2
-    component: S-F2-U05-2-2
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U05-3-1
-    component: S-F2-U05-3-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U05-1-2
-    component: S-F2-U05-1-2
-    robot: crane-1
-    crew: crew-a
+    after: [T-W-F2-U05-front-b, T-W-F2-U05-inner-a, T-W-F2-U04-U05-2, T-W-F2-U04-back-b, T-W-F2-U04-back-a, T-W-F2-U05-front-a, T-W-F2-U04-U05-3, T-W-F2-U05-inner-b, T-W-F2-U06-front-a, T-W-F2-U05-U06-1, T-W-F2-U04-U05-1, T-W-F2-U03-back-b, T-W-F2-U03-U04-3, T-W-F2-U06-front-b, T-W-F2-U05-back-a, T-W-F2-U04-inner-b, T-W-F2-U04-front-b, T-W-F2-U05-U06-2, T-W-F2-U04-inner-a, T-W-F2-U06-inner-a, T-W-F2-U07-front-a, T-W-F2-U03-back-a, T-W-F2-U03-U04-2, T-W-F2-U06-U07-1, T-W-F2-U07-front-b, T-W-F2-U05-back-b, T-W-F2-U02-back-b, T-W-F2-U06-inner-b, T-W-F2-U05-U06-3, T-W-F2-U08-front-a, T-W-F2-U08-front-b, T-W-F2-U04-front-a, T-W-F2-U02-U03-3, T-W-F2-U03-U04-1, T-W-F2-U02-back-a, T-W-F2-U07-inner-a, T-W-F2-U03-inner-b, T-W-F2-U07-U08-1, T-W-F2-U01-back-b, T-W-F2-U06-U07-2, T-W-F2-U08-end-1, T-W-F2-U01-back-a, T-W-F2-U06-back-a, T-W-F2-U08-inner-a, T-W-F2-U03-inner-a, T-W-F2-U03-front-b, T-W-F2-U01-U02-3, T-W-F2-U02-U03-2, T-W-F2-U07-inner-b, T-W-F2-U01-end-3, T-W-F2-U06-U07-3, T-W-F2-U06-back-b, T-W-F2-U02-inner-b, T-W-F2-U07-U08-2, T-W-F2-U08-end-2, T-W-F2-U03-front-a, T-W-F2-U02-U03-1, T-W-F2-U01-inner-b, T-W-F2-U08-inner-b, T-W-F2-U01-U02-2, T-W-F2-U07-back-a, T-W-F2-U02-inner-a, T-W-F2-U01-end-2, T-W-F2-U07-U08-3, T-W-F2-U02-front-b, T-W-F2-U07-back-b, T-W-F2-U08-end-3, T-W-F2-U01-U02-1, T-W-F2-U01-inner-a, T-W-F2-U08-back-a, T-W-F2-U02-front-a, T-W-F2-U01-end-1, T-W-F2-U08-back-b, T-W-F2-U01-front-b, T-W-F2-U01-front-a]
+  - id: T-S-F2-U04-3-2
+    component: S-F2-U04-3-2
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
   - id: T-S-F2-U05-2-1
     component: S-F2-U05-2-1
-    robot: crane-1
-    crew: crew-a
-    connect: 2 min
-    align: 1 min
-    disconnect: 3 min
-    after: [G-F2]
-  - id: T-S-F2-U04-3-2
-    component: S-F2-U04-3-2
-    robot: crane-1
-    crew: crew-a
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -7714,6 +7538,22 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
+  - id: T-S-F2-U05-1-2
+    component: S-F2-U05-1-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U05-3-1
+    component: S-F2-U05-3-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
   - id: T-S-F2-U04-3-1
     component: S-F2-U04-3-1
     robot: crane-1
@@ -7730,6 +7570,22 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
+  - id: T-S-F2-U06-1-1
+    component: S-F2-U06-1-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U05-2-2
+    component: S-F2-U05-2-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
   - id: T-S-F2-U04-2-1
     component: S-F2-U04-2-1
     robot: crane-1
@@ -7738,10 +7594,34 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
+  - id: T-S-F2-U06-2-1
+    component: S-F2-U06-2-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
   - id: T-S-F2-U03-3-2
     component: S-F2-U03-3-2
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U05-3-2
+    component: S-F2-U05-3-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U06-3-1
+    component: S-F2-U06-3-1
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -7762,10 +7642,34 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
+  - id: T-S-F2-U07-1-1
+    component: S-F2-U07-1-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U06-1-2
+    component: S-F2-U06-1-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
   - id: T-S-F2-U03-1-2
     component: S-F2-U03-1-2
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U07-2-1
+    component: S-F2-U07-2-1
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -7786,6 +7690,38 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
+  - id: T-S-F2-U06-2-2
+    component: S-F2-U06-2-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U07-3-1
+    component: S-F2-U07-3-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U08-1-1
+    component: S-F2-U08-1-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U08-2-1
+    component: S-F2-U08-2-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
   - id: T-S-F2-U02-2-2
     component: S-F2-U02-2-2
     robot: crane-1
@@ -7794,10 +7730,26 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
+  - id: T-S-F2-U08-3-1
+    component: S-F2-U08-3-1
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
   - id: T-S-F2-U03-2-1
     component: S-F2-U03-2-1
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U06-3-2
+    component: S-F2-U06-3-2
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -7834,10 +7786,26 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
+  - id: T-S-F2-U07-1-2
+    component: S-F2-U07-1-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
   - id: T-S-F2-U01-1-2
     component: S-F2-U01-1-2
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U07-2-2
+    component: S-F2-U07-2-2
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -7850,10 +7818,42 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
+  - id: T-S-F2-U07-3-2
+    component: S-F2-U07-3-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
   - id: T-S-F2-U02-2-1
     component: S-F2-U02-2-1
     robot: crane-1
     crew: crew-a
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U08-1-2
+    component: S-F2-U08-1-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U08-2-2
+    component: S-F2-U08-2-2
+    robot: crane-2
+    crew: crew-c
+    connect: 2 min
+    align: 1 min
+    disconnect: 3 min
+    after: [G-F2]
+  - id: T-S-F2-U08-3-2
+    component: S-F2-U08-3-2
+    robot: crane-2
+    crew: crew-c
     connect: 2 min
     align: 1 min
     disconnect: 3 min
@@ -7890,46 +7890,14 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [G-F2]
-  - id: T-B-F2-U08
-    component: B-F2-U08
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 1 min
-    disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
-  - id: T-B-F2-U07
-    component: B-F2-U07
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 1 min
-    disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
-  - id: T-B-F2-U06
-    component: B-F2-U06
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 1 min
-    disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
-  - id: T-B-F2-U05
-    component: B-F2-U05
-    robot: crane-1
-    crew: crew-a
-    connect: 3 min
-    align: 1 min
-    disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-B-F2-U04
     component: B-F2-U04
-    robot: crane-1
-    crew: crew-a
+    robot: crane-2
+    crew: crew-c
     connect: 3 min
     align: 1 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-B-F2-U03
     component: B-F2-U03
     robot: crane-1
@@ -7937,7 +7905,15 @@ tasks:
     connect: 3 min
     align: 1 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+  - id: T-B-F2-U05
+    component: B-F2-U05
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 1 min
+    disconnect: 4 min
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-B-F2-U02
     component: B-F2-U02
     robot: crane-1
@@ -7945,7 +7921,7 @@ tasks:
     connect: 3 min
     align: 1 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-B-F2-U01
     component: B-F2-U01
     robot: crane-1
@@ -7953,7 +7929,31 @@ tasks:
     connect: 3 min
     align: 1 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+  - id: T-B-F2-U06
+    component: B-F2-U06
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 1 min
+    disconnect: 4 min
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+  - id: T-B-F2-U07
+    component: B-F2-U07
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 1 min
+    disconnect: 4 min
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+  - id: T-B-F2-U08
+    component: B-F2-U08
+    robot: crane-2
+    crew: crew-c
+    connect: 3 min
+    align: 1 min
+    disconnect: 4 min
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-P-F3-U08
     component: P-F3-U08
     robot: crane-1
@@ -7962,7 +7962,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-32.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F3-U08-stage, T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-P-F3-U08-stage, T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-P-F3-U07
     component: P-F3-U07
     robot: crane-1
@@ -7971,7 +7971,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-28.9936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F3-U07-stage, T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-P-F3-U07-stage, T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-P-F3-U06
     component: P-F3-U06
     robot: crane-1
@@ -7980,7 +7980,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-25.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F3-U06-stage, T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-P-F3-U06-stage, T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-P-F3-U05
     component: P-F3-U05
     robot: crane-1
@@ -7989,7 +7989,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-21.9936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F3-U05-stage, T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-P-F3-U05-stage, T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-P-F3-U04
     component: P-F3-U04
     robot: crane-1
@@ -7998,7 +7998,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-18.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F3-U04-stage, T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-P-F3-U04-stage, T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-P-F3-U03
     component: P-F3-U03
     robot: crane-1
@@ -8007,7 +8007,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-14.9936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F3-U03-stage, T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-P-F3-U03-stage, T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-P-F3-U02
     component: P-F3-U02
     robot: crane-1
@@ -8016,7 +8016,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-11.4936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F3-U02-stage, T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-P-F3-U02-stage, T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-P-F3-U01
     component: P-F3-U01
     robot: crane-1
@@ -8025,7 +8025,7 @@ tasks:
     disconnect: 1 min
     pick: "translate(-7.9936, -8.0000, 0.0720) * rotate_z(-90.0000)"
     hold: "translate(0.0000, 0.0000, 0.8720)"
-    after: [T-P-F3-U01-stage, T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
+    after: [T-P-F3-U01-stage, T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1]
   - id: T-P-F4-U01-stage
     component: P-F4-U01
     robot: tow-1
@@ -8105,7 +8105,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U05-inner-a
     component: W-F3-U05-inner-a
     robot: crane-2
@@ -8113,7 +8113,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U04-U05-2
     component: W-F3-U04-U05-2
     robot: crane-1
@@ -8121,7 +8121,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U04-back-b
     component: W-F3-U04-back-b
     robot: crane-2
@@ -8129,7 +8129,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U04-back-a
     component: W-F3-U04-back-a
     robot: crane-1
@@ -8137,7 +8137,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U05-front-a
     component: W-F3-U05-front-a
     robot: crane-1
@@ -8145,7 +8145,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U04-U05-3
     component: W-F3-U04-U05-3
     robot: crane-2
@@ -8153,7 +8153,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U05-inner-b
     component: W-F3-U05-inner-b
     robot: crane-2
@@ -8161,7 +8161,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U06-front-a
     component: W-F3-U06-front-a
     robot: crane-2
@@ -8169,7 +8169,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U05-U06-1
     component: W-F3-U05-U06-1
     robot: crane-2
@@ -8177,7 +8177,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U04-U05-1
     component: W-F3-U04-U05-1
     robot: crane-1
@@ -8185,7 +8185,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U03-back-b
     component: W-F3-U03-back-b
     robot: crane-1
@@ -8193,7 +8193,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U03-U04-3
     component: W-F3-U03-U04-3
     robot: crane-1
@@ -8201,7 +8201,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U06-front-b
     component: W-F3-U06-front-b
     robot: crane-2
@@ -8209,7 +8209,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U05-back-a
     component: W-F3-U05-back-a
     robot: crane-2
@@ -8217,7 +8217,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U04-inner-b
     component: W-F3-U04-inner-b
     robot: crane-1
@@ -8225,7 +8225,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U04-front-b
     component: W-F3-U04-front-b
     robot: crane-1
@@ -8233,7 +8233,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U05-U06-2
     component: W-F3-U05-U06-2
     robot: crane-2
@@ -8241,7 +8241,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U04-inner-a
     component: W-F3-U04-inner-a
     robot: crane-1
@@ -8249,7 +8249,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U06-inner-a
     component: W-F3-U06-inner-a
     robot: crane-2
@@ -8257,7 +8257,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U07-front-a
     component: W-F3-U07-front-a
     robot: crane-2
@@ -8265,7 +8265,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U03-back-a
     component: W-F3-U03-back-a
     robot: crane-1
@@ -8273,7 +8273,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U03-U04-2
     component: W-F3-U03-U04-2
     robot: crane-1
@@ -8281,7 +8281,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U06-U07-1
     component: W-F3-U06-U07-1
     robot: crane-2
@@ -8289,7 +8289,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U07-front-b
     component: W-F3-U07-front-b
     robot: crane-2
@@ -8297,7 +8297,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U05-back-b
     component: W-F3-U05-back-b
     robot: crane-2
@@ -8305,7 +8305,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U02-back-b
     component: W-F3-U02-back-b
     robot: crane-1
@@ -8313,7 +8313,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U06-inner-b
     component: W-F3-U06-inner-b
     robot: crane-2
@@ -8321,7 +8321,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U05-U06-3
     component: W-F3-U05-U06-3
     robot: crane-2
@@ -8329,7 +8329,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U08-front-a
     component: W-F3-U08-front-a
     robot: crane-2
@@ -8337,7 +8337,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U08-front-b
     component: W-F3-U08-front-b
     robot: crane-2
@@ -8345,7 +8345,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U04-front-a
     component: W-F3-U04-front-a
     robot: crane-1
@@ -8353,7 +8353,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U02-U03-3
     component: W-F3-U02-U03-3
     robot: crane-1
@@ -8361,7 +8361,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U03-U04-1
     component: W-F3-U03-U04-1
     robot: crane-1
@@ -8369,7 +8369,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U02-back-a
     component: W-F3-U02-back-a
     robot: crane-1
@@ -8377,7 +8377,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U07-inner-a
     component: W-F3-U07-inner-a
     robot: crane-2
@@ -8385,7 +8385,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U03-inner-b
     component: W-F3-U03-inner-b
     robot: crane-1
@@ -8393,7 +8393,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U07-U08-1
     component: W-F3-U07-U08-1
     robot: crane-2
@@ -8401,7 +8401,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-back-b
     component: W-F3-U01-back-b
     robot: crane-1
@@ -8409,7 +8409,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U06-U07-2
     component: W-F3-U06-U07-2
     robot: crane-2
@@ -8417,7 +8417,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U08-end-1
     component: W-F3-U08-end-1
     robot: crane-2
@@ -8425,7 +8425,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-back-a
     component: W-F3-U01-back-a
     robot: crane-1
@@ -8433,7 +8433,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U06-back-a
     component: W-F3-U06-back-a
     robot: crane-2
@@ -8441,7 +8441,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U08-inner-a
     component: W-F3-U08-inner-a
     robot: crane-2
@@ -8449,7 +8449,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U03-inner-a
     component: W-F3-U03-inner-a
     robot: crane-1
@@ -8457,7 +8457,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U03-front-b
     component: W-F3-U03-front-b
     robot: crane-1
@@ -8465,7 +8465,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-U02-3
     component: W-F3-U01-U02-3
     robot: crane-1
@@ -8473,7 +8473,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U02-U03-2
     component: W-F3-U02-U03-2
     robot: crane-1
@@ -8481,7 +8481,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U07-inner-b
     component: W-F3-U07-inner-b
     robot: crane-2
@@ -8489,7 +8489,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-end-3
     component: W-F3-U01-end-3
     robot: crane-1
@@ -8497,7 +8497,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U06-U07-3
     component: W-F3-U06-U07-3
     robot: crane-2
@@ -8505,7 +8505,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U06-back-b
     component: W-F3-U06-back-b
     robot: crane-2
@@ -8513,7 +8513,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U02-inner-b
     component: W-F3-U02-inner-b
     robot: crane-1
@@ -8521,7 +8521,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U07-U08-2
     component: W-F3-U07-U08-2
     robot: crane-2
@@ -8529,7 +8529,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U08-end-2
     component: W-F3-U08-end-2
     robot: crane-2
@@ -8537,7 +8537,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U03-front-a
     component: W-F3-U03-front-a
     robot: crane-1
@@ -8545,7 +8545,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U02-U03-1
     component: W-F3-U02-U03-1
     robot: crane-1
@@ -8553,7 +8553,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-inner-b
     component: W-F3-U01-inner-b
     robot: crane-1
@@ -8561,7 +8561,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U08-inner-b
     component: W-F3-U08-inner-b
     robot: crane-2
@@ -8569,7 +8569,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-U02-2
     component: W-F3-U01-U02-2
     robot: crane-1
@@ -8577,7 +8577,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U07-back-a
     component: W-F3-U07-back-a
     robot: crane-2
@@ -8585,7 +8585,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U02-inner-a
     component: W-F3-U02-inner-a
     robot: crane-1
@@ -8593,7 +8593,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-end-2
     component: W-F3-U01-end-2
     robot: crane-1
@@ -8601,7 +8601,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U07-U08-3
     component: W-F3-U07-U08-3
     robot: crane-2
@@ -8609,7 +8609,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U02-front-b
     component: W-F3-U02-front-b
     robot: crane-1
@@ -8617,7 +8617,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U07-back-b
     component: W-F3-U07-back-b
     robot: crane-2
@@ -8625,7 +8625,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U08-end-3
     component: W-F3-U08-end-3
     robot: crane-2
@@ -8633,7 +8633,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-U02-1
     component: W-F3-U01-U02-1
     robot: crane-1
@@ -8641,7 +8641,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-inner-a
     component: W-F3-U01-inner-a
     robot: crane-1
@@ -8649,7 +8649,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U08-back-a
     component: W-F3-U08-back-a
     robot: crane-2
@@ -8657,7 +8657,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U02-front-a
     component: W-F3-U02-front-a
     robot: crane-1
@@ -8665,7 +8665,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-end-1
     component: W-F3-U01-end-1
     robot: crane-1
@@ -8673,7 +8673,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U08-back-b
     component: W-F3-U08-back-b
     robot: crane-2
@@ -8681,7 +8681,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-front-b
     component: W-F3-U01-front-b
     robot: crane-1
@@ -8689,7 +8689,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: T-W-F3-U01-front-a
     component: W-F3-U01-front-a
     robot: crane-1
@@ -8697,7 +8697,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-S-F2-U08-3-2, T-S-F2-U08-3-1, T-S-F2-U08-2-2, T-S-F2-U08-2-1, T-S-F2-U08-1-2, T-S-F2-U08-1-1, T-S-F2-U07-3-2, T-S-F2-U07-3-1, T-S-F2-U07-2-2, T-S-F2-U07-2-1, T-S-F2-U07-1-2, T-S-F2-U07-1-1, T-S-F2-U06-3-2, T-S-F2-U06-2-2, T-S-F2-U06-3-1, T-S-F2-U06-1-2, T-S-F2-U06-2-1, T-S-F2-U05-3-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U05-3-1, T-S-F2-U05-1-2, T-S-F2-U05-2-1, T-S-F2-U04-3-2, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U04-2-1, T-S-F2-U03-3-2, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U03-1-2, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U02-2-2, T-S-F2-U03-2-1, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U01-1-2, T-S-F2-U02-3-1, T-S-F2-U02-2-1, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U08, T-B-F2-U07, T-B-F2-U06, T-B-F2-U05, T-B-F2-U04, T-B-F2-U03, T-B-F2-U02, T-B-F2-U01, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
+    after: [T-S-F2-U04-3-2, T-S-F2-U05-2-1, T-S-F2-U05-1-1, T-S-F2-U04-2-2, T-S-F2-U05-1-2, T-S-F2-U05-3-1, T-S-F2-U04-3-1, T-S-F2-U04-1-2, T-S-F2-U06-1-1, T-S-F2-U05-2-2, T-S-F2-U04-2-1, T-S-F2-U06-2-1, T-S-F2-U03-3-2, T-S-F2-U05-3-2, T-S-F2-U06-3-1, T-S-F2-U03-2-2, T-S-F2-U04-1-1, T-S-F2-U07-1-1, T-S-F2-U06-1-2, T-S-F2-U03-1-2, T-S-F2-U07-2-1, T-S-F2-U03-3-1, T-S-F2-U02-3-2, T-S-F2-U06-2-2, T-S-F2-U07-3-1, T-S-F2-U08-1-1, T-S-F2-U08-2-1, T-S-F2-U02-2-2, T-S-F2-U08-3-1, T-S-F2-U03-2-1, T-S-F2-U06-3-2, T-S-F2-U02-1-2, T-S-F2-U01-3-2, T-S-F2-U03-1-1, T-S-F2-U01-2-2, T-S-F2-U07-1-2, T-S-F2-U01-1-2, T-S-F2-U07-2-2, T-S-F2-U02-3-1, T-S-F2-U07-3-2, T-S-F2-U02-2-1, T-S-F2-U08-1-2, T-S-F2-U08-2-2, T-S-F2-U08-3-2, T-S-F2-U02-1-1, T-S-F2-U01-3-1, T-S-F2-U01-2-1, T-S-F2-U01-1-1, T-B-F2-U04, T-B-F2-U03, T-B-F2-U05, T-B-F2-U02, T-B-F2-U01, T-B-F2-U06, T-B-F2-U07, T-B-F2-U08, T-P-F3-U08, T-P-F3-U07, T-P-F3-U06, T-P-F3-U05, T-P-F3-U04, T-P-F3-U03, T-P-F3-U02, T-P-F3-U01]
   - id: G-F3
     crew: crew-b
     duration: 90 min

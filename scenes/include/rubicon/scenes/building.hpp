@@ -41,7 +41,7 @@ struct BuildingParameters {
     double craneSetback = 8.0;     // crane masts from the corridor face (crane 1) and the balconies' edge (crane 2)
     double truckDistance = 12.0;   // from a crane's mast to the centre of the bed it picks from
     double craneSeparation = 54.0; // between the two masts: beyond the lower jib's tip (52 m) and the higher mast
-    double crane2Raise = 6.0;      // crane 2 stands on a tower this high, so its jib passes above crane 1's
+    double crane2Raise = 6.0;      // crane 2's mast is this much taller than crane 1's, so its jib passes above
     double stagingOffset = 9.0;    // the first pallet staging spot, along crane 1's line away from the building's middle
     double stagingSpacing = 3.5;   // between staging spots (and between the yard's columns)
     double yardOffset = 5.0;       // the yard's first row, beyond the staging line from the building
