@@ -13,6 +13,7 @@
 #include <sstream>
 #include <cstdio>
 #include <random>
+#include <unistd.h>
 #include <numeric>
 
 #include "rubicon/behaviours/runner.hpp"
@@ -20,6 +21,7 @@
 #include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/motion.hpp"
 #include "rubicon/engine/units.hpp"
+#include "rubicon/scenes/building.hpp"
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/simulation.hpp"
 #include "test_support.hpp"
@@ -507,6 +509,34 @@ TEST(Simulation, TwoCranesWithTheirOwnCrewsBuildTheDemoBuildingWithNothingReject
     for (const engine::BetweenFinding& f : audit.findings)
         EXPECT_LT(f.depth, 0.91) << f.body << " in " << f.obstacle << " at " << f.time << " s";
     EXPECT_LT(audit.findings.size(), 50u);
+}
+
+// A 20-story building (2,944 tasks) with two cranes, each as tall as the building needs (the
+// generator configures them: 74 m and 80 m under the hook, against 50 m at 5 stories) and a crew
+// each: nothing is rejected. At 50 m one crane lost 534 of its tasks at 20 stories to the hook's
+// height.
+TEST(Simulation, ATwentyStoryBuildingWithTwoCranesAtDifferentHeightsIsBuiltWithNothingRejected) {
+    scenes::BuildingParameters p;
+    p.stories = 20;
+    p.cranes = 2;
+    p.crewPerCrane = true;
+    p.robotsFolder = (test::sourceRoot() / "robots").string();
+    p.behavioursFolder = (test::sourceRoot() / "behaviours").string();
+    const fs::path file = fs::temp_directory_path() / fmt::format("rubicon-twenty-stories-{}.plan.yaml", ::getpid());
+    std::ofstream(file) << scenes::generateBuildingPlan(p);
+    const scenes::TaskPlan plan = scenes::loadTaskPlan(file);
+    fs::remove(file);
+    ASSERT_EQ(plan.robots.size(), 3u);
+    EXPECT_DOUBLE_EQ(plan.robots[0].model->parameter(*plan.robots[0].model->findParameter("z")).maximum, 74.0);
+    EXPECT_DOUBLE_EQ(plan.robots[1].model->parameter(*plan.robots[1].model->findParameter("z")).maximum, 80.0);
+    scenes::SimulationOptions options;
+    options.recordReplay = false;
+    const scenes::SimulationResult r = scenes::simulate(plan, options);
+    std::string rejected;
+    for (const auto& t : r.tasks)
+        if (!t.feasible && rejected.size() < 2000) rejected += fmt::format("\n  {}: {}", t.id, t.reason);
+    EXPECT_EQ(r.tasks.size(), 2944u);
+    EXPECT_EQ(r.rejected, 0u) << rejected;
 }
 
 // The demonstration plan with its tasks listed in 20 other orders, the predecessors the same: the
