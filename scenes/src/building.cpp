@@ -124,6 +124,9 @@ void requirePositive(double value, double high, const char* name) {
     require(std::isfinite(value) && value > 0.0 && value <= high, fmt::format("{} must be more than 0 and at most {} (it is {})", name, high, value));
 }
 
+double buildingTop(const BuildingParameters& p);
+double craneHeight(const BuildingParameters& p);
+
 void requireSteps(const CrewSteps& s, const char* name) {
     for (double t : {s.connect, s.align, s.disconnect}) requireWithin(t, 0.0, 3600.0, name);
 }
@@ -161,12 +164,12 @@ void validate(const BuildingParameters& p) {
     requireWithin(p.crane2Raise, kJibTopAboveHeight + kCounterweightBelowHeight + 0.5, 20.0, "crane2Raise");
     {
         // The cranes grow with the building (craneHeight); the tower crane is made up to 90 m.
-        const double top = p.foundationThickness + p.stories * p.storyHeight;
-        const double tallest = std::max(kCraneDefaultHeight, std::ceil(top + kCraneClearanceOverBuilding)) + (p.cranes == 2 ? p.crane2Raise : 0.0);
+        const double tallest = craneHeight(p) + (p.cranes == 2 ? p.crane2Raise : 0.0);
         require(tallest <= kCraneGreatestHeight,
                 fmt::format("a building {:.1f} m tall needs a crane {:.0f} m high (its hook {:.0f} m above the roof{}), above the tower "
                             "crane's greatest height, {:.0f} m: fewer stories, or lower ones",
-                            top, tallest, kCraneClearanceOverBuilding, p.cranes == 2 ? ", crane 2 higher by crane2Raise" : "", kCraneGreatestHeight));
+                            buildingTop(p), tallest, kCraneClearanceOverBuilding, p.cranes == 2 ? ", crane 2 higher by crane2Raise" : "",
+                            kCraneGreatestHeight));
     }
     requireWithin(p.stagingOffset, 7.5, 30.0, "stagingOffset");  // clear of the crane's foundation and the truck
     requireWithin(p.stagingSpacing, 3.0, 10.0, "stagingSpacing");
@@ -202,8 +205,6 @@ struct Site {
     Point office;
     Point towPark;  // the tow-motor's base at the start, facing +x
 };
-
-double buildingTop(const BuildingParameters& p);
 
 // Crane 1's height: its hook kCraneClearanceOverBuilding above the roof, in whole metres.
 double craneHeight(const BuildingParameters& p) {

@@ -18,6 +18,7 @@
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/task_plan.hpp"
+#include "scenes.hpp"
 #include "test_support.hpp"
 
 using namespace rubicon;
@@ -49,12 +50,7 @@ engine::AuditReport audited(const scenes::TaskPlan& plan, const scenes::TaskOutc
     const scenes::RobotAgent& agent = plan.robots[task.robot];
     engine::CollisionWorld world;
     const auto robot = world.addRobot(agent.id, agent.model, agent.placement, agent.initial);
-    behaviours::PickAndPlaceTask job;
-    job.component = c.id;
-    job.pieces = c.pieces;
-    job.mass = c.mass;
-    job.pickPose = task.pick.value_or(c.delivery);
-    job.placePose = task.place.value_or(c.placement);
+    const behaviours::PickAndPlaceTask job = test::auditedJob(plan, out.task);
     behaviours::TaskRun taskRun;
     taskRun.trajectory = out.trajectory;
     std::vector<engine::AuditObstacle> obstacles;

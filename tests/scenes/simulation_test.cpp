@@ -24,6 +24,7 @@
 #include "rubicon/scenes/building.hpp"
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/simulation.hpp"
+#include "scenes.hpp"
 #include "test_support.hpp"
 
 using namespace rubicon;
@@ -450,16 +451,9 @@ std::vector<engine::AuditTrack> robotTracks(const scenes::TaskPlan& plan, const 
     for (std::size_t t : order) {
         const scenes::TaskSpec& task = plan.tasks[t];
         if (task.kind != scenes::TaskSpec::Kind::robot || result.tasks[t].trajectory.empty()) continue;
-        const scenes::ComponentSpec& c = plan.components[task.component];
-        behaviours::PickAndPlaceTask job;
-        job.component = c.id;
-        job.pieces = c.pieces;
-        job.mass = c.mass;
-        job.pickPose = task.pick.value_or(c.delivery);
-        job.placePose = task.place.value_or(c.placement);
         behaviours::TaskRun run;
         run.trajectory = result.tasks[t].trajectory;
-        engine::appendTrack(tracks[task.robot], behaviours::auditTrack(world, ids[task.robot], run, job));
+        engine::appendTrack(tracks[task.robot], behaviours::auditTrack(world, ids[task.robot], run, test::auditedJob(plan, t)));
     }
     return tracks;
 }

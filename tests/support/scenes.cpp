@@ -57,4 +57,16 @@ std::string describe(const std::vector<Run>& runs) {
     return out;
 }
 
+behaviours::PickAndPlaceTask auditedJob(const scenes::TaskPlan& plan, std::size_t task) {
+    const scenes::TaskSpec& spec = plan.tasks[task];
+    const scenes::ComponentSpec& c = plan.components[spec.component];
+    behaviours::PickAndPlaceTask job;
+    job.component = c.id;
+    job.pieces = c.pieces;
+    job.mass = c.mass;
+    job.pickPose = spec.pick.value_or(c.delivery);
+    job.placePose = spec.place.value_or(c.placement);
+    return job;
+}
+
 }  // namespace rubicon::test

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "rubicon/behaviours/runner.hpp"
+#include "rubicon/scenes/task_plan.hpp"
 #include "test_support.hpp"
 
 namespace rubicon::test {
@@ -15,6 +16,11 @@ behaviours::PickAndPlaceTask wallPanelTask(const std::string& name, const engine
 behaviours::PickAndPlaceTask palletTask(const std::string& name, const engine::Pose& pick, const engine::Pose& place);
 
 engine::Pose at(double x, double y, double z, double yawDegrees = 0.0);
+
+// A plan's robot task as the audit takes it (behaviours::auditTrack): its component, picked up
+// where the task says or at the component's delivery, set down where the task says or at its
+// placement.
+behaviours::PickAndPlaceTask auditedJob(const scenes::TaskPlan& plan, std::size_t task);
 
 // Consecutive committed steps of the same command, merged: what a trace shows a person.
 struct Run {
