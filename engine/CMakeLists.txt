@@ -10,6 +10,7 @@ add_library(rubicon_engine
   src/shapes.cpp
   src/collision_world.cpp
   src/step_check.cpp
+  src/swept_volume.cpp
   src/audit.cpp
   src/audit_between.cpp
   src/inverse_kinematics.cpp

@@ -23,6 +23,7 @@ rubicon_test(engine_tests
   engine/motion_rules_test.cpp
   engine/step_validation_test.cpp
   engine/audit_test.cpp
+  engine/swept_volume_test.cpp
   engine/inverse_kinematics_test.cpp
 )
 rubicon_test(robots_tests

@@ -56,6 +56,14 @@ Interpreter::Interpreter(const Program& program, std::span<const double> goals, 
     stack_.push_back(Frame{Frame::Kind::sequence, &program.statements, nullptr, 0, false, {}});
 }
 
+void Interpreter::displaced() {
+    visited_.clear();
+    stack_.clear();
+    finished_.reset();
+    pending_.reset();
+    stack_.push_back(Frame{Frame::Kind::sequence, &program_.statements, nullptr, 0, false, {}});
+}
+
 std::string Interpreter::where(const BoundStatement& s) const {
     return fmt::format("{}:{}", program_.file, s.where.line);
 }

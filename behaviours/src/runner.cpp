@@ -64,11 +64,16 @@ struct PhaseDriver : SearchProvider {
     std::vector<std::string> gaveUpOn;
     // Who holds the pending step back, when it is another robot.
     std::optional<engine::RobotId> heldBy;
+    // Whose step under way the pending step waits for (ExecutionHooks::crossing).
+    std::optional<engine::RobotId> waitsForStepOf;
     // Giving way: the way from the phase's start to here as a stack of the steps that made it
     // (steps taken back while giving way are popped from it, not pushed), so that each yield backs
     // off further along the way the robot came, never forward again.
     std::vector<engine::MotionStep> wayHere;
     bool yielding = false;
+    // Those it gave way to in this phase until it had no more steps to take back: it does not
+    // give way to them again in this phase.
+    std::vector<std::string> backedOffInVainFor;
     bool searchAgain = false;  // it gave way while following the planner's way
     BehaviourRun run;
     double start;
@@ -191,11 +196,15 @@ struct PhaseDriver : SearchProvider {
     bool startYield(const std::string& other, double time) {
         if (yielding) return true;
         if (!stepBack()) return false;
+        // Backing off did not let that one through before: it is the other's turn to give way
+        // (else the two would meet, back off and meet again until the step budget ran out).
+        if (std::find(backedOffInVainFor.begin(), backedOffInVainFor.end(), other) != backedOffInVainFor.end()) return false;
         endWait(time, false);
-        // The held step stays pending (the script's proposal is retried from wherever the robot
-        // ends up); a step of the planner's way does not: the way is searched again afterwards.
-        if (following) pending.reset();
+        // The held step is dropped: afterwards the script starts again from where the robot
+        // ends up (Interpreter::displaced), and the planner's way is searched again.
+        pending.reset();
         heldBy.reset();
+        waitsForStepOf.reset();
         yielding = true;
         run.yields.push_back(Yield{time, time, other, 0, {}});
         return true;
@@ -219,6 +228,7 @@ struct PhaseDriver : SearchProvider {
     void yieldStep(double& time, std::vector<CommittedStep>& trajectory, const ExecutionHooks& hooks) {
         const std::optional<engine::MotionStep> back = stepBack();
         if (!back) {
+            backedOffInVainFor.push_back(run.yields.back().toWhom);
             stopYield(time, "it had no more steps of its own to take back");
             return;
         }
@@ -228,6 +238,12 @@ struct PhaseDriver : SearchProvider {
             stopYield(time, fmt::format("its way back was blocked: {}", engine::describe(model, *back, verdict)));
             return;
         }
+        if (hooks.crossing)
+            if (const auto other = hooks.crossing([&] { return world.sweptVolume(robot, *back); }, time)) {
+                run.waited += other->until - time;
+                time = other->until;  // the other's step first; then this one is tried again
+                return;
+            }
         CommittedStep committed = commit(*back, verdict, false, time);
         ++run.yields.back().stepsBack;
         wayHere.pop_back();
@@ -298,29 +314,48 @@ struct PhaseDriver : SearchProvider {
                 verdict.hitKind = engine::HitKind::site;  // never waited for: it does not move
             }
         }
+        // Free where the others stand, but another robot's step under way may pass where it goes.
+        std::optional<StepInProgress> crossed;
+        if (verdict.valid() && hooks.crossing) {
+            crossed = hooks.crossing([&] { return world.sweptVolume(robot, proposal.step); }, time);
+            if (crossed) {
+                verdict.outcome = engine::StepOutcome::contact;
+                verdict.fraction = 0.0;
+                verdict.movingBody = "its moving parts";
+                verdict.hitKind = engine::HitKind::robot;
+                verdict.hitRobot = crossed->robot;
+                verdict.obstacle = fmt::format("{}'s step under way", world.robotName(crossed->robot));
+            }
+        }
         if (!verdict.valid()) {
             const std::string blocker = verdict.hitRobot ? world.robotName(*verdict.hitRobot) : verdict.obstacle;
             const bool givenUpOn = std::find(gaveUpOn.begin(), gaveUpOn.end(), blocker) != gaveUpOn.end();
-            if (hooks.transient && !givenUpOn && waitedThisWait < hooks.waitLimit && hooks.transient(verdict)) {
+            if (!givenUpOn && waitedThisWait < hooks.waitLimit && (crossed || (hooks.transient && hooks.transient(verdict)))) {
                 if (!waitingToTake) {
                     waitingToTake = proposal.step;
                     Wait wait;
                     wait.start = time;
                     wait.forWhom = blocker;
-                    wait.why = engine::describe(model, proposal.step, verdict);
+                    wait.why = crossed ? fmt::format("{} would cross where {}'s step under way passes", engine::describe(model, proposal.step), blocker)
+                                       : engine::describe(model, proposal.step, verdict);
                     run.waits.push_back(std::move(wait));
                 }
                 pending = proposal;
                 pendingPlanned = planned;
-                heldBy = verdict.hitRobot;
-                waitedThisWait += hooks.waitQuantum;
-                run.waited += hooks.waitQuantum;
-                time += hooks.waitQuantum;
+                // A step under way ends by itself: it holds no robot in a cycle of waits. But one
+                // giving way to this robot goes on giving way while this one waits for its steps.
+                heldBy = crossed ? std::nullopt : verdict.hitRobot;
+                waitsForStepOf = crossed ? std::optional<engine::RobotId>(crossed->robot) : std::nullopt;
+                const double waitFor = crossed ? crossed->until - time : hooks.waitQuantum;
+                waitedThisWait += waitFor;
+                run.waited += waitFor;
+                time += waitFor;
                 return true;
             }
             endWait(time, waitedThisWait >= hooks.waitLimit);  // the behaviour hears of it now
             pending.reset();
             heldBy.reset();
+            waitsForStepOf.reset();
             ++run.refused;
             if (following) {
                 // The world is not what the planner saw (another robot stands in its way for
@@ -337,6 +372,7 @@ struct PhaseDriver : SearchProvider {
         }
         pending.reset();
         heldBy.reset();
+        waitsForStepOf.reset();
         endWait(time, false);  // the held step goes ahead
         CommittedStep committed = commit(proposal.step, verdict, restingStep, time);
         committed.command = proposal.command;
@@ -415,6 +451,11 @@ bool PickAndPlaceExecution::startPhase(Phase p, const engine::Pose& toolTarget, 
 std::optional<engine::RobotId> PickAndPlaceExecution::heldBy() const {
     if (!phase_ || phase_->driver.yielding) return std::nullopt;
     return phase_->driver.heldBy;
+}
+
+std::optional<engine::RobotId> PickAndPlaceExecution::waitsFor() const {
+    if (!phase_ || phase_->driver.yielding) return std::nullopt;
+    return phase_->driver.heldBy ? phase_->driver.heldBy : phase_->driver.waitsForStepOf;
 }
 
 bool PickAndPlaceExecution::yieldTo(const std::string& other) {
@@ -574,6 +615,13 @@ void PickAndPlaceExecution::advance() {
                                  verdict.obstacle));
                 return;
             }
+            if (hooks_.crossing)
+                if (const auto other = hooks_.crossing([&] { return world_.loadTurnVolume(robot_, target); }, time_)) {
+                    --turnDone_;  // tried again once the other's step has ended
+                    result_.waited += other->until - time_;
+                    time_ = other->until;
+                    return;
+                }
             CommittedStep step;
             step.kind = CommittedStep::Kind::load_turn;
             step.from.assign(world_.configuration(robot_).begin(), world_.configuration(robot_).end());

@@ -434,14 +434,7 @@ StepVerdict CollisionWorld::checkLoadTurn(RobotId id, const Pose& toolToObject, 
     StepScratch& s = w.scratch;
     const Pose& start = robot.load->toolToObject;
     const Eigen::Quaterniond q0(start.linear()), q1(toolToObject.linear());
-    // T_O at a fraction of the turn: the offset's origin moves on a straight line, its orientation
-    // by slerp (a crew turning a hanging load about the hook).
-    auto offsetAt = [&](double fraction) {
-        Pose p = Pose::Identity();
-        p.linear() = q0.slerp(fraction, q1).toRotationMatrix();
-        p.translation() = (1.0 - fraction) * start.translation() + fraction * toolToObject.translation();
-        return p;
-    };
+    auto offsetAt = [&](double fraction) { return loadTurnOffset(start, toolToObject, fraction); };
     const Pose& loadFrame = robot.frames[robot.model->load()->frame];
     s.moving.clear();
     s.piecePoses.clear();

@@ -128,6 +128,15 @@ struct CollisionWorld::Impl {
     void rebuildLoadPieces(RobotSlot& robot);
 };
 
+// T_O part of the way through a crew's turn of the load: the offset's origin on a straight line,
+// its orientation by slerp (a crew turning a hanging load about the hook).
+inline Pose loadTurnOffset(const Pose& from, const Pose& to, double fraction) {
+    Pose p = Pose::Identity();
+    p.linear() = Eigen::Quaterniond(from.linear()).slerp(fraction, Eigen::Quaterniond(to.linear())).toRotationMatrix();
+    p.translation() = (1.0 - fraction) * from.translation() + fraction * to.translation();
+    return p;
+}
+
 // How much strict sweeps grow a piece (metres): far below every tolerance rubicon states.
 inline constexpr double kGuardInflation = 1e-4;
 

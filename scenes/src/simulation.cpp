@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -80,7 +81,8 @@ public:
     Simulation(const TaskPlan& plan, const SimulationOptions& options)
         : plan_(plan), options_(options), w_(plan), status_(plan.tasks.size(), Status::pending),
           robotBusy_(plan.robots.size(), false), crewBusy_(plan.crews.size(), false),
-          componentObstacle_(plan.components.size()), zoneObstacle_(plan.zones.size()), lastTool_(plan.robots.size()) {
+          componentObstacle_(plan.components.size()), zoneObstacle_(plan.zones.size()), lastTool_(plan.robots.size()),
+          underWay_(plan.robots.size()) {
         result_.plan = plan.name;
         result_.currency = plan.currency;
         result_.tasks.resize(plan.tasks.size());
@@ -178,6 +180,24 @@ private:
         std::unique_ptr<KeepOutLog> keepOut;  // outlives the execution that reports to it
         std::unique_ptr<PickAndPlaceExecution> execution;
         std::optional<std::size_t> givingWayTo;  // the robot (plan index) it backs off for
+    };
+    // A robot's last committed motion, and until when it is under way. Its region is computed
+    // (once) only while it is under way, when the robot stands where the step ends: as the step
+    // taken back from there, which passes the same places.
+    struct StepUnderWay {
+        double until = -std::numeric_limits<double>::infinity();
+        CommittedStep::Kind kind = CommittedStep::Kind::robot_step;
+        engine::MotionStep back;
+        engine::Pose turnBack = engine::Pose::Identity();
+        std::optional<engine::SweptVolume> region;
+        StepUnderWay() = default;
+        explicit StepUnderWay(const CommittedStep& step)
+            : until(step.start + step.duration), kind(step.kind), back(step.step), turnBack(step.turnFrom) {
+            back.direction = -back.direction;
+        }
+        engine::SweptVolume regionFromEnd(const engine::CollisionWorld& world, engine::RobotId robot) const {
+            return kind == CommittedStep::Kind::load_turn ? world.loadTurnVolume(robot, turnBack) : world.sweptVolume(robot, back);
+        }
     };
     struct CrewWork {
         std::size_t task;
@@ -354,7 +374,14 @@ private:
             return true;
         };
         const std::size_t robotIndex = task.robot;
-        hooks.committed = [this, t, robotIndex](const CommittedStep& step) { recordStep(t, robotIndex, step); };
+        hooks.committed = [this, t, robotIndex](const CommittedStep& step) {
+            recordStep(t, robotIndex, step);
+            underWay_[robotIndex] = StepUnderWay{step};
+        };
+        if (plan_.robots.size() > 1)
+            hooks.crossing = [this, robotIndex](const std::function<engine::SweptVolume()>& region, double time) {
+                return stepCrossed(robotIndex, region, time);
+            };
         hooks.attached = [this, t](double time) {
             componentObstacle_[plan_.tasks[t].component].reset();  // the execution removed it from the world
             event(time, ReplayEventKind::component_attached, t, componentBody(t));
@@ -407,6 +434,21 @@ private:
         }
     }
 
+    // The step of another robot under way at `time` whose region meets the one a robot's step
+    // would pass through. Each region is computed only when a robot moving at the same time asks.
+    std::optional<behaviours::StepInProgress> stepCrossed(std::size_t robot, const std::function<engine::SweptVolume()>& region,
+                                                          double time) {
+        std::optional<engine::SweptVolume> mine;
+        for (std::size_t r = 0; r < underWay_.size(); ++r) {
+            StepUnderWay& other = underWay_[r];
+            if (r == robot || other.until <= time) continue;
+            if (!other.region) other.region = other.regionFromEnd(w_.world, w_.robots[r]);
+            if (!mine) mine = region();
+            if (mine->meets(*other.region)) return behaviours::StepInProgress{w_.robots[r], other.until};
+        }
+        return std::nullopt;
+    }
+
     // The plan index of a robot of the world.
     std::optional<std::size_t> robotIndex(const engine::RobotId& id) const {
         for (std::size_t r = 0; r < w_.robots.size(); ++r)
@@ -430,7 +472,7 @@ private:
     // cycle, the one with the least right of way gives way at once: it backs off along its own
     // steps for the one waiting for it, and goes on once that one could move. One whose steps
     // cannot be taken back leaves it to the next lowest. A robot giving way stops once the one it
-    // gives way to is held by it no longer.
+    // gives way to waits for it no longer (held by it, or waiting for its step under way).
     void resolveWaits() {
         for (Running& r : running_) {
             if (!r.givingWayTo || !r.execution->yielding()) {
@@ -439,7 +481,7 @@ private:
             }
             const auto other = runningOf(*r.givingWayTo);
             const std::size_t self = plan_.tasks[r.task].robot;
-            const auto held = other ? running_[*other].execution->heldBy() : std::nullopt;
+            const auto held = other ? running_[*other].execution->waitsFor() : std::nullopt;
             const auto heldByRobot = held ? robotIndex(*held) : std::nullopt;
             if (!other || heldByRobot != self) {
                 r.execution->endYield(fmt::format("'{}' could go on", plan_.robots[*r.givingWayTo].id));
@@ -636,6 +678,7 @@ private:
     std::vector<std::size_t> startOrder_;
     std::vector<std::size_t> startPosition_;  // each task's place in startOrder_
     std::vector<Running> running_;
+    std::vector<StepUnderWay> underWay_;  // per robot
     std::vector<Running> completions_;  // finished executions whose end time has not come yet
     std::vector<CrewWork> crewWork_;
     std::vector<ReplayFrame> unsent_;  // replay frames not yet in time order for certain

@@ -195,3 +195,42 @@ TEST(CranePaperScript, ThetaAndItsGreekLetterMeanTheSame) {
     EXPECT_EQ(greek, trajectoryOf(ascii));
     EXPECT_GT(greek.size(), 100u);
 }
+
+// Robots moving at the same time (ExecutionHooks::crossing): a step found free waits while the
+// simulation says another robot's step under way meets its region, then goes ahead; the wait
+// names that robot, and the region asked about is where the step really passes.
+TEST(CranePaperScript, AStepCrossingAnotherRobotsStepUnderWayWaitsUntilThatStepEnds) {
+    CraneScene scene;
+    scene.placeCrane();
+    const engine::RobotId other = scene.world.addRobot("crane-2", scene.crane, at(150, 150, 0, 0), scene.crane->initialValues());
+    behaviours::ExecutionHooks hooks;
+    hooks.transient = [](const engine::StepVerdict& v) { return v.hitKind == engine::HitKind::robot; };
+    const double otherStepEnds = 42.0;
+    std::size_t asked = 0;
+    hooks.crossing = [&](const std::function<engine::SweptVolume()>& region, double time) -> std::optional<behaviours::StepInProgress> {
+        ++asked;
+        const engine::SweptVolume volume = region();
+        EXPECT_FALSE(volume.empty());
+        // The hook stands inside what the step passes.
+        const Eigen::Vector3d hook = scene.world.framePoses(scene.id)[engine::RobotModel::toolFrame].translation();
+        EXPECT_TRUE(volume.bounds.contains(hook));
+        if (time < otherStepEnds) return behaviours::StepInProgress{other, otherStepEnds};
+        return std::nullopt;
+    };
+    behaviours::PickAndPlaceExecution execution(scene.world, scene.id, scene.program, panelOverTheWall(), 0.0, {}, hooks);
+    while (!execution.finished()) execution.advance();
+    const behaviours::TaskRun& run = execution.result();
+    ASSERT_TRUE(run.success) << run.reason;
+    EXPECT_GE(asked, run.trajectory.size());
+    ASSERT_FALSE(run.trajectory.empty());
+    EXPECT_DOUBLE_EQ(run.trajectory.front().start, otherStepEnds) << "the first step waited for the other's to end";
+    ASSERT_FALSE(run.phases.empty());
+    ASSERT_EQ(run.phases.front().run.waits.size(), 1u);
+    const behaviours::Wait& wait = run.phases.front().run.waits.front();
+    EXPECT_EQ(wait.forWhom, "crane-2");
+    EXPECT_DOUBLE_EQ(wait.start, 0.0);
+    EXPECT_DOUBLE_EQ(wait.end, otherStepEnds);
+    EXPECT_NE(wait.why.find("crane-2's step under way"), std::string::npos) << wait.why;
+    EXPECT_FALSE(wait.gaveUp);
+    EXPECT_DOUBLE_EQ(run.waited, otherStepEnds);
+}

@@ -493,16 +493,15 @@ TEST(Simulation, TwoCranesWithTheirOwnCrewsBuildTheDemoBuildingWithNothingReject
     const engine::BetweenReport audit = engine::auditBetween(tracks, settings);
     EXPECT_GT(audit.samples, 10000u);
     EXPECT_GT(audit.pairTests, 0u) << "the cranes came near each other";
-    // Not yet clean (docs/reliability.md, "Robots against robots"): each step is swept against
-    // the other robots where they stand once their last committed step is done, so two steps
-    // taken at the same time are not checked against each other in between. What that lets
-    // through is bounded by how far a point moves in one step (a 1 degree slew carries the 52 m
-    // jib's tip 0.91 m); on this plan the audit finds 9 overlaps, the deepest 4.1 cm (crane 2's
-    // rope in crane 1's jib, 17 December). The bound is asserted here; a clean audit is the
-    // open part of issue 14.
-    for (const engine::BetweenFinding& f : audit.findings)
-        EXPECT_LT(f.depth, 0.91) << f.body << " in " << f.obstacle << " at " << f.time << " s";
-    EXPECT_LT(audit.findings.size(), 50u);
+    // Steps taken at the same time are kept apart by the regions they pass through (a step
+    // waits while another robot's step under way meets its region): crane against crane, load
+    // against crane, rope against jib, nothing overlaps at any moment.
+    EXPECT_TRUE(audit.clean()) << audit.findings.size() << " overlaps, the first: "
+                               << (audit.findings.empty() ? std::string()
+                                                          : fmt::format("{} in {} at {} s, {:.1f} mm", audit.findings[0].body, audit.findings[0].obstacle,
+                                                                        audit.findings[0].time, 1000 * audit.findings[0].depth));
+    fmt::print("two cranes: makespan {:.0f} s (one crane {:.0f} s), audit nearest {:.3f} m, {} samples\n", two.makespan, one.makespan,
+               audit.nearest, audit.samples);
 }
 
 // A 20-story building (2,944 tasks) with two cranes, each as tall as the building needs (the

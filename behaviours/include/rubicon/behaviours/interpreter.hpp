@@ -83,9 +83,11 @@ public:
     void committed();
     // The last proposal was refused; the verdict says why.
     void refused(engine::StepVerdict verdict);
-    // Something other than the script moved the robot (it gave way to another): configurations
-    // seen before no longer mean the script goes round in a circle.
-    void displaced() { visited_.clear(); }
+    // Something other than the script moved the robot (it gave way to another): the script starts
+    // again from its first statement, from where the robot now is (a chain it had finished may
+    // be undone: the robot may have backed off the very slew it made), and configurations seen
+    // before no longer mean it goes round in a circle. Its budget goes on counting.
+    void displaced();
 
     std::size_t committedSteps() const { return committed_; }
     std::size_t proposals() const { return proposals_; }

@@ -140,6 +140,12 @@ struct TaskRun {
     std::optional<engine::ObstacleId> placed;           // the component, now an obstacle
 };
 
+// Another robot's step still in progress, which a step found free could meet.
+struct StepInProgress {
+    engine::RobotId robot;
+    double until = 0.0;  // when it ends, seconds
+};
+
 // What the simulation around an execution wants to know and decide.
 struct ExecutionHooks {
     // Whether a refused step should wait and be tried again (it was blocked only by another
@@ -147,6 +153,12 @@ struct ExecutionHooks {
     std::function<bool(const engine::StepVerdict&)> transient;
     double waitQuantum = 1.0;  // seconds between tries
     double waitLimit = 600.0;  // the whole of one wait (fallback steps in it included); then the behaviour is told it is blocked
+    // Robots moving at the same time: a step the sweep found free was tested against the others
+    // where they stand, not where they pass while it is under way. Given the region the step
+    // would pass through (computed only when asked for), the step of another robot in progress
+    // at `time` that the region meets, if any: the step then waits until that one has ended and
+    // is tried again, as a wait for that robot (docs/task-plans.md, "Several robots in one space").
+    std::function<std::optional<StepInProgress>(const std::function<engine::SweptVolume()>& region, double time)> crossing;
     std::function<void(const CommittedStep&)> committed;  // after each committed motion
     std::function<void(double time)> attached;            // the crew has connected the component
     std::function<void(double time)> released;            // the crew has disconnected it
@@ -174,6 +186,9 @@ public:
     // Giving way (docs/task-plans.md, "Several robots in one space"). The robot whose step is
     // held back for this one now, if any.
     std::optional<engine::RobotId> heldBy() const;
+    // The robot it waits for: the one holding its step back, or the one whose step under way its
+    // step would cross (ExecutionHooks::crossing; such a wait is in no cycle: it ends by itself).
+    std::optional<engine::RobotId> waitsFor() const;
     // Backs off along its own committed steps of the phase, one a step, to let `other` pass;
     // false where it has none to take back (or is not moving).
     bool yieldTo(const std::string& other);

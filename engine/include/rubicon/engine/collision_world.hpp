@@ -14,6 +14,7 @@
 #include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/motion.hpp"
 #include "rubicon/engine/shapes.hpp"
+#include "rubicon/engine/swept_volume.hpp"
 
 namespace rubicon::engine {
 
@@ -162,6 +163,13 @@ public:
     StepVerdict checkLoadTurn(RobotId id, const Pose& toolToObject, ContactPolicy policy) const;
     // Commits a new T_O for the carried load.
     void setLoadOffset(RobotId id, const Pose& toolToObject);
+
+    // Where the robot's moving pieces (its ropes and load included) pass over the step from its
+    // current configuration: what another robot moving at the same time must keep out of
+    // (swept_volume.hpp). Checks nothing.
+    SweptVolume sweptVolume(RobotId id, const MotionStep& step) const;
+    // The same for the crew turning the carried load to `toolToObject`.
+    SweptVolume loadTurnVolume(RobotId id, const Pose& toolToObject) const;
 
     // What a body would overlap, deeper than `minimumDepth`, among the obstacles (not robots):
     // whether a component's placement is free. Names of the obstacles, deepest first.
