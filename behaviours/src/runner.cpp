@@ -64,6 +64,7 @@ struct PhaseDriver : SearchProvider {
     std::vector<std::string> gaveUpOn;
     // Who holds the pending step back, when it is another robot.
     std::optional<engine::RobotId> heldBy;
+    std::uint64_t heldByChanges = 0;  // its bodyChanges when it last held the step back
     // Whose step under way the pending step waits for (ExecutionHooks::crossing).
     std::optional<engine::RobotId> waitsForStepOf;
     // Giving way: the way from the phase's start to here as a stack of the steps that made it
@@ -302,6 +303,14 @@ struct PhaseDriver : SearchProvider {
             planned = proposal.command && proposal.command->kind == Command::Kind::search;
         }
         const engine::RobotModel& model = world.model(robot);
+        // A step held back by a robot that has not moved since is held back still: it waits on
+        // without a sweep. (Anything else that moved meanwhile could only block it sooner.)
+        if (pending && heldBy && waitedThisWait + hooks.waitQuantum <= hooks.waitLimit && world.bodyChanges(*heldBy) == heldByChanges) {
+            waitedThisWait += hooks.waitQuantum;
+            run.waited += hooks.waitQuantum;
+            time += hooks.waitQuantum;
+            return true;
+        }
         const bool restingStep = resting.allowsStep(proposal.step.parameter, tool());
         engine::StepVerdict verdict = world.checkStep(robot, proposal.step, engine::ContactPolicy{restingStep});
         if (verdict.valid() && !options.sectors.empty()) {
@@ -345,6 +354,7 @@ struct PhaseDriver : SearchProvider {
                 // A step under way ends by itself: it holds no robot in a cycle of waits. But one
                 // giving way to this robot goes on giving way while this one waits for its steps.
                 heldBy = crossed ? std::nullopt : verdict.hitRobot;
+                if (heldBy) heldByChanges = world.bodyChanges(*heldBy);
                 waitsForStepOf = crossed ? std::optional<engine::RobotId>(crossed->robot) : std::nullopt;
                 const double waitFor = crossed ? crossed->until - time : hooks.waitQuantum;
                 waitedThisWait += waitFor;

@@ -107,6 +107,7 @@ std::unique_ptr<btConvexShape> ropeShape(double radius, double length, double ma
 }  // namespace
 
 void CollisionWorld::Impl::moveBodies(RobotSlot& robot) {
+    ++robot.bodyChanges;
     auto place = [&](BodyPiece& piece) {
         if (piece.rope) {
             RopeGeometry g = ropeGeometry(*piece.rope, robot.frames);
@@ -278,6 +279,7 @@ const std::string& CollisionWorld::robotName(RobotId id) const { return impl_->r
 const Pose& CollisionWorld::placement(RobotId id) const { return impl_->robotSlot(id).placement; }
 std::span<const double> CollisionWorld::configuration(RobotId id) const { return impl_->robotSlot(id).values; }
 std::span<const Pose> CollisionWorld::framePoses(RobotId id) const { return impl_->robotSlot(id).frames; }
+std::uint64_t CollisionWorld::bodyChanges(RobotId id) const { return impl_->robotSlot(id).bodyChanges; }
 
 void CollisionWorld::setConfiguration(RobotId id, std::span<const double> values) {
     RobotSlot& robot = impl_->robotSlot(id);
@@ -288,6 +290,7 @@ void CollisionWorld::setConfiguration(RobotId id, std::span<const double> values
 }
 
 void CollisionWorld::Impl::rebuildLoadPieces(RobotSlot& robot) {
+    ++robot.bodyChanges;
     for (BodyPiece& piece : robot.loadPieces) world.removeCollisionObject(piece.object.get());
     robot.loadPieces.clear();
     if (!robot.load) return;

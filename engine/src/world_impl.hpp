@@ -47,6 +47,7 @@ struct RobotSlot {
     std::uint32_t generation = 0;
     bool alive = false;
     int owner = 0;  // the user index its collision objects carry
+    std::uint64_t bodyChanges = 0;  // CollisionWorld::bodyChanges
 };
 
 struct ObstacleSlot {

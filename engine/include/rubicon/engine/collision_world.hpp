@@ -139,6 +139,9 @@ public:
     const Pose& placement(RobotId id) const;
     std::span<const double> configuration(RobotId id) const;
     std::span<const Pose> framePoses(RobotId id) const;
+    // How many times the robot's bodies have moved or changed (a load taken, turned or let go):
+    // while it stays the same, whatever the robot blocked, it still blocks.
+    std::uint64_t bodyChanges(RobotId id) const;
     // Commits a configuration: moves the robot's bodies (and its load) there.
     void setConfiguration(RobotId id, std::span<const double> values);
 
