@@ -44,6 +44,7 @@ rubicon_test(scenes_tests
   scenes/step_script_test.cpp
   scenes/task_plan_test.cpp
   scenes/simulation_test.cpp
+  scenes/fixed_hash_test.cpp
   scenes/replay_test.cpp
   scenes/planner_scene_test.cpp
 )
