@@ -90,11 +90,11 @@ void Interpreter::push(const BoundStatement& statement) {
     stack_.push_back(std::move(f));
 }
 
-void Interpreter::finishTop(bool success, std::string reason) {
+void Interpreter::finishTop(bool success, std::string reason, Cause cause) {
     stack_.pop_back();
     for (;;) {
         if (stack_.empty()) {
-            finished_ = Finished{success, std::move(reason)};
+            finished_ = Finished{success, std::move(reason), success ? Cause::none : cause};
             return;
         }
         Frame& parent = stack_.back();
@@ -112,7 +112,7 @@ void Interpreter::finishTop(bool success, std::string reason) {
                     continue;
                 }
                 // Only on failure is the active member replaced, for good, by the next.
-                parent.notes.push_back(Note{std::move(reason), {}, {}});
+                parent.notes.push_back(Note{std::move(reason), {}, {}, cause});
                 reason.clear();
                 ++parent.index;
                 parent.entered = false;
@@ -192,30 +192,31 @@ std::variant<Proposal, Finished> Interpreter::next(std::span<const double> confi
     if (finished_) return *finished_;
     for (std::size_t i = 0; i < model_.parameterCount(); ++i) slots_[i] = configuration[i];
 
-    auto failAt = [&](std::string reason) {
-        finished_ = Finished{false, std::move(reason)};
+    auto failAt = [&](std::string reason, Cause cause) {
+        finished_ = Finished{false, std::move(reason), cause};
         return *finished_;
     };
     const BoundStatement* current = stack_.empty() ? nullptr : stack_.back().statement;
     const std::string at = current ? where(*current) : program_.file;
     if (pending_) {  // the caller did not say what became of the last proposal
-        return failAt(fmt::format("{}: internal error: a proposal was neither committed nor refused", at));
+        return failAt(fmt::format("{}: internal error: a proposal was neither committed nor refused", at), Cause::internal);
     }
     if (checkLivelock_) {
         checkLivelock_ = false;
         if (!visited_.insert(stateHash()).second)
             return failAt(fmt::format("{}: livelock: the behaviour came back to a configuration it had been in, at the "
                                       "same place in the script, without getting any nearer its goal",
-                                      at));
+                                      at),
+                          Cause::livelock);
     }
     if (committed_ >= budget_.committedSteps)
-        return failAt(fmt::format("{}: step budget exhausted: {} steps committed without finishing", at, committed_));
+        return failAt(fmt::format("{}: step budget exhausted: {} steps committed without finishing", at, committed_), Cause::budget);
     if (proposals_ >= budget_.proposals)
-        return failAt(fmt::format("{}: step budget exhausted: {} steps proposed without finishing", at, proposals_));
+        return failAt(fmt::format("{}: step budget exhausted: {} steps proposed without finishing", at, proposals_), Cause::budget);
 
     for (;;) {
         if (finished_) return *finished_;
-        if (stack_.empty()) return failAt("internal error: empty interpreter stack");
+        if (stack_.empty()) return failAt("internal error: empty interpreter stack", Cause::internal);
         Frame& f = stack_.back();
         switch (f.kind) {
             case Frame::Kind::sequence: {
@@ -238,9 +239,12 @@ std::variant<Proposal, Finished> Interpreter::next(std::span<const double> confi
                 if (f.notes.size() < commands.size()) f.notes.resize(commands.size());
                 if (f.index >= commands.size()) {
                     std::string reason = fmt::format("{}: chain failed: every command was blocked", where(*f.statement));
-                    for (std::size_t i = 0; i < commands.size(); ++i)
+                    Cause cause = Cause::blocked;
+                    for (std::size_t i = 0; i < commands.size(); ++i) {
                         reason += fmt::format("; {}: {}", commands[i].text, f.notes[i].describe(model_));
-                    finishTop(false, std::move(reason));
+                        if (f.notes[i].verdict && f.notes[i].verdict->outcome == engine::StepOutcome::over_capacity) cause = Cause::over_capacity;
+                    }
+                    finishTop(false, std::move(reason), cause);
                     continue;
                 }
                 const BoundCommand& command = commands[f.index];
@@ -256,12 +260,12 @@ std::variant<Proposal, Finished> Interpreter::next(std::span<const double> confi
                         finishTop(true, {});
                         continue;
                     }
-                    f.notes[f.index] = Note{"nothing left to do (at its target or its limit)", {}, {}};
+                    f.notes[f.index] = Note{"nothing left to do (at its target or its limit)", {}, {}, Cause::blocked};
                     ++f.index;
                     continue;
                 }
                 if (p.kind == Plan::Kind::cannot) {
-                    f.notes[f.index] = Note{std::move(p.why), {}, {}};
+                    f.notes[f.index] = Note{std::move(p.why), {}, {}, Cause::blocked};
                     ++f.index;
                     continue;
                 }
@@ -272,8 +276,12 @@ std::variant<Proposal, Finished> Interpreter::next(std::span<const double> confi
             case Frame::Kind::each: {
                 if (f.index >= f.statement->members.size()) {
                     std::string reason = fmt::format("{}: each failed: every member failed", where(*f.statement));
-                    for (std::size_t i = 0; i < f.notes.size(); ++i) reason += fmt::format("; member {}: {}", i + 1, f.notes[i].text);
-                    finishTop(false, std::move(reason));
+                    Cause cause = Cause::blocked;
+                    for (std::size_t i = 0; i < f.notes.size(); ++i) {
+                        reason += fmt::format("; member {}: {}", i + 1, f.notes[i].text);
+                        if (f.notes[i].cause == Cause::over_capacity) cause = Cause::over_capacity;
+                    }
+                    finishTop(false, std::move(reason), cause);
                     continue;
                 }
                 f.entered = true;
@@ -329,7 +337,7 @@ void Interpreter::refused(engine::StepVerdict verdict) {
     if (observer_) observer_->refused(*pending_, verdict);
     Frame& f = stack_.back();
     if (f.notes.size() < f.statement->commands.size()) f.notes.resize(f.statement->commands.size());
-    f.notes[f.index] = Note{{}, pending_->step, std::move(verdict)};
+    f.notes[f.index] = Note{{}, pending_->step, std::move(verdict), Cause::blocked};
     pending_.reset();
     f.searching = false;
     ++f.index;

@@ -83,6 +83,7 @@ struct PhaseDriver : SearchProvider {
     // After the script failed: the planner's way, followed step by step.
     bool following = false;
     std::string scriptReason;
+    Cause scriptCause = Cause::none;
     std::vector<engine::MotionStep> way;
     std::size_t nextOnWay = 0;
     int searchesAfterScript = 0;
@@ -149,10 +150,11 @@ struct PhaseDriver : SearchProvider {
         waitedThisWait = 0.0;
     }
 
-    bool finish(bool success, std::string reason, double time) {
+    bool finish(bool success, std::string reason, double time, Cause cause = Cause::none) {
         endWait(time, !success);
         run.success = success;
         run.reason = std::move(reason);
+        run.cause = success ? Cause::none : cause;
         run.duration = time - start;
         return false;
     }
@@ -276,7 +278,7 @@ struct PhaseDriver : SearchProvider {
         if (searchAgain) {
             searchAgain = false;
             if (searchAfterScript()) return true;
-            return finish(false, fmt::format("{}; then, after giving way, {}", scriptReason, run.searches.back().summary), time);
+            return finish(false, fmt::format("{}; then, after giving way, {}", scriptReason, run.searches.back().summary), time, scriptCause);
         }
         Proposal proposal;
         bool planned = false;
@@ -290,14 +292,15 @@ struct PhaseDriver : SearchProvider {
         } else {
             auto next = interpreter.next(world.configuration(robot));
             if (auto* finished = std::get_if<Finished>(&next)) {
-                if (finished->success || !options.planner.enabled()) return finish(finished->success, finished->reason, time);
+                if (finished->success || !options.planner.enabled()) return finish(finished->success, finished->reason, time, finished->cause);
                 // The script is stuck: the planner searches from where it stopped.
                 scriptReason = finished->reason;
+                scriptCause = finished->cause;
                 const auto here = world.configuration(robot);
                 if (std::equal(here.begin(), here.end(), failedSearchAt.begin(), failedSearchAt.end()))
-                    return finish(false, scriptReason, time);
+                    return finish(false, scriptReason, time, scriptCause);
                 if (searchAfterScript()) return true;
-                return finish(false, fmt::format("{}; then {}", scriptReason, run.searches.back().summary), time);
+                return finish(false, fmt::format("{}; then {}", scriptReason, run.searches.back().summary), time, scriptCause);
             }
             proposal = std::get<Proposal>(next);
             planned = proposal.command && proposal.command->kind == Command::Kind::search;
@@ -375,7 +378,7 @@ struct PhaseDriver : SearchProvider {
                 return finish(false,
                               fmt::format("{}; then the planner's way was blocked ({}), and {}", scriptReason,
                                           engine::describe(model, proposal.step, verdict), run.searches.back().summary),
-                              time);
+                              time, scriptCause);
             }
             interpreter.refused(std::move(verdict));
             return true;
@@ -430,8 +433,9 @@ PickAndPlaceExecution::PickAndPlaceExecution(engine::CollisionWorld& world, engi
 
 PickAndPlaceExecution::~PickAndPlaceExecution() = default;
 
-void PickAndPlaceExecution::fail(std::string reason) {
+void PickAndPlaceExecution::fail(std::string reason, TaskFailure failure) {
     result_.success = false;
+    result_.failure = failure;
     result_.reason = fmt::format("{}: {}", task_.component, reason);
     result_.time = time_;
     phase_.reset();
@@ -449,7 +453,7 @@ bool PickAndPlaceExecution::startPhase(Phase p, const engine::Pose& toolTarget, 
         record.run.reason = fmt::format("the {} target is out of reach: the tool can come no nearer than {:.3f} m", name(p),
                                         goal.positionError);
         result_.phases.push_back(record);
-        fail(fmt::format("{}: {}", name(p), record.run.reason));
+        fail(fmt::format("{}: {}", name(p), record.run.reason), TaskFailure::out_of_reach);
         return false;
     }
     const Situation situation{p, world_.load(robot_) != nullptr};
@@ -492,7 +496,7 @@ void PickAndPlaceExecution::stepPhase() {
         const char* what = p == Phase::to_pickup ? "to the pick-up" : p == Phase::transport ? "transport"
                          : p == Phase::placing   ? "placing"
                                                  : "return";
-        fail(fmt::format("{}: {}", what, reason));
+        fail(fmt::format("{}: {}", what, reason), record.run.cause == Cause::over_capacity ? TaskFailure::over_capacity : TaskFailure::no_motion);
         return;
     }
     next();

@@ -579,11 +579,10 @@ private:
             w_.world.removeObstacle(*execution.task().standing);
             componentObstacle_[task.component].reset();
         }
-        const std::string reason = run.reason;
-        const Rejection why = reason.find("would exceed the capacity") != std::string::npos ? Rejection::over_capacity
-                            : reason.find("out of reach") != std::string::npos             ? Rejection::out_of_reach
-                                                                                           : Rejection::no_collision_free_motion;
-        reject(t, out.end, why, reason, true);
+        const Rejection why = run.failure == behaviours::TaskFailure::over_capacity  ? Rejection::over_capacity
+                            : run.failure == behaviours::TaskFailure::out_of_reach ? Rejection::out_of_reach
+                                                                                  : Rejection::no_collision_free_motion;
+        reject(t, out.end, why, run.reason, true);
     }
 
     void addTimeline(std::size_t t, const behaviours::TaskRun& run) {

@@ -100,6 +100,7 @@ TEST(Chain, FailsWhenEveryCommandIsBlockedAndSaysWhy) {
     ASSERT_FALSE(run.success);
     // Five raises (the budget), then the run stops with where it was.
     EXPECT_NE(run.reason.find("test.motion:1: step budget exhausted: 5 steps committed"), std::string::npos) << run.reason;
+    EXPECT_EQ(run.cause, behaviours::Cause::budget);
 }
 
 TEST(Chain, ALimitBlocksLikeAnObstacle) {
@@ -107,6 +108,7 @@ TEST(Chain, ALimitBlocksLikeAnObstacle) {
     b.world.addObstacle(test::box("wall", {0.2, 5000, 10}, {1.2, 0, 0}));
     auto run = b.run("chain { move_to(x, 3), move_dir(y, -1) };", {}, {100000, 1000000});
     ASSERT_FALSE(run.success);
+    EXPECT_EQ(run.cause, behaviours::Cause::blocked);
     EXPECT_NE(run.reason.find("chain failed: every command was blocked; move_to(x, 3): body would hit 'wall'"), std::string::npos)
         << run.reason;
     EXPECT_NE(run.reason.find("move_dir(y, -1): base.y would be"), std::string::npos) << run.reason;
@@ -207,6 +209,7 @@ TEST(Termination, ALivelockIsFoundAndReported) {
     auto run = b.run("chain { move_to(x, 3),\n        move_dir(x, -1) };");
     ASSERT_FALSE(run.success);
     EXPECT_NE(run.reason.find("test.motion:1: livelock"), std::string::npos) << run.reason;
+    EXPECT_EQ(run.cause, behaviours::Cause::livelock);
     EXPECT_LT(run.committed, 10u);
 }
 

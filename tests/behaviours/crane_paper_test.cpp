@@ -170,6 +170,30 @@ TEST(CranePaperScript, FailsWithTheReasonWhenTheWallIsTooTall) {
     EXPECT_NE(run.reason.find("move_dir (z, dir(z, max(z))): nothing left to do"), std::string::npos) << run.reason;
     // It raised as far as the hook goes before giving up.
     EXPECT_NEAR(s.world.configuration(s.id)[*s.crane->findParameter("z")], 50.0, 1e-9);
+    EXPECT_EQ(run.failure, behaviours::TaskFailure::no_motion);
+}
+
+// What ended a failed task is data, not words to be looked for in its sentence: a panel the
+// load chart lets the crane carry at the pick-up but not out to its placement fails as over
+// capacity, and a placement beyond the jib as out of reach.
+TEST(CranePaperScript, AFailureSaysAsDataWhetherTheLoadChartOrTheReachStoppedIt) {
+    {
+        CraneScene s;
+        s.placeCrane();
+        behaviours::PickAndPlaceTask heavy = test::wallPanelTask("W-heavy", at(-15, 10, 0.5 + 1.35, 146), CraneScene::polar(45, 20, 1.35, 0));
+        heavy.mass = 9000;  // within the chart's 16 t at 18 m; over its 7.1 t at 45 m
+        const auto run = s.run(heavy);
+        ASSERT_FALSE(run.success);
+        EXPECT_EQ(run.failure, behaviours::TaskFailure::over_capacity) << run.reason;
+        EXPECT_NE(run.reason.find("would exceed the capacity"), std::string::npos) << run.reason;
+    }
+    {
+        CraneScene s;
+        s.placeCrane();
+        const auto run = s.run(test::wallPanelTask("W-far", at(-15, 10, 0.5 + 1.35, 146), CraneScene::polar(80, 20, 1.35, 0)));
+        ASSERT_FALSE(run.success);
+        EXPECT_EQ(run.failure, behaviours::TaskFailure::out_of_reach) << run.reason;
+    }
 }
 
 TEST(CranePaperScript, ThetaAndItsGreekLetterMeanTheSame) {

@@ -40,9 +40,21 @@ struct Proposal {
     const BoundCommand* command = nullptr;
 };
 
+// What ended a run of a script that failed, as data: the sentence (Finished::reason) is made from
+// the same facts, and nothing downstream reads the sentence to decide anything.
+enum class Cause : std::uint8_t {
+    none,           // it succeeded
+    blocked,        // every command of a chain (or every member of an each) was blocked
+    over_capacity,  // ... and the load chart refused one of them
+    livelock,       // it came back to where it had been, at the same place in the script
+    budget,         // its step budget ran out
+    internal,       // the caller broke the protocol (a proposal neither committed nor refused)
+};
+
 struct Finished {
     bool success = true;
     std::string reason;  // why it failed: names the file and line, the command, what blocked it
+    Cause cause = Cause::none;
 };
 
 // Observes what the interpreter decides; it must not change anything (a logger, a trace).
@@ -98,6 +110,7 @@ private:
         std::string text;
         std::optional<engine::MotionStep> step;
         std::optional<engine::StepVerdict> verdict;
+        Cause cause = Cause::blocked;  // each: why the member failed
         std::string describe(const engine::RobotModel& model) const;
     };
     struct Frame {
@@ -116,7 +129,7 @@ private:
     };
 
     void push(const BoundStatement& statement);
-    void finishTop(bool success, std::string reason);
+    void finishTop(bool success, std::string reason, Cause cause = Cause::none);
     Plan plan(const BoundCommand& command);
     double evaluate(const engine::Expression& e);
     // r_goal(p) for the parameters in the mask, from the current configuration.

@@ -85,6 +85,7 @@ struct Yield {
 struct BehaviourRun {
     bool success = true;
     std::string reason;
+    Cause cause = Cause::none;  // what ended it, as data: the script's (the planner's search came after it)
     std::size_t committed = 0;
     std::size_t refused = 0;
     double duration = 0.0;  // seconds from its start to its end
@@ -127,9 +128,18 @@ struct PhaseRun {
     double start = 0.0, end = 0.0;
 };
 
+// Why a pick-and-place failed, as data (TaskRun::reason is its sentence).
+enum class TaskFailure : std::uint8_t {
+    none,
+    out_of_reach,   // a phase's target is beyond what the tool can reach
+    over_capacity,  // the load chart refused a step the behaviour needed
+    no_motion,      // no collision-free motion: the behaviour (and the planner after it) found none
+};
+
 struct TaskRun {
     bool success = true;
     std::string reason;
+    TaskFailure failure = TaskFailure::none;
     std::vector<PhaseRun> phases;
     std::vector<CommittedStep> trajectory;
     double start = 0.0;
@@ -200,7 +210,7 @@ private:
     enum class Stage : std::uint8_t { to_pickup, connect, transport, turn, placing, disconnect, returning, done };
     bool startPhase(Phase phase, const engine::Pose& toolTarget, std::vector<Eigen::Vector3d> resting);
     void stepPhase();
-    void fail(std::string reason);
+    void fail(std::string reason, TaskFailure failure = TaskFailure::no_motion);
     void next();  // moves to the next stage
 
     engine::CollisionWorld& world_;
