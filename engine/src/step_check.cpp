@@ -39,6 +39,21 @@ struct SweepCallback : btCollisionWorld::ClosestConvexResultCallback {
     }
 };
 
+// Whether anything the moving robot does not ignore has a broadphase box meeting `min..max`: a
+// straight sweep whose swept box meets nothing cannot hit anything, and Bullet's own sweep (which
+// works out a turning velocity even for a piece that only slides) is not needed.
+struct AnyCandidate : btBroadphaseAabbCallback {
+    const CollisionWorld::Impl* world;
+    int ignoredOwner, group, mask;
+    bool found = false;
+    AnyCandidate(const CollisionWorld::Impl* w, int owner, int g, int m) : world(w), ignoredOwner(owner), group(g), mask(m) {}
+    bool process(const btBroadphaseProxy* proxy) override {
+        if (found || !(proxy->m_collisionFilterGroup & mask) || !(group & proxy->m_collisionFilterMask)) return true;
+        found = !world->ignores(ignoredOwner, static_cast<const btCollisionObject*>(proxy->m_clientObject));
+        return true;
+    }
+};
+
 // Records the deepest contact of a probe object with anything not owned by the robot.
 struct ContactCallback : btCollisionWorld::ContactResultCallback {
     const CollisionWorld::Impl* world;
@@ -248,9 +263,22 @@ void sweepMoving(const CollisionWorld::Impl& w, const RobotSlot& robot, bool str
         const int group = m.piece->isLoad ? kLoad : kRobotPart;
         for (std::uint32_t k = 0; k < m.substeps; ++k) {
             if (static_cast<double>(k) >= earliest * m.substeps) break;  // cannot beat the contact found
-            SweepCallback callback(&w, robot.owner, group, m.piece->sweepMask);
-            w.world.convexSweepTest(shape, toBt(boundary(i, k)), toBt(boundary(i, k + 1)), callback, 0.0);
+            const btTransform from = toBt(boundary(i, k)), to = toBt(boundary(i, k + 1));
             ++verdict.sweeps;
+            if (straight) {
+                // Sliding without turning, the piece stays inside the box around both its ends:
+                // that box holds every box Bullet's sweep would look in.
+                btVector3 lo, hi, endLo, endHi;
+                shape->getAabb(from, lo, hi);
+                shape->getAabb(to, endLo, endHi);
+                lo.setMin(endLo);
+                hi.setMax(endHi);
+                AnyCandidate any(&w, robot.owner, group, m.piece->sweepMask);
+                w.broadphase.aabbTest(lo, hi, any);
+                if (!any.found) continue;
+            }
+            SweepCallback callback(&w, robot.owner, group, m.piece->sweepMask);
+            w.world.convexSweepTest(shape, from, to, callback, 0.0);
             m.hadCandidates = m.hadCandidates || callback.candidates > 0;
             if (callback.hasHit()) {
                 const double fraction = (k + callback.m_closestHitFraction) / m.substeps;
