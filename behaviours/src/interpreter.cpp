@@ -95,6 +95,7 @@ void Interpreter::finishTop(bool success, std::string reason, Cause cause) {
     for (;;) {
         if (stack_.empty()) {
             finished_ = Finished{success, std::move(reason), success ? Cause::none : cause};
+            if (observer_) observer_->finished(*finished_);
             return;
         }
         Frame& parent = stack_.back();
@@ -194,6 +195,7 @@ std::variant<Proposal, Finished> Interpreter::next(std::span<const double> confi
 
     auto failAt = [&](std::string reason, Cause cause) {
         finished_ = Finished{false, std::move(reason), cause};
+        if (observer_) observer_->finished(*finished_);
         return *finished_;
     };
     const BoundStatement* current = stack_.empty() ? nullptr : stack_.back().statement;

@@ -1,6 +1,8 @@
 // Each construct of the motion language alone: chain, each, which, assignments, budgets, livelock.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "rubicon/behaviours/program.hpp"
 #include "rubicon/behaviours/runner.hpp"
 #include "rubicon/engine/units.hpp"
@@ -18,6 +20,10 @@ struct Log : behaviours::Observer {
     void refused(const behaviours::Proposal& p, const engine::StepVerdict&) override { events.push_back("-" + p.command->text); }
     void replaced(const behaviours::BoundStatement&, std::size_t member) override {
         events.push_back("replaced by member " + std::to_string(member + 1));
+    }
+    void finished(const behaviours::Finished& f) override {
+        static const char* const causes[] = {"none", "blocked", "over_capacity", "livelock", "budget", "internal"};
+        events.push_back(f.success ? std::string("done") : std::string("failed: ") + causes[static_cast<int>(f.cause)]);
     }
 };
 
@@ -77,6 +83,8 @@ TEST(Chain, FallsBackWhenBlockedAndReturnsToThePreviousCommand) {
                                             "-move_to(x, 4)", "+move_dir(z, 1)", "+move_to(x, 4)"};
     ASSERT_GE(b.log.events.size(), expected.size());
     EXPECT_EQ(std::vector<std::string>(b.log.events.begin(), b.log.events.begin() + 11), expected);
+    EXPECT_EQ(b.log.events.back(), "done") << "the observer hears the end, once";
+    EXPECT_EQ(std::count(b.log.events.begin(), b.log.events.end(), "done"), 1);
 }
 
 TEST(Chain, ThreeCommandsClimbBackOneAtATime) {
@@ -101,6 +109,8 @@ TEST(Chain, FailsWhenEveryCommandIsBlockedAndSaysWhy) {
     // Five raises (the budget), then the run stops with where it was.
     EXPECT_NE(run.reason.find("test.motion:1: step budget exhausted: 5 steps committed"), std::string::npos) << run.reason;
     EXPECT_EQ(run.cause, behaviours::Cause::budget);
+    ASSERT_FALSE(b.log.events.empty());
+    EXPECT_EQ(b.log.events.back(), "failed: budget");
 }
 
 TEST(Chain, ALimitBlocksLikeAnObstacle) {
@@ -109,6 +119,8 @@ TEST(Chain, ALimitBlocksLikeAnObstacle) {
     auto run = b.run("chain { move_to(x, 3), move_dir(y, -1) };", {}, {100000, 1000000});
     ASSERT_FALSE(run.success);
     EXPECT_EQ(run.cause, behaviours::Cause::blocked);
+    ASSERT_FALSE(b.log.events.empty());
+    EXPECT_EQ(b.log.events.back(), "failed: blocked");
     EXPECT_NE(run.reason.find("chain failed: every command was blocked; move_to(x, 3): body would hit 'wall'"), std::string::npos)
         << run.reason;
     EXPECT_NE(run.reason.find("move_dir(y, -1): base.y would be"), std::string::npos) << run.reason;
@@ -210,6 +222,8 @@ TEST(Termination, ALivelockIsFoundAndReported) {
     ASSERT_FALSE(run.success);
     EXPECT_NE(run.reason.find("test.motion:1: livelock"), std::string::npos) << run.reason;
     EXPECT_EQ(run.cause, behaviours::Cause::livelock);
+    ASSERT_FALSE(b.log.events.empty());
+    EXPECT_EQ(b.log.events.back(), "failed: livelock");
     EXPECT_LT(run.committed, 10u);
 }
 

@@ -66,6 +66,8 @@ public:
     virtual void fellBack(const BoundStatement& /*chain*/, std::size_t /*toCommand*/) {}
     virtual void replaced(const BoundStatement& /*each*/, std::size_t /*byMember*/) {}
     virtual void chose(const BoundStatement& /*which*/, const BoundModule&) {}
+    // The run of the script has ended: done, or failed with its cause and sentence.
+    virtual void finished(const Finished&) {}
 };
 
 // What answers a script's `search` command: the planner behind it (the runner's), which may look
