@@ -22,6 +22,7 @@ add_library(rubicon_scenes
   src/feasibility.cpp
   src/report.cpp
   src/run_writer.cpp
+  src/trace.cpp
 )
 add_library(rubicon::scenes ALIAS rubicon_scenes)
 target_include_directories(rubicon_scenes PUBLIC include)

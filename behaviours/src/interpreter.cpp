@@ -30,6 +30,18 @@ std::string_view name(Phase phase) {
     return "?";
 }
 
+std::string_view name(Cause cause) {
+    switch (cause) {
+        case Cause::none: return "none";
+        case Cause::blocked: return "blocked";
+        case Cause::over_capacity: return "over_capacity";
+        case Cause::livelock: return "livelock";
+        case Cause::budget: return "budget";
+        case Cause::internal: return "internal";
+    }
+    return "?";
+}
+
 bool Situation::holds(Label label) const {
     switch (label) {
         case Label::default_: return true;

@@ -34,6 +34,47 @@ std::uint64_t mixed(std::uint64_t seed, std::uint64_t value) {
 
 }  // namespace
 
+std::string_view name(Decision decision) {
+    switch (decision) {
+        case Decision::committed: return "committed";
+        case Decision::refused: return "refused";
+        case Decision::waiting: return "waiting";
+    }
+    return "?";
+}
+
+std::string_view name(Proposer proposer) {
+    switch (proposer) {
+        case Proposer::script: return "script";
+        case Proposer::planner: return "planner";
+        case Proposer::giving_way: return "giving_way";
+        case Proposer::crew: return "crew";
+    }
+    return "?";
+}
+
+// The interpreter reports to one observer: where both the caller's and a trace listen, to both.
+class BothObservers final : public Observer {
+public:
+    BothObservers(Observer* first, Observer* second) : first_(first), second_(second) {}
+    Observer* single() { return first_ && second_ ? this : first_ ? first_ : second_; }
+    void committed(const Proposal& p) override { each([&](Observer& o) { o.committed(p); }); }
+    void refused(const Proposal& p, const engine::StepVerdict& v) override { each([&](Observer& o) { o.refused(p, v); }); }
+    void fellBack(const BoundStatement& chain, std::size_t to) override { each([&](Observer& o) { o.fellBack(chain, to); }); }
+    void replaced(const BoundStatement& each_, std::size_t by) override { each([&](Observer& o) { o.replaced(each_, by); }); }
+    void chose(const BoundStatement& which, const BoundModule& m) override { each([&](Observer& o) { o.chose(which, m); }); }
+    void finished(const Finished& f) override { each([&](Observer& o) { o.finished(f); }); }
+
+private:
+    template <class F>
+    void each(F&& tell) {
+        if (first_) tell(*first_);
+        if (second_) tell(*second_);
+    }
+    Observer* first_;
+    Observer* second_;
+};
+
 std::string BehaviourRun::movedBy() const {
     if (committed == 0) return "";
     if (planned == 0) return "script";
@@ -49,6 +90,8 @@ struct PhaseDriver : SearchProvider {
     std::vector<double> goals;
     const RunOptions& options;
     detail::RestingRule resting;
+    ExecutionObserver* trace;
+    BothObservers observers;  // before the interpreter, which keeps a pointer to it
     Interpreter interpreter;
     std::optional<Proposal> pending;  // a proposal waiting for another robot or a zone
     bool pendingPlanned = false;
@@ -79,6 +122,7 @@ struct PhaseDriver : SearchProvider {
     BehaviourRun run;
     double start;
     std::uint64_t seed;
+    double now;  // the time of the action in progress (for what a trace hears from inside it)
 
     // After the script failed: the planner's way, followed step by step.
     bool following = false;
@@ -99,8 +143,10 @@ struct PhaseDriver : SearchProvider {
     PhaseDriver(engine::CollisionWorld& w, engine::RobotId r, const Program& program, std::span<const double> g, Situation s,
                 std::vector<Eigen::Vector3d> restingPoints, const RunOptions& o, double startTime, std::uint64_t phaseSeed)
         : world(w), robot(r), situation(s), goals(g.begin(), g.end()), options(o),
-          resting(w.model(r), w.placement(r), w.configuration(r), std::move(restingPoints), o.restingReach),
-          interpreter(program, g, s, o.budget, o.observer, o.planner.enabled() ? this : nullptr), start(startTime), seed(phaseSeed) {}
+          resting(w.model(r), w.placement(r), w.configuration(r), std::move(restingPoints), o.restingReach), trace(o.trace),
+          observers(o.observer, o.trace),
+          interpreter(program, g, s, o.budget, observers.single(), o.planner.enabled() ? this : nullptr), start(startTime),
+          seed(phaseSeed), now(startTime) {}
     PhaseDriver(const PhaseDriver&) = delete;
     PhaseDriver& operator=(const PhaseDriver&) = delete;
 
@@ -125,6 +171,7 @@ struct PhaseDriver : SearchProvider {
         const std::chrono::duration<double> took = std::chrono::steady_clock::now() - began;
         run.searches.push_back({outcome.solved, forCommand, outcome.checks, outcome.states, outcome.steps.size(), outcome.describe(options.planner),
                                 took.count()});
+        if (trace) trace->searched(run.searches.back(), now);
         return outcome;
     }
 
@@ -146,6 +193,7 @@ struct PhaseDriver : SearchProvider {
         run.waits.back().end = time;
         run.waits.back().gaveUp = gaveUp;
         if (gaveUp) gaveUpOn.push_back(run.waits.back().forWhom);
+        if (trace) trace->waitEnded(run.waits.back());
         waitingToTake.reset();
         waitedThisWait = 0.0;
     }
@@ -210,6 +258,7 @@ struct PhaseDriver : SearchProvider {
         waitsForStepOf.reset();
         yielding = true;
         run.yields.push_back(Yield{time, time, other, 0, {}});
+        if (trace) trace->yieldStarted(run.yields.back());
         return true;
     }
 
@@ -218,6 +267,7 @@ struct PhaseDriver : SearchProvider {
         yielding = false;
         run.yields.back().end = time;
         run.yields.back().why = std::move(why);
+        if (trace) trace->yieldEnded(run.yields.back());
         // Where the robot now is came from no proposal of the script's; a planner's way no longer
         // starts here.
         interpreter.displaced();
@@ -225,6 +275,24 @@ struct PhaseDriver : SearchProvider {
             following = false;
             searchAgain = true;
         }
+    }
+
+    // Tells the trace what became of a proposed robot step.
+    void decided(Decision decision, Proposer by, const engine::MotionStep& step, const BoundCommand* command, double time,
+                 const engine::StepVerdict* verdict = nullptr, std::string_view waitingFor = {}, double duration = 0.0) const {
+        if (!trace) return;
+        StepDecision d;
+        d.phase = situation.phase;
+        d.time = time;
+        d.by = by;
+        d.step = &step;
+        d.command = command;
+        d.decision = decision;
+        d.verdict = verdict;
+        d.waitingFor = waitingFor;
+        d.duration = duration;
+        if (decision == Decision::committed) d.configuration = world.configuration(robot);
+        trace->decided(d);
     }
 
     // One step back while giving way.
@@ -238,16 +306,20 @@ struct PhaseDriver : SearchProvider {
         const engine::RobotModel& model = world.model(robot);
         engine::StepVerdict verdict = world.checkStep(robot, *back, engine::ContactPolicy{false});
         if (!verdict.valid()) {
+            decided(Decision::refused, Proposer::giving_way, *back, nullptr, time, &verdict);
             stopYield(time, fmt::format("its way back was blocked: {}", engine::describe(model, *back, verdict)));
             return;
         }
         if (hooks.crossing)
             if (const auto other = hooks.crossing([&] { return world.sweptVolume(robot, *back); }, time)) {
+                decided(Decision::waiting, Proposer::giving_way, *back, nullptr, time, nullptr, world.robotName(other->robot));
                 run.waited += other->until - time;
                 time = other->until;  // the other's step first; then this one is tried again
                 return;
             }
+        const double began = time;
         CommittedStep committed = commit(*back, verdict, false, time);
+        decided(Decision::committed, Proposer::giving_way, *back, nullptr, began, nullptr, {}, committed.duration);
         ++run.yields.back().stepsBack;
         wayHere.pop_back();
         trajectory.push_back(std::move(committed));
@@ -271,6 +343,7 @@ struct PhaseDriver : SearchProvider {
     }
 
     bool step(double& time, std::vector<CommittedStep>& trajectory, const ExecutionHooks& hooks) {
+        now = time;
         if (yielding) {
             yieldStep(time, trajectory, hooks);
             return true;
@@ -344,6 +417,8 @@ struct PhaseDriver : SearchProvider {
             const bool givenUpOn = std::find(gaveUpOn.begin(), gaveUpOn.end(), blocker) != gaveUpOn.end();
             if (!givenUpOn && waitedThisWait < hooks.waitLimit && (crossed || (hooks.transient && hooks.transient(verdict)))) {
                 if (!waitingToTake) {
+                    decided(Decision::waiting, planned ? Proposer::planner : Proposer::script, proposal.step, proposal.command, time, &verdict,
+                            blocker);
                     waitingToTake = proposal.step;
                     Wait wait;
                     wait.start = time;
@@ -370,6 +445,7 @@ struct PhaseDriver : SearchProvider {
             heldBy.reset();
             waitsForStepOf.reset();
             ++run.refused;
+            decided(Decision::refused, planned ? Proposer::planner : Proposer::script, proposal.step, proposal.command, time, &verdict);
             if (following) {
                 // The world is not what the planner saw (another robot stands in its way for
                 // good): search again from here.
@@ -387,7 +463,10 @@ struct PhaseDriver : SearchProvider {
         heldBy.reset();
         waitsForStepOf.reset();
         endWait(time, false);  // the held step goes ahead
+        const double began = time;
         CommittedStep committed = commit(proposal.step, verdict, restingStep, time);
+        decided(Decision::committed, planned ? Proposer::planner : Proposer::script, proposal.step, proposal.command, began, nullptr, {},
+                committed.duration);
         committed.command = proposal.command;
         committed.planned = planned;
         if (restingStep) wayHere.clear();  // never back down onto where a load was lifted from or set
@@ -408,8 +487,10 @@ BehaviourRun runBehaviour(engine::CollisionWorld& world, engine::RobotId robot, 
                        options.planSeed);
     double time = startTime;
     const ExecutionHooks none;
+    if (options.trace) options.trace->phaseStarted(situation.phase, time, world.configuration(robot));
     while (driver.step(time, trajectory, none)) {
     }
+    if (options.trace) options.trace->phaseEnded(PhaseRun{situation.phase, driver.run, startTime, time});
     return driver.run;
 }
 
@@ -453,9 +534,11 @@ bool PickAndPlaceExecution::startPhase(Phase p, const engine::Pose& toolTarget, 
         record.run.reason = fmt::format("the {} target is out of reach: the tool can come no nearer than {:.3f} m", name(p),
                                         goal.positionError);
         result_.phases.push_back(record);
+        if (options_.trace) options_.trace->phaseEnded(record);
         fail(fmt::format("{}: {}", name(p), record.run.reason), TaskFailure::out_of_reach);
         return false;
     }
+    if (options_.trace) options_.trace->phaseStarted(p, time_, world_.configuration(robot_));
     const Situation situation{p, world_.load(robot_) != nullptr};
     phase_ = std::make_unique<ActivePhase>(PhaseRun{p, {}, time_, time_}, world_, robot_, program_, goal.values, situation, std::move(resting),
                                            options_, time_, mixed(options_.planSeed, static_cast<std::uint64_t>(p)));
@@ -489,6 +572,7 @@ void PickAndPlaceExecution::stepPhase() {
     record.end = time_;
     result_.waited += record.run.waited;
     result_.phases.push_back(record);
+    if (options_.trace) options_.trace->phaseEnded(record);
     const std::string reason = record.run.reason;
     const Phase p = record.phase;
     phase_.reset();
@@ -521,6 +605,7 @@ void PickAndPlaceExecution::next() {
         }
         case Stage::connect: {
             // The crew connects the component where it is: T_O is what it is now, so nothing jumps.
+            if (options_.trace) options_.trace->crewWorked("connect", time_, time_ + task_.connectTime);
             time_ += task_.connectTime;
             if (task_.standing) {
                 world_.removeObstacle(*task_.standing);
@@ -551,7 +636,10 @@ void PickAndPlaceExecution::next() {
             turnDone_ = 0;
             turnStart_ = world_.load(robot_)->toolToObject;
             stage_ = Stage::turn;
-            if (turnSteps_ == 0) time_ += task_.alignTime;
+            if (turnSteps_ == 0) {  // nothing to turn (else each turn is a step the trace hears of)
+                if (options_.trace) options_.trace->crewWorked("align", time_, time_ + task_.alignTime);
+                time_ += task_.alignTime;
+            }
             return;
         }
         case Stage::turn: {
@@ -576,6 +664,7 @@ void PickAndPlaceExecution::next() {
         }
         case Stage::disconnect: {
             // The crew disconnects it; from now on it stands where it was set down.
+            if (options_.trace) options_.trace->crewWorked("disconnect", time_, time_ + task_.disconnectTime);
             time_ += task_.disconnectTime;
             world_.detachLoad(robot_);
             engine::ObstacleSpec placed;
@@ -624,13 +713,29 @@ void PickAndPlaceExecution::advance() {
             engine::Pose target = turnStart_;
             target.linear() = turnFrom_ * Eigen::AngleAxisd(turnAngle_ * turnDone_ / turnSteps_, Eigen::Vector3d::UnitZ()).toRotationMatrix();
             engine::StepVerdict verdict = world_.checkLoadTurn(robot_, target, {});
+            auto tell = [&](Decision decision, const engine::StepVerdict* why, std::string_view waitingFor, double duration) {
+                if (!options_.trace) return;
+                StepDecision d;
+                d.phase = Phase::transport;
+                d.time = time_;
+                d.by = Proposer::crew;
+                d.turn = turnAngle_ / turnSteps_;
+                d.decision = decision;
+                d.verdict = why;
+                d.waitingFor = waitingFor;
+                d.duration = duration;
+                if (decision == Decision::committed) d.configuration = world_.configuration(robot_);
+                options_.trace->decided(d);
+            };
             if (!verdict.valid()) {
+                tell(Decision::refused, &verdict, {}, 0.0);
                 fail(fmt::format("the crew cannot turn it to its placement orientation here: {} would hit '{}'", verdict.movingBody,
                                  verdict.obstacle));
                 return;
             }
             if (hooks_.crossing)
                 if (const auto other = hooks_.crossing([&] { return world_.loadTurnVolume(robot_, target); }, time_)) {
+                    tell(Decision::waiting, nullptr, world_.robotName(other->robot), 0.0);
                     --turnDone_;  // tried again once the other's step has ended
                     result_.waited += other->until - time_;
                     time_ = other->until;
@@ -644,8 +749,9 @@ void PickAndPlaceExecution::advance() {
             step.phase = Phase::transport;
             step.turnFrom = world_.load(robot_)->toolToObject;
             step.turnTo = target;
-            time_ += step.duration;
             world_.setLoadOffset(robot_, target);
+            tell(Decision::committed, nullptr, {}, step.duration);
+            time_ += step.duration;
             result_.trajectory.push_back(step);
             if (hooks_.committed) hooks_.committed(result_.trajectory.back());
             return;

@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
     simulate->add_flag("--json", simulateOptions.json, "print report.json instead of the summary");
     bool noReplay = false;
     simulate->add_flag("--no-replay", noReplay, "do not write replay.rbr");
+    simulate->add_flag("--trace", simulateOptions.trace,
+                       "also write trace.jsonl: every decision of every behaviour (docs/trace-format.md; `rubicon explain` reads it)");
 
     CheckOptions checkOptions;
     CLI::App* check = app.add_subcommand("check", "check every task's feasibility (reach, capacity, placement) without motion, fast");

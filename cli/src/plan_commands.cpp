@@ -62,6 +62,7 @@ int runSimulate(const SimulateOptions& options) {
 
     scenes::RunWriterOptions writing;
     writing.replay = options.replay;
+    writing.trace = options.trace;
     writing.program = std::string(programVersion());
     writing.settings = {{"replay", options.replay ? "yes" : "no"}};
     scenes::RunWriter writer(run, plan, read.paths(), writing);
@@ -71,6 +72,7 @@ int runSimulate(const SimulateOptions& options) {
         scenes::SimulationOptions simulation;
         simulation.recordReplay = options.replay;
         simulation.replaySink = writer.replaySink();
+        simulation.trace = writer.traceWriter();
         simulation.progress = [&bar](std::size_t done, std::size_t total, double time) { bar.update(done, total, processTime(time)); };
         simulation.checkpoint = [] { io::checkInterrupted(); };
         result = scenes::simulate(plan, simulation);
@@ -78,6 +80,7 @@ int runSimulate(const SimulateOptions& options) {
     const scenes::WrittenRun written = writer.finish(result);
     std::vector<std::string> made{scenes::kReportFile, scenes::kTimelineFile, scenes::kSummaryFile};
     if (options.replay) made.push_back(scenes::kReplayFile);
+    if (options.trace) made.push_back(scenes::kTraceFile);
     std::string also;
     // What is drawn from the run reads it where it is staged.
     if (!video.empty()) {

@@ -15,6 +15,7 @@ struct SimulateOptions {
     bool quiet = false;
     bool force = false;
     bool replay = true;     // write replay.rbr
+    bool trace = false;     // also write trace.jsonl (docs/trace-format.md)
     bool viewer = false;    // also write OUTDIR/viewer
     bool report = false;    // also write OUTDIR/report.html
     std::filesystem::path video;  // also render the run to this MP4

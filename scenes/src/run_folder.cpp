@@ -88,6 +88,13 @@ fs::path RunFolder::replay() const {
     return folder_ / kReplayFile;
 }
 
+bool RunFolder::hasTrace() const { return manifest_.find(kTraceFile) != nullptr; }
+
+fs::path RunFolder::trace() const {
+    if (!hasTrace()) refuse(folder_ / kTraceFile, "this run was simulated without --trace, so it has no trace: simulate it again with --trace");
+    return folder_ / kTraceFile;
+}
+
 std::vector<fs::path> RunFolder::files() const {
     std::vector<fs::path> all{folder_ / io::kManifestName};
     for (const io::ManifestFile& f : manifest_.files) all.push_back(folder_ / f.name);

@@ -7,6 +7,12 @@ namespace rubicon::scenes {
 
 RunWriter::RunWriter(io::StagedFolder& folder, const TaskPlan& plan, std::vector<std::filesystem::path> inputs, RunWriterOptions options)
     : folder_(folder), plan_(plan), inputs_(std::move(inputs)), options_(std::move(options)) {
+    if (options_.trace) {
+        tracePath_ = folder_.stage(kTraceFile);
+        traceFile_.open(tracePath_, std::ios::binary | std::ios::trunc);
+        if (!traceFile_) throw io::OutputError(fmt::format("cannot write '{}'", (folder_.target() / kTraceFile).string()));
+        trace_ = std::make_unique<TraceWriter>(traceFile_, plan_);
+    }
     if (!options_.replay) return;
     replayPath_ = folder_.stage(kReplayFile);
     replayFile_.open(replayPath_, std::ios::binary | std::ios::trunc);
@@ -17,6 +23,8 @@ RunWriter::RunWriter(io::StagedFolder& folder, const TaskPlan& plan, std::vector
 RunWriter::~RunWriter() = default;
 
 ReplaySink* RunWriter::replaySink() { return replay_ ? &*replay_ : nullptr; }
+
+TraceWriter* RunWriter::traceWriter() { return trace_.get(); }
 
 WrittenRun RunWriter::finish(const SimulationResult& result) {
     const auto cannot = [&](const char* name) {
@@ -47,6 +55,11 @@ WrittenRun RunWriter::finish(const SimulationResult& result) {
         replay_->finish(run.runId);
         replayFile_.close();
         if (!replayFile_) throw cannot(kReplayFile);
+    }
+    if (trace_) {
+        trace_->finish(run.runId);
+        traceFile_.close();
+        if (!traceFile_) throw cannot(kTraceFile);
     }
     run.report = reportJson(plan_, result, run.runId.hex());
     folder_.write(kReportFile, run.report);

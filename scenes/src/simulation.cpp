@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "plan_world.hpp"
+#include "rubicon/scenes/trace.hpp"
 
 namespace rubicon::scenes {
 
@@ -178,6 +179,7 @@ private:
     struct Running {
         std::size_t task;
         std::unique_ptr<KeepOutLog> keepOut;  // outlives the execution that reports to it
+        std::unique_ptr<behaviours::ExecutionObserver> trace;  // likewise
         std::unique_ptr<PickAndPlaceExecution> execution;
         std::optional<std::size_t> givingWayTo;  // the robot (plan index) it backs off for
     };
@@ -290,6 +292,7 @@ private:
         result_.tasks[t].start = now;
         setZones(t, true);
         crewWork_.push_back({t, now, now + task.duration});
+        if (options_.trace) options_.trace->taskStarted(t, now);
         event(now, ReplayEventKind::task_started, t, kNoBody);
     }
 
@@ -307,6 +310,7 @@ private:
         result_.costByAgent[crew.id] += out.cost;
         result_.timeline.push_back({task.id, crew.id, "work", work.start, work.end, {}});
         event(work.end, ReplayEventKind::task_ended, work.task, kNoBody);
+        if (options_.trace) options_.trace->taskEnded(out);
         progress(work.end);
     }
 
@@ -314,6 +318,7 @@ private:
         const TaskSpec& task = plan_.tasks[t];
         const engine::RobotId robot = w_.robots[task.robot];
         result_.tasks[t].start = now;
+        if (options_.trace) options_.trace->taskStarted(t, now);
         const detail::PreCheck check = detail::checkBeforeMotion(plan_, task, w_.world, robot);
         if (check.rejection != Rejection::none) {
             reject(t, now, check.rejection, check.reason);
@@ -392,11 +397,13 @@ private:
         behaviours::RunOptions run;
         run.budget = options_.budget;
         run.observer = keepOut.get();
+        std::unique_ptr<behaviours::ExecutionObserver> trace = options_.trace ? options_.trace->observeTask(t) : nullptr;
+        run.trace = trace.get();
         run.planner = agent.planner;
         run.sectors = agent.sectors;
         // Each task's searches have a seed of their own, from the plan's and the task's place in it.
         run.planSeed = agent.planner.seed * 0x9e3779b97f4a7c15ull + t + 1;
-        running_.push_back({t, std::move(keepOut), std::make_unique<PickAndPlaceExecution>(w_.world, robot, *agent.behaviour, std::move(job), now, run,
+        running_.push_back({t, std::move(keepOut), std::move(trace), std::make_unique<PickAndPlaceExecution>(w_.world, robot, *agent.behaviour, std::move(job), now, run,
                                                                        std::move(hooks)), std::nullopt});
     }
 
@@ -565,6 +572,7 @@ private:
             status_[t] = Status::done;
             if (run.placed) componentObstacle_[task.component] = run.placed;  // staged or placed: an obstacle now
             event(out.end, ReplayEventKind::task_ended, t, componentBody(t));
+            if (options_.trace) options_.trace->taskEnded(out);
             progress(out.end);
             return;
         }
@@ -625,6 +633,7 @@ private:
                 frame.events.push_back({ReplayEventKind::component_released, static_cast<std::uint32_t>(t), componentBody(t)});
             emit(std::move(frame));
         }
+        if (options_.trace) options_.trace->taskEnded(out);
         progress(time);
     }
 

@@ -51,6 +51,8 @@ enum class Cause : std::uint8_t {
     internal,       // the caller broke the protocol (a proposal neither committed nor refused)
 };
 
+std::string_view name(Cause cause);  // "blocked", "over_capacity", ...
+
 struct Finished {
     bool success = true;
     std::string reason;  // why it failed: names the file and line, the command, what blocked it

@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rubicon/behaviours/interpreter.hpp"
@@ -33,9 +34,12 @@ struct CommittedStep {
     engine::Pose turnFrom = engine::Pose::Identity(), turnTo = engine::Pose::Identity();  // load turns: T_O
 };
 
+class ExecutionObserver;
+
 struct RunOptions {
     Budget budget;
-    Observer* observer = nullptr;
+    Observer* observer = nullptr;         // hears the interpreter's decisions
+    ExecutionObserver* trace = nullptr;   // hears every decision of the run (and, as an Observer, the interpreter's)
     // A vertical step of the tool within this height above or below a pick-up or placement point,
     // and within 1 mm of it sideways, is a lift-off or set-down: resting contact is allowed.
     double restingReach = 0.35;
@@ -80,6 +84,57 @@ struct Yield {
     std::string toWhom;             // the robot it made way for
     std::size_t stepsBack = 0;      // steps it took back
     std::string why;                // what ended it: "it passed", or why it could back off no further
+};
+
+struct PhaseRun;
+
+// What became of one proposed motion, for a trace (docs/trace-format.md).
+enum class Decision : std::uint8_t {
+    committed,  // the sweep found it free: the robot moved
+    refused,    // the behaviour was told it is blocked
+    waiting,    // held back for another robot, or for a keep-out zone that will close; tried again later
+};
+std::string_view name(Decision decision);
+
+// Who proposed a motion.
+enum class Proposer : std::uint8_t {
+    script,      // a command of the behaviour script
+    planner,     // the planner's way (after the script failed, or for a search command: then `command` is set)
+    giving_way,  // a step back along the robot's own way, to let another robot pass
+    crew,        // the crew turning the carried load on the hook
+};
+std::string_view name(Proposer proposer);
+
+struct StepDecision {
+    Phase phase = Phase::to_pickup;
+    double time = 0.0;  // when it was tried, seconds
+    Proposer by = Proposer::script;
+    const engine::MotionStep* step = nullptr;  // robot steps (not the crew's turns)
+    const BoundCommand* command = nullptr;     // the script's command that proposed it, if any
+    double turn = 0.0;                         // crew turns: radians about the hook's vertical axis
+    Decision decision = Decision::committed;
+    const engine::StepVerdict* verdict = nullptr;  // refused and waiting: why
+    std::string_view waitingFor;                    // waiting: the robot or zone
+    double duration = 0.0;                          // committed: seconds
+    std::span<const double> configuration;          // committed: where the robot now is
+};
+
+// Observes a pick-and-place (or one behaviour run) as it goes, for a trace; it must not change
+// anything. Its Observer part hears the interpreter's structural decisions (falling back in a
+// chain, replacing an each's member, choosing a which's module, the end of a run of the
+// script); every proposed motion, whoever proposed it, comes to `decided` once per decision (a
+// step held back is reported waiting once, when its wait begins).
+class ExecutionObserver : public Observer {
+public:
+    virtual void phaseStarted(Phase, double /*time*/, std::span<const double> /*configuration*/) {}
+    virtual void decided(const StepDecision&) {}
+    virtual void searched(const PlannerAttempt&, double /*time*/) {}
+    virtual void yieldStarted(const Yield&) {}
+    virtual void yieldEnded(const Yield&) {}
+    virtual void waitEnded(const Wait&) {}
+    virtual void phaseEnded(const PhaseRun&) {}
+    // The crew's own work: "connect", "align" (turning the load), "disconnect".
+    virtual void crewWorked(std::string_view /*activity*/, double /*start*/, double /*end*/) {}
 };
 
 struct BehaviourRun {

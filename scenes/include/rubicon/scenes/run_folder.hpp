@@ -20,6 +20,7 @@ inline constexpr const char* kReportFile = "report.json";
 inline constexpr const char* kTimelineFile = "timeline.csv";
 inline constexpr const char* kSummaryFile = "summary.txt";
 inline constexpr const char* kReplayFile = "replay.rbr";
+inline constexpr const char* kTraceFile = "trace.jsonl";  // with --trace (docs/trace-format.md)
 // What a run folder's manifest calls it.
 inline constexpr const char* kRunFolderKind = "run";
 
@@ -35,6 +36,9 @@ public:
     std::filesystem::path report() const;
     // Throws InputError for a run simulated with --no-replay.
     std::filesystem::path replay() const;
+    bool hasTrace() const;
+    // Throws InputError for a run simulated without --trace.
+    std::filesystem::path trace() const;
     // Every file the run is made of (the manifest too): what a command reading it reads.
     std::vector<std::filesystem::path> files() const;
 

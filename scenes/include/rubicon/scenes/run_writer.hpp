@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,11 +15,15 @@
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/run_folder.hpp"
 #include "rubicon/scenes/simulation.hpp"
+#include "rubicon/scenes/trace.hpp"
 
 namespace rubicon::scenes {
 
 struct RunWriterOptions {
     bool replay = true;
+    // Also the behaviour trace (trace.jsonl). It names the run but takes no part in its id: a
+    // traced run has the run id, and every other output, of the same run untraced.
+    bool trace = false;
     std::string program = "rubicon";  // its name and version, for the run id
     std::vector<std::pair<std::string, std::string>> settings;  // what else decided the outputs
 };
@@ -38,6 +43,8 @@ public:
 
     // Where the simulation streams its replay (null without one).
     ReplaySink* replaySink();
+    // What the simulation tells every decision (null without a trace).
+    TraceWriter* traceWriter();
     // Writes the rest and seals the folder. Throws io::OutputError when a file cannot be written.
     WrittenRun finish(const SimulationResult& result);
 
@@ -49,6 +56,9 @@ private:
     std::filesystem::path replayPath_;
     std::ofstream replayFile_;
     std::optional<ReplayFileSink> replay_;
+    std::filesystem::path tracePath_;
+    std::ofstream traceFile_;
+    std::unique_ptr<TraceWriter> trace_;
 };
 
 }  // namespace rubicon::scenes

@@ -88,10 +88,13 @@ struct ReplaySink {
     virtual void frame(const ReplayFrame& frame) = 0;
 };
 
+class TraceWriter;
+
 struct SimulationOptions {
     bool recordReplay = true;
     ReplaySink* replaySink = nullptr;  // with recordReplay: frames go here instead of into SimulationResult::replay
     bool keepTrajectories = false;  // for the audit: every committed step of every task
+    TraceWriter* trace = nullptr;   // hears every decision of every behaviour (rubicon/scenes/trace.hpp)
     behaviours::Budget budget;
     double waitQuantum = 1.0;  // seconds between tries of a step waiting for another robot or a zone
     // Called after each task ends: tasks ended so far, all tasks, and the process time.
