@@ -10,6 +10,7 @@ add_executable(rubicon
   src/progress_bar.cpp
   src/render_command.cpp
   src/view_command.cpp
+  src/explain_command.cpp
 )
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 rubicon_warnings)

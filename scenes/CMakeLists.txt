@@ -23,6 +23,7 @@ add_library(rubicon_scenes
   src/report.cpp
   src/run_writer.cpp
   src/trace.cpp
+  src/explain.cpp
 )
 add_library(rubicon::scenes ALIAS rubicon_scenes)
 target_include_directories(rubicon_scenes PUBLIC include)

@@ -17,6 +17,7 @@
 #include "rubicon/render/render_error.hpp"
 #include "steps_command.hpp"
 #include "validate_command.hpp"
+#include "explain_command.hpp"
 #include "view_command.hpp"
 
 int main(int argc, char** argv) {
@@ -143,6 +144,11 @@ int main(int argc, char** argv) {
     CLI::App* reportCommand = app.add_subcommand("report", "write a simulated run's HTML report: RUN/report.html (docs/viewer.md)");
     reportCommand->add_option("run", reportOptions.run, "the folder `rubicon simulate` wrote (report.json)")->required()->check(CLI::ExistingDirectory);
     reportCommand->add_option("-o,--out", reportOptions.file, "the HTML file (default: RUN/report.html)");
+    ExplainOptions explainOptions;
+    CLI::App* explainCommand =
+        app.add_subcommand("explain", "print why a task's robot moved as it did, from a run simulated with --trace (docs/trace-format.md)");
+    explainCommand->add_option("run", explainOptions.run, "the folder `rubicon simulate --trace` wrote")->required()->check(CLI::ExistingDirectory);
+    explainCommand->add_option("task", explainOptions.task, "the id of one of its plan's tasks")->required();
     bool simulateViewer = false;
     simulate->add_flag("--viewer", simulateViewer, "also write the interactive viewer into OUTDIR/viewer (as `rubicon view OUTDIR`)");
     bool simulateReport = false;
@@ -192,6 +198,7 @@ int main(int argc, char** argv) {
                 reportOptions.force = force;
                 return runReport(reportOptions);
             }
+            if (*explainCommand) return runExplain(explainOptions);
             if (*generate) {
                 generateOptions.quiet = quiet;
                 generateOptions.force = force;

@@ -73,6 +73,35 @@ cmp -s "$work/panel.json" "$work/panel/report.json" || fail "--json prints somet
 "$rubicon" simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/panel3" -q >"$work/out" 2>&1
 ! grep -q "^wrote " "$work/out" || fail "--quiet still says what it wrote"
 
+# --trace: trace.jsonl besides, and every other output the same bytes (the run id too).
+"$rubicon" simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/traced" --trace -q >"$work/out" 2>&1 ||
+  fail "simulate --trace: $(cat "$work/out")"
+for f in report.json timeline.csv summary.txt replay.rbr; do cmp -s "$work/panel/$f" "$work/traced/$f" || fail "--trace changed $f"; done
+head -1 "$work/traced/trace.jsonl" | grep -qx '{"format":"rubicon trace 1","plan":"paper-panel"}' || fail "trace header: $(head -1 "$work/traced/trace.jsonl")"
+tail -1 "$work/traced/trace.jsonl" | grep -q '^{"event":"end","run_id":"[0-9a-f]*"}$' || fail "trace end: $(tail -1 "$work/traced/trace.jsonl")"
+# explain: the worked trace of docs/motion-language.md, line for line.
+"$rubicon" explain "$work/traced" T-panel >"$work/explained" 2>&1 || fail "explain: $(cat "$work/explained")"
+sed -n '/<!-- worked trace: begin -->/,/<!-- worked trace: end -->/p' "$root/docs/motion-language.md" | sed '1,2d;$d' | sed '$d' >"$work/worked"
+[ -s "$work/worked" ] || fail "docs/motion-language.md has no worked trace between its markers"
+diff "$work/worked" "$work/explained" >"$work/diff" || fail "explain differs from the worked trace of docs/motion-language.md: $(cat "$work/diff")"
+# ... a task the run does not have: exit 2, the nearest id suggested; a run without a trace; a
+# trace cut short (the manifest's hash catches it); nothing written in any case.
+"$rubicon" explain "$work/traced" T-panle >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "explain of an unknown task should exit 2"
+grep -q "the run has no task 'T-panle' (did you mean 'T-panel'?)" "$work/out" || fail "explain unknown task: $(cat "$work/out")"
+"$rubicon" explain "$work/panel" T-panel >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "explain of a run without a trace should exit 2"
+grep -q "trace.jsonl: error: this run was simulated without --trace" "$work/out" || fail "explain without trace: $(cat "$work/out")"
+cp -r "$work/traced" "$work/cut"
+head -c 5000 "$work/traced/trace.jsonl" >"$work/cut/trace.jsonl"
+"$rubicon" explain "$work/cut" T-panel >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "explain of a cut trace should exit 2: $(cat "$work/out")"
+grep -q "trace.jsonl" "$work/out" || fail "explain of a cut trace names the file: $(cat "$work/out")"
+[ "$(ls -A "$work/cut" | sort | tr '\n' ' ')" = "replay.rbr report.json rubicon-manifest.json summary.txt timeline.csv trace.jsonl " ] ||
+  fail "explain wrote into the run: $(ls -A "$work/cut")"
+"$rubicon" explain "$work/nowhere" T-panel >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "explain of a missing folder should exit 2"
+
 # Rejected tasks: exit 1, and the summary names each with its reason.
 "$rubicon" simulate "$root/scenes/infeasible/predecessor-rejected.plan.yaml" -o "$work/rejected" >"$work/out" 2>&1
 status=$?
