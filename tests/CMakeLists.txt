@@ -47,6 +47,7 @@ rubicon_test(scenes_tests
   scenes/fixed_hash_test.cpp
   scenes/replay_test.cpp
   scenes/planner_scene_test.cpp
+  scenes/trace_test.cpp
 )
 
 rubicon_test(render_tests
