@@ -15,9 +15,54 @@ void mix(std::uint64_t& h, std::uint64_t v) {
 }
 }  // namespace
 
-std::string Interpreter::Note::describe(const engine::RobotModel& model) const {
-    if (verdict && step) return engine::describe(model, *step, *verdict);
-    return text.empty() ? std::string("blocked") : text;
+std::string_view name(Reason::What what) {
+    switch (what) {
+        case Reason::What::obstacle: return "obstacle";
+        case Reason::What::robot: return "robot";
+        case Reason::What::zone: return "zone";
+        case Reason::What::limit: return "limit";
+        case Reason::What::capacity: return "capacity";
+        case Reason::What::no_way: return "no_way";
+        case Reason::What::blocked: return "blocked";
+        case Reason::What::livelock: return "livelock";
+        case Reason::What::budget: return "budget";
+        case Reason::What::internal: return "internal";
+    }
+    return "?";
+}
+
+Cause Reason::cause() const {
+    switch (what) {
+        case What::livelock: return Cause::livelock;
+        case What::budget: return Cause::budget;
+        case What::internal: return Cause::internal;
+        case What::capacity: return Cause::over_capacity;
+        case What::blocked:
+            for (const Reason& part : parts)
+                if (part.cause() == Cause::over_capacity) return Cause::over_capacity;
+            return Cause::blocked;
+        default: return Cause::blocked;
+    }
+}
+
+std::string Reason::sentence() const {
+    if (of == Of::command || of == Of::run) return detail.empty() ? std::string("blocked") : detail;
+    const bool chain = of == Of::chain;
+    std::string text = fmt::format("{}:{}: {}", where.path(), where.line, chain ? "chain failed: every command was blocked" : "each failed: every member failed");
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        if (chain) text += fmt::format("; {}: {}", parts[i].command, parts[i].sentence());
+        else text += fmt::format("; member {}: {}", i + 1, parts[i].sentence());
+    }
+    return text;
+}
+
+Finished Finished::failed(Reason why) {
+    Finished f;
+    f.success = false;
+    f.reason = why.sentence();
+    f.cause = why.cause();
+    f.why = std::move(why);
+    return f;
 }
 
 std::string_view name(Phase phase) {
@@ -65,7 +110,7 @@ Interpreter::Interpreter(const Program& program, std::span<const double> goals, 
         slots_[s.minimum(p)] = model_.parameter(p).minimum;
         slots_[s.maximum(p)] = model_.parameter(p).maximum;
     }
-    stack_.push_back(Frame{Frame::Kind::sequence, &program.statements, nullptr, 0, false, {}});
+    stack_.push_back(Frame{Frame::Kind::sequence, &program.statements, nullptr, 0, false, {}, false});
 }
 
 void Interpreter::displaced() {
@@ -73,7 +118,7 @@ void Interpreter::displaced() {
     stack_.clear();
     finished_.reset();
     pending_.reset();
-    stack_.push_back(Frame{Frame::Kind::sequence, &program_.statements, nullptr, 0, false, {}});
+    stack_.push_back(Frame{Frame::Kind::sequence, &program_.statements, nullptr, 0, false, {}, false});
 }
 
 std::string Interpreter::where(const BoundStatement& s) const {
@@ -90,56 +135,6 @@ void Interpreter::refreshRelativeGoals(std::uint32_t mask) {
         if ((mask >> p) & 1u) slots_[program_.slots.relativeGoal(p)] = engine::relativeGoal(model_, now, goals, p);
 }
 
-void Interpreter::push(const BoundStatement& statement) {
-    Frame f;
-    f.statement = &statement;
-    switch (statement.kind) {
-        case Statement::Kind::chain: f.kind = Frame::Kind::chain; break;
-        case Statement::Kind::each: f.kind = Frame::Kind::each; break;
-        case Statement::Kind::which: f.kind = Frame::Kind::which; break;
-        case Statement::Kind::assign: return;  // assignments run in their sequence
-    }
-    stack_.push_back(std::move(f));
-}
-
-void Interpreter::finishTop(bool success, std::string reason, Cause cause) {
-    stack_.pop_back();
-    for (;;) {
-        if (stack_.empty()) {
-            finished_ = Finished{success, std::move(reason), success ? Cause::none : cause};
-            if (observer_) observer_->finished(*finished_);
-            return;
-        }
-        Frame& parent = stack_.back();
-        switch (parent.kind) {
-            case Frame::Kind::sequence:
-                if (success) {
-                    ++parent.index;
-                    return;
-                }
-                stack_.pop_back();  // a statement that fails fails its sequence
-                continue;
-            case Frame::Kind::each:
-                if (success) {
-                    stack_.pop_back();
-                    continue;
-                }
-                // Only on failure is the active member replaced, for good, by the next.
-                parent.notes.push_back(Note{std::move(reason), {}, {}, cause});
-                reason.clear();
-                ++parent.index;
-                parent.entered = false;
-                if (observer_ && parent.index < parent.statement->members.size()) observer_->replaced(*parent.statement, parent.index);
-                return;
-            case Frame::Kind::which:
-                stack_.pop_back();
-                continue;
-            case Frame::Kind::chain:
-                stack_.pop_back();  // cannot happen: a chain holds no frames above it
-                continue;
-        }
-    }
-}
 
 Interpreter::Plan Interpreter::plan(const BoundCommand& command) {
     if (command.kind == Command::Kind::search) {
@@ -201,126 +196,225 @@ std::uint64_t Interpreter::stateHash() const {
     return h;
 }
 
+Reason Interpreter::commandReason(const BoundCommand& command, Reason::What what, std::string detail) const {
+    Reason r;
+    r.of = Reason::Of::command;
+    r.what = what;
+    r.where = command.where;
+    r.command = command.text;
+    if (command.kind != Command::Kind::search) r.parameter = model_.parameter(command.parameter).qualifiedName();
+    r.detail = std::move(detail);
+    return r;
+}
+
+Reason Interpreter::refusal(const BoundCommand& command, const engine::MotionStep& step, const engine::StepVerdict& verdict) const {
+    Reason::What what = Reason::What::obstacle;
+    if (verdict.outcome == engine::StepOutcome::over_capacity) what = Reason::What::capacity;
+    else if (verdict.outcome == engine::StepOutcome::outside_limits) what = Reason::What::limit;
+    else if (verdict.hitKind == engine::HitKind::robot) what = Reason::What::robot;
+    else if (verdict.hitKind == engine::HitKind::keep_out) what = Reason::What::zone;
+    Reason r = commandReason(command, what, engine::describe(model_, step, verdict));
+    r.blocker = verdict.obstacle;
+    return r;
+}
+
+Reason Interpreter::runReason(Reason::What what, std::string detail) const {
+    Reason r;
+    r.of = Reason::Of::run;
+    r.what = what;
+    if (!stack_.empty() && stack_.back().statement) r.where = stack_.back().statement->where;
+    r.detail = std::move(detail);
+    return r;
+}
+
+Finished& Interpreter::finishRun(Finished finished) {
+    finished_ = std::move(finished);
+    if (observer_) observer_->finished(*finished_);
+    return *finished_;
+}
+
+void Interpreter::push(const BoundStatement& statement) {
+    Frame f;
+    f.statement = &statement;
+    switch (statement.kind) {
+        case Statement::Kind::chain: f.kind = Frame::Kind::chain; break;
+        case Statement::Kind::each: f.kind = Frame::Kind::each; break;
+        case Statement::Kind::which: f.kind = Frame::Kind::which; break;
+        case Statement::Kind::assign: return;  // assignments run in their sequence
+    }
+    stack_.push_back(std::move(f));
+}
+
+void Interpreter::ended(NodeStatus status, Reason why) {
+    stack_.pop_back();
+    while (!stack_.empty()) {
+        Frame& parent = stack_.back();
+        bool goesOn = false;
+        switch (parent.kind) {
+            case Frame::Kind::sequence: goesOn = sequenceChildEnded(parent, status); break;
+            case Frame::Kind::each: goesOn = eachChildEnded(parent, status, std::move(why)); break;
+            case Frame::Kind::which: goesOn = false; break;  // a which ends as its module did
+            case Frame::Kind::chain: goesOn = false; break;  // cannot happen: a chain holds no child
+        }
+        if (goesOn) return;
+        stack_.pop_back();
+    }
+    finishRun(status == NodeStatus::done ? Finished::done() : Finished::failed(std::move(why)));
+}
+
+// A sequence runs its statements in order (assignments in place); one that fails fails it.
+NodeStatus Interpreter::tickSequence(Frame& f) {
+    if (f.index >= f.list->size()) return NodeStatus::done;
+    const BoundStatement& s = (*f.list)[f.index];
+    if (s.kind == Statement::Kind::assign) {
+        refreshRelativeGoals(s.relativeGoals);
+        slots_[s.targetSlot] = evaluate(s.value);
+        ++f.index;
+        return NodeStatus::running;
+    }
+    push(s);
+    return NodeStatus::running;
+}
+
+bool Interpreter::sequenceChildEnded(Frame& f, NodeStatus status) {
+    if (status != NodeStatus::done) return false;
+    ++f.index;
+    return true;
+}
+
+// A chain is done when its first command is (at its target); otherwise it proposes the current
+// command's step. A command that cannot go hands over to the next; after a committed step the
+// previous command is tried again. Every command stopped: the chain fails.
+NodeStatus Interpreter::tickChain(Frame& f, Reason& why) {
+    const std::vector<BoundCommand>& commands = f.statement->commands;
+    if (f.stopped.size() < commands.size()) f.stopped.resize(commands.size());
+    if (f.index >= commands.size()) {
+        why.of = Reason::Of::chain;
+        why.what = Reason::What::blocked;
+        why.where = f.statement->where;
+        why.parts = std::move(f.stopped);
+        return NodeStatus::failed;
+    }
+    const BoundCommand& command = commands[f.index];
+    Plan p = plan(command);
+    if (p.kind == Plan::Kind::done) {
+        if (f.searching && f.index > 0) {  // its way has ended at the goal: back to the previous command
+            f.searching = false;
+            --f.index;
+            if (observer_) observer_->fellBack(*f.statement, f.index);
+            return NodeStatus::running;
+        }
+        if (f.index == 0) return NodeStatus::done;
+        f.stopped[f.index] = commandReason(command, Reason::What::limit, "nothing left to do (at its target or its limit)");
+        ++f.index;
+        return NodeStatus::running;
+    }
+    if (p.kind == Plan::Kind::cannot) {
+        f.stopped[f.index] = commandReason(command, Reason::What::no_way, std::move(p.why));
+        ++f.index;
+        return NodeStatus::running;
+    }
+    pending_ = Proposal{p.step, &command};
+    ++proposals_;
+    return NodeStatus::running;
+}
+
+void Interpreter::chainCommitted(Frame& f, Command::Kind kind) {
+    // Whenever possible, try the previous command again; but a search, once it has taken a step,
+    // keeps the chain until its way ends at the goal or is refused (a script retaking each step
+    // would pull the robot off the way it found, and undo it).
+    f.searching = kind == Command::Kind::search;
+    if (f.index > 0 && !f.searching) {
+        --f.index;
+        if (observer_) observer_->fellBack(*f.statement, f.index);
+    }
+}
+
+void Interpreter::chainRefused(Frame& f, engine::StepVerdict verdict) {
+    if (f.stopped.size() < f.statement->commands.size()) f.stopped.resize(f.statement->commands.size());
+    f.stopped[f.index] = refusal(*pending_->command, pending_->step, verdict);
+    f.searching = false;
+    ++f.index;
+}
+
+// An each runs its active member; only on failure is the member replaced, for good, by the
+// next. Every member failed: the each fails.
+NodeStatus Interpreter::tickEach(Frame& f, Reason& why) {
+    if (f.index >= f.statement->members.size()) {
+        why.of = Reason::Of::each;
+        why.what = Reason::What::blocked;
+        why.where = f.statement->where;
+        why.parts = std::move(f.stopped);
+        return NodeStatus::failed;
+    }
+    f.entered = true;
+    push(f.statement->members[f.index]);
+    return NodeStatus::running;
+}
+
+bool Interpreter::eachChildEnded(Frame& f, NodeStatus status, Reason why) {
+    if (status == NodeStatus::done) return false;  // the each is done
+    f.stopped.push_back(std::move(why));
+    ++f.index;
+    f.entered = false;
+    if (observer_ && f.index < f.statement->members.size()) observer_->replaced(*f.statement, f.index);
+    return true;
+}
+
+// A which runs the first module whose label holds in the situation (none: nothing to do), and
+// ends as it does.
+NodeStatus Interpreter::tickWhich(Frame& f) {
+    if (f.entered) return NodeStatus::done;
+    f.entered = true;
+    const BoundStatement& which = *f.statement;
+    const BoundModule* chosen = nullptr;
+    for (const BoundModule& m : which.modules)
+        if (!chosen && situation_.holds(m.label)) chosen = &m;
+    if (!chosen) return NodeStatus::done;
+    if (observer_) observer_->chose(which, *chosen);
+    stack_.push_back(Frame{Frame::Kind::sequence, &chosen->body, nullptr, 0, false, {}, false});
+    return NodeStatus::running;
+}
+
 std::variant<Proposal, Finished> Interpreter::next(std::span<const double> configuration) {
     if (finished_) return *finished_;
     for (std::size_t i = 0; i < model_.parameterCount(); ++i) slots_[i] = configuration[i];
 
-    auto failAt = [&](std::string reason, Cause cause) {
-        finished_ = Finished{false, std::move(reason), cause};
-        if (observer_) observer_->finished(*finished_);
-        return *finished_;
-    };
     const BoundStatement* current = stack_.empty() ? nullptr : stack_.back().statement;
     const std::string at = current ? where(*current) : program_.file;
     if (pending_) {  // the caller did not say what became of the last proposal
-        return failAt(fmt::format("{}: internal error: a proposal was neither committed nor refused", at), Cause::internal);
+        return finishRun(Finished::failed(
+            runReason(Reason::What::internal, fmt::format("{}: internal error: a proposal was neither committed nor refused", at))));
     }
     if (checkLivelock_) {
         checkLivelock_ = false;
         if (!visited_.insert(stateHash()).second)
-            return failAt(fmt::format("{}: livelock: the behaviour came back to a configuration it had been in, at the "
-                                      "same place in the script, without getting any nearer its goal",
-                                      at),
-                          Cause::livelock);
+            return finishRun(Finished::failed(runReason(Reason::What::livelock,
+                                                        fmt::format("{}: livelock: the behaviour came back to a configuration it had been "
+                                                                    "in, at the same place in the script, without getting any nearer its goal",
+                                                                    at))));
     }
     if (committed_ >= budget_.committedSteps)
-        return failAt(fmt::format("{}: step budget exhausted: {} steps committed without finishing", at, committed_), Cause::budget);
+        return finishRun(Finished::failed(
+            runReason(Reason::What::budget, fmt::format("{}: step budget exhausted: {} steps committed without finishing", at, committed_))));
     if (proposals_ >= budget_.proposals)
-        return failAt(fmt::format("{}: step budget exhausted: {} steps proposed without finishing", at, proposals_), Cause::budget);
+        return finishRun(Finished::failed(
+            runReason(Reason::What::budget, fmt::format("{}: step budget exhausted: {} steps proposed without finishing", at, proposals_))));
 
     for (;;) {
         if (finished_) return *finished_;
-        if (stack_.empty()) return failAt("internal error: empty interpreter stack", Cause::internal);
+        if (stack_.empty()) return finishRun(Finished::failed(runReason(Reason::What::internal, "internal error: empty interpreter stack")));
         Frame& f = stack_.back();
+        Reason why;
+        NodeStatus status = NodeStatus::running;
         switch (f.kind) {
-            case Frame::Kind::sequence: {
-                if (f.index >= f.list->size()) {
-                    finishTop(true, {});
-                    continue;
-                }
-                const BoundStatement& s = (*f.list)[f.index];
-                if (s.kind == Statement::Kind::assign) {
-                    refreshRelativeGoals(s.relativeGoals);
-                    slots_[s.targetSlot] = evaluate(s.value);
-                    ++f.index;
-                    continue;
-                }
-                push(s);
-                continue;
-            }
-            case Frame::Kind::chain: {
-                const std::vector<BoundCommand>& commands = f.statement->commands;
-                if (f.notes.size() < commands.size()) f.notes.resize(commands.size());
-                if (f.index >= commands.size()) {
-                    std::string reason = fmt::format("{}: chain failed: every command was blocked", where(*f.statement));
-                    Cause cause = Cause::blocked;
-                    for (std::size_t i = 0; i < commands.size(); ++i) {
-                        reason += fmt::format("; {}: {}", commands[i].text, f.notes[i].describe(model_));
-                        if (f.notes[i].verdict && f.notes[i].verdict->outcome == engine::StepOutcome::over_capacity) cause = Cause::over_capacity;
-                    }
-                    finishTop(false, std::move(reason), cause);
-                    continue;
-                }
-                const BoundCommand& command = commands[f.index];
-                Plan p = plan(command);
-                if (p.kind == Plan::Kind::done) {
-                    if (f.searching && f.index > 0) {  // its way has ended at the goal: back to the previous command
-                        f.searching = false;
-                        --f.index;
-                        if (observer_) observer_->fellBack(*f.statement, f.index);
-                        continue;
-                    }
-                    if (f.index == 0) {
-                        finishTop(true, {});
-                        continue;
-                    }
-                    f.notes[f.index] = Note{"nothing left to do (at its target or its limit)", {}, {}, Cause::blocked};
-                    ++f.index;
-                    continue;
-                }
-                if (p.kind == Plan::Kind::cannot) {
-                    f.notes[f.index] = Note{std::move(p.why), {}, {}, Cause::blocked};
-                    ++f.index;
-                    continue;
-                }
-                pending_ = Proposal{p.step, &command};
-                ++proposals_;
-                return *pending_;
-            }
-            case Frame::Kind::each: {
-                if (f.index >= f.statement->members.size()) {
-                    std::string reason = fmt::format("{}: each failed: every member failed", where(*f.statement));
-                    Cause cause = Cause::blocked;
-                    for (std::size_t i = 0; i < f.notes.size(); ++i) {
-                        reason += fmt::format("; member {}: {}", i + 1, f.notes[i].text);
-                        if (f.notes[i].cause == Cause::over_capacity) cause = Cause::over_capacity;
-                    }
-                    finishTop(false, std::move(reason), cause);
-                    continue;
-                }
-                f.entered = true;
-                push(f.statement->members[f.index]);
-                continue;
-            }
-            case Frame::Kind::which: {
-                if (f.entered) {  // its module has finished (finishTop pops the which)
-                    finishTop(true, {});
-                    continue;
-                }
-                f.entered = true;
-                const BoundStatement& which = *f.statement;
-                const BoundModule* chosen = nullptr;
-                for (const BoundModule& m : which.modules)
-                    if (!chosen && situation_.holds(m.label)) chosen = &m;
-                if (!chosen) {  // no module for this situation: nothing to do
-                    finishTop(true, {});
-                    continue;
-                }
-                if (observer_) observer_->chose(which, *chosen);
-                stack_.push_back(Frame{Frame::Kind::sequence, &chosen->body, nullptr, 0, false, {}});
-                continue;
-            }
+            case Frame::Kind::sequence: status = tickSequence(f); break;
+            case Frame::Kind::chain: status = tickChain(f, why); break;
+            case Frame::Kind::each: status = tickEach(f, why); break;
+            case Frame::Kind::which: status = tickWhich(f); break;
         }
+        if (pending_) return *pending_;
+        if (status != NodeStatus::running) ended(status, std::move(why));
     }
 }
 
@@ -330,15 +424,7 @@ void Interpreter::committed() {
     if (observer_) observer_->committed(*pending_);
     const Command::Kind committedKind = pending_->command ? pending_->command->kind : Command::Kind::move_to;
     pending_.reset();
-    Frame& f = stack_.back();
-    // Whenever possible, try the previous command again; but a search, once it has taken a step,
-    // keeps the chain until its way ends at the goal or is refused (a script retaking each step
-    // would pull the robot off the way it found, and undo it).
-    f.searching = committedKind == Command::Kind::search;
-    if (f.index > 0 && !f.searching) {
-        --f.index;
-        if (observer_) observer_->fellBack(*f.statement, f.index);
-    }
+    chainCommitted(stack_.back(), committedKind);
     // The configuration it led to, at this place in the script, seen before means the behaviour
     // goes round in a circle (docs/motion-language.md). The next call hashes it. Not a search's:
     // the planner's way is of a length it knows, and may cross itself (a vehicle backing out of
@@ -349,12 +435,8 @@ void Interpreter::committed() {
 void Interpreter::refused(engine::StepVerdict verdict) {
     if (!pending_ || stack_.empty() || stack_.back().kind != Frame::Kind::chain) return;
     if (observer_) observer_->refused(*pending_, verdict);
-    Frame& f = stack_.back();
-    if (f.notes.size() < f.statement->commands.size()) f.notes.resize(f.statement->commands.size());
-    f.notes[f.index] = Note{{}, pending_->step, std::move(verdict), Cause::blocked};
+    chainRefused(stack_.back(), std::move(verdict));
     pending_.reset();
-    f.searching = false;
-    ++f.index;
 }
 
 }  // namespace rubicon::behaviours

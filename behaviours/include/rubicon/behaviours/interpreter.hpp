@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rubicon/behaviours/program.hpp"
+#include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/collision_world.hpp"
 #include "rubicon/engine/inverse_kinematics.hpp"
 #include "rubicon/engine/motion.hpp"
@@ -53,10 +54,48 @@ enum class Cause : std::uint8_t {
 
 std::string_view name(Cause cause);  // "blocked", "over_capacity", ...
 
+// Why a command, a statement or a run of a script could not go on, as data: what stopped it and
+// where in the script. The run's Cause (and so the task's reason code) and its sentence are both
+// derived from it.
+struct Reason {
+    enum class What : std::uint8_t {
+        obstacle,  // a sweep found the step would hit the ground, the site or a component
+        robot,     // ... another robot or the load it carries
+        zone,      // ... a keep-out zone
+        limit,     // a parameter's limit (or the command had nothing left to do: at its target or its limit)
+        capacity,  // the load chart
+        no_way,    // no finite target here, no effect on its parameter, or the planner found no way
+        blocked,   // a chain (every command was stopped) or an each (every member failed): see `parts`
+        livelock,  // the behaviour came back to where it had been
+        budget,    // the step budget ran out
+        internal,  // the caller broke the protocol
+    };
+    // What it is the reason of: one command, a chain or an each (every part stopped), or the run.
+    enum class Of : std::uint8_t { command, chain, each, run };
+    Of of = Of::run;
+    What what = What::blocked;
+    SourceLocation where;       // the command, or the statement (chain, each) or the place in the script
+    std::string command;        // the command's text, for a command's reason
+    std::string parameter;      // the command's parameter ("tool.theta"), if it has one
+    std::string blocker;        // what it would hit: the obstacle, the robot or the zone
+    std::string detail;         // a command's own sentence; the whole sentence of a livelock, budget or internal reason
+    std::vector<Reason> parts;  // blocked: a chain's, one per command; an each's, one per member
+    Cause cause() const;
+    std::string sentence() const;
+};
+std::string_view name(Reason::What what);  // "obstacle", "robot", ...
+
+// A node's status as the interpreter ticks it (the BehaviorTree.CPP idea): running while it has a
+// step out or a child to run, then done or failed (with its Reason).
+enum class NodeStatus : std::uint8_t { running, done, failed };
+
 struct Finished {
     bool success = true;
-    std::string reason;  // why it failed: names the file and line, the command, what blocked it
-    Cause cause = Cause::none;
+    std::string reason;  // why it failed: why.sentence()
+    Cause cause = Cause::none;  // why.cause()
+    Reason why;          // what failed, and where
+    static Finished done() { return {}; }
+    static Finished failed(Reason why);
 };
 
 // Observes what the interpreter decides; it must not change anything (a logger, a trace).
@@ -109,22 +148,14 @@ public:
     std::size_t proposals() const { return proposals_; }
 
 private:
-    // Why a command could not go: a refused step (formatted only if the chain fails), or a sentence.
-    struct Note {
-        std::string text;
-        std::optional<engine::MotionStep> step;
-        std::optional<engine::StepVerdict> verdict;
-        Cause cause = Cause::blocked;  // each: why the member failed
-        std::string describe(const engine::RobotModel& model) const;
-    };
     struct Frame {
         enum class Kind : std::uint8_t { sequence, chain, each, which } kind = Kind::sequence;
         const std::vector<BoundStatement>* list = nullptr;  // sequence
         const BoundStatement* statement = nullptr;          // chain, each, which
         std::size_t index = 0;  // sequence: next statement; chain: current command; each: active member
         bool entered = false;   // each, which: the member or module frame is on the stack
-        std::vector<Note> notes;  // chain: per command; each: per failed member
-        bool searching = false;   // chain: its search command has taken a step and keeps the chain
+        std::vector<Reason> stopped;  // chain: why each command could not go; each: why each member failed
+        bool searching = false;       // chain: its search command has taken a step and keeps the chain
     };
     struct Plan {
         enum class Kind : std::uint8_t { step, done, cannot } kind = Kind::done;
@@ -132,8 +163,25 @@ private:
         std::string why;  // cannot
     };
 
+    // Each kind of node's rules, in one place each: a tick (which proposes a step, pushes a
+    // child, or ends the node), and what the node does when its child ends.
+    NodeStatus tickSequence(Frame& f);
+    NodeStatus tickChain(Frame& f, Reason& why);
+    NodeStatus tickEach(Frame& f, Reason& why);
+    NodeStatus tickWhich(Frame& f);
+    // Whether the parent goes on (true) or ends with its child's status (false).
+    bool sequenceChildEnded(Frame& f, NodeStatus status);
+    bool eachChildEnded(Frame& f, NodeStatus status, Reason why);
+    void chainCommitted(Frame& f, Command::Kind kind);
+    void chainRefused(Frame& f, engine::StepVerdict verdict);
+
     void push(const BoundStatement& statement);
-    void finishTop(bool success, std::string reason, Cause cause = Cause::none);
+    // The node on top ended: its parents' rules decide, up the stack.
+    void ended(NodeStatus status, Reason why = {});
+    Finished& finishRun(Finished finished);
+    Reason refusal(const BoundCommand& command, const engine::MotionStep& step, const engine::StepVerdict& verdict) const;
+    Reason commandReason(const BoundCommand& command, Reason::What what, std::string detail) const;
+    Reason runReason(Reason::What what, std::string detail) const;
     Plan plan(const BoundCommand& command);
     double evaluate(const engine::Expression& e);
     // r_goal(p) for the parameters in the mask, from the current configuration.
