@@ -127,7 +127,7 @@ struct PhaseDriver : SearchProvider {
     // After the script failed: the planner's way, followed step by step.
     bool following = false;
     std::string scriptReason;
-    Cause scriptCause = Cause::none;
+    Reason scriptWhy;  // why the script failed
     std::vector<engine::MotionStep> way;
     std::size_t nextOnWay = 0;
     int searchesAfterScript = 0;
@@ -198,11 +198,12 @@ struct PhaseDriver : SearchProvider {
         waitedThisWait = 0.0;
     }
 
-    bool finish(bool success, std::string reason, double time, Cause cause = Cause::none) {
+    bool finish(bool success, std::string reason, double time, const Reason& why = {}) {
         endWait(time, !success);
         run.success = success;
         run.reason = std::move(reason);
-        run.cause = success ? Cause::none : cause;
+        run.cause = success ? Cause::none : why.cause();
+        if (!success) run.why = why;
         run.duration = time - start;
         return false;
     }
@@ -351,7 +352,7 @@ struct PhaseDriver : SearchProvider {
         if (searchAgain) {
             searchAgain = false;
             if (searchAfterScript()) return true;
-            return finish(false, fmt::format("{}; then, after giving way, {}", scriptReason, run.searches.back().summary), time, scriptCause);
+            return finish(false, fmt::format("{}; then, after giving way, {}", scriptReason, run.searches.back().summary), time, scriptWhy);
         }
         Proposal proposal;
         bool planned = false;
@@ -365,15 +366,15 @@ struct PhaseDriver : SearchProvider {
         } else {
             auto next = interpreter.next(world.configuration(robot));
             if (auto* finished = std::get_if<Finished>(&next)) {
-                if (finished->success || !options.planner.enabled()) return finish(finished->success, finished->reason, time, finished->cause);
+                if (finished->success || !options.planner.enabled()) return finish(finished->success, finished->reason, time, finished->why);
                 // The script is stuck: the planner searches from where it stopped.
                 scriptReason = finished->reason;
-                scriptCause = finished->cause;
+                scriptWhy = finished->why;
                 const auto here = world.configuration(robot);
                 if (std::equal(here.begin(), here.end(), failedSearchAt.begin(), failedSearchAt.end()))
-                    return finish(false, scriptReason, time, scriptCause);
+                    return finish(false, scriptReason, time, scriptWhy);
                 if (searchAfterScript()) return true;
-                return finish(false, fmt::format("{}; then {}", scriptReason, run.searches.back().summary), time, scriptCause);
+                return finish(false, fmt::format("{}; then {}", scriptReason, run.searches.back().summary), time, scriptWhy);
             }
             proposal = std::get<Proposal>(next);
             planned = proposal.command && proposal.command->kind == Command::Kind::search;
@@ -454,7 +455,7 @@ struct PhaseDriver : SearchProvider {
                 return finish(false,
                               fmt::format("{}; then the planner's way was blocked ({}), and {}", scriptReason,
                                           engine::describe(model, proposal.step, verdict), run.searches.back().summary),
-                              time, scriptCause);
+                              time, scriptWhy);
             }
             interpreter.refused(std::move(verdict));
             return true;

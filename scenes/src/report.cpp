@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <functional>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -56,6 +58,30 @@ std::string csvField(const std::string& text) {
     return quoted + "\"";
 }
 
+namespace {
+
+// What stopped a failed script, command by command: each command of a failed chain (an each's
+// members' chains flattened), or the run's own reason (livelock, budget), with where it is.
+ordered_json stoppedBy(const behaviours::Reason& why) {
+    ordered_json all = ordered_json::array();
+    std::function<void(const behaviours::Reason&)> add = [&](const behaviours::Reason& r) {
+        if (!r.parts.empty()) {
+            for (const behaviours::Reason& part : r.parts) add(part);
+            return;
+        }
+        ordered_json entry{{"what", std::string(behaviours::name(r.what))},
+                           {"at", r.where.known() ? fmt::format("{}:{}:{}", r.where.path(), r.where.line, r.where.column) : std::string()}};
+        if (!r.command.empty()) entry["command"] = r.command;
+        if (!r.parameter.empty()) entry["parameter"] = r.parameter;
+        if (!r.blocker.empty()) entry["hit"] = r.blocker;
+        all.push_back(std::move(entry));
+    };
+    add(why);
+    return all;
+}
+
+}  // namespace
+
 std::string reportJson(const TaskPlan& plan, const SimulationResult& result, const std::string& runId) {
     ordered_json report;
     report["format"] = "rubicon report 1";
@@ -88,6 +114,9 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
         task["feasible"] = t.feasible;
         task["reason_code"] = t.feasible ? ordered_json(nullptr) : ordered_json(std::string(code(t.rejection)));
         task["reason"] = t.feasible ? ordered_json(nullptr) : ordered_json(t.reason);
+        if (!t.feasible)
+            for (const behaviours::PhaseRun& p : t.phases)
+                if (!p.run.success && !p.run.reason.empty() && p.run.cause != behaviours::Cause::none) task["stopped_by"] = stoppedBy(p.run.why);
         if (result.motionSimulated && spec.kind == TaskSpec::Kind::robot && t.feasible) {
             task["placement_error_mm"] = rounded(1000.0 * t.positionError, 1e3);
             task["placement_error_deg"] = rounded(t.angleError / units::degree, 1e4);

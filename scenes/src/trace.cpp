@@ -151,6 +151,33 @@ const behaviours::BoundStatement* chainOf(const std::vector<behaviours::BoundSta
     return nullptr;
 }
 
+// What stopped a failed script, command by command, as report.json's "stopped_by" has it.
+void appendStoppedBy(std::string& out, const behaviours::Reason& why, bool& first) {
+    if (!why.parts.empty()) {
+        for (const behaviours::Reason& part : why.parts) appendStoppedBy(out, part, first);
+        return;
+    }
+    out += first ? "{" : ",{";
+    first = false;
+    out += "\"what\":";
+    appendString(out, behaviours::name(why.what));
+    out += ",\"at\":";
+    appendString(out, why.where.known() ? located(why.where) : std::string());
+    if (!why.command.empty()) {
+        out += ",\"command\":";
+        appendString(out, why.command);
+    }
+    if (!why.parameter.empty()) {
+        out += ",\"parameter\":";
+        appendString(out, why.parameter);
+    }
+    if (!why.blocker.empty()) {
+        out += ",\"hit\":";
+        appendString(out, why.blocker);
+    }
+    out += '}';
+}
+
 }  // namespace
 
 // One robot task's decisions. The interpreter's structural decisions come without a time: they
@@ -212,7 +239,12 @@ public:
     void finished(const behaviours::Finished& f) override {
         Line l = start("script_ended");
         l.num("time", time_).flag("success", f.success).str("cause", behaviours::name(f.cause));
-        if (!f.success) l.str("reason", f.reason);
+        if (!f.success) {
+            std::string stopped = "[";
+            bool first = true;
+            appendStoppedBy(stopped, f.why, first);
+            l.str("reason", f.reason).raw("stopped_by", stopped + "]");
+        }
         writer_.line(l.done());
     }
 

@@ -125,6 +125,22 @@ TEST(Chain, ALimitBlocksLikeAnObstacle) {
         << run.reason;
     EXPECT_NE(run.reason.find("move_dir(y, -1): base.y would be"), std::string::npos) << run.reason;
     EXPECT_DOUBLE_EQ(b.value("y"), -1000.0);  // it went to its limit first
+    // The same as data: the chain, where it is, and what stopped each command.
+    const behaviours::Reason& why = run.why;
+    EXPECT_EQ(why.of, behaviours::Reason::Of::chain);
+    EXPECT_EQ(why.where.line, 1u);
+    EXPECT_EQ(why.where.column, 1u);
+    ASSERT_EQ(why.parts.size(), 2u);
+    EXPECT_EQ(why.parts[0].what, behaviours::Reason::What::obstacle);
+    EXPECT_EQ(why.parts[0].blocker, "wall");
+    EXPECT_EQ(why.parts[0].command, "move_to(x, 3)");
+    EXPECT_EQ(why.parts[0].parameter, "base.x");
+    EXPECT_EQ(why.parts[0].where.column, 9u);
+    EXPECT_EQ(why.parts[1].what, behaviours::Reason::What::limit);
+    EXPECT_EQ(why.parts[1].parameter, "base.y");
+    EXPECT_EQ(why.parts[1].where.column, 24u);
+    EXPECT_EQ(why.sentence(), run.reason) << "the sentence is made from the data";
+    EXPECT_EQ(why.cause(), run.cause);
 }
 
 TEST(Each, ReplacesItsMemberOnlyOnFailure) {
@@ -150,6 +166,13 @@ TEST(Each, FailsWhenEveryMemberFails) {
     ASSERT_FALSE(run.success);
     EXPECT_NE(run.reason.find("test.motion:1: each failed: every member failed; member 1: "), std::string::npos) << run.reason;
     EXPECT_NE(run.reason.find("member 2: "), std::string::npos) << run.reason;
+    EXPECT_EQ(run.why.of, behaviours::Reason::Of::each);
+    ASSERT_EQ(run.why.parts.size(), 2u);
+    EXPECT_EQ(run.why.parts[1].of, behaviours::Reason::Of::chain);
+    ASSERT_EQ(run.why.parts[1].parts.size(), 1u);
+    EXPECT_EQ(run.why.parts[1].parts[0].blocker, "side");
+    EXPECT_EQ(run.why.parts[1].parts[0].what, behaviours::Reason::What::obstacle);
+    EXPECT_EQ(run.why.sentence(), run.reason);
 }
 
 TEST(Which, PicksTheFirstModuleWhoseLabelHolds) {
@@ -222,6 +245,8 @@ TEST(Termination, ALivelockIsFoundAndReported) {
     ASSERT_FALSE(run.success);
     EXPECT_NE(run.reason.find("test.motion:1: livelock"), std::string::npos) << run.reason;
     EXPECT_EQ(run.cause, behaviours::Cause::livelock);
+    EXPECT_EQ(run.why.what, behaviours::Reason::What::livelock);
+    EXPECT_EQ(run.why.where.line, 1u) << "the chain it went round in";
     ASSERT_FALSE(b.log.events.empty());
     EXPECT_EQ(b.log.events.back(), "failed: livelock");
     EXPECT_LT(run.committed, 10u);

@@ -211,6 +211,17 @@ TEST(Simulation, TheBlockedBehaviourSaysWhereAndWhy) {
     const std::string& reason = outcome(r, "T-covered").reason;
     EXPECT_NE(reason.find("canopy"), std::string::npos) << reason;
     EXPECT_NE(reason.find("chain failed"), std::string::npos) << reason;
+    // report.json says the same as data: each command of the chain, where it is and what it hit.
+    const auto plan = shippedPlan("scenes/infeasible/no-collision-free-motion.plan.yaml");
+    const auto report = nlohmann::json::parse(scenes::reportJson(plan, r));
+    const auto& task = *std::find_if(report["tasks"].begin(), report["tasks"].end(), [](const auto& t) { return t["id"] == "T-covered"; });
+    ASSERT_TRUE(task.contains("stopped_by")) << task.dump();
+    ASSERT_EQ(task["stopped_by"].size(), 2u);
+    EXPECT_EQ(task["stopped_by"][0]["what"], "obstacle");
+    EXPECT_EQ(task["stopped_by"][0]["hit"], "canopy");
+    EXPECT_EQ(task["stopped_by"][0]["parameter"], "tool.theta");
+    EXPECT_TRUE(task["stopped_by"][0]["at"].get<std::string>().ends_with("tower-crane.site.motion:14:9")) << task["stopped_by"];
+    EXPECT_EQ(task["stopped_by"][1]["command"], "move_dir (z, dir(z, max(z)))");
 }
 
 TEST(Simulation, TheFeasibilityCheckFindsWhatNeedsNoMotion) {

@@ -207,8 +207,19 @@ TEST(Trace, ThePlannersSearchesAndStepsAreMarkedAsSuch) {
     EXPECT_TRUE(search["solved"].get<bool>());
     EXPECT_FALSE(search["for_command"].get<bool>());
     const json failed = first(t, "script_ended", [](const json& l) { return !l["success"].get<bool>(); });
-    EXPECT_EQ(keys(failed), (Keys{"event", "task", "phase", "time", "success", "cause", "reason"}));
+    EXPECT_EQ(keys(failed), (Keys{"event", "task", "phase", "time", "success", "cause", "reason", "stopped_by"}));
     EXPECT_EQ(failed["cause"], "blocked");
+    // The paper's slew chain: the slew would hit the wall, the raise is at its limit.
+    ASSERT_EQ(failed["stopped_by"].size(), 2u) << failed["stopped_by"];
+    const json slew = failed["stopped_by"][0], raise = failed["stopped_by"][1];
+    EXPECT_EQ(keys(slew), (Keys{"what", "at", "command", "parameter", "hit"}));
+    EXPECT_EQ(slew["what"], "obstacle");
+    EXPECT_EQ(slew["hit"], "wall");
+    EXPECT_EQ(slew["parameter"], "tool.theta");
+    EXPECT_TRUE(slew["at"].get<std::string>().ends_with("tower-crane.paper.motion:14:9")) << slew["at"];
+    EXPECT_EQ(keys(raise), (Keys{"what", "at", "command", "parameter"}));
+    EXPECT_EQ(raise["what"], "limit");
+    EXPECT_EQ(raise["command"], "move_dir (z, dir(z, max(z)))");
     std::size_t planned = 0;
     for (const json& l : t.of("step"))
         if (l["by"] == "planner" && l["decision"] == "committed") {

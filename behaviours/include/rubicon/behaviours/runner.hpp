@@ -141,6 +141,7 @@ struct BehaviourRun {
     bool success = true;
     std::string reason;
     Cause cause = Cause::none;  // what ended it, as data: the script's (the planner's search came after it)
+    Reason why;                 // failed: what stopped the script, and where (cause is why.cause())
     std::size_t committed = 0;
     std::size_t refused = 0;
     double duration = 0.0;  // seconds from its start to its end
