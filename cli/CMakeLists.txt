@@ -10,8 +10,9 @@ add_executable(rubicon
   src/progress_bar.cpp
   src/render_command.cpp
   src/view_command.cpp
+  src/audit_command.cpp
 )
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 rubicon_warnings)
+target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 nlohmann_json::nlohmann_json rubicon_warnings)
 # generate-building names the shipped robots and behaviours relative to the plan it writes.
 target_compile_definitions(rubicon PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}" RUBICON_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@ add_library(rubicon_engine
   src/swept_volume.cpp
   src/audit.cpp
   src/audit_between.cpp
+  src/pose_audit.cpp
   src/inverse_kinematics.cpp
   src/steering.cpp
 )

@@ -3,6 +3,7 @@
 add_library(rubicon_runs
   src/replay.cpp
   src/run_folder.cpp
+  src/replay_audit.cpp
 )
 add_library(rubicon::runs ALIAS rubicon_runs)
 target_include_directories(rubicon_runs PUBLIC include)

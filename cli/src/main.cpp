@@ -6,6 +6,7 @@
 #include <exception>
 #include <map>
 
+#include "audit_command.hpp"
 #include "console.hpp"
 #include "exit_codes.hpp"
 #include "generate_command.hpp"
@@ -141,6 +142,14 @@ int main(int argc, char** argv) {
     CLI::App* reportCommand = app.add_subcommand("report", "write a simulated run's HTML report: RUN/report.html (docs/viewer.md)");
     reportCommand->add_option("run", reportOptions.run, "the folder `rubicon simulate` wrote (report.json)")->required()->check(CLI::ExistingDirectory);
     reportCommand->add_option("-o,--out", reportOptions.file, "the HTML file (default: RUN/report.html)");
+    AuditOptions auditOptions;
+    CLI::App* auditCommand =
+        app.add_subcommand("audit", "re-check a simulated run as its replay shows it, at fine sub-steps: every penetration (docs/audit.md)");
+    auditCommand->add_option("run", auditOptions.run, "the folder `rubicon simulate` wrote (replay.rbr)")->required();
+    auditCommand->add_option("--tolerance", auditOptions.toleranceMm, "penetrations deeper than this are reported, mm")->capture_default_str();
+    auditCommand->add_option("--resolution", auditOptions.resolutionMm, "no point moves farther than this between two samples, mm")
+        ->capture_default_str();
+    auditCommand->add_flag("--json", auditOptions.json, "print the findings as one JSON object");
     bool simulateViewer = false;
     simulate->add_flag("--viewer", simulateViewer, "also write the interactive viewer into OUTDIR/viewer (as `rubicon view OUTDIR`)");
     bool simulateReport = false;
@@ -189,6 +198,10 @@ int main(int argc, char** argv) {
                 reportOptions.quiet = quiet;
                 reportOptions.force = force;
                 return runReport(reportOptions);
+            }
+            if (*auditCommand) {
+                auditOptions.quiet = quiet;
+                return runAudit(auditOptions);
             }
             if (*generate) {
                 generateOptions.quiet = quiet;

@@ -100,78 +100,8 @@ Pose turnAt(const AuditedStep& s, double fraction) {
 
 }  // namespace audit_detail
 
-namespace {
-
 using bullet::toBt;
 using namespace audit_detail;
-
-// Obstacles bucketed by a uniform grid; the largest (the ground) are kept apart and always tested.
-class ObstacleGrid {
-public:
-    static constexpr double kCell = 4.0;
-    explicit ObstacleGrid(const std::vector<AuditShape>& shapes) : shapes_(shapes), stamp_(shapes.size(), 0) {
-        for (std::size_t i = 0; i < shapes.size(); ++i) {
-            const auto [lo, hi] = cells(shapes[i].bounds);
-            const double count = double(hi[0] - lo[0] + 1) * double(hi[1] - lo[1] + 1) * double(hi[2] - lo[2] + 1);
-            if (count > 512) {
-                large_.push_back(i);
-                continue;
-            }
-            for (long x = lo[0]; x <= hi[0]; ++x)
-                for (long y = lo[1]; y <= hi[1]; ++y)
-                    for (long z = lo[2]; z <= hi[2]; ++z) grid_[key(x, y, z)].push_back(i);
-            for (int k = 0; k < 3; ++k) {
-                occupiedLo_[k] = std::min(occupiedLo_[k], lo[k]);
-                occupiedHi_[k] = std::max(occupiedHi_[k], hi[k]);
-            }
-        }
-    }
-    template <class F>
-    void forCandidates(const Aabb& query, F&& visit) {
-        ++generation_;
-        for (std::size_t i : large_)
-            if (shapes_[i].bounds.overlaps(query)) visit(i);
-        // Only the cells that hold something: a jib high above the building looks up none.
-        auto [lo, hi] = cells(query);
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::max(lo[k], occupiedLo_[k]);
-            hi[k] = std::min(hi[k], occupiedHi_[k]);
-        }
-        for (long x = lo[0]; x <= hi[0]; ++x)
-            for (long y = lo[1]; y <= hi[1]; ++y)
-                for (long z = lo[2]; z <= hi[2]; ++z) {
-                    auto it = grid_.find(key(x, y, z));
-                    if (it == grid_.end()) continue;
-                    for (std::size_t i : it->second) {
-                        if (stamp_[i] == generation_) continue;
-                        stamp_[i] = generation_;
-                        if (shapes_[i].bounds.overlaps(query)) visit(i);
-                    }
-                }
-    }
-
-private:
-    static std::pair<std::array<long, 3>, std::array<long, 3>> cells(const Aabb& b) {
-        std::array<long, 3> lo{}, hi{};
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = static_cast<long>(std::floor(std::clamp(b.min[k], -1e7, 1e7) / kCell));
-            hi[k] = static_cast<long>(std::floor(std::clamp(b.max[k], -1e7, 1e7) / kCell));
-        }
-        return {lo, hi};
-    }
-    static std::uint64_t key(long x, long y, long z) {
-        auto u = [](long v) { return static_cast<std::uint64_t>(v + (1L << 20)) & 0x1FFFFFu; };
-        return (u(x) << 42) | (u(y) << 21) | u(z);
-    }
-    const std::vector<AuditShape>& shapes_;
-    std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid_;
-    std::vector<std::size_t> large_;
-    std::array<long, 3> occupiedLo_{LONG_MAX, LONG_MAX, LONG_MAX}, occupiedHi_{LONG_MIN, LONG_MIN, LONG_MIN};  // cells in use
-    std::vector<std::uint64_t> stamp_;
-    std::uint64_t generation_ = 0;
-};
-
-}  // namespace
 
 AuditReport audit(std::span<const ObstacleSpec> obstacles, const AuditTrack& track, const AuditSettings& settings) {
     std::vector<AuditObstacle> always;
