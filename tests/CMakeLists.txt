@@ -23,6 +23,7 @@ rubicon_test(engine_tests
   engine/motion_rules_test.cpp
   engine/step_validation_test.cpp
   engine/audit_test.cpp
+  engine/pose_audit_test.cpp
   engine/swept_volume_test.cpp
   engine/inverse_kinematics_test.cpp
 )
@@ -47,7 +48,11 @@ rubicon_test(scenes_tests
   scenes/fixed_hash_test.cpp
   scenes/replay_test.cpp
   scenes/planner_scene_test.cpp
+  scenes/replay_audit_test.cpp
 )
+# The audit's tests run the rubicon command on a doctored run folder too.
+target_compile_definitions(scenes_tests PRIVATE RUBICON_PROGRAM="$<TARGET_FILE:rubicon>")
+add_dependencies(scenes_tests rubicon)
 
 rubicon_test(render_tests
   render/renderer_test.cpp

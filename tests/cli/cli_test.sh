@@ -154,6 +154,30 @@ grep -q "replay.rbr: error: this run was simulated with --no-replay" "$work/out"
 "$rubicon" view "$work/does-not-exist" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "view of a missing folder should exit 2"
 
+# audit: the panel's run as its replay shows it, clean (exit 0); --json is one object; it writes nothing.
+ls -A "$work/panel" >"$work/before"
+"$rubicon" audit "$work/panel" >"$work/out" 2>&1 || fail "audit of the panel: $(cat "$work/out")"
+grep -q "^no penetration deeper than 5 mm (resolution 2.5 mm): [0-9,]* samples" "$work/out" || fail "audit summary: $(cat "$work/out")"
+"$rubicon" audit "$work/panel" --json --tolerance 2 --resolution 5 >"$work/audit.json" 2>&1 || fail "audit --json: $(cat "$work/audit.json")"
+grep -q '"clean": true' "$work/audit.json" && grep -q '"tolerance_mm": 2' "$work/audit.json" || fail "audit --json: $(cat "$work/audit.json")"
+ls -A "$work/panel" | cmp -s - "$work/before" || fail "audit wrote into the run folder: $(ls -A "$work/panel")"
+# ... a folder that is not a run, a replay cut short, a bad setting: located, exit 2, nothing written.
+"$rubicon" audit "$work/not-a-run" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "audit of a folder without a run should exit 2"
+grep -q "not-a-run: error: not a complete rubicon run" "$work/out" || fail "audit of a folder without a run: $(cat "$work/out")"
+[ -z "$(ls -A "$work/not-a-run")" ] || fail "a failed audit left files: $(ls -A "$work/not-a-run")"
+"$rubicon" audit "$work/no-replay" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "audit of a run without its replay should exit 2"
+grep -q "replay.rbr: error: this run was simulated with --no-replay" "$work/out" || fail "audit without a replay: $(cat "$work/out")"
+cp -r "$work/panel" "$work/cut" && rm -rf "$work/cut/viewer"
+head -c 5000 "$work/panel/replay.rbr" >"$work/cut/replay.rbr"
+"$rubicon" audit "$work/cut" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "audit of a truncated replay should exit 2"
+grep -q "cut/replay.rbr: error: this is not the replay.rbr of run [0-9a-f]*: its bytes differ" "$work/out" || fail "audit of a truncated replay: $(cat "$work/out")"
+"$rubicon" audit "$work/panel" --resolution 0 >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "audit --resolution 0 should exit 2"
+grep -q "rubicon audit: --resolution 0 mm" "$work/out" || fail "audit --resolution 0: $(cat "$work/out")"
+
 # report: RUN/report.html, or -o FILE; every task in it; the rejected ones with their reasons.
 "$rubicon" report "$work/panel" >"$work/out" 2>&1 || fail "report of the panel: $(cat "$work/out")"
 grep -q "^wrote $work/panel/report.html" "$work/out" || fail "report does not say what it wrote: $(cat "$work/out")"
