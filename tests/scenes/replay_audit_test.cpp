@@ -107,7 +107,7 @@ TEST(ReplayAudit, APenetrationPlantedInTheReplayIsFoundWithItsBodiesAndTask) {
         if (f.body == "crane hook" && f.other == "W-standing") {
             found = true;
             EXPECT_EQ(f.task, "T-panel");
-            EXPECT_GT(f.depth, 0.1);  // the hook's whole depth, 0.4 m, across a wall 0.18 m thick
+            EXPECT_GT(f.depth, 0.1);  // deep: the hook (0.6 m by 0.4 m by 1.2 m) centred on the wall
         }
     EXPECT_TRUE(found);
 
