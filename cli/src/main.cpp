@@ -6,6 +6,7 @@
 #include <exception>
 #include <map>
 
+#include "audit_command.hpp"
 #include "console.hpp"
 #include "exit_codes.hpp"
 #include "generate_command.hpp"
@@ -147,8 +148,16 @@ int main(int argc, char** argv) {
     ExplainOptions explainOptions;
     CLI::App* explainCommand =
         app.add_subcommand("explain", "print why a task's robot moved as it did, from a run simulated with --trace (docs/trace-format.md)");
-    explainCommand->add_option("run", explainOptions.run, "the folder `rubicon simulate --trace` wrote")->required()->check(CLI::ExistingDirectory);
+    explainCommand->add_option("run", explainOptions.run, "the folder `rubicon simulate --trace` wrote")->required();
     explainCommand->add_option("task", explainOptions.task, "the id of one of its plan's tasks")->required();
+    AuditOptions auditOptions;
+    CLI::App* auditCommand =
+        app.add_subcommand("audit", "re-check a simulated run as its replay shows it, at fine sub-steps: every penetration (docs/audit.md)");
+    auditCommand->add_option("run", auditOptions.run, "the folder `rubicon simulate` wrote (replay.rbr)")->required();
+    auditCommand->add_option("--tolerance", auditOptions.toleranceMm, "penetrations deeper than this are reported, mm")->capture_default_str();
+    auditCommand->add_option("--resolution", auditOptions.resolutionMm, "no point moves farther than this between two samples, mm")
+        ->capture_default_str();
+    auditCommand->add_flag("--json", auditOptions.json, "print the findings as one JSON object");
     bool simulateViewer = false;
     simulate->add_flag("--viewer", simulateViewer, "also write the interactive viewer into OUTDIR/viewer (as `rubicon view OUTDIR`)");
     bool simulateReport = false;
@@ -199,6 +208,10 @@ int main(int argc, char** argv) {
                 return runReport(reportOptions);
             }
             if (*explainCommand) return runExplain(explainOptions);
+            if (*auditCommand) {
+                auditOptions.quiet = quiet;
+                return runAudit(auditOptions);
+            }
             if (*generate) {
                 generateOptions.quiet = quiet;
                 generateOptions.force = force;

@@ -66,6 +66,9 @@ std::vector<Output> table() {
         {"simulate -o", "simulate", Shape::folder, false, "report.json", false,
          [](const Workspace& w, const fs::path& at) { return Args{"simulate", w.plan.string(), "-o", at.string(), "-q"}; }, inputPlan, {},
          [](const Workspace& w, const fs::path& at) { return Args{"simulate", w.building.string(), "-o", at.string(), "-q"}; }},
+        {"simulate --trace", "simulate", Shape::folder, false, "trace.jsonl", false,
+         [](const Workspace& w, const fs::path& at) { return Args{"simulate", w.plan.string(), "-o", at.string(), "--trace", "-q"}; }, inputPlan, {},
+         [](const Workspace& w, const fs::path& at) { return Args{"simulate", w.building.string(), "-o", at.string(), "--trace", "-q"}; }},
         {"simulate --video", "simulate", Shape::file, false, "", false,
          [](const Workspace& w, const fs::path& at) {
              return Args{"simulate", w.plan.string(), "-o", w.fresh(fmt::format("video-run-{}", unique++)).string(), "--video", at.string(),
@@ -107,7 +110,7 @@ std::vector<Output> table() {
 }
 
 // The commands that write nothing.
-const std::set<std::string> kReadOnlyCommands{"validate", "check"};
+const std::set<std::string> kReadOnlyCommands{"validate", "check", "explain", "audit"};
 
 std::string caseName(const ::testing::TestParamInfo<Output>& info) {
     std::string name = info.param.name;
