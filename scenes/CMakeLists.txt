@@ -1,9 +1,11 @@
-# rubicon_runs: what a simulation leaves for others to read: replay files and run folders
-# (checked against their manifests). Render needs only this of scenes.
+# rubicon_runs: what a simulation leaves for others to read: replay files, traces and run
+# folders (checked against their manifests), and the audit of a run. Render needs only this of
+# scenes.
 add_library(rubicon_runs
   src/replay.cpp
   src/run_folder.cpp
   src/replay_audit.cpp
+  src/trace_reader.cpp
 )
 add_library(rubicon::runs ALIAS rubicon_runs)
 target_include_directories(rubicon_runs PUBLIC include)

@@ -320,11 +320,17 @@ TraceWriter::TraceWriter(std::ostream& out, const TaskPlan& plan) : out_(out), p
             parameters += '}';
         }
         parameters += ']';
+        // The script's text too, so that a trace explains itself wherever it is read (the viewer
+        // shows the line that moved a robot beside the script).
+        const behaviours::Program& program = *robot.behaviour;
+        const std::string_view script =
+            !program.statements.empty() && program.statements.front().where.source ? std::string_view(program.statements.front().where.source->text) : "";
         line(Line("robot")
                  .str("robot", robot.id)
-                 .str("behaviour", robot.behaviour->file)
+                 .str("behaviour", program.file)
                  .raw("parameters", parameters)
                  .numbers("configuration", robot.initial)
+                 .str("script", script)
                  .done());
     }
 }
