@@ -3,12 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <set>
+#include <tuple>
 #include <system_error>
 
 #include "rubicon/render/render_error.hpp"
 #include "rubicon/render/viewer.hpp"
 #include "rubicon/scenes/run_folder.hpp"
+#include "rubicon/scenes/trace_reader.hpp"
 #include "viewer_assets.hpp"
 #include "viewer_charts.hpp"
 #include "viewer_run.hpp"
@@ -39,11 +43,68 @@ const char* phaseName(const std::string& phase) {
     return "transport";
 }
 
+// "behaviours/tower-crane.paper.motion:14:1" -> "14:1".
+std::string lineAndColumn(const std::string& located) {
+    const auto second = located.rfind(':');
+    const auto first = second == std::string::npos || second == 0 ? std::string::npos : located.rfind(':', second - 1);
+    return first == std::string::npos ? located : located.substr(first + 1);
+}
+
+// From a run simulated with --trace: per task phase, the chains of its robot's script that moved
+// it and how many steps each (docs/viewer.md, "The report").
+struct ChainsFired {
+    // task id -> "to pick-up: 10:1 ×6, 14:1 ×62 · transport: ..."
+    std::map<std::string, std::string> byTask;
+    struct Total {
+        std::string robot, behaviour, phase, chain;
+        std::set<std::string> commands, tasks;
+        std::size_t steps = 0, refused = 0;
+    };
+    std::vector<Total> totals;  // by robot, phase and chain, in the order first seen
+};
+
+ChainsFired chainsFired(const scenes::RunTrace& trace) {
+    ChainsFired out;
+    std::map<std::tuple<std::string, std::string, std::string>, std::size_t> index;
+    for (const scenes::TaskTrace& t : trace.tasks) {
+        const scenes::TraceRobot* robot = trace.robot(t.robot);
+        std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::size_t>>>> phases;
+        for (const scenes::TraceRow& row : t.rows) {
+            if (row.kind != scenes::TraceRow::Kind::steps || row.chain.empty()) continue;
+            if (phases.empty() || phases.back().first != row.phase) phases.push_back({row.phase, {}});
+            auto& chains = phases.back().second;
+            const std::string at = lineAndColumn(row.chain);
+            auto it = std::find_if(chains.begin(), chains.end(), [&](const auto& c) { return c.first == at; });
+            if (it == chains.end()) chains.push_back({at, row.steps});
+            else it->second += row.steps;
+            auto [k, added] = index.emplace(std::make_tuple(t.robot, row.phase, at), out.totals.size());
+            if (added) out.totals.push_back({t.robot, robot ? robot->behaviour : std::string(), row.phase, at, {}, {}, 0, 0});
+            ChainsFired::Total& total = out.totals[k->second];
+            total.commands.insert(row.command);
+            total.tasks.insert(t.id);
+            total.steps += row.steps;
+            for (const scenes::TraceRefusal& r : row.refused) total.refused += r.count;
+        }
+        std::string text;
+        for (const auto& [phase, chains] : phases) {
+            text += fmt::format("{}{}: ", text.empty() ? "" : " · ", phaseName(phase));
+            for (std::size_t i = 0; i < chains.size(); ++i) text += fmt::format("{}{} ×{}", i ? ", " : "", chains[i].first, chains[i].second);
+        }
+        if (!text.empty()) out.byTask[t.id] = text;
+    }
+    const auto rank = [](const std::string& phase) { return phase == "to_pickup" ? 0 : phase == "transport" ? 1 : phase == "placing" ? 2 : 3; };
+    std::stable_sort(out.totals.begin(), out.totals.end(), [&](const ChainsFired::Total& a, const ChainsFired::Total& b) {
+        return std::make_tuple(a.robot, rank(a.phase)) < std::make_tuple(b.robot, rank(b.phase));
+    });
+    return out;
+}
+
 }  // namespace
 
 std::string reportHtml(const fs::path& run) {
     const scenes::RunFolder folder = scenes::RunFolder::open(run);
     const viewer::RunReport r = viewer::readRunReport(folder.report());
+    const std::optional<ChainsFired> chains = folder.hasTrace() ? std::optional<ChainsFired>(chainsFired(scenes::readTrace(folder))) : std::nullopt;
     const std::string currency = escapeHtml(r.currency);
     std::string html;
     html += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
@@ -129,22 +190,42 @@ std::string reportHtml(const fs::path& run) {
     // Every task.
     html += "<section>\n<h2>Every task <span class=\"sub\">in the plan's order</span></h2>\n<table>\n<thead><tr><th>task</th><th>kind</th><th>component</th>"
             "<th>agent</th><th>crew</th><th class=\"n\">start</th><th class=\"n\">end</th><th class=\"n\">duration</th><th class=\"n\">steps</th>"
-            "<th class=\"n\">cost</th><th>moved by</th><th>status</th></tr></thead>\n<tbody>\n";
+            "<th class=\"n\">cost</th><th>moved by</th><th>status</th>";
+    if (chains) html += "<th>script chains that moved it (line:column ×steps)</th>";
+    html += "</tr></thead>\n<tbody>\n";
     for (const viewer::RunTask& t : r.tasks) {
         std::string phases;
         for (const viewer::RunPhase& p : t.phases)
             phases += fmt::format("{}{} {}", phases.empty() ? "" : "; ", phaseName(p.name), clock(p.end - p.start));
         html += fmt::format(
             "<tr id=\"task-{0}\"{1}><td><strong>{0}</strong></td><td>{2}</td><td>{3}</td><td>{4}</td><td>{5}</td><td class=\"n\">{6}</td>"
-            "<td class=\"n\">{7}</td><td class=\"n\"{8}>{9}</td><td class=\"n\">{10}</td><td class=\"n\">{11}</td><td>{13}</td><td>{12}</td></tr>\n",
+            "<td class=\"n\">{7}</td><td class=\"n\"{8}>{9}</td><td class=\"n\">{10}</td><td class=\"n\">{11}</td><td>{13}</td><td>{12}</td>{14}</tr>\n",
             escapeHtml(t.id), t.feasible ? "" : " class=\"rejected\"", escapeHtml(t.kind), escapeHtml(t.component), escapeHtml(t.agent),
             escapeHtml(t.crew), clock(t.start), clock(t.end), phases.empty() ? "" : fmt::format(" title=\"{}\"", escapeHtml(phases)),
             clock(t.end - t.start), t.steps, grouped(t.cost),
             t.feasible ? "<span class=\"status ok\">feasible</span>"
                        : fmt::format("<span class=\"status no\">rejected</span> <code>{}</code>", escapeHtml(t.reasonCode)),
-            escapeHtml(viewer::movedBy(t)));
+            escapeHtml(viewer::movedBy(t)),
+            chains ? fmt::format("<td class=\"chains\">{}</td>", chains->byTask.count(t.id) ? escapeHtml(chains->byTask.at(t.id)) : "")
+                   : std::string());
     }
     html += "</tbody>\n</table>\n</section>\n";
+
+    // The behaviours: which chains fired in which phase, and how often.
+    if (chains) {
+        html += "<section id=\"chains\">\n<h2>Behaviour scripts <span class=\"sub\">the chains that moved the robots, by phase, from the run's trace</span></h2>\n";
+        html += "<table>\n<thead><tr><th>robot</th><th>script</th><th>phase</th><th>chain</th><th>its commands that moved</th><th class=\"n\">tasks</th>"
+                "<th class=\"n\">steps</th><th class=\"n\">refused</th></tr></thead>\n<tbody>\n";
+        for (const ChainsFired::Total& c : chains->totals) {
+            std::string commands;
+            for (const std::string& command : c.commands) commands += (commands.empty() ? "" : " · ") + escapeHtml(command);
+            html += fmt::format("<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td><code>{}</code></td><td><code>{}</code></td><td class=\"n\">{}</td>"
+                                "<td class=\"n\">{}</td><td class=\"n\">{}</td></tr>\n",
+                                escapeHtml(c.robot), escapeHtml(c.behaviour), phaseName(c.phase), escapeHtml(c.chain), commands, c.tasks.size(),
+                                grouped(static_cast<double>(c.steps)), grouped(static_cast<double>(c.refused)));
+        }
+        html += "</tbody>\n</table>\n</section>\n";
+    }
     html += fmt::format(
         "<footer>Written by <code>rubicon report</code> from the run's report.json (plan '{}', run {}). Times are process time from the start of the run; "
         "costs are each agent's hourly cost times the time it was busy, in {}.</footer>\n",

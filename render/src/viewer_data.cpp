@@ -17,6 +17,7 @@
 #include "rubicon/render/viewer.hpp"
 #include "rubicon/io/interrupt.hpp"
 #include "rubicon/scenes/replay.hpp"
+#include "rubicon/scenes/trace_reader.hpp"
 #include "run_input.hpp"
 #include "scene_meshes.hpp"
 #include "viewer_run.hpp"
@@ -216,6 +217,42 @@ Eigen::AlignedBox3d pieceBox(const engine::ShapePiece& piece, const Eigen::Isome
     return box;
 }
 
+// What moved each robot when (docs/viewer.md, "The data file"): from a run simulated with
+// --trace, each robot's script as text, and each run of committed steps of one command (a row of
+// `rubicon explain`) as [robot, task, phase, start ms, end ms, line, column, command, by, steps,
+// refused just before or on the way], by start time.
+ordered_json traceData(const scenes::RunTrace& trace, const viewer::RunReport& report) {
+    std::map<std::string, std::size_t> taskIndex, robotIndex;
+    for (std::size_t t = 0; t < report.tasks.size(); ++t) taskIndex.emplace(report.tasks[t].id, t);
+    ordered_json scripts = ordered_json::array();
+    for (const scenes::TraceRobot& r : trace.robots) {
+        robotIndex.emplace(r.id, scripts.size());
+        scripts.push_back({{"robot", r.id}, {"behaviour", r.behaviour}, {"text", r.script}});
+    }
+    std::vector<ordered_json> moves;
+    std::vector<long long> starts;
+    for (const scenes::TaskTrace& t : trace.tasks) {
+        const auto robot = robotIndex.find(t.robot);
+        const auto task = taskIndex.find(t.id);
+        if (robot == robotIndex.end() || task == taskIndex.end()) continue;
+        for (const scenes::TraceRow& row : t.rows) {
+            if (row.kind != scenes::TraceRow::Kind::steps) continue;
+            std::string refused;
+            for (const scenes::TraceRefusal& r : row.refused) refused += fmt::format("{}{} x {}: {}", refused.empty() ? "" : "\n", r.count, r.what, r.why);
+            const long long start = std::llround(row.start * 1000.0);
+            moves.push_back({robot->second, task->second, row.phase, start, std::llround(row.end * 1000.0), row.line, row.column, row.command, row.by,
+                             row.steps, refused});
+            starts.push_back(start);
+        }
+    }
+    std::vector<std::size_t> order(moves.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return starts[a] < starts[b]; });
+    ordered_json sorted = ordered_json::array();
+    for (std::size_t i : order) sorted.push_back(std::move(moves[i]));
+    return {{"scripts", std::move(scripts)}, {"moves", std::move(sorted)}};
+}
+
 }  // namespace
 
 std::string viewerData(const fs::path& run, const ViewerOptions& options, ViewerSummary* summary) {
@@ -371,6 +408,7 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
         tasks.push_back(std::move(task));
     }
     data["tasks"] = std::move(tasks);
+    if (folder.hasTrace()) data["trace"] = traceData(scenes::readTrace(folder), report);
     ordered_json agents = ordered_json::array();
     for (const auto& [agent, cost] : report.costByAgent) agents.push_back({{"id", agent}, {"cost", cost}});
     data["agents"] = std::move(agents);

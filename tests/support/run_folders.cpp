@@ -8,15 +8,17 @@
 
 namespace rubicon::test {
 
-std::filesystem::path writeRunFolder(const scenes::TaskPlan& plan, const std::filesystem::path& folder, bool replay) {
+std::filesystem::path writeRunFolder(const scenes::TaskPlan& plan, const std::filesystem::path& folder, bool replay, bool trace) {
     io::OutputTransaction outputs(io::InputSet{}, false);
     io::StagedFolder& run = outputs.folder({folder, "the test's run folder", scenes::kRunFolderKind});
     scenes::RunWriterOptions options;
     options.replay = replay;
+    options.trace = trace;
     scenes::RunWriter writer(run, plan, {plan.file}, options);
     scenes::SimulationOptions simulation;
     simulation.recordReplay = replay;
     simulation.replaySink = writer.replaySink();
+    simulation.trace = writer.traceWriter();
     writer.finish(scenes::simulate(plan, simulation));
     outputs.commit();
     return folder;

@@ -10,7 +10,8 @@
 namespace rubicon::test {
 
 // Simulates `plan` and writes its run folder at `folder` (new, or a run folder); returns it.
-std::filesystem::path writeRunFolder(const scenes::TaskPlan& plan, const std::filesystem::path& folder, bool replay = true);
+// `trace`: with trace.jsonl, as `rubicon simulate --trace`.
+std::filesystem::path writeRunFolder(const scenes::TaskPlan& plan, const std::filesystem::path& folder, bool replay = true, bool trace = false);
 
 // After a test changed a file of a run folder on purpose: its manifest lists the files as they
 // are now (sizes and hashes), so that what is read next is the changed file itself.

@@ -87,6 +87,8 @@ async function main() {
   h.rubicon(rubicon, ['simulate', path.join(root, 'scenes/paper-panel/panel.plan.yaml'), '-o', panel, '--viewer', '-q']);
   h.rubicon(rubicon, ['simulate', path.join(root, 'scenes/infeasible/predecessor-rejected.plan.yaml'), '-o', rejected, '--viewer', '-q'], 1);
   h.rubicon(rubicon, ['export', panel, '--gltf', path.join(work, 'panel.glb'), '-q']);
+  const traced = path.join(work, 'traced');
+  h.rubicon(rubicon, ['simulate', path.join(root, 'scenes/paper-panel/panel.plan.yaml'), '-o', traced, '--trace', '--viewer', '-q']);
   const report = JSON.parse(fs.readFileSync(path.join(panel, 'report.json'), 'utf8'));
   const replay = h.readReplay(path.join(panel, 'replay.rbr'));
   const [standing, placed] = report.tasks;
@@ -279,6 +281,31 @@ async function main() {
       h.assert(page.errors.length === 0, page.errors.join('\n'));
     });
     await page.close();
+
+    await checks.check('with a trace, the behaviour panel shows the script line that moves the crane and what was refused just before', async () => {
+      const p = await openViewer(browser, traced);
+      const lines = fs.readFileSync(path.join(traced, 'trace.jsonl'), 'utf8').trim().split('\n').map((l) => JSON.parse(l));
+      // The standing wall refuses the panel's slew; the raise that follows is what moves the crane.
+      const refusedAt = lines.findIndex((l) => l.event === 'step' && l.decision === 'refused' && l.hit === 'W-standing');
+      h.assert(refusedAt > 0, 'no refusal by the standing wall in the trace');
+      const raise = lines.slice(refusedAt).find((l) => l.event === 'step' && l.decision === 'committed');
+      await api(p, (t) => window.rubiconViewer.seek(t), raise.time + raise.duration / 2);
+      await p.waitForFunction(() => window.rubiconViewer.behaviour() && window.rubiconViewer.behaviour().line > 0);
+      const b = await api(p, () => window.rubiconViewer.behaviour());
+      h.assert(b.robot === 'crane' && b.task === 'T-panel' && b.phase === 'transport', `shown: ${JSON.stringify(b)}`);
+      h.assert(b.line === 16 && b.command === 'move_dir (z, dir(z, max(z)))', `the move shown: ${JSON.stringify(b)}`);
+      h.assert(b.marked.length === 1 && b.marked[0].includes('move_dir (z, dir(z, max(z)))'), `the script line marked: ${b.marked}`);
+      h.assert(b.refused.includes("14:9 move_to (θ, goal(θ)): load 'W-panel' would hit 'W-standing'"), `refused: ${b.refused}`);
+      h.assert(b.refusedLines.includes(14), `lines marked refused: ${b.refusedLines}`);
+      h.assert(!(await p.locator('#behaviour').isHidden()), 'the behaviour panel is hidden');
+      h.assert((await p.textContent('#behaviour-refused')).startsWith('refused just before:'), await p.textContent('#behaviour-refused'));
+      h.assert(p.errors.length === 0, p.errors.join('\n'));
+      await p.close();
+      const plain = await openViewer(browser, panel);
+      h.assert((await api(plain, () => window.rubiconViewer.behaviour())) === null, 'a run without a trace has a behaviour');
+      h.assert(await plain.locator('#behaviour').isHidden(), 'the behaviour panel is shown without a trace');
+      await plain.close();
+    });
 
     await checks.check("a rejected task is marked, and clicking it shows its reason", async () => {
       const p = await openViewer(browser, rejected);

@@ -34,8 +34,8 @@ std::string readFile(const fs::path& path) {
 }
 
 // A plan simulated into a folder of the test's own.
-fs::path simulated(const std::string& plan, const std::string& name, bool replay = true) {
-    return test::writeRunFolder(scenes::loadTaskPlan(test::sourceRoot() / plan), test::temporaryFolder() / name, replay);
+fs::path simulated(const std::string& plan, const std::string& name, bool replay = true, bool trace = false) {
+    return test::writeRunFolder(scenes::loadTaskPlan(test::sourceRoot() / plan), test::temporaryFolder() / name, replay, trace);
 }
 
 // The viewer's files written into `folder` (rubicon view stages them: here they go straight in).
@@ -285,6 +285,47 @@ TEST(ReportHtml, EveryTaskAndTheSummaryAreInIt) {
 
     EXPECT_TRUE(render::isReportHtml(html.substr(0, 4096)));
     EXPECT_FALSE(render::isReportHtml("<!doctype html><title>mine</title>"));
+}
+
+// With a trace: the viewer's data says which command moved each robot when, with the script's
+// text, and the report lists the chains that fired in each task's phases and how often.
+TEST(ViewerData, ATracedRunSaysWhichCommandMovedTheRobotWhen) {
+    const fs::path run = simulated("scenes/paper-panel/panel.plan.yaml", "traced", true, true);
+    const json data = parseData(render::viewerData(run));
+    ASSERT_TRUE(data.contains("trace"));
+    const json& trace = data.at("trace");
+    ASSERT_EQ(trace.at("scripts").size(), 1u);
+    EXPECT_EQ(trace["scripts"][0]["robot"], "crane");
+    EXPECT_NE(trace["scripts"][0]["text"].get<std::string>().find("which {"), std::string::npos);
+    const json& moves = trace.at("moves");
+    ASSERT_GT(moves.size(), 20u);
+    long long last = -1;
+    std::size_t steps = 0;
+    bool raiseAfterTheWall = false;
+    for (const json& m : moves) {
+        ASSERT_EQ(m.size(), 11u);
+        EXPECT_GE(m[3].get<long long>(), last) << "moves by start time";
+        last = m[3].get<long long>();
+        EXPECT_GE(m[4].get<long long>(), m[3].get<long long>());
+        steps += m[9].get<std::size_t>();
+        if (m[5] == 16 && m[10].get<std::string>().find("would hit 'W-standing'") != std::string::npos) raiseAfterTheWall = true;
+    }
+    EXPECT_TRUE(raiseAfterTheWall) << "the raise at line 16 after the wall refused the slew";
+    const json report = json::parse(readFile(run / "report.json"));
+    std::size_t crewTurns = 0;
+    std::istringstream lines(readFile(run / "trace.jsonl"));
+    for (std::string line; std::getline(lines, line);)
+        if (line.find("\"by\":\"crew\"") != std::string::npos && line.find("\"decision\":\"committed\"") != std::string::npos) ++crewTurns;
+    EXPECT_GT(crewTurns, 0u);
+    EXPECT_EQ(steps + crewTurns, report.at("totals").at("steps").get<std::size_t>()) << "every committed step but the crew's turns is in a move";
+    // Without a trace there is none.
+    EXPECT_FALSE(parseData(render::viewerData(test::paperPanelRun())).contains("trace"));
+
+    const std::string html = render::reportHtml(run);
+    EXPECT_NE(html.find("<section id=\"chains\">"), std::string::npos);
+    EXPECT_NE(html.find("to pick-up: 10:1 ×6, 12:1 ×3, 14:1 ×62, 27:19 ×2 · transport: 14:1 ×130, 18:1 ×7, 24:19 ×10"), std::string::npos)
+        << "T-panel's chains: the same as `rubicon explain` shows";
+    EXPECT_EQ(render::reportHtml(test::paperPanelRun()).find("<section id=\"chains\">"), std::string::npos);
 }
 
 TEST(ReportHtml, RejectedTasksAreMarkedWithTheirReasons) {

@@ -32,6 +32,7 @@ class Viewer {
     this.robotsWanted = true;
 
     this.scene = new SiteScene($('canvas-host'), data);
+    this.buildBehaviour();
     this.buildControls();
     this.buildTaskList();
     this.buildCharts();
@@ -121,6 +122,86 @@ class Viewer {
     }
     $('cost-now').textContent = `${grouped(costAt(this.data.tasks, this.time))} ${this.data.currency}`;
     this.showRunning();
+    this.showBehaviour();
+  }
+
+  // ---- behaviour (a run simulated with --trace) ----------------------------------------------
+
+  // Each robot's runs of committed steps (data.trace.moves: [robot, task, phase, start ms, end ms,
+  // line, column, command, by, steps, refused]), by start time.
+  buildBehaviour() {
+    const trace = this.data.trace;
+    this.behaviour = null;
+    if (!trace || !trace.moves.length) return;
+    const byRobot = trace.scripts.map(() => []);
+    for (const [robot, task, phase, start, end, line, column, command, by, steps, refused] of trace.moves)
+      byRobot[robot].push({ robot, task, phase, start: start / 1000, end: end / 1000, line, column, command, by, steps, refused });
+    const robotOf = new Map(trace.scripts.map((s, i) => [s.robot, i]));
+    this.behaviour = { scripts: trace.scripts, byRobot, robotOf, shown: null };
+    $('behaviour').hidden = false;
+  }
+
+  // The robot whose behaviour is shown: the selected task's, else the first robot task running.
+  behaviourRobot() {
+    const b = this.behaviour;
+    const robotOfTask = (t) => (t && t.kind === 'robot' ? b.robotOf.get(t.agent) : undefined);
+    const chosen = robotOfTask(this.data.tasks[this.selected]);
+    if (chosen !== undefined) return chosen;
+    for (const t of this.data.tasks) if (t.start <= this.time && this.time < t.end && robotOfTask(t) !== undefined) return robotOfTask(t);
+    return 0;
+  }
+
+  // The last run of steps the robot began at or before now.
+  behaviourMove(robot) {
+    const moves = this.behaviour.byRobot[robot];
+    let lo = 0, hi = moves.length;  // the first move that starts after now
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (moves[mid].start <= this.time + 1e-9) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo > 0 ? moves[lo - 1] : null;
+  }
+
+  showBehaviour() {
+    const b = this.behaviour;
+    if (!b) return;
+    const robot = this.behaviourRobot();
+    const move = this.behaviourMove(robot);
+    const key = `${robot}:${move ? `${move.task}:${move.start}` : '-'}`;
+    if (b.shown === key) return;
+    b.shown = key;
+    b.current = move;
+    const script = b.scripts[robot];
+    const task = move ? this.data.tasks[move.task] : null;
+    $('behaviour-what').textContent = `${script.robot} · ${script.behaviour}`;
+    const moveBox = $('behaviour-move');
+    moveBox.replaceChildren();
+    if (!move) {
+      moveBox.textContent = 'not moved yet';
+    } else {
+      const who = move.by === 'planner' ? ' (the planner\'s way)' : move.by === 'giving_way' ? ' (giving way)' : '';
+      moveBox.append(`${task ? task.id : '?'} · ${move.phase} · `,
+        move.line ? element('code', { textContent: `${move.line}:${move.column} ${move.command}` }) : element('code', { textContent: move.by === 'planner' ? "the planner's way" : 'a step back along its way' }),
+        `${who} · ${move.steps} step${move.steps === 1 ? '' : 's'}${this.time > move.end ? ' (then still)' : ''}`);
+    }
+    $('behaviour-refused').textContent = move && move.refused ? `refused just before:\n${move.refused}` : '';
+    // The script beside it: the line that moved the robot, and the lines refused just before.
+    const refusedLines = new Set();
+    if (move && move.refused) for (const m of move.refused.matchAll(/(?:^|\n)\d+ x (\d+):\d+ /g)) refusedLines.add(Number(m[1]));
+    const pre = $('behaviour-script');
+    if (pre.dataset.robot !== String(robot)) {
+      pre.replaceChildren(...script.text.split('\n').map((text, i) => element('span', { 'data-line': String(i + 1), textContent: text || ' ' })));
+      pre.dataset.robot = String(robot);
+    }
+    pre.querySelectorAll('span.now, span.refused').forEach((s) => s.classList.remove('now', 'refused'));
+    for (const line of refusedLines) pre.children[line - 1]?.classList.add('refused');
+    const now = move && move.line ? pre.children[move.line - 1] : null;
+    if (now) {
+      now.classList.add('now');
+      const top = now.offsetTop - pre.clientHeight / 2;
+      if (pre.clientHeight) pre.scrollTop = Math.max(0, top);
+    }
   }
 
   showRunning() {
@@ -297,6 +378,23 @@ function start() {
     camera: () => ({ position: viewer.scene.camera.position.toArray(), target: viewer.scene.controls.target.toArray() }),
     gridShown: () => viewer.scene.grid.visible,
     selectedTask: () => (viewer.selected >= 0 ? viewer.data.tasks[viewer.selected].id : null),
+    // What the behaviour panel shows now (null without a trace): the move on screen and the lines marked.
+    behaviour: () => {
+      const b = viewer.behaviour;
+      if (!b) return null;
+      const m = b.current;
+      const pre = document.getElementById('behaviour-script');
+      return {
+        robot: b.scripts[viewer.behaviourRobot()].robot,
+        task: m ? viewer.data.tasks[m.task].id : null,
+        phase: m ? m.phase : null,
+        line: m ? m.line : 0,
+        command: m ? m.command : null,
+        refused: m ? m.refused : '',
+        marked: [...pre.querySelectorAll('span.now')].map((s) => s.textContent),
+        refusedLines: [...pre.querySelectorAll('span.refused')].map((s) => Number(s.dataset.line)),
+      };
+    },
     placements: () => viewer.data.placements.map((p) => ({ ...p, body: viewer.data.bodies[p.body].name })),
     tasks: () => viewer.data.tasks.map((t) => ({ id: t.id, start: t.start, end: t.end, feasible: t.feasible })),
     // Milliseconds that placing every body at `time` and drawing the picture take (the drawing
