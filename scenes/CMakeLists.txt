@@ -6,6 +6,7 @@ add_library(rubicon_runs
   src/run_folder.cpp
   src/replay_audit.cpp
   src/trace_reader.cpp
+  src/run_report.cpp
 )
 add_library(rubicon::runs ALIAS rubicon_runs)
 target_include_directories(rubicon_runs PUBLIC include)

@@ -20,73 +20,6 @@ namespace rubicon::render {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::shared_ptr<const SourceText> readText(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        Diagnostics d;
-        d.error(SourceLocation{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1},
-                "cannot read this file; a run folder holds the report.json and replay.rbr that `rubicon simulate` writes");
-        throw InputError(std::move(d));
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return std::make_shared<SourceText>(SourceText{path.string(), text.str()});
-}
-
-[[noreturn]] void reportFault(const std::shared_ptr<const SourceText>& source, std::size_t byte, const std::string& message) {
-    std::uint32_t line = 1, column = 1;
-    for (std::size_t i = 0; i < byte && i < source->text.size(); ++i) {
-        if (source->text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else if ((static_cast<unsigned char>(source->text[i]) & 0xC0) != 0x80) {
-            ++column;
-        }
-    }
-    Diagnostics d;
-    d.error(SourceLocation{source, line, column, 1}, message);
-    throw InputError(std::move(d));
-}
-
-}  // namespace
-
-ReportedRun readReport(const fs::path& reportJson) {
-    const auto source = readText(reportJson);
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(source->text);
-    } catch (const nlohmann::json::parse_error& e) {
-        reportFault(source, e.byte > 0 ? e.byte - 1 : 0, "this is not JSON: a report.json written by `rubicon simulate` was expected");
-    }
-    try {
-        if (!j.is_object() || j.value("format", "") != "rubicon report 1")
-            reportFault(source, 0, "not a rubicon report: expected \"format\": \"rubicon report 1\"");
-        if (j.at("mode") != "simulate")
-            reportFault(source, 0, "this report is from `rubicon check`, which moves nothing: pictures need a `rubicon simulate` run");
-        ReportedRun run;
-        run.plan = j.at("plan").get<std::string>();
-        run.makespan = j.at("totals").at("makespan_s").get<double>();
-        for (const auto& t : j.at("tasks")) {
-            ReportedTask task;
-            task.id = t.at("id").get<std::string>();
-            if (!t.at("agent").is_null()) task.agent = t.at("agent").get<std::string>();
-            if (!t.at("crew").is_null()) task.crew = t.at("crew").get<std::string>();
-            if (!t.at("component").is_null()) task.component = t.at("component").get<std::string>();
-            task.feasible = t.at("feasible").get<bool>();
-            task.start = t.at("start_s").is_null() ? 0.0 : t.at("start_s").get<double>();
-            task.end = t.at("end_s").is_null() ? task.start : t.at("end_s").get<double>();
-            for (const auto& p : t.at("phases"))
-                task.phases.push_back({p.at("phase").get<std::string>(), p.at("start_s").get<double>(), p.at("end_s").get<double>()});
-            run.tasks.push_back(std::move(task));
-        }
-        return run;
-    } catch (const nlohmann::json::exception& e) {
-        reportFault(source, 0, fmt::format("not a rubicon report: {}", e.what()));
-    }
-}
-
 // ---- ReplayPlayer -------------------------------------------------------------------------------
 
 struct ReplayPlayer::Impl {
@@ -150,18 +83,18 @@ namespace {
 
 struct Run {
     scenes::RunFolder replay;  // what players read
-    ReportedRun report;
+    scenes::RunReport report;
 };
 
 Run openRun(const fs::path& path) {
     scenes::RunFolder folder = scenes::RunFolder::open(path);
     folder.replay();  // a run without one (--no-replay) is refused now, before anything is drawn
-    ReportedRun report = readReport(folder.report());
+    scenes::RunReport report = scenes::readRunReport(folder.report());
     return Run{std::move(folder), std::move(report)};
 }
 
-const ReportedTask& findTask(const ReportedRun& run, const std::string& id, const fs::path& folder) {
-    for (const ReportedTask& t : run.tasks)
+const scenes::RunTask& findTask(const scenes::RunReport& run, const std::string& id, const fs::path& folder) {
+    for (const scenes::RunTask& t : run.tasks)
         if (t.id == id) return t;
     Diagnostics d;
     d.error(SourceLocation{std::make_shared<SourceText>(SourceText{(folder / "report.json").string(), ""}), 0, 0, 1},
@@ -229,7 +162,7 @@ Eigen::Vector2d sideAwayFromRobots(const scenes::RunFolder& replay, double end, 
 
 class Pictures {
 public:
-    Pictures(const PictureOptions& options, const scenes::ReplayHeader& header, const ReportedRun& report, Eigen::AlignedBox3d bounds,
+    Pictures(const PictureOptions& options, const scenes::ReplayHeader& header, const scenes::RunReport& report, Eigen::AlignedBox3d bounds,
              Eigen::Vector2d overviewSide = Eigen::Vector2d(-1, -1))
         : options_(options), report_(report), bounds_(bounds), overviewSide_(overviewSide), context_(GlContext::create(options.backend, options.width, options.height)),
           renderer_(*context_, header) {
@@ -273,7 +206,7 @@ private:
                 lines.push_back(fmt::format("and {} more", player.runningTasks().size() - 3));
                 break;
             }
-            const ReportedTask& task = report_.tasks[t];
+            const scenes::RunTask& task = report_.tasks[t];
             std::string agents = task.agent;
             if (!task.crew.empty() && task.crew != task.agent) agents += ", " + task.crew;
             lines.push_back(fmt::format("{}  ({})", task.id, agents));
@@ -282,7 +215,7 @@ private:
     }
 
     PictureOptions options_;
-    const ReportedRun& report_;
+    const scenes::RunReport& report_;
     Eigen::AlignedBox3d bounds_;
     Eigen::Vector2d overviewSide_;
     std::unique_ptr<GlContext> context_;
@@ -348,10 +281,10 @@ std::vector<std::string> renderStills(const StillsJob& job) {
     };
     std::vector<Shot> shots;
     if (job.task) {
-        const ReportedTask& task = findTask(run.report, *job.task, job.run);
+        const scenes::RunTask& task = findTask(run.report, *job.task, job.run);
         shots.push_back({task.start, fmt::format("{}-0-start.png", task.id)});
         int n = 1;
-        for (const ReportedTask::Phase& p : task.phases) shots.push_back({p.end, fmt::format("{}-{}-{}.png", task.id, n++, p.name)});
+        for (const scenes::RunPhase& p : task.phases) shots.push_back({p.end, fmt::format("{}-{}-{}.png", task.id, n++, p.name)});
     }
     if (job.overview) shots.push_back({run.report.makespan, "overview.png"});
     std::stable_sort(shots.begin(), shots.end(), [](const Shot& a, const Shot& b) { return a.time < b.time; });

@@ -38,7 +38,7 @@ void BM_RenderBuilding(benchmark::State& state) {
     const double share = static_cast<double>(state.range(0)) / 100.0;
     const bool robots = state.range(1) != 0;
     const auto backend = static_cast<render::GlBackend>(state.range(2));
-    const render::ReportedRun report = render::readReport(buildingRun() / "report.json");
+    const scenes::RunReport report = scenes::readRunReport(buildingRun() / "report.json");
     render::ReplayPlayer player(scenes::RunFolder::open(buildingRun()));
     player.advanceTo(share * report.makespan);
     const auto context = render::GlContext::create(backend, 1280, 720);

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "rubicon/render/gltf_export.hpp"
+#include "rubicon/scenes/run_report.hpp"
 #include "rubicon/render/sequence.hpp"
 #include "run_fixture.hpp"
 #include "test_support.hpp"
@@ -49,7 +50,7 @@ TEST(Gltf, TheRunExportsAndLoadsBackWithItsAnimation) {
     render::GltfOptions options;
     options.speed = 60.0;
     const auto summary = render::exportGltf(test::paperPanelRun(), file, options);
-    const auto report = render::readReport(test::paperPanelRun() / "report.json");
+    const auto report = scenes::readRunReport(test::paperPanelRun() / "report.json");
     EXPECT_NEAR(summary.duration, report.makespan / 60.0, 1e-3 / 60.0);  // report.json keeps milliseconds
     EXPECT_GT(summary.channels, 5u);
 

@@ -52,7 +52,7 @@ TEST(Sequence, ClockText) {
 }
 
 TEST(Sequence, TheReportReadsBack) {
-    const auto run = render::readReport(paperPanelRun() / "report.json");
+    const auto run = scenes::readRunReport(paperPanelRun() / "report.json");
     EXPECT_EQ(run.plan, "paper-panel");
     ASSERT_EQ(run.tasks.size(), 2u);
     EXPECT_EQ(run.tasks[1].id, "T-panel");
@@ -67,7 +67,7 @@ TEST(Sequence, AReportThatIsNotASimulationIsRefused) {
     const auto dir = test::temporaryFolder();
     std::ofstream(dir / "garbage.json") << "{\n  \"format\": oops\n}\n";
     try {
-        render::readReport(dir / "garbage.json");
+        scenes::readRunReport(dir / "garbage.json");
         FAIL();
     } catch (const InputError& e) {
         EXPECT_NE(e.diagnostics().formatAll().find("garbage.json:2:"), std::string::npos) << e.diagnostics().formatAll();
@@ -75,7 +75,7 @@ TEST(Sequence, AReportThatIsNotASimulationIsRefused) {
     const auto plan = scenes::loadTaskPlan(test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
     std::ofstream(dir / "check.json") << scenes::reportJson(plan, scenes::checkFeasibility(plan));
     try {
-        render::readReport(dir / "check.json");
+        scenes::readRunReport(dir / "check.json");
         FAIL();
     } catch (const InputError& e) {
         EXPECT_NE(e.diagnostics().formatAll().find("rubicon check"), std::string::npos) << e.diagnostics().formatAll();
@@ -83,7 +83,7 @@ TEST(Sequence, AReportThatIsNotASimulationIsRefused) {
 }
 
 TEST(Sequence, ThePlayerKnowsWhatRunsAndWhatIsCarried) {
-    const auto run = render::readReport(paperPanelRun() / "report.json");
+    const auto run = scenes::readRunReport(paperPanelRun() / "report.json");
     render::ReplayPlayer player(scenes::RunFolder::open(paperPanelRun()));
     std::uint32_t panel = 0;
     for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b)
@@ -110,7 +110,7 @@ TEST(Sequence, TheVideoHasAFrameForEachStepOfTimeAndCanBeCut) {
     job.fps = 10;
     job.speed = 60.0;  // a minute a second: 6 s of process time a frame
     const auto result = render::renderVideo(job);
-    const auto run = render::readReport(paperPanelRun() / "report.json");
+    const auto run = scenes::readRunReport(paperPanelRun() / "report.json");
     EXPECT_EQ(result.frames, static_cast<std::int64_t>(std::floor(run.makespan / 6.0)) + 1);
     const auto info = render::readVideoInfo(job.video);
     EXPECT_EQ(info.codec, "h264");

@@ -16,27 +16,9 @@
 #include "rubicon/render/video_writer.hpp"
 #include "rubicon/scenes/replay.hpp"
 #include "rubicon/scenes/run_folder.hpp"
+#include "rubicon/scenes/run_report.hpp"
 
 namespace rubicon::render {
-
-// A task as report.json gives it.
-struct ReportedTask {
-    std::string id, agent, crew, component;
-    bool feasible = true;
-    double start = 0.0, end = 0.0;
-    struct Phase {
-        std::string name;
-        double start = 0.0, end = 0.0;
-    };
-    std::vector<Phase> phases;
-};
-struct ReportedRun {
-    std::string plan;
-    double makespan = 0.0;
-    std::vector<ReportedTask> tasks;  // the plan's order: replay events' task indices point here
-};
-// Throws InputError (file:line:column) for a report that is not rubicon's.
-ReportedRun readReport(const std::filesystem::path& reportJson);
 
 // Plays a replay file forward in time, one frame at a time as needed, keeping what a picture
 // needs: every body's pose, the tasks running, and the components being carried.

@@ -1,0 +1,47 @@
+#pragma once
+// A simulated run's report.json read back (docs/cli.md, "Outputs of simulate"): every command
+// that draws or lists a run (render, export, view, report, audit) reads it through this.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rubicon::scenes {
+
+struct RunPhase {
+    std::string name;  // to_pickup, transport, placing, returning
+    double start = 0.0, end = 0.0;
+    // "script", "planner" or "script and planner"; "" where no step was taken or the report
+    // predates the planner.
+    std::string movedBy;
+    long long plannedSteps = 0;
+};
+
+struct RunTask {
+    std::string id, kind;                // kind: "robot" or "crew"
+    std::string agent, crew, component;  // "" where report.json has null
+    bool feasible = true;
+    std::string reasonCode, reason;  // rejected tasks only
+    double start = 0.0, end = 0.0;   // seconds of process time (a rejected task: when it was rejected)
+    double cost = 0.0, distance = 0.0, waited = 0.0;
+    long long steps = 0;
+    std::vector<RunPhase> phases;
+};
+
+struct RunReport {
+    std::string plan, currency;
+    std::vector<RunTask> tasks;  // the plan's order: replay events' task indices point here
+    // Every robot and crew, robots first, in the plan's order, with its cost.
+    std::vector<std::pair<std::string, double>> costByAgent;
+    double makespan = 0.0, cost = 0.0, distance = 0.0, waited = 0.0;
+    long long steps = 0;
+    std::size_t feasible = 0, rejected = 0;
+};
+
+// Reads a `rubicon simulate` report. Throws InputError (file:line:column) for a file that is
+// missing, not JSON, not rubicon's, or from `rubicon check` (which moves nothing).
+RunReport readRunReport(const std::filesystem::path& reportJson);
+
+}  // namespace rubicon::scenes
