@@ -1,4 +1,5 @@
 #include "rubicon/behaviours/interpreter.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +9,9 @@
 namespace rubicon::behaviours {
 
 namespace {
-constexpr double kDone = 1e-9;  // a command is at its target within this (metres or radians)
+constexpr double kDone = engine::tolerance::kAtTarget;  // a command is at its target within this (metres or radians)
+// A step that moves its parameter by less than this (metres or radians) does not move it.
+constexpr double kNoEffect = 1e-15;
 
 void mix(std::uint64_t& h, std::uint64_t v) {
     h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
@@ -165,7 +168,7 @@ Interpreter::Plan Interpreter::plan(const BoundCommand& command) {
         engine::MotionStep step = engine::fullStep(model_, p, +1);
         engine::applyStep(model_, now, step, after);
         const double rate = after[p] - value;  // how the parameter moves with a + step
-        if (std::abs(rate) < 1e-15)
+        if (std::abs(rate) < kNoEffect)
             return {Plan::Kind::cannot, {}, fmt::format("{} does not change {} in this configuration", command.text, spec.qualifiedName())};
         step.direction = (remaining > 0) == (rate > 0) ? +1 : -1;
         step.magnitude = engine::landingMagnitude(model_, now, step, p, target);

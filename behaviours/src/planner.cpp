@@ -37,6 +37,7 @@
 #include "resting.hpp"
 #include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/steering.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::behaviours {
 
@@ -175,9 +176,9 @@ struct Search {
         bool moves = false;
         for (std::size_t f = 0; f < here.size(); ++f) {
             const Eigen::Vector2d rate = one[f] - here[f];
-            if ((two[f] - here[f] - 2.0 * rate).norm() > 1e-9) return std::nullopt;  // not along a line
+            if ((two[f] - here[f] - 2.0 * rate).norm() > engine::tolerance::kAtTarget) return std::nullopt;  // not along a line
             for (int axis = 0; axis < 2; ++axis) {
-                if (std::abs(rate[axis]) < 1e-12) continue;
+                if (std::abs(rate[axis]) < engine::tolerance::kSame) continue;
                 moves = true;
                 double a = (ground->min()[axis] - here[f][axis]) / rate[axis], b = (ground->max()[axis] - here[f][axis]) / rate[axis];
                 if (a > b) std::swap(a, b);
@@ -604,7 +605,7 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
         }
         const double scale = search.steering.scale(p);
         bounds.setLow(static_cast<unsigned>(i), least / scale);
-        bounds.setHigh(static_cast<unsigned>(i), most / scale + (most > least ? 0.0 : 1e-9));
+        bounds.setHigh(static_cast<unsigned>(i), most / scale + (most > least ? 0.0 : engine::tolerance::kAtTarget));
     }
     space->setBounds(bounds);
     auto si = std::make_shared<ob::SpaceInformation>(space);
@@ -715,7 +716,7 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
         }
         const ob::State* last = path->getState(static_cast<unsigned>(path->getStateCount() - 1));
         for (std::size_t g = 0; g < approaches.size(); ++g)
-            if (space->distance(last, goalStates->getState(static_cast<unsigned>(g))) < 1e-9) {
+            if (space->distance(last, goalStates->getState(static_cast<unsigned>(g))) < engine::tolerance::kAtTarget) {
                 const std::vector<engine::MotionStep> in = reversed(approaches[g].steps);
                 outcome.steps.insert(outcome.steps.end(), in.begin(), in.end());
                 break;

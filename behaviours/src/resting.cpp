@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rubicon/engine/motion.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::behaviours::detail {
 
@@ -19,14 +20,14 @@ RestingRule::RestingRule(const engine::RobotModel& model, const engine::Pose& pl
         const engine::Pose& a = before[engine::RobotModel::toolFrame];
         const engine::Pose& b = after[engine::RobotModel::toolFrame];
         const Eigen::Vector3d d = b.translation() - a.translation();
-        vertical_[p] = d.head<2>().norm() < 1e-9 && std::abs(d.z()) > 0.0 && (a.linear() - b.linear()).norm() < 1e-12;
+        vertical_[p] = d.head<2>().norm() < engine::tolerance::kAtTarget && std::abs(d.z()) > 0.0 && (a.linear() - b.linear()).norm() < engine::tolerance::kSame;
         if (vertical_[p] && !lifter_) lifter_ = std::make_pair(p, d.z() > 0.0 ? +1 : -1);
     }
 }
 
 bool RestingRule::allowsStanding(const Eigen::Vector3d& tool) const {
     for (const Eigen::Vector3d& point : points_)
-        if ((tool - point).head<2>().norm() <= 1e-3 && std::abs(tool.z() - point.z()) <= reach_) return true;
+        if ((tool - point).head<2>().norm() <= engine::tolerance::kArrival && std::abs(tool.z() - point.z()) <= reach_) return true;
     return false;
 }
 

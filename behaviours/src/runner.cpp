@@ -11,14 +11,15 @@
 #include "resting.hpp"
 #include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/units.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::behaviours {
 
 namespace {
 
 // How near its pick-up or placement a phase must end (the inverse kinematics' own tolerance).
-constexpr double kArrivalTolerance = 1e-3;            // metres
-constexpr double kArrivalAngleTolerance = 1.745e-3;   // radians (0.1 deg)
+constexpr double kArrivalTolerance = engine::tolerance::kArrival;            // metres
+constexpr double kArrivalAngleTolerance = engine::tolerance::kArrivalAngle;  // radians (0.1 deg)
 // Searches a phase may make after its script failed (the world changed under a way found: another
 // robot parked in it, say), and for each search command.
 constexpr int kSearchesAfterScript = 4;
@@ -212,10 +213,10 @@ struct PhaseDriver : SearchProvider {
         const std::vector<double> target = searchGoal();
         bool atGoal = true;
         for (std::size_t p = 0; p < configuration.size(); ++p)
-            if (std::isfinite(target[p]) && std::abs(configuration[p] - target[p]) > 1e-9) atGoal = false;
+            if (std::isfinite(target[p]) && std::abs(configuration[p] - target[p]) > engine::tolerance::kAtTarget) atGoal = false;
         if (atGoal) return {Answer::Kind::done, {}, {}};
         const bool onWay = nextOnCommandWay < commandWay.size() && expected.size() == configuration.size() &&
-                           std::equal(expected.begin(), expected.end(), configuration.begin(), [](double a, double b) { return std::abs(a - b) < 1e-12; });
+                           std::equal(expected.begin(), expected.end(), configuration.begin(), [](double a, double b) { return std::abs(a - b) < engine::tolerance::kSame; });
         if (!onWay) {
             if (searchesForCommands >= kSearchesForCommands)
                 return {Answer::Kind::cannot, {}, fmt::format("the planner has searched {} times in this phase already", searchesForCommands)};
@@ -628,12 +629,12 @@ void PickAndPlaceExecution::next() {
             const Eigen::Matrix3d wanted = tool().linear().transpose() * task_.placePose.linear();
             turnFrom_ = world_.load(robot_)->toolToObject.linear();
             const Eigen::Matrix3d turn = turnFrom_.transpose() * wanted;  // about the tool's Z if only the yaw differs
-            if ((turn.col(2) - Eigen::Vector3d::UnitZ()).norm() > 1e-6) {
+            if ((turn.col(2) - Eigen::Vector3d::UnitZ()).norm() > engine::tolerance::kSameDirection) {
                 fail("the crew can only turn a hanging load about the hook's vertical axis, and its placement needs it tilted");
                 return;
             }
             turnAngle_ = std::atan2(turn(1, 0), turn(0, 0));
-            turnSteps_ = std::max(0, static_cast<int>(std::ceil(std::abs(turnAngle_) / task_.crewTurnStep - 1e-9)));
+            turnSteps_ = std::max(0, static_cast<int>(std::ceil(std::abs(turnAngle_) / task_.crewTurnStep - engine::tolerance::kWhole)));
             turnDone_ = 0;
             turnStart_ = world_.load(robot_)->toolToObject;
             stage_ = Stage::turn;

@@ -13,6 +13,7 @@
 
 #include "audit_geometry.hpp"
 #include "bullet_bridge.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::engine {
 
@@ -174,7 +175,7 @@ AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& tr
         for (const PartSpec* rope : ropes) {
             if (!((moving >> rope->rope->fromFrame) & 1u) && !((moving >> rope->rope->toFrame) & 1u)) continue;
             RopeGeometry g = ropeGeometry(*rope->rope, frames);
-            if (g.length < 1e-3) continue;
+            if (g.length < tolerance::kShortestRope) continue;
             CylinderShape cylinder{rope->rope->radius, 0.5 * g.length};
             auto shape = bullet::makeShape(cylinder, kAuditMargin);
             testShape(cylinder, shape.get(), g.pose, rope->name, stepIndex, fraction);

@@ -13,6 +13,7 @@
 #include "audit_geometry.hpp"
 #include "rubicon/engine/audit.hpp"
 #include "rubicon/engine/motion.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::engine {
 
@@ -81,7 +82,7 @@ public:
             for (const Body& b : bodies_.loads[static_cast<std::size_t>(load)]) add(b, frames_[model_.load()->frame] * toolToObject * b.shape.pose);
         for (std::size_t r = 0; r < bodies_.ropes.size(); ++r) {
             const RopeGeometry g = ropeGeometry(*bodies_.ropes[r]->rope, frames_);
-            if (g.length < 1e-3) continue;
+            if (g.length < tolerance::kShortestRope) continue;
             const CylinderShape cylinder{bodies_.ropes[r]->rope->radius, 0.5 * g.length};
             ropeShapes_.push_back(bullet::makeShape(cylinder, kAuditMargin));
             placed_.push_back({ropeShapes_.back().get(), toBt(g.pose), boundsOf(cylinder, g.pose), &ropeLabels_[r]});

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "world_impl.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::engine {
 
@@ -102,7 +103,7 @@ std::unique_ptr<btCollisionObject> makeObject(btCollisionShape* shape, int owner
 }
 
 std::unique_ptr<btConvexShape> ropeShape(double radius, double length, double margin) {
-    return makeShape(CylinderShape{radius, std::max(0.5 * length, 1e-4)}, margin);
+    return makeShape(CylinderShape{radius, std::max(0.5 * length, tolerance::kThinnestShape)}, margin);
 }
 }  // namespace
 

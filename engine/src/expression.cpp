@@ -1,4 +1,5 @@
 #include "rubicon/engine/expression.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 #include <algorithm>
 #include <array>
@@ -64,7 +65,7 @@ double Expression::run(std::span<const double> slots) const noexcept {
             case Op::abs: stack[top - 1] = std::abs(stack[top - 1]); break;
             case Op::sign: {
                 const double v = stack[top - 1];
-                stack[top - 1] = v > 1e-9 ? 1.0 : (v < -1e-9 ? -1.0 : 0.0);
+                stack[top - 1] = v > tolerance::kAtTarget ? 1.0 : (v < -tolerance::kAtTarget ? -1.0 : 0.0);
                 break;
             }
             default: {

@@ -6,12 +6,18 @@
 #include <numbers>
 
 #include "rubicon/engine/motion.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::engine {
 
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// The damped least squares of `solve`: central differences of these steps (radians, metres),
+// damping from kInitialDamping (never under kLeastDamping), done when the residual is kSolved.
+constexpr double kDifferenceAngle = 1e-7, kDifferenceLength = 1e-6;
+constexpr double kInitialDamping = 1e-3, kLeastDamping = 1e-9;
+constexpr double kSolved = 1e-11;
 
 double heading(const Pose& p) { return std::atan2(p.linear()(1, 0), p.linear()(0, 0)); }
 double wrap(double a) { return std::remainder(a, kTwoPi); }
@@ -50,7 +56,7 @@ struct Problem {
         Eigen::MatrixXd j(r0.size(), static_cast<Eigen::Index>(unknowns.size()));
         for (std::size_t k = 0; k < unknowns.size(); ++k) {
             const std::size_t p = unknowns[k];
-            const double h = model.parameter(p).angular() ? 1e-7 : 1e-6;
+            const double h = model.parameter(p).angular() ? kDifferenceAngle : kDifferenceLength;
             const double keep = values[p];
             values[p] = keep + h;
             const Eigen::VectorXd plus = residual(values);
@@ -69,16 +75,16 @@ struct Problem {
     }
     // Levenberg-Marquardt from `values`, within the limits.
     void solve(std::vector<double>& values) const {
-        double lambda = 1e-3;
+        double lambda = kInitialDamping;
         Eigen::VectorXd r = residual(values);
-        for (int iteration = 0; iteration < 200 && r.norm() > 1e-11; ++iteration) {
+        for (int iteration = 0; iteration < 200 && r.norm() > kSolved; ++iteration) {
             const Eigen::MatrixXd j = jacobian(values);
             const Eigen::MatrixXd jtj = j.transpose() * j;
             const Eigen::VectorXd g = j.transpose() * r;
             bool improved = false;
             for (int attempt = 0; attempt < 12 && !improved; ++attempt) {
                 Eigen::MatrixXd a = jtj;
-                a.diagonal() += lambda * (jtj.diagonal().array() + 1e-9).matrix();
+                a.diagonal() += lambda * (jtj.diagonal().array() + kLeastDamping).matrix();
                 const Eigen::VectorXd delta = a.ldlt().solve(-g);
                 std::vector<double> next = values;
                 for (std::size_t k = 0; k < unknowns.size(); ++k) next[unknowns[k]] += delta[static_cast<Eigen::Index>(k)];
@@ -87,7 +93,7 @@ struct Problem {
                 if (rn.norm() < r.norm()) {
                     values = std::move(next);
                     r = rn;
-                    lambda = std::max(1e-9, lambda / 4);
+                    lambda = std::max(kLeastDamping, lambda / 4);
                     improved = true;
                 } else {
                     lambda *= 8;
@@ -133,7 +139,7 @@ GoalSolution solveGoal(const RobotModel& model, const Pose& placement, std::span
         const Eigen::RowVectorXd jh = j.row(3);
         const Eigen::MatrixXd nullProjector =
             Eigen::MatrixXd::Identity(jp.cols(), jp.cols()) - jp.completeOrthogonalDecomposition().pseudoInverse() * jp;
-        solution.headingControlled = (jh * nullProjector).norm() > 1e-6;
+        solution.headingControlled = (jh * nullProjector).norm() > tolerance::kSameDirection;
         if (solution.headingControlled) problem.solve(solution.values);
         problem.withHeading = solution.headingControlled;
     }

@@ -1,4 +1,5 @@
 #include "rubicon/engine/kinematics.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 #include <array>
 #include <cmath>
@@ -79,10 +80,10 @@ Pose cylinderAlong(const Eigen::Vector3d& centre, const Eigen::Vector3d& directi
     Pose pose = Pose::Identity();
     pose.translation() = centre;
     const double length = direction.norm();
-    if (length < 1e-12) return pose;
+    if (length < tolerance::kSame) return pose;
     Eigen::Vector3d axis = direction / length;
     if (axis.z() < 0.0) axis = -axis;
-    if ((axis - Eigen::Vector3d::UnitZ()).squaredNorm() > 1e-24)
+    if ((axis - Eigen::Vector3d::UnitZ()).squaredNorm() > tolerance::kSameSquared)
         pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
     return pose;
 }

@@ -7,8 +7,14 @@
 
 #include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/units.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::engine {
+
+namespace {
+// The bisection of landingMagnitude ends when its bracket is this share of the step.
+constexpr double kBracketEnd = 1e-15;
+}  // namespace
 
 MotionStep fullStep(const RobotModel& model, std::size_t parameter, int direction) {
     return MotionStep{parameter, direction >= 0 ? 1 : -1, model.parameter(parameter).step};
@@ -70,9 +76,9 @@ double landingMagnitude(const RobotModel& model, std::span<const double> from, c
     // The goal lies strictly inside the step. Exact for rules affine in the step variable;
     // otherwise refined by bisection on the sign change.
     double h = step.magnitude * before / (end - start);
-    if (std::abs(valueAt(h) - goal) <= 1e-12 * std::max(1.0, std::abs(goal))) return h;
+    if (std::abs(valueAt(h) - goal) <= tolerance::kSame * std::max(1.0, std::abs(goal))) return h;
     double lo = 0.0, hi = step.magnitude;
-    for (int i = 0; i < 200 && hi - lo > 1e-15 * step.magnitude; ++i) {
+    for (int i = 0; i < 200 && hi - lo > kBracketEnd * step.magnitude; ++i) {
         double mid = 0.5 * (lo + hi);
         ((goal - valueAt(mid) > 0) == (before > 0) ? lo : hi) = mid;
     }

@@ -15,6 +15,7 @@
 
 #include "audit_geometry.hpp"
 #include "bullet_bridge.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::engine {
 
@@ -26,7 +27,7 @@ Pose screwInterpolate(const Pose& from, const Pose& to, double f) {
     Pose at = Pose::Identity();
     // Below a microradian the axis is lost in float32 noise: the chord and the slerp are the screw
     // to far under a micrometre for any body on a site.
-    if (turn.angle() < 1e-6) {
+    if (turn.angle() < tolerance::kSameDirection) {
         at.linear() = Eigen::Quaterniond(from.linear()).slerp(f, Eigen::Quaterniond(to.linear())).toRotationMatrix();
         at.translation() = from.translation() + f * (to.translation() - from.translation());
         return at;
@@ -293,7 +294,7 @@ private:
             const auto [from, to] = ropeAt(b, t);
             const Eigen::Vector3d along = to - from;
             const double length = along.norm();
-            if (length < 1e-3) return;
+            if (length < tolerance::kShortestRope) return;
             const CylinderShape cylinder{s.spec->ropeRadius, 0.5 * length};
             Pose pose = Pose::Identity();
             pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), along / length).toRotationMatrix();

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "bullet_bridge.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::engine {
 
@@ -85,7 +86,7 @@ ConvexShape grown(const ConvexShape& shape, double outset) {
     for (Eigen::Vector3d& p : s.points) {
         const Eigen::Vector3d d = p - centroid;
         const double r = d.norm();
-        if (r > 1e-12) p = centroid + d * ((r + outset) / r);
+        if (r > tolerance::kSame) p = centroid + d * ((r + outset) / r);
     }
     return s;
 }

@@ -1,5 +1,6 @@
 // Steering: a segment of configuration space as the robot's own motion steps (steering.hpp).
 #include "rubicon/engine/steering.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@ namespace rubicon::engine {
 namespace {
 
 constexpr double kAligned = 1e-9;      // radians between a driver's direction and the displacement
+constexpr double kBracketEnd = 1e-15;  // a search bracket this narrow (of the sampled span) is a point
 constexpr double kReached = 1e-6;      // of a parameter's step: the segment's end is reached
 constexpr double kNothing = 1e-12;     // a displacement this small is none
 
@@ -62,7 +64,7 @@ Steering::Steering(const RobotModel& model) : model_(model) {
             std::vector<double> q = q0;
             q[o] = q[o] + shift <= spec.maximum ? q[o] + shift : q[o] - shift;
             driveDirection(i, q, u1);
-            if (angleBetween(u0, u1) > 1e-6) {
+            if (angleBetween(u0, u1) > tolerance::kSameDirection) {
                 orient = o;
                 break;
             }
@@ -125,7 +127,7 @@ std::optional<double> Steering::alignment(std::size_t i, std::span<const double>
         driveDirection(i, q, w);
         const double angle = angleBetween(w, delta);
         if (std::min(angle, std::numbers::pi - angle) > kAligned * 1e3) return;
-        if (!best || std::abs(value - cur[o]) < std::abs(*best - cur[o]) - 1e-12) best = value;
+        if (!best || std::abs(value - cur[o]) < std::abs(*best - cur[o]) - tolerance::kSame) best = value;
     };
     if (moves.size() == 2 && spec.angular()) {
         // A direction that turns with the parameter (rules 3 and 4): the turn is the angle between
@@ -152,7 +154,7 @@ std::optional<double> Steering::alignment(std::size_t i, std::span<const double>
     }
     // Refine by halving the bracket around the best sample.
     double step = (hi - lo) / samples;
-    for (int it = 0; it < 60 && step > 1e-15; ++it) {
+    for (int it = 0; it < 60 && step > kBracketEnd; ++it) {
         step *= 0.5;
         for (double value : {bestValue - step, bestValue + step}) {
             if (value < lo || value > hi) continue;
@@ -180,7 +182,7 @@ bool Steering::headingTowards(std::span<const double> a, std::span<const double>
             delta[j] = b[moves_[i][j]] - a[moves_[i][j]];
             size = std::max(size, std::abs(delta[j]) / scale_[drivers_[i]]);
         }
-        if (size < 1e-6) continue;
+        if (size < kReached) continue;
         if (const std::optional<double> v = alignment(i, a, delta)) {
             out[*orients_[i]] = *v;
             any = true;

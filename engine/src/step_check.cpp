@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "world_impl.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::engine {
 
@@ -83,7 +84,7 @@ struct ContactCallback : btCollisionWorld::ContactResultCallback {
 };
 
 bool samePose(const Pose& a, const Pose& b) {
-    return (a.translation() - b.translation()).squaredNorm() < 1e-24 && (a.linear() - b.linear()).squaredNorm() < 1e-24;
+    return (a.translation() - b.translation()).squaredNorm() < tolerance::kSameSquared && (a.linear() - b.linear()).squaredNorm() < tolerance::kSameSquared;
 }
 
 // A rope cut to `length` from its upper end, as a centred cylinder pose.
@@ -91,7 +92,7 @@ Pose ropeSweepPose(const RopeSpan& rope, std::span<const Pose> frames, double le
     const Eigen::Vector3d a = frames[rope.fromFrame].translation();
     const Eigen::Vector3d b = frames[rope.toFrame].translation();
     const double full = (b - a).norm();
-    const Eigen::Vector3d down = full > 1e-12 ? Eigen::Vector3d((b - a) / full) : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d down = full > tolerance::kSame ? Eigen::Vector3d((b - a) / full) : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
     return cylinderAlong(a + down * (0.5 * length), down);
 }
 
@@ -143,7 +144,7 @@ void checkEndPoses(const CollisionWorld::Impl& w, const RobotSlot& robot, std::s
         if (m.piece->rope) {
             const RopeGeometry g = ropeGeometry(*m.piece->rope, endFrames);
             const double r = m.piece->ropeRadius + (grown ? kGuardInflation : 0.0);
-            ropeShapeHere.emplace(btVector3(r, r, std::max(1e-4, 0.5 * g.length)));
+            ropeShapeHere.emplace(btVector3(r, r, std::max(tolerance::kThinnestShape, 0.5 * g.length)));
             ropeShapeHere->setMargin(std::min(w.settings.shapeMargin, 0.5 * m.piece->ropeRadius));
             shape = &*ropeShapeHere;
             end = g.pose;
@@ -153,7 +154,7 @@ void checkEndPoses(const CollisionWorld::Impl& w, const RobotSlot& robot, std::s
         probe.setWorldTransform(toBt(end));
         const int group = m.piece->isLoad ? kLoad : kRobotPart;
         const int endMask = m.piece->sweepMask | (m.piece->onGround ? kGround : 0);
-        ContactCallback callback(&w, robot.owner, &probe, group, endMask, policy.allowResting ? 0.0 : 1e-4);
+        ContactCallback callback(&w, robot.owner, &probe, group, endMask, policy.allowResting ? 0.0 : tolerance::kContactSlop);
         w.world.contactTest(&probe, callback);
         ++w.statistics.contactTests;
         for (const auto& [key, entry] : callback.closest) {
@@ -217,7 +218,7 @@ void sweepMoving(const CollisionWorld::Impl& w, const RobotSlot& robot, bool str
                 if (turn < 0.0) turn = turnDeviation(a.linear(), b.linear(), mid.linear());
                 deviation = offChord + turn * m.piece->radius;
             }
-            const double needed = std::ceil(std::sqrt(deviation / w.settings.chordTolerance) - 1e-9);
+            const double needed = std::ceil(std::sqrt(deviation / w.settings.chordTolerance) - tolerance::kWhole);
             if (needed > w.settings.maxSubsteps) {
                 verdict.outcome = StepOutcome::too_coarse;
                 verdict.substeps = static_cast<std::uint32_t>(std::min(needed, 1e9));
@@ -253,7 +254,7 @@ void sweepMoving(const CollisionWorld::Impl& w, const RobotSlot& robot, bool str
         std::optional<btCylinderShapeZ> ropeShapeHere;
         const btConvexShape* shape = nullptr;
         if (m.piece->rope) {
-            const double r = std::max(1e-4, m.piece->ropeRadius + (policy.allowResting ? -w.settings.restingTolerance : kGuardInflation));
+            const double r = std::max(tolerance::kThinnestShape, m.piece->ropeRadius + (policy.allowResting ? -w.settings.restingTolerance : kGuardInflation));
             ropeShapeHere.emplace(btVector3(r, r, 0.5 * m.ropeLength));
             ropeShapeHere->setMargin(std::min(w.settings.shapeMargin, 0.5 * r));
             shape = &*ropeShapeHere;
@@ -348,7 +349,7 @@ StepVerdict CollisionWorld::checkStepFrom(RobotId id, std::span<const double> fr
     if (robot.load && model.load()) {
         const double radius = toolRadius(s.endFrames);
         const double capacity = model.load()->capacityAt(radius);
-        if (robot.load->mass > capacity + 1e-9) {
+        if (robot.load->mass > capacity + tolerance::kMass) {
             verdict.outcome = StepOutcome::over_capacity;
             verdict.capacity = capacity;
             verdict.radius = radius;
@@ -369,7 +370,7 @@ StepVerdict CollisionWorld::checkStepFrom(RobotId id, std::span<const double> fr
         Pose start, end;
         if (piece.rope) {
             m.ropeLength = std::min(ropeLength(*piece.rope, fromFrames), ropeLength(*piece.rope, s.endFrames));
-            if (m.ropeLength < 1e-3) return;
+            if (m.ropeLength < tolerance::kShortestRope) return;
             start = ropeSweepPose(*piece.rope, fromFrames, m.ropeLength);
             end = ropeSweepPose(*piece.rope, s.endFrames, m.ropeLength);
         } else {
@@ -419,7 +420,7 @@ StepVerdict CollisionWorld::checkConfiguration(RobotId id, std::span<const doubl
     if (robot.load && model.load()) {
         const double radius = toolRadius(s.endFrames);
         const double capacity = model.load()->capacityAt(radius);
-        if (robot.load->mass > capacity + 1e-9) {
+        if (robot.load->mass > capacity + tolerance::kMass) {
             verdict.outcome = StepOutcome::over_capacity;
             verdict.capacity = capacity;
             verdict.radius = radius;
@@ -483,7 +484,7 @@ StepVerdict CollisionWorld::checkLoadTurn(RobotId id, const Pose& toolToObject, 
             for (std::size_t i = 0; i < robot.loadPieces.size() && k < s.moving.size(); ++i)
                 if (s.moving[k].piece == &robot.loadPieces[i]) out[k++] = loadFrame * offset * robot.load->pieces[i].offset;
         };
-        const bool turns = q0.angularDistance(q1) > 1e-12;
+        const bool turns = q0.angularDistance(q1) > tolerance::kSame;
         sweepMoving(w, robot, !turns, posesAt, robot.frames, policy, verdict);
     }
     if (verdict.outcome == StepOutcome::valid) ++w.statistics.stepsValid;
@@ -498,7 +499,7 @@ std::vector<BodyContact> CollisionWorld::obstacleOverlaps(const ObstacleSpec& bo
         btCollisionObject probe;
         probe.setCollisionShape(shape.get());
         probe.setWorldTransform(toBt(body.pose * piece.offset));
-        ContactCallback callback(&w, -1, &probe, kComponent, kGround | kSite | kComponent, 1e-4);
+        ContactCallback callback(&w, -1, &probe, kComponent, kGround | kSite | kComponent, tolerance::kContactSlop);
         w.world.contactTest(&probe, callback);
         for (const auto& [key, entry] : callback.closest)
             if (-entry.second > minimumDepth) found.push_back({body.name, w.labelOf(entry.first), -entry.second});
@@ -534,7 +535,7 @@ std::vector<BodyContact> CollisionWorld::contactsAt(RobotId id, std::span<const 
         probe.setWorldTransform(toBt(pose));
         const int group = piece.isLoad ? kLoad : kRobotPart;
         const int mask = piece.sweepMask | (piece.onGround ? kGround : 0);
-        ContactCallback callback(&w, robot.owner, &probe, group, mask, 1e-4);
+        ContactCallback callback(&w, robot.owner, &probe, group, mask, tolerance::kContactSlop);
         w.world.contactTest(&probe, callback);
         ++w.statistics.contactTests;
         for (const auto& [key, entry] : callback.closest)

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "world_impl.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::engine {
 
@@ -20,7 +21,7 @@ bool overlap(const OrientedBox& a, const OrientedBox& b) {
     // Ericson, Real-Time Collision Detection, 4.4.1: b in a's frame, then each of the 15 axes.
     const Eigen::Matrix3d r = a.axes.transpose() * b.axes;
     const Eigen::Vector3d t = a.axes.transpose() * (b.centre - a.centre);
-    const Eigen::Matrix3d absR = r.cwiseAbs().array() + 1e-12;  // parallel edges: a cross axis of zero length
+    const Eigen::Matrix3d absR = r.cwiseAbs().array() + tolerance::kSame;  // parallel edges: a cross axis of zero length
     const Eigen::Vector3d& ea = a.halfExtents;
     const Eigen::Vector3d& eb = b.halfExtents;
     for (int i = 0; i < 3; ++i)
@@ -114,7 +115,7 @@ OrientedBox boxOver(const Tracked& t, std::size_t i, const Moment& a, const Mome
     OrientedBox box;
     if (t.piece->rope) {
         const Eigen::Vector3d along = a.points[i][1] - a.points[i][0];
-        const Eigen::Vector3d z = along.norm() > 1e-9 ? Eigen::Vector3d(along.normalized()) : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
+        const Eigen::Vector3d z = along.norm() > tolerance::kAtTarget ? Eigen::Vector3d(along.normalized()) : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
         const Eigen::Vector3d x = z.unitOrthogonal();
         box.axes.col(0) = x;
         box.axes.col(1) = z.cross(x);
@@ -214,7 +215,7 @@ SweptVolume CollisionWorld::loadTurnVolume(RobotId id, const Pose& toolToObject)
         std::size_t k = 0;
         place(tracked, [&](const BodyPiece&) { return loadFrame * offset * robot.load->pieces[k++].offset; }, robot.frames, out);
     };
-    const bool turns = Eigen::Quaterniond(start.linear()).angularDistance(Eigen::Quaterniond(toolToObject.linear())) > 1e-12;
+    const bool turns = Eigen::Quaterniond(start.linear()).angularDistance(Eigen::Quaterniond(toolToObject.linear())) > tolerance::kSame;
     return sweep(tracked, !turns, at);
 }
 

@@ -1,5 +1,6 @@
 // Cameras: the viewing matrices, the presets, and where a site point lands in the picture.
 #include "rubicon/render/camera.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,12 +11,15 @@ namespace rubicon::render {
 
 namespace {
 
+// A horizontal direction this short (squared, metres squared) has none: look from a default side.
+constexpr double kDegenerateSquared = 1e-18;
+
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 // From the target towards the eye: towards `side` (x, y) and `elevationDegrees` above the horizon.
 Eigen::Vector3d fromSide(const Eigen::Vector2d& side, double elevationDegrees) {
     const double e = radians(elevationDegrees);
-    const Eigen::Vector2d d = side.squaredNorm() > 1e-18 ? side.normalized() : Eigen::Vector2d(-1, -1).normalized();
+    const Eigen::Vector2d d = side.squaredNorm() > kDegenerateSquared ? side.normalized() : Eigen::Vector2d(-1, -1).normalized();
     return Eigen::Vector3d(std::cos(e) * d.x(), std::cos(e) * d.y(), std::sin(e));
 }
 
@@ -57,7 +61,7 @@ Eigen::Matrix4d viewMatrix(const Camera& camera) {
     const Eigen::Vector3d forward = (camera.target - camera.eye).normalized();
     Eigen::Vector3d right = forward.cross(camera.up);
     // Looking straight along `up`: any right angle to it will do.
-    if (right.squaredNorm() < 1e-18) right = forward.unitOrthogonal();
+    if (right.squaredNorm() < kDegenerateSquared) right = forward.unitOrthogonal();
     right.normalize();
     const Eigen::Vector3d up = right.cross(forward);
     Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
@@ -117,7 +121,7 @@ Camera operatorCamera(const engine::Pose& cab) {
     Eigen::Vector3d ahead = cab.linear().col(0);
     ahead.z() = 0.0;
     // A cab tipped on end has no horizontal ahead: look where its X points.
-    ahead = ahead.squaredNorm() > 1e-12 ? ahead.normalized() : cab.linear().col(0).normalized();
+    ahead = ahead.squaredNorm() > engine::tolerance::kSame ? ahead.normalized() : cab.linear().col(0).normalized();
     const double down = radians(20.0);
     camera.target = camera.eye + 10.0 * (std::cos(down) * ahead - std::sin(down) * Eigen::Vector3d::UnitZ());
     camera.fovDegrees = 60.0;

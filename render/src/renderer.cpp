@@ -12,6 +12,7 @@
 #include "gl_functions.hpp"
 #include "scene_meshes.hpp"
 #include "text_overlay.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::render {
 
@@ -38,7 +39,7 @@ constexpr float edgeDarkening = 0.55f;  // outlines: the face's colour, darker
 Eigen::Vector3f sunFor(const Camera& camera) {
     Eigen::Vector3d back = camera.eye - camera.target;
     back.z() = 0.0;
-    if (back.squaredNorm() < 1e-12) back = Eigen::Vector3d(-1, -1, 0);
+    if (back.squaredNorm() < engine::tolerance::kSame) back = Eigen::Vector3d(-1, -1, 0);
     back.normalize();
     const Eigen::Vector3d right(-back.y(), back.x(), 0.0);  // the viewer's right: (looking along -back) x up
     return (0.75 * back + 0.45 * right + Eigen::Vector3d(0, 0, 1.2)).normalized().cast<float>();

@@ -15,6 +15,7 @@
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/io/interrupt.hpp"
 #include "run_input.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::render {
 
@@ -228,7 +229,7 @@ private:
 
 std::int64_t videoFrames(double from, double to, double speed, int fps) {
     // Frame k shows the process time from + k * speed / fps; the last frame shows `to`.
-    const double frames = std::floor((to - from) / (speed / fps) + 1e-9) + 1.0;
+    const double frames = std::floor((to - from) / (speed / fps) + engine::tolerance::kWhole) + 1.0;
     if (!(frames <= static_cast<double>(kMaxVideoFrames)))
         throw RenderError(fmt::format("this video would have {:.0f} frames ({} to {} at {:g} s a second and {} fps); rubicon makes "
                                       "videos of at most {} frames: raise --speed, or narrow it with --from-task and --to-task",

@@ -1,5 +1,6 @@
 // The Gantt chart, the running cost and the cost by agent as SVG (viewer_charts.hpp).
 #include "viewer_charts.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 #include <fmt/format.h>
 
@@ -56,7 +57,7 @@ std::string timeGrid(const Axis& axis, double y0, double y1, double labelY) {
     std::string svg = "<g class=\"axis\">";
     for (int i = 0;; ++i) {
         const double t = i * step;
-        if (t > axis.end * (1.0 + 1e-9)) break;
+        if (t > axis.end * (1.0 + engine::tolerance::kWhole)) break;
         const double x = axis.x(t);
         svg += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#d5d9de" stroke-width="1"/>)", n(x), n(y0), n(y1));
         svg += fmt::format(R"(<text x="{}" y="{}" text-anchor="middle" font-size="11" fill="#5b6570">{}</text>)", n(x), n(labelY),

@@ -21,6 +21,7 @@
 #include "run_input.hpp"
 #include "scene_meshes.hpp"
 #include "viewer_run.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::render {
 
@@ -53,7 +54,7 @@ std::vector<Key> simplified(const std::vector<Key>& keys, bool rope, double posi
     auto fits = [&](std::size_t from, std::size_t to) {
         const Key& a = keys[from];
         const Key& b = keys[to];
-        const bool turns = !rope && a.q.angularDistance(b.q) > 1e-12;
+        const bool turns = !rope && a.q.angularDistance(b.q) > engine::tolerance::kSame;
         for (std::size_t k = from + 1; k < to; ++k) {
             const Key& key = keys[k];
             const double f = b.ms > a.ms ? static_cast<double>(key.ms - a.ms) / static_cast<double>(b.ms - a.ms) : 0.0;

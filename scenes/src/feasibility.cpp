@@ -3,6 +3,7 @@
 
 #include "plan_world.hpp"
 #include "rubicon/engine/inverse_kinematics.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::scenes {
 
@@ -74,7 +75,7 @@ PreCheck checkBeforeMotion(const TaskPlan& plan, const TaskSpec& task, const eng
         engine::computeFramePoses(model, world.placement(robot), goal.values, frames);
         const double radius = engine::toolRadius(frames);
         const double capacity = load.capacityAt(radius);
-        if (component.mass > capacity + 1e-9)
+        if (component.mass > capacity + engine::tolerance::kMass)
             return {Rejection::over_capacity,
                     fmt::format("'{}' ({:.2f} t) is over the capacity of '{}' at its {}: {:.2f} t at {:.1f} m radius", component.id,
                                 component.mass / 1000.0, world.robotName(robot), what, capacity / 1000.0, radius)};
