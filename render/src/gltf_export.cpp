@@ -20,12 +20,18 @@
 #include "rubicon/scenes/replay.hpp"
 #include "run_input.hpp"
 #include "scene_meshes.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::render {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+// A rope is the unit cylinder scaled along its length: scales within this (metres) are the same,
+// and no rope is drawn shorter.
+constexpr double kRopeScaleTolerance = 1e-6;
+
 
 struct Key {
     double time = 0.0;
@@ -54,7 +60,7 @@ std::vector<Key> simplified(const std::vector<Key>& keys, double positionToleran
             const Key between = interpolate(keys[from], keys[to], keys[k].time);
             if ((between.position - keys[k].position).norm() > positionTolerance) return false;
             if (between.rotation.angularDistance(keys[k].rotation) > angleTolerance) return false;
-            if ((between.scale - keys[k].scale).norm() > 1e-6) return false;
+            if ((between.scale - keys[k].scale).norm() > kRopeScaleTolerance) return false;
         }
         return true;
     };
@@ -96,12 +102,12 @@ Key ropeKey(double time, const scenes::RopePose& rope) {
     const Eigen::Vector3d along = rope.to - rope.from;
     const double length = along.norm();
     // The unit rope runs along +Z; turn it onto the span (a vertical rope hangs down: a half turn).
-    if (length > 1e-9) {
+    if (length > engine::tolerance::kAtTarget) {
         const Eigen::Vector3d d = along / length;
-        if (d.z() < -1.0 + 1e-9) k.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+        if (d.z() < -1.0 + engine::tolerance::kAtTarget) k.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
         else k.rotation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d);
     }
-    k.scale = Eigen::Vector3d(1.0, 1.0, std::max(length, 1e-6));
+    k.scale = Eigen::Vector3d(1.0, 1.0, std::max(length, kRopeScaleTolerance));
     return k;
 }
 

@@ -1,5 +1,6 @@
 // Triangles and edges of boxes, cylinders and convex hulls, flat-shaded where faces are flat.
 #include "scene_meshes.hpp"
+#include "rubicon/engine/tolerances.hpp"
 
 #include <LinearMath/btConvexHullComputer.h>
 
@@ -129,12 +130,12 @@ MeshGeometry hullMesh(const std::vector<Eigen::Vector3d>& points) {
         // Newell's normal: the polygon's area vector, sound for any number of corners.
         Eigen::Vector3d normal = Eigen::Vector3d::Zero();
         for (std::size_t i = 0; i < corners.size(); ++i) normal += corners[i].cross(corners[(i + 1) % corners.size()]);
-        if (normal.norm() <= 1e-12 * extent * extent) continue;
+        if (normal.norm() <= engine::tolerance::kSame * extent * extent) continue;
         normal.normalize();
         faceNormals[static_cast<std::size_t>(f)] = normal;
         const double height = normal.dot(corners.front() - centre);
         // A flat hull's centre lies in its face: show the polygon from both sides.
-        if (std::abs(height) <= 1e-9 * extent) {
+        if (std::abs(height) <= engine::tolerance::kAtTarget * extent) {
             addPolygon(mesh, corners, normal);
             std::vector<Eigen::Vector3d> reversed(corners.rbegin(), corners.rend());
             addPolygon(mesh, reversed, -normal);

@@ -13,6 +13,10 @@ namespace rubicon::render::viewer {
 
 namespace {
 
+// A run of no cost still divides its bars by something.
+constexpr double kLeastCost = 1e-9;
+
+
 // Tableau's ten colours: distinct, and readable in print.
 constexpr std::array<const char*, 10> palette = {"#4e79a7", "#f28e2b", "#59a14f", "#b07aa1", "#76b7b2",
                                                  "#edc948", "#9c755f", "#ff9da7", "#bab0ac", "#e15759"};
@@ -252,7 +256,7 @@ std::string costByAgentSvg(const RunReport& run) {
     std::string svg = fmt::format(
         R"(<svg xmlns="http://www.w3.org/2000/svg" class="cost-by-agent" viewBox="0 0 {} {}" role="img" aria-label="Cost by agent" font-family="system-ui, -apple-system, 'Segoe UI', Roboto, 'DejaVu Sans', sans-serif">)",
         n(width), n(height));
-    const double total = std::max(run.cost, 1e-9);
+    const double total = std::max(run.cost, kLeastCost);
     for (std::size_t i = 0; i < run.costByAgent.size(); ++i) {
         const auto& [agent, cost] = run.costByAgent[i];
         const double y = 4.0 + rowHeight * static_cast<double>(i);
