@@ -22,9 +22,11 @@
 #include "rubicon/engine/audit.hpp"
 #include "rubicon/engine/motion.hpp"
 #include "rubicon/engine/units.hpp"
+#include "rubicon/scenes/replay_audit.hpp"
 #include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/task_plan.hpp"
 #include "rubicon_process.hpp"
+#include "run_folders.hpp"
 #include "test_support.hpp"
 
 using namespace rubicon;
@@ -317,6 +319,31 @@ TEST(SafetyOfResults, TheDemoBuildingPassesTheAuditStaysWithinItsLimitsAndEndsWh
     expectEveryParameterWithinItsLimits(b);
     expectEveryComponentAtItsPlacement(b);
     expectEveryTrajectoryToPassTheAudit(b);
+}
+
+// `rubicon audit`'s audit (the replay as it is drawn, screw motion between frames: docs/audit.md)
+// of the demo building's run finds nothing: no body, carried or standing, in another. At 40 mm
+// between samples (a penetration deeper than the 5 mm tolerance plus half that is found by
+// sampling this fine only where bodies move slowly; the kinematic audit above samples at 10 mm):
+// the whole building in about 20 s of one core (its simulation included); under AddressSanitizer,
+// which looks for memory errors rather than collisions, at 200 mm.
+TEST(SafetyOfResults, TheDemoBuildingsRunAuditsCleanAsItsReplayShowsIt) {
+    const Building& b = building();
+    const std::filesystem::path run = test::writeRunFolder(b.plan, test::temporaryFolder() / "demo-run");
+    engine::AuditSettings settings;
+#if defined(__SANITIZE_ADDRESS__)
+    settings.resolution = 0.200;
+#else
+    settings.resolution = 0.040;
+#endif
+    const scenes::RunAudit audit = scenes::auditRun(run, settings);
+    EXPECT_GT(audit.frames, 280000u);
+    EXPECT_GT(audit.report.samples, audit.frames) << "every step sampled at least once";
+    EXPECT_GT(audit.report.pairTests, 0u);
+    EXPECT_EQ(audit.report.coarse, 0u);
+    ASSERT_TRUE(audit.report.clean()) << audit.report.findings.size() << " findings, the first: " << audit.report.findings.front().task << " at "
+                                      << audit.report.findings.front().time << " s: " << audit.report.findings.front().body << " into "
+                                      << audit.report.findings.front().other << " by " << audit.report.findings.front().depth << " m";
 }
 
 // A script that stops short of its goal does not make a task done: the crew connects a load only
