@@ -19,6 +19,7 @@ add_library(rubicon_scenes
   src/step_script.cpp
   src/task_plan.cpp
   src/building.cpp
+  src/building_robots.cpp
   src/simulation.cpp
   src/feasibility.cpp
   src/report.cpp

@@ -1,5 +1,7 @@
 #include "rubicon/scenes/building.hpp"
 
+#include "building_robots.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -17,37 +20,28 @@ namespace rubicon::scenes {
 
 namespace {
 
-// ---- Figures of the shipped robots and site objects that the layout has to respect --------------
+using detail::BuildingRobots;
+using detail::CraneFigures;
+namespace fs = std::filesystem;
 
-// robots/tower-crane.robot.yaml: trolley radius limits, hook heights, load chart. Its `height`
-// (the hook's highest point above the base) is set per crane by the plan (`configure`): the
-// slewing parts stand on the mast, relative to it.
-constexpr double kCraneMinRadius = 2.5;
-constexpr double kCraneMaxRadius = 50.0;
-constexpr double kCraneDefaultHeight = 50.0, kCraneGreatestHeight = 90.0;  // its `height` dimension
-constexpr double kCraneHookLowest = 0.05;       // tool.z stops at 0: keep a goal clear of that limit
-constexpr double kCraneJibTip = 52.0;           // the jib box ends 26.75 + 50.5 / 2 m from the mast axis
-constexpr double kCraneMastHalfDiagonal = 1.415;  // the 2 m square mast
-constexpr double kCounterweightBelowHeight = 1.0;  // its counterweight hangs down to 1 m below `height`
-constexpr double kJibTopAboveHeight = 3.8;         // the jib's top, 2 + 1.8 m above `height`
+// ---- What the layout keeps clear of the robots' limits -------------------------------------------
+
+// The robots' own figures (the trolley's radius limits, the hook's heights, the load chart, the
+// `height` dimension, the slewing parts and the mast; the tow-motor's forks and load) are read
+// from the robot files the plan names, with the project's loader, at the height the plan gives
+// each crane (building_robots.hpp, docs/demo-building.md): none is copied here, so a crane of the
+// user's own (`--crane`) lays the building out for itself. What follows is the generator's own.
+
+// A goal this far inside the hook's lowest limit (tool.z), so that the numerical goal solution is
+// not pressed against it.
+constexpr double kHookClearOfLimit = 0.05;
 // A crane is as tall as its building needs: its hook this far above the building's top (a wall
 // panel hanging below it, the counterweight above the top floor's walls), and never lower than
-// its default.
+// its robot file's default height.
 constexpr double kCraneClearanceOverBuilding = 15.0;
-struct ChartPoint {
-    double radius, capacity;  // m, kg
-};
-constexpr std::array<ChartPoint, 8> kCraneChart{{{2.5, 16000.0},
-                                                 {20.0, 16000.0},
-                                                 {25.0, 12800.0},
-                                                 {30.0, 10700.0},
-                                                 {35.0, 9100.0},
-                                                 {40.0, 8000.0},
-                                                 {45.0, 7100.0},
-                                                 {50.0, 6400.0}}};
-
-// robots/tow-motor.robot.yaml: the tool (fork tops) is 1.85 m ahead of the base.
-constexpr double kForkReach = 1.85;
+// Between one crane's jib and the other's mast, and between crane 2's lowest slewing part and
+// crane 1's highest.
+constexpr double kJibClearOfMast = 0.4, kJibClearOfJib = 0.5;
 
 // A flatbed truck (docs/task-plans.md): components are delivered on the middle of its bed.
 constexpr double kBedLength = 12.0, kBedWidth = 2.5, kBedHeight = 1.2;
@@ -55,10 +49,10 @@ constexpr double kBedLength = 12.0, kBedWidth = 2.5, kBedHeight = 1.2;
 // A pallet of interior materials, its frame at the pallet's centre: three runners and a deck as in
 // tests/support/scenes.cpp (1.2 x 1.0 x 0.144 m) and the material strapped on the deck. The
 // tow-motor holds it at the fork tops under the deck (the component's hold), 3 cm short of the
-// centre on the side the forks come in from (-x): its carriage and mast face are 0.6 m behind its
-// tool, and would otherwise touch the pallet's edge as it drives in, which only a vertical step
-// near a pick-up or placement may. The crane's task holds it at the top of the material, where
-// the slings meet the hook.
+// centre on the side the forks come in from (-x): the shipped tow-motor's carriage and mast face
+// stand half a pallet behind its tool, and would otherwise touch the pallet's edge as it drives
+// in, which only a vertical step near a pick-up or placement may. The crane's task holds it at the
+// top of the material, where the slings meet the hook.
 constexpr double kPalletHalfHeight = 0.072;
 constexpr double kPalletForkHold = 0.028, kPalletForkShort = 0.03;
 constexpr double kMaterialLength = 1.1, kMaterialWidth = 0.9, kMaterialHeight = 0.8;
@@ -112,6 +106,16 @@ std::string durationText(double seconds) {
 
 // ---- Parameters -----------------------------------------------------------------------------
 
+// The robot files as the plan names them, relative to its folder (or absolute).
+std::string craneFileName(const BuildingParameters& p) { return p.craneFile.empty() ? p.robotsFolder + "/tower-crane.robot.yaml" : p.craneFile; }
+std::string towMotorFileName(const BuildingParameters& p) { return p.towMotorFile.empty() ? p.robotsFolder + "/tow-motor.robot.yaml" : p.towMotorFile; }
+
+// The robots the plan names, each file read once.
+BuildingRobots robotsOf(const BuildingParameters& p, const fs::path& planFolder) {
+    const BuildingRobotFiles files = buildingRobotFiles(p, planFolder);
+    return BuildingRobots(files.crane, files.towMotor);
+}
+
 void require(bool ok, const std::string& message) {
     if (!ok) throw std::invalid_argument("building parameters: " + message);
 }
@@ -125,13 +129,18 @@ void requirePositive(double value, double high, const char* name) {
 }
 
 double buildingTop(const BuildingParameters& p);
-double craneHeight(const BuildingParameters& p);
+double craneHeight(const BuildingParameters& p, double defaultHeight);
+
+// Robot-file figures in messages and bounds, to the millimetre.
+double millimetres(double metres) { return std::round(metres * 1000.0) / 1000.0; }
 
 void requireSteps(const CrewSteps& s, const char* name) {
     for (double t : {s.connect, s.align, s.disconnect}) requireWithin(t, 0.0, 3600.0, name);
 }
 
-void validate(const BuildingParameters& p) {
+// Checks the parameters, against the robots too, and returns the cranes' figures as the plan
+// configures them: crane 1's, and crane 2's (crane2Raise taller) when there are two.
+std::vector<CraneFigures> validate(const BuildingParameters& p, const BuildingRobots& robots) {
     require(!p.name.empty() && std::all_of(p.name.begin(), p.name.end(), [](char c) {
                 return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
             }),
@@ -154,23 +163,27 @@ void validate(const BuildingParameters& p) {
     requirePositive(p.balconyThickness, p.slabThickness, "balconyThickness (at most slabThickness)");
     requirePositive(p.jointWidth, 0.05, "jointWidth");
     requirePositive(p.density, 5000.0, "density");
-    requirePositive(p.palletMass, 2500.0, "palletMass (the tow-motor lifts 2.5 t)");
+    requirePositive(p.palletMass, robots.towMotor().maxLoad, "palletMass (at most the tow-motor's load)");
     // The tow-motor works between crane 1's staging line and the corridor face: it needs 7.5 m.
     requireWithin(p.craneSetback, 7.5, 20.0, "craneSetback");
     requireWithin(p.truckDistance, 6.0, 30.0, "truckDistance");
-    // The lower crane's jib must not reach the higher crane's mast.
-    requireWithin(p.craneSeparation, kCraneJibTip + kCraneMastHalfDiagonal + 0.4, 100.0, "craneSeparation");
-    // Crane 2's lowest slewing part must pass above crane 1's highest.
-    requireWithin(p.crane2Raise, kJibTopAboveHeight + kCounterweightBelowHeight + 0.5, 20.0, "crane2Raise");
-    {
-        // The cranes grow with the building (craneHeight); the tower crane is made up to 90 m.
-        const double tallest = craneHeight(p) + (p.cranes == 2 ? p.crane2Raise : 0.0);
-        require(tallest <= kCraneGreatestHeight,
+    // The cranes grow with the building (craneHeight), up to the robot file's greatest height.
+    const double height = craneHeight(p, robots.defaultHeight());
+    auto requireHeight = [&](double tallest) {
+        require(tallest <= robots.greatestHeight(),
                 fmt::format("a building {:.1f} m tall needs a crane {:.0f} m high (its hook {:.0f} m above the roof{}), above the tower "
                             "crane's greatest height, {:.0f} m: fewer stories, or lower ones",
                             buildingTop(p), tallest, kCraneClearanceOverBuilding, p.cranes == 2 ? ", crane 2 higher by crane2Raise" : "",
-                            kCraneGreatestHeight));
-    }
+                            robots.greatestHeight()));
+    };
+    requireHeight(height);
+    const CraneFigures first = robots.crane(height);
+    // The lower crane's jib must not reach the higher crane's mast (both the same robot file).
+    requireWithin(p.craneSeparation, millimetres(first.slewingReach + first.towerHalfWidth + kJibClearOfMast), 100.0, "craneSeparation");
+    // Crane 2's lowest slewing part must pass above crane 1's highest: the same robot file, its
+    // slewing parts stand on its mast as crane 1's do, so it must be taller by more than their span.
+    requireWithin(p.crane2Raise, millimetres(first.slewingTop - first.slewingBottom + kJibClearOfJib), 20.0, "crane2Raise");
+    if (p.cranes == 2) requireHeight(height + p.crane2Raise);
     requireWithin(p.stagingOffset, 7.5, 30.0, "stagingOffset");  // clear of the crane's foundation and the truck
     requireWithin(p.stagingSpacing, 3.0, 10.0, "stagingSpacing");
     requireWithin(p.yardOffset, 3.0, 20.0, "yardOffset");
@@ -187,6 +200,11 @@ void validate(const BuildingParameters& p) {
     for (const std::string* folder : {&p.robotsFolder, &p.behavioursFolder})
         require(!folder->empty() && folder->find_first_of("\"\\\n") == std::string::npos,
                 "robotsFolder and behavioursFolder must be given, without quotes, backslashes or line breaks");
+    for (const std::string* file : {&p.craneFile, &p.towMotorFile})
+        require(file->find_first_of("\"\\\n") == std::string::npos, "craneFile and towMotorFile must be without quotes, backslashes or line breaks");
+    std::vector<CraneFigures> cranes{first};
+    if (p.cranes == 2) cranes.push_back(robots.crane(height + p.crane2Raise));
+    return cranes;
 }
 
 // ---- The site -------------------------------------------------------------------------------
@@ -195,7 +213,8 @@ struct Crane {
     std::string id;
     Point base;     // the mast's foot, on the ground
     Point pickAt;   // the middle of the bed it picks from; z is the bed's top
-    double height = kCraneDefaultHeight;  // the hook's highest point above the base (`configure: height`)
+    CraneFigures figures;  // as configured: figures.height is the hook's highest point above the base
+    bool heightSet = false;  // the plan sets its height (`configure: {height: ...}`): not the file's default
 };
 
 struct Site {
@@ -204,14 +223,17 @@ struct Site {
     std::vector<Crane> cranes;
     Point office;
     Point towPark;  // the tow-motor's base at the start, facing +x
+    double forkReach = 0.0;  // the tow-motor's tool (fork tops) ahead of its base
 };
 
-// Crane 1's height: its hook kCraneClearanceOverBuilding above the roof, in whole metres.
-double craneHeight(const BuildingParameters& p) {
-    return std::max(kCraneDefaultHeight, std::ceil(buildingTop(p) + kCraneClearanceOverBuilding));
+// Crane 1's height: its hook kCraneClearanceOverBuilding above the roof, in whole metres, and never
+// under the robot file's default.
+double craneHeight(const BuildingParameters& p, double defaultHeight) {
+    return std::max(defaultHeight, std::ceil(buildingTop(p) + kCraneClearanceOverBuilding));
 }
 
-Site laySite(const BuildingParameters& p) {
+// `cranes`: their figures as validate() configured them, crane 1's first.
+Site laySite(const BuildingParameters& p, const BuildingRobots& robots, const std::vector<CraneFigures>& cranes) {
     Site site;
     site.length = p.unitsPerFloor * p.unitWidth;
     site.outerDepth = p.unitDepth + p.jointWidth / 2 + p.balconyDepth;
@@ -219,12 +241,12 @@ Site laySite(const BuildingParameters& p) {
     // far apart as craneSeparation asks, each serving the half nearer it.
     const double front = -p.craneSetback, back = site.outerDepth + p.craneSetback;
     const double along = p.cranes == 2 ? std::sqrt(std::max(0.0, p.craneSeparation * p.craneSeparation - (back - front) * (back - front))) : 0.0;
-    Crane first{"crane-1", {site.length / 2 - along / 2, front, 0.0}, {}, craneHeight(p)};
+    Crane first{"crane-1", {site.length / 2 - along / 2, front, 0.0}, {}, cranes.front(), cranes.front().height != robots.defaultHeight()};
     first.pickAt = {first.base.x, first.base.y - p.truckDistance, kBedHeight};
     site.cranes.push_back(first);
     if (p.cranes == 2) {
         // Its mast is taller by crane2Raise: both stand on the ground, its jib passes above crane 1's.
-        Crane second{"crane-2", {site.length / 2 + along / 2, back, 0.0}, {}, first.height + p.crane2Raise};
+        Crane second{"crane-2", {site.length / 2 + along / 2, back, 0.0}, {}, cranes.back(), cranes.back().height != robots.defaultHeight()};
         second.pickAt = {second.base.x, second.base.y + p.truckDistance, kBedHeight};
         site.cranes.push_back(second);
     }
@@ -233,6 +255,7 @@ Site laySite(const BuildingParameters& p) {
     site.office = {first.base.x + 22.0, first.base.y - 8.0, 1.5};
     const double lastSpot = first.base.x - p.stagingOffset - p.stagingSpacing * (p.unitsPerFloor - 1);
     site.towPark = {lastSpot - 6.0, first.base.y - 2.0, 0.0};
+    site.forkReach = robots.towMotor().forkReach;
     return site;
 }
 
@@ -240,17 +263,6 @@ double horizontalDistance(const Point& a, const Point& b) { return std::hypot(a.
 
 // The slew that puts the hook above `hook`, degrees.
 double slewTowards(const Crane& crane, const Point& hook) { return degrees(std::atan2(hook.y - crane.base.y, hook.x - crane.base.x)); }
-
-// The load chart: linear between points, the first point's below it, nothing beyond the last.
-double craneCapacity(double radius) {
-    if (radius > kCraneChart.back().radius) return 0.0;
-    if (radius <= kCraneChart.front().radius) return kCraneChart.front().capacity;
-    for (std::size_t i = 1; i < kCraneChart.size(); ++i) {
-        const ChartPoint &a = kCraneChart[i - 1], &b = kCraneChart[i];
-        if (radius <= b.radius) return a.capacity + (b.capacity - a.capacity) * (radius - a.radius) / (b.radius - a.radius);
-    }
-    return 0.0;
-}
 
 // Staging spot u and yard place (u, row) of a pallet, on and south of crane 1's line west of it.
 Point stagingSpot(const BuildingParameters& p, const Site& site, int unit) {
@@ -400,8 +412,9 @@ struct Lift {
 bool canLift(const Crane& crane, const Lift& lift, double mass) {
     for (const Point& hook : {lift.pick, lift.place}) {
         const double r = horizontalDistance(crane.base, hook), above = hook.z - crane.base.z;
-        if (r < kCraneMinRadius || r > kCraneMaxRadius || craneCapacity(r) < mass) return false;
-        if (above < kCraneHookLowest || above > crane.height) return false;
+        const CraneFigures& f = crane.figures;
+        if (r < f.minRadius || r > f.maxRadius || f.capacityAt(r) < mass) return false;
+        if (above < f.hookLowest + kHookClearOfLimit || above > f.hookHighest) return false;
     }
     return true;
 }
@@ -566,10 +579,9 @@ struct Layout {
     std::vector<Task> tasks;
 };
 
-Layout layOut(const BuildingParameters& p) {
-    validate(p);
+Layout layOut(const BuildingParameters& p, const BuildingRobots& robots) {
     Layout layout;
-    layout.site = laySite(p);
+    layout.site = laySite(p, robots, validate(p, robots));
     std::vector<Component>& all = layout.components;
     for (int f = 0; f < p.stories; ++f) {
         addWalls(p, f, all);
@@ -643,10 +655,10 @@ void writeAgents(const BuildingParameters& p, const Site& site, std::string& out
     for (const Crane& crane : site.cranes) {
         // It starts and ends with its hook 30 m above the middle of its bed.
         const double slew = slewTowards(crane, crane.pickAt), radius = horizontalDistance(crane.base, crane.pickAt);
-        out += fmt::format("  {}:\n    robot: \"{}/tower-crane.robot.yaml\"\n    behaviour: \"{}/tower-crane.site.motion\"\n", crane.id,
-                           p.robotsFolder, p.behavioursFolder);
+        out += fmt::format("  {}:\n    robot: \"{}\"\n    behaviour: \"{}/tower-crane.site.motion\"\n", crane.id, craneFileName(p),
+                           p.behavioursFolder);
         out += fmt::format("    placement: \"{}\"\n", poseText({crane.base, 0.0}));
-        if (crane.height != kCraneDefaultHeight) out += fmt::format("    configure: {{height: {} m}}\n", number(crane.height));
+        if (crane.heightSet) out += fmt::format("    configure: {{height: {} m}}\n", number(crane.figures.height));
         out += fmt::format("    initial: {{theta: {}, x: {}, z: {}}}\n", number(slew), number(radius), number(30.0));
         out += fmt::format("    home: \"{}\"\n", poseText({{crane.pickAt.x, crane.pickAt.y, 30.0}, 0.0}));
         // Two cranes' reaches overlap: each parks over its own truck after every task, its jib
@@ -654,10 +666,10 @@ void writeAgents(const BuildingParameters& p, const Site& site, std::string& out
         if (site.cranes.size() > 1) out += "    go_home: after_each_task\n";
         out += fmt::format("    hourly_cost: {:.0f}\n", p.craneHourlyCost);
     }
-    out += fmt::format("  tow-1:\n    robot: \"{}/tow-motor.robot.yaml\"\n    behaviour: \"{}/tow-motor.motion\"\n", p.robotsFolder,
+    out += fmt::format("  tow-1:\n    robot: \"{}\"\n    behaviour: \"{}/tow-motor.motion\"\n", towMotorFileName(p),
                        p.behavioursFolder);
     out += fmt::format("    placement: \"{}\"\n", poseText({site.towPark, 0.0}));
-    out += fmt::format("    home: \"{}\"\n", poseText({{site.towPark.x + kForkReach, site.towPark.y, 0.3}, 0.0}));
+    out += fmt::format("    home: \"{}\"\n", poseText({{site.towPark.x + site.forkReach, site.towPark.y, 0.3}, 0.0}));
     out += fmt::format("    hourly_cost: {:.0f}\n", p.towMotorHourlyCost);
     for (const auto& [id, size] : {std::pair{"crew-a", p.crewASize}, std::pair{"crew-b", p.crewBSize}})
         out += fmt::format("  {}:\n    crew: {}\n    hourly_cost: {:.0f}\n", id, size, p.workerHourlyCost);
@@ -704,8 +716,10 @@ void writeTasks(const std::vector<Task>& tasks, std::string& out) {
 
 }  // namespace
 
-BuildingCounts countBuilding(const BuildingParameters& parameters) {
-    validate(parameters);
+namespace {
+
+// What the plan contains, of parameters already validated.
+BuildingCounts counted(const BuildingParameters& parameters) {
     const int floors = parameters.stories, units = parameters.unitsPerFloor;
     BuildingCounts n;
     // A floor: 2 exterior panels a unit on each side, 3 panels on each of units + 1 cross walls, 2 interior walls a unit.
@@ -718,9 +732,20 @@ BuildingCounts countBuilding(const BuildingParameters& parameters) {
     return n;
 }
 
-std::string generateBuildingPlan(const BuildingParameters& parameters) {
-    const Layout layout = layOut(parameters);
-    const BuildingCounts n = countBuilding(parameters);
+}  // namespace
+
+BuildingRobotFiles buildingRobotFiles(const BuildingParameters& p, const fs::path& planFolder) {
+    return {(planFolder / craneFileName(p)).lexically_normal(), (planFolder / towMotorFileName(p)).lexically_normal()};
+}
+
+BuildingCounts countBuilding(const BuildingParameters& parameters, const fs::path& planFolder) {
+    validate(parameters, robotsOf(parameters, planFolder));
+    return counted(parameters);
+}
+
+std::string generateBuildingPlan(const BuildingParameters& parameters, const fs::path& planFolder) {
+    const Layout layout = layOut(parameters, robotsOf(parameters, planFolder));
+    const BuildingCounts n = counted(parameters);
     std::string out;
     out += "# rubicon task plan (docs/task-plans.md), written by the demonstration-building generator\n";
     out += "# (docs/demo-building.md). Regenerate it rather than edit it.\n";

@@ -161,7 +161,7 @@ private:
                 continue;
             }
             PlanRobot robot{a["robot"].Scalar(), a["behaviour"].Scalar(), pose(a["placement"]), false};
-            robot.crane = robot.robotFile.ends_with("tower-crane.robot.yaml");
+            robot.crane = robot.behaviourFile.ends_with("tower-crane.site.motion");  // whichever crane file it names
             plan.robots[entry.first.Scalar()] = robot;
         }
     }
@@ -188,7 +188,13 @@ private:
     std::optional<text::YamlFile> file_;
 };
 
-Plan readPlan(const BuildingParameters& parameters) { return PlanReader(scenes::generateBuildingPlan(parameters)).read(); }
+// The plan and its counts for a plan written to scenes/demo-building/, where the default folders
+// find the shipped robot files.
+std::filesystem::path demoFolder() { return test::sourceRoot() / "scenes/demo-building"; }
+std::string generate(const BuildingParameters& parameters) { return scenes::generateBuildingPlan(parameters, demoFolder()); }
+scenes::BuildingCounts count(const BuildingParameters& parameters) { return scenes::countBuilding(parameters, demoFolder()); }
+
+Plan readPlan(const BuildingParameters& parameters) { return PlanReader(generate(parameters)).read(); }
 
 const Plan& defaultPlan() {
     static const Plan plan = readPlan({});
@@ -230,13 +236,15 @@ std::vector<Box> boxesAt(const PlanComponent& c, const engine::Pose& at, const s
     return boxes;
 }
 
-// The site's fixed objects: its obstacles, and each crane's foundation and mast (robots/tower-crane.robot.yaml).
+std::vector<Box> craneFixedParts();  // below
+
+// The site's fixed objects: its obstacles, and each crane's foundation and mast (as
+// robots/tower-crane.robot.yaml has them at its default height).
 std::vector<Box> siteBoxes(const Plan& plan) {
     std::vector<Box> boxes = plan.site;
     for (const auto& [id, robot] : plan.robots) {
         if (!robot.crane) continue;
-        boxes.push_back({id + " foundation", {3.0, 3.0, 0.75}, robot.placement * Eigen::Translation3d(0, 0, 0.75)});
-        boxes.push_back({id + " mast", {1.0, 1.0, 25.25}, robot.placement * Eigen::Translation3d(0, 0, 26.75)});
+        for (const Box& part : craneFixedParts()) boxes.push_back({id + " " + part.owner, part.half, robot.placement * part.pose});
     }
     return boxes;
 }
@@ -258,28 +266,18 @@ std::vector<std::string> overlaps(const std::vector<Box>& boxes) {
 // ---- The tower crane's figures, read from its robot file ----------------------------------------
 
 struct CraneFile {
-    std::vector<std::pair<double, double>> chart;  // radius m, capacity kg
-    double maxLoad = 0.0, minRadius = 0.0, maxRadius = 0.0, hookRange = 0.0;
+    engine::LoadSpec load;  // its maximum and chart, as the loader read them
+    double minRadius = 0.0, maxRadius = 0.0, hookRange = 0.0;
     Box hook;  // the hook block in the tool frame
+    std::vector<Box> fixed;  // the parts that never move (foundation, mast) in the base frame
 
-    double capacity(double radius) const {
-        if (radius > chart.back().first) return 0.0;
-        double c = chart.front().second;
-        for (std::size_t i = 1; i < chart.size(); ++i) {
-            const auto &[r0, c0] = chart[i - 1];
-            const auto &[r1, c1] = chart[i];
-            if (radius >= r0 && radius <= r1) c = c0 + (c1 - c0) * (radius - r0) / (r1 - r0);
-        }
-        return std::min(c, maxLoad);
-    }
+    double capacity(double radius) const { return load.capacityAt(radius); }
 };
 
 // A crane's figures, from its model (so from the robot file at the dimensions its plan gave it).
 CraneFile craneFigures(const engine::RobotModel& model) {
     CraneFile c;
-    const engine::LoadSpec& load = *model.load();
-    for (const engine::LoadChartPoint& point : load.chart) c.chart.emplace_back(point.radius, point.capacity);
-    c.maxLoad = load.maximumMass;
+    c.load = *model.load();
     for (const engine::ParameterSpec& p : model.parameters()) {
         if (p.transform != engine::TransformId::tool) continue;
         if (p.axis == engine::Axis::x) {
@@ -289,9 +287,11 @@ CraneFile craneFigures(const engine::RobotModel& model) {
         if (p.axis == engine::Axis::z) c.hookRange = p.maximum;
     }
     for (const engine::PartSpec& part : model.parts()) {
-        if (part.name != "hook") continue;
+        if (part.pieces.empty()) continue;  // the rope
         const auto& box = std::get<engine::BoxShape>(part.pieces.front().shape);
-        c.hook = {"hook", box.halfExtents, part.offset * part.pieces.front().offset};
+        const Box inFrame{part.name, box.halfExtents, part.offset * part.pieces.front().offset};
+        if (part.name == "hook") c.hook = inFrame;
+        if (part.frame == engine::RobotModel::baseFrame) c.fixed.push_back(inFrame);
     }
     return c;
 }
@@ -300,6 +300,8 @@ const CraneFile& craneFile() {
     static const CraneFile crane = craneFigures(*robots::loadRobotFile(test::sourceRoot() / "robots/tower-crane.robot.yaml"));
     return crane;
 }
+
+std::vector<Box> craneFixedParts() { return craneFile().fixed; }
 
 struct Lift {
     const PlanTask* task;
@@ -328,7 +330,7 @@ double slewFor(const Lift& lift, const Eigen::Vector3d& hook) {
 
 void expectLiftsWithinTheChart(const Plan& plan) {
     const CraneFile& crane = craneFile();
-    ASSERT_EQ(crane.chart.size(), 8u);
+    ASSERT_EQ(crane.load.chart.size(), 8u);
     double worst = 0.0;
     std::string worstLift;
     for (const Lift& lift : craneLifts(plan)) {
@@ -387,7 +389,7 @@ int robotTasks(const Plan& plan) {
 // ---- Counts -------------------------------------------------------------------------------------
 
 TEST(BuildingCounts, TheDefaultBuildingHasWhatFiveStoriesOfEightUnitsNeed) {
-    const scenes::BuildingCounts n = scenes::countBuilding({});
+    const scenes::BuildingCounts n = count({});
     // A floor: 32 exterior panels, 9 cross walls of 3 panels, 16 interior walls; 48 slabs, 8 balconies.
     EXPECT_EQ(n.wallPanels, 5 * 75);
     EXPECT_EQ(n.floorSlabs, 5 * 48);
@@ -491,14 +493,14 @@ TEST(BuildingPlan, LoadsAsATaskPlanAndEveryTaskPassesTheFeasibilityCheck) {
         p.cranes = cranes;
         p.robotsFolder = (test::sourceRoot() / "robots").string();
         p.behavioursFolder = (test::sourceRoot() / "behaviours").string();
-        const auto path = test::writeFile(fmt::format("building-{}.plan.yaml", cranes), scenes::generateBuildingPlan(p));
+        const auto path = test::writeFile(fmt::format("building-{}.plan.yaml", cranes), generate(p));
         scenes::TaskPlan plan;
         try {
             plan = scenes::loadTaskPlan(path);
         } catch (const InputError& e) {
             FAIL() << e.diagnostics().formatAll();
         }
-        const scenes::BuildingCounts n = scenes::countBuilding(p);
+        const scenes::BuildingCounts n = count(p);
         EXPECT_EQ(plan.components.size(), static_cast<std::size_t>(n.wallPanels + n.floorSlabs + n.balconySlabs + n.pallets));
         EXPECT_EQ(plan.tasks.size(), static_cast<std::size_t>(n.robotTasks + n.crewTasks));
         EXPECT_EQ(plan.robots.size(), static_cast<std::size_t>(cranes + 1));
@@ -619,7 +621,7 @@ TEST(BuildingSimulation, ASmallBuildingIsBuiltWithCollisionFreeMotionAndNothingR
     p.unitsPerFloor = 2;
     p.robotsFolder = (test::sourceRoot() / "robots").string();
     p.behavioursFolder = (test::sourceRoot() / "behaviours").string();
-    const scenes::TaskPlan plan = scenes::loadTaskPlan(test::writeFile("small.plan.yaml", scenes::generateBuildingPlan(p)));
+    const scenes::TaskPlan plan = scenes::loadTaskPlan(test::writeFile("small.plan.yaml", generate(p)));
     scenes::SimulationOptions options;
     options.recordReplay = false;
     const scenes::SimulationResult result = scenes::simulate(plan, options);
@@ -636,13 +638,13 @@ TEST(BuildingSimulation, ASmallBuildingIsBuiltWithCollisionFreeMotionAndNothingR
 // ---- Determinism, variants and limits ---------------------------------------------------------
 
 TEST(BuildingPlan, IsByteIdenticalForTheSameParameters) {
-    const std::string first = scenes::generateBuildingPlan({}), second = scenes::generateBuildingPlan({});
+    const std::string first = generate({}), second = generate({});
     EXPECT_EQ(first, second);
     BuildingParameters lower;
     lower.stories = 3;
-    const std::string three = scenes::generateBuildingPlan(lower);
+    const std::string three = generate(lower);
     EXPECT_NE(three, first);
-    EXPECT_EQ(three, scenes::generateBuildingPlan(lower));
+    EXPECT_EQ(three, generate(lower));
 }
 
 TEST(BuildingVariants, TwoCranesShareTheWorkAndTheTallerOnePassesAbove) {
@@ -654,7 +656,7 @@ TEST(BuildingVariants, TwoCranesShareTheWorkAndTheTallerOnePassesAbove) {
     // Both stand on the ground; crane 2's mast is crane2Raise taller (its `height` configured).
     EXPECT_NEAR(first.z(), 0.0, 1e-9);
     EXPECT_NEAR(second.z(), 0.0, 1e-9);
-    const std::string text = scenes::generateBuildingPlan(p);
+    const std::string text = generate(p);
     EXPECT_EQ(text.find("configure: {height: 56.0000 m}"), text.rfind("configure:")) << "crane 2 alone is configured, 6 m taller";
     EXPECT_NE(text.find("configure: {height: 56.0000 m}"), std::string::npos);
     // The lower jib (52 m to its tip) cannot reach the higher mast (2 m square).
@@ -668,7 +670,7 @@ TEST(BuildingVariants, TwoCranesShareTheWorkAndTheTallerOnePassesAbove) {
     }
     EXPECT_GT(lifts["crane-1"], 100);
     EXPECT_GT(lifts["crane-2"], 100);
-    const scenes::BuildingCounts n = scenes::countBuilding(p);
+    const scenes::BuildingCounts n = count(p);
     EXPECT_EQ(robotTasks(plan), n.robotTasks);
     expectLiftsWithinTheChart(plan);
     expectNothingOverlaps(plan);
@@ -678,7 +680,7 @@ TEST(BuildingVariants, ASingleStoryHasNoPallets) {
     BuildingParameters p;
     p.stories = 1;
     const Plan plan = readPlan(p);
-    const scenes::BuildingCounts n = scenes::countBuilding(p);
+    const scenes::BuildingCounts n = count(p);
     EXPECT_EQ(n.wallPanels, 75);
     EXPECT_EQ(n.pallets, 0);
     EXPECT_EQ(n.robotTasks, 75 + 48 + 8);
@@ -726,17 +728,17 @@ TEST(BuildingParameters, OutOfRangeParametersAreRefused) {
     for (const auto& [what, change] : wrong) {
         BuildingParameters p;
         change(p);
-        EXPECT_THROW(scenes::generateBuildingPlan(p), std::invalid_argument) << what;
-        EXPECT_THROW(scenes::countBuilding(p), std::invalid_argument) << what;
+        EXPECT_THROW(generate(p), std::invalid_argument) << what;
+        EXPECT_THROW(count(p), std::invalid_argument) << what;
     }
     BuildingParameters largest;
     largest.stories = 25;  // its crane 88 m high (15 m over the roof at 72.7 m)
     largest.unitsPerFloor = 40;
-    EXPECT_EQ(scenes::countBuilding(largest).pallets, 24 * 40);
+    EXPECT_EQ(count(largest).pallets, 24 * 40);
     BuildingParameters twoCranes;
     twoCranes.stories = 23;  // 82 m and 88 m
     twoCranes.cranes = 2;
-    EXPECT_NO_THROW(scenes::countBuilding(twoCranes));
+    EXPECT_NO_THROW(count(twoCranes));
 }
 
 // The shipped plans are the generator's output: regenerate them (docs/demo-building.md) after a
@@ -781,15 +783,141 @@ TEST(BuildingShippedPlans, AreWhatTheGeneratorWrites) {
         std::ifstream in(test::sourceRoot() / s.file, std::ios::binary);
         ASSERT_TRUE(in) << "missing";
         const std::string onDisk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        EXPECT_TRUE(onDisk == scenes::generateBuildingPlan(p)) << "regenerate it with rubicon generate-building";
+        EXPECT_TRUE(onDisk == scenes::generateBuildingPlan(p, (test::sourceRoot() / s.file).parent_path()))
+            << "regenerate it with rubicon generate-building";
     }
 }
 
 TEST(BuildingVariants, ABiggerCrewTakesLessTimeForEachStep) {
     BuildingParameters four, six;
     six.crewASize = 6;
-    const std::string a = scenes::generateBuildingPlan(four), b = scenes::generateBuildingPlan(six);
+    const std::string a = generate(four), b = generate(six);
     // Walls: 3 / 2 / 4 min for four people, two thirds of that for six.
     EXPECT_NE(a.find("connect: 3 min\n    align: 2 min\n    disconnect: 4 min"), std::string::npos);
     EXPECT_NE(b.find("connect: 2 min\n    align: 80 s\n    disconnect: 160 s"), std::string::npos);
+}
+
+// ---- The robots' figures come from their robot files ------------------------------------------
+
+namespace {
+
+// A copy of a shipped robot file with `edit` applied, written into this test's temporary folder.
+std::filesystem::path editedRobot(const std::string& shipped, const std::string& name, const std::function<std::string(std::string)>& edit) {
+    std::ifstream in(test::sourceRoot() / "robots" / shipped, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string edited = edit(text);
+    EXPECT_NE(edited, text) << "the edit changed nothing";
+    return test::writeFile(name, edited);
+}
+
+// The tower crane with every capacity of its chart halved (its maximum stays).
+std::string halveChart(std::string text) {
+    static const std::regex point(R"(- \[([0-9.]+) m, ([0-9.]+) t\])");
+    std::string out;
+    auto from = text.cbegin();
+    for (std::sregex_iterator it(text.begin(), text.end(), point), end; it != end; ++it) {
+        out.append(from, (*it)[0].first);
+        out += fmt::format("- [{} m, {} t]", (*it)[1].str(), std::stod((*it)[2].str()) / 2);
+        from = (*it)[0].second;
+    }
+    return out.append(from, text.cend());
+}
+
+}  // namespace
+
+// The generator gives each load to the crane that can lift it (radius, hook height, load chart)
+// with the shorter reach, and what neither crane can lift to crane 1, for `rubicon check` to
+// reject with its reason. The default building's loads are light enough for half the shipped
+// chart, so this one is of heavy concrete (4 t/m3): its slabs (8.4 t) the shipped chart lifts
+// wherever two cranes place them, the halved one (8 t at most) nowhere. With a crane file whose
+// chart is half the shipped one's, the loads crane 2 lifted and now cannot go to crane 1, and
+// `rubicon check` rejects every lift beyond the halved chart, and only those as over capacity: the
+// generator read the file it was given (with a copy of the shipped chart nothing would move).
+TEST(BuildingRobotFiles, AHalvedLoadChartGivesCrane1WhatNeitherCraneCanLiftAndCheckRejectsIt) {
+    const std::filesystem::path file = editedRobot("tower-crane.robot.yaml", "half-chart.robot.yaml", halveChart);
+    const CraneFile halved = craneFigures(*robots::loadRobotFile(file));
+    ASSERT_EQ(halved.load.chart.size(), craneFile().load.chart.size());
+    EXPECT_DOUBLE_EQ(halved.capacity(50.0), craneFile().capacity(50.0) / 2);
+
+    BuildingParameters shipped, small;
+    shipped.cranes = small.cranes = 2;
+    shipped.density = small.density = 4000.0;
+    small.craneFile = file.string();
+    small.robotsFolder = (test::sourceRoot() / "robots").string();
+    small.behavioursFolder = (test::sourceRoot() / "behaviours").string();
+    const std::string text = generate(small);
+    EXPECT_NE(text.find(fmt::format("robot: \"{}\"", file.string())), std::string::npos) << "the plan names the crane file it was laid out for";
+    const Plan before = readPlan(shipped), after = PlanReader(text).read();
+    std::map<std::string, std::string> craneBefore;
+    for (const Lift& lift : craneLifts(before)) craneBefore[lift.task->id] = lift.task->robot;
+    std::set<std::string> overTheChart;
+    int moved = 0;
+    for (const Lift& lift : craneLifts(after)) {
+        const Eigen::Vector3d base = lift.crane->placement.translation();
+        bool within = true;
+        for (const engine::Pose& at : {lift.pick, lift.place})
+            within = within && lift.component->mass <= halved.capacity((hookAt(lift, at) - base).head<2>().norm());
+        if (!within) {
+            overTheChart.insert(lift.task->id);
+            EXPECT_EQ(lift.task->robot, "crane-1") << lift.task->id << ": a load neither crane can lift goes to crane 1";
+        }
+        if (craneBefore.at(lift.task->id) != lift.task->robot) {
+            ++moved;
+            EXPECT_FALSE(within) << lift.task->id << " moved to " << lift.task->robot << " though crane 2 could lift it";
+        }
+    }
+    EXPECT_GT(moved, 0) << "the halved chart moved no load: the generator did not read it";
+    EXPECT_FALSE(overTheChart.empty());
+
+    const scenes::TaskPlan plan = scenes::loadTaskPlan(test::writeFile("half-chart.plan.yaml", text));
+    // The first floor's are rejected as over capacity, the later ones' as their predecessors'.
+    int overCapacity = 0;
+    for (const scenes::TaskOutcome& t : scenes::checkFeasibility(plan).tasks) {
+        if (t.rejection == scenes::Rejection::over_capacity) {
+            ++overCapacity;
+            EXPECT_TRUE(overTheChart.count(t.id)) << t.id << ": " << t.reason;
+        }
+        if (overTheChart.count(t.id)) {
+            EXPECT_FALSE(t.feasible) << t.id << " is beyond the halved chart";
+        }
+    }
+    EXPECT_GT(overCapacity, 0);
+}
+
+// The tow-motor's home (its forks at the start) is its base plus its tool's reach from its file.
+TEST(BuildingRobotFiles, TheTowMotorsHomeFollowsItsForksReach) {
+    BuildingParameters p;
+    p.towMotorFile = editedRobot("tow-motor.robot.yaml", "long-forks.robot.yaml", [](std::string text) {
+                         return std::regex_replace(text, std::regex(R"(transform: translate\(1\.85, 0, z\))"), "transform: translate(2.05, 0, z)");
+                     }).string();
+    const std::string shipped = generate({}), longer = generate(p);
+    // Its base is parked at (-15.5, -10) in the default building.
+    EXPECT_NE(shipped.find("home: \"translate(-13.6500, -10.0000, 0.3000)\""), std::string::npos);
+    EXPECT_NE(longer.find("home: \"translate(-13.4500, -10.0000, 0.3000)\""), std::string::npos);
+}
+
+// A robot file the generator cannot read, or one that is not what the layout needs, is an
+// InputError located in that file.
+TEST(BuildingRobotFiles, AMissingInvalidOrWrongRobotFileIsALocatedInputError) {
+    auto errorsOf = [](const BuildingParameters& p) -> std::string {
+        try {
+            generate(p);
+        } catch (const InputError& e) {
+            EXPECT_THROW(count(p), InputError);
+            return e.diagnostics().formatAll();
+        }
+        ADD_FAILURE() << "no InputError";
+        return "";
+    };
+    BuildingParameters missing;
+    missing.craneFile = (test::temporaryFolder() / "no-such.robot.yaml").string();
+    EXPECT_NE(errorsOf(missing).find("no-such.robot.yaml"), std::string::npos);
+
+    BuildingParameters invalid;
+    invalid.towMotorFile = test::writeFile("broken.robot.yaml", "robot: tow-motor\nparts: [\n").string();
+    EXPECT_NE(errorsOf(invalid).find("broken.robot.yaml:"), std::string::npos);
+
+    BuildingParameters forklift;
+    forklift.craneFile = (test::sourceRoot() / "robots/tow-motor.robot.yaml").string();
+    EXPECT_NE(errorsOf(forklift).find("which the building generator needs of a tower crane"), std::string::npos) << errorsOf(forklift);
 }

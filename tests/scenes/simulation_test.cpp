@@ -527,7 +527,7 @@ TEST(Simulation, ATwentyStoryBuildingWithTwoCranesAtDifferentHeightsIsBuiltWithN
     p.robotsFolder = (test::sourceRoot() / "robots").string();
     p.behavioursFolder = (test::sourceRoot() / "behaviours").string();
     const fs::path file = fs::temp_directory_path() / fmt::format("rubicon-twenty-stories-{}.plan.yaml", ::getpid());
-    std::ofstream(file) << scenes::generateBuildingPlan(p);
+    std::ofstream(file) << scenes::generateBuildingPlan(p, file.parent_path());
     const scenes::TaskPlan plan = scenes::loadTaskPlan(file);
     fs::remove(file);
     ASSERT_EQ(plan.robots.size(), 3u);

@@ -3,6 +3,7 @@
 // generated as a task plan in the format of docs/task-plans.md. docs/demo-building.md describes
 // the layout, the task order and where the figures come from.
 
+#include <filesystem>
 #include <string>
 
 namespace rubicon::scenes {
@@ -34,13 +35,13 @@ struct BuildingParameters {
     double balconyThickness = 0.15;      // its top is level with the floor slabs' top
     double jointWidth = 0.01;            // the gap between panels that meet, grouted later
     double density = 2400.0;             // reinforced concrete, kg/m3
-    double palletMass = 1000.0;          // a pallet of interior materials, all in (the tow-motor takes 2.5 t)
+    double palletMass = 1000.0;          // a pallet of interior materials, all in (at most the tow-motor's load)
 
     // The site. Crane 1 stands in front of the corridor side; its truck beyond it.
     int cranes = 1;                // 1, or 2: the second behind the balcony side, its base raised
     double craneSetback = 8.0;     // crane masts from the corridor face (crane 1) and the balconies' edge (crane 2)
     double truckDistance = 12.0;   // from a crane's mast to the centre of the bed it picks from
-    double craneSeparation = 54.0; // between the two masts: beyond the lower jib's tip (52 m) and the higher mast
+    double craneSeparation = 54.0; // between the two masts: beyond the lower jib's tip and the higher mast
     double crane2Raise = 6.0;      // crane 2's mast is this much taller than crane 1's, so its jib passes above
     double stagingOffset = 9.0;    // the first pallet staging spot, along crane 1's line away from the building's middle
     double stagingSpacing = 3.5;   // between staging spots (and between the yard's columns)
@@ -73,17 +74,32 @@ struct BuildingParameters {
     // Where the shipped files are, relative to the folder the plan is written to.
     std::string robotsFolder = "../../robots";
     std::string behavioursFolder = "../../behaviours";
+    // The robot files of the cranes and of the tow-motor, as the plan names them (relative to its
+    // folder, or absolute); empty: the shipped ones in robotsFolder. The generator reads them and
+    // lays the building out for them: their reach, hook heights, load chart, slewing parts, forks.
+    std::string craneFile, towMotorFile;
 };
 
-// The plan as YAML text; the same parameters give the same bytes. Throws std::invalid_argument
-// for parameters out of range.
-std::string generateBuildingPlan(const BuildingParameters& parameters);
+// The plan as YAML text, for a plan that will be written into `planFolder`: the robot files it
+// names are read from where that plan will find them, with the project's robot loader, and every
+// figure of theirs the layout respects comes from them (docs/demo-building.md). The same
+// parameters and robot files give the same bytes. Throws std::invalid_argument for parameters out
+// of range, InputError (located in the file) for a robot file that cannot be read, is invalid, or
+// lacks what the layout needs.
+std::string generateBuildingPlan(const BuildingParameters& parameters, const std::filesystem::path& planFolder);
 
 // What the plan for these parameters contains (walls include the end, party and interior walls;
 // robot tasks count a pallet twice: staged by the tow-motor, lifted by a crane).
 struct BuildingCounts {
     int wallPanels = 0, floorSlabs = 0, balconySlabs = 0, pallets = 0, robotTasks = 0, crewTasks = 0;
 };
-BuildingCounts countBuilding(const BuildingParameters& parameters);
+// The robot files the plan names, where a plan in `planFolder` finds them: what the generator reads.
+struct BuildingRobotFiles {
+    std::filesystem::path crane, towMotor;
+};
+BuildingRobotFiles buildingRobotFiles(const BuildingParameters& parameters, const std::filesystem::path& planFolder);
+
+// Reads the robot files as generateBuildingPlan does: the parameters are checked against them.
+BuildingCounts countBuilding(const BuildingParameters& parameters, const std::filesystem::path& planFolder);
 
 }  // namespace rubicon::scenes
