@@ -81,6 +81,8 @@ int main(int argc, char** argv) {
     generate->add_option("--crew", building.crewASize, "people in the erection crew")->capture_default_str();
     generate->add_option("--grouting-crew", building.crewBSize, "people in the crew that stages pallets and grouts")->capture_default_str();
     generate->add_flag("--crew-per-crane", building.crewPerCrane, "with 2 cranes: a second erection crew for crane 2");
+    generate->add_option("--crane", generateOptions.crane, "the cranes' robot file (default: the shipped tower crane)");
+    generate->add_option("--tow-motor", generateOptions.towMotor, "the tow-motor's robot file (default: the shipped one)");
     const std::map<std::string, rubicon::scenes::BuildingParameters::Order> orders{
         {"farthest-first", rubicon::scenes::BuildingParameters::Order::farthest_first},
         {"along-the-building", rubicon::scenes::BuildingParameters::Order::along_the_building}};

@@ -222,6 +222,33 @@ grep -q "no-replay/report.json: error: this is not the report.json of run [0-9a-
   fail "report of a mixed folder: $(cat "$work/out")"
 [ ! -e "$work/no-replay/report.html" ] || fail "a failed report wrote its file"
 
+# generate-building reads the robot files it lays the building out for: the default demo is the
+# shipped plan byte for byte; a robot file it cannot read is a located error, exit 2, nothing
+# written; --crane names a crane of the user's own, which the plan then names.
+mkdir -p "$work/gen"
+"$rubicon" generate-building -o "$work/gen/b.plan.yaml" -q >"$work/out" 2>&1 || fail "generate-building: $(cat "$work/out")"
+# (The two name the shipped folders from different places: compare all but that.)
+sed -E 's#"\.\./\.\./(robots|behaviours)/#"ROOT/\1/#' "$root/scenes/demo-building/building.plan.yaml" >"$work/gen/shipped.plan.yaml"
+sed -E 's#"[^"]*/(robots|behaviours)/#"ROOT/\1/#' "$work/gen/b.plan.yaml" >"$work/gen/b-rooted.plan.yaml"
+cmp -s "$work/gen/b-rooted.plan.yaml" "$work/gen/shipped.plan.yaml" || fail "generate-building differs from the shipped plan"
+"$rubicon" generate-building -o "$work/gen/missing.plan.yaml" --crane "$work/gen/no-such.robot.yaml" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "generate-building with a missing crane file should exit 2"
+[ ! -e "$work/gen/missing.plan.yaml" ] || fail "generate-building with a missing crane file wrote its plan"
+grep -q "no-such.robot.yaml" "$work/out" || fail "missing crane file message: $(cat "$work/out")"
+sed 's/^  max: 16 t$/  max: 16 q/' "$root/robots/tower-crane.robot.yaml" >"$work/gen/bad-crane.robot.yaml"
+"$rubicon" generate-building -o "$work/gen/bad.plan.yaml" --crane "$work/gen/bad-crane.robot.yaml" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "generate-building with an invalid crane file should exit 2: $(cat "$work/out")"
+[ ! -e "$work/gen/bad.plan.yaml" ] || fail "generate-building with an invalid crane file wrote its plan"
+grep -q "bad-crane.robot.yaml:[0-9]*:[0-9]*: error:" "$work/out" || fail "invalid crane file message: $(cat "$work/out")"
+"$rubicon" generate-building -o "$work/gen/tow.plan.yaml" --crane "$root/robots/tow-motor.robot.yaml" >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "generate-building with a forklift for a crane should exit 2"
+grep -q "tow-motor.robot.yaml:[0-9]*:[0-9]*: error: robot file .* which the building generator needs of a tower crane" "$work/out" || fail "not-a-crane message: $(cat "$work/out")"
+cp "$root/robots/tower-crane.robot.yaml" "$work/gen/my-crane.robot.yaml"
+"$rubicon" generate-building -o "$work/gen/mine.plan.yaml" -q --crane "$work/gen/my-crane.robot.yaml" >"$work/out" 2>&1 ||
+  fail "generate-building --crane: $(cat "$work/out")"
+grep -q 'robot: "my-crane.robot.yaml"' "$work/gen/mine.plan.yaml" || fail "--crane not named in the plan: $(grep robot: "$work/gen/mine.plan.yaml")"
+"$rubicon" check "$work/gen/mine.plan.yaml" >"$work/out" 2>&1 || fail "check of the plan for my crane: $(tail -3 "$work/out")"
+
 if [ "$failures" -gt 0 ]; then
   echo "$failures command-line checks failed"
   exit 1
