@@ -921,3 +921,19 @@ TEST(BuildingRobotFiles, AMissingInvalidOrWrongRobotFileIsALocatedInputError) {
     forklift.craneFile = (test::sourceRoot() / "robots/tow-motor.robot.yaml").string();
     EXPECT_NE(errorsOf(forklift).find("which the building generator needs of a tower crane"), std::string::npos) << errorsOf(forklift);
 }
+
+// The bounds the crane file sets on the two-crane layout: the jib's far corner (52.006 m from the
+// mast axis) and the mast's corner (1.414 m) with 0.4 m to spare; the slewing parts' span (from
+// the counterweight's foot 1 m under `height` to the jib's top 3.8 m over it) with 0.5 m.
+TEST(BuildingRobotFiles, TheTwoCraneBoundsAreTheShippedCranesOwn) {
+    BuildingParameters p;
+    p.cranes = 2;
+    p.craneSeparation = 53.81;
+    EXPECT_THROW(count(p), std::invalid_argument);
+    p.craneSeparation = 53.83;
+    EXPECT_NO_THROW(count(p));
+    p.crane2Raise = 5.29;
+    EXPECT_THROW(count(p), std::invalid_argument);
+    p.crane2Raise = 5.31;
+    EXPECT_NO_THROW(count(p));
+}
