@@ -97,6 +97,7 @@ find_library(BULLET_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 
 add_subdirectory(io)
 add_subdirectory(engine)
+add_subdirectory(text)
 add_subdirectory(robots)
 add_subdirectory(behaviours)
 add_subdirectory(scenes)

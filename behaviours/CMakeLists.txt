@@ -1,4 +1,4 @@
-# rubicon_behaviours: the motion language (lexer shared with robots/, parser, binder,
+# rubicon_behaviours: the motion language (lexer shared with text/, parser, binder,
 # interpreter), generate-and-test: running a behaviour and a pick-and-place in a collision world,
 # and the motion planner (OMPL) behind the scripts. The shipped behaviour scripts live beside it in
 # this folder.
@@ -12,4 +12,4 @@ add_library(rubicon_behaviours
 )
 add_library(rubicon::behaviours ALIAS rubicon_behaviours)
 target_include_directories(rubicon_behaviours PUBLIC include PRIVATE src)
-target_link_libraries(rubicon_behaviours PUBLIC rubicon::engine rubicon::robots PRIVATE rubicon_ompl rubicon_warnings)
+target_link_libraries(rubicon_behaviours PUBLIC rubicon::engine rubicon::text PRIVATE rubicon_ompl rubicon_warnings)

@@ -14,6 +14,6 @@ add_executable(rubicon
   src/audit_command.cpp
 )
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 nlohmann_json::nlohmann_json rubicon_warnings)
+target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::text rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 nlohmann_json::nlohmann_json rubicon_warnings)
 # generate-building names the shipped robots and behaviours relative to the plan it writes.
 target_compile_definitions(rubicon PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}" RUBICON_VERSION="${PROJECT_VERSION}")

@@ -29,5 +29,5 @@ add_library(rubicon_scenes
 add_library(rubicon::scenes ALIAS rubicon_scenes)
 target_include_directories(rubicon_scenes PUBLIC include)
 target_link_libraries(rubicon_scenes
-  PUBLIC rubicon::engine rubicon::robots rubicon::behaviours rubicon::runs
+  PUBLIC rubicon::engine rubicon::text rubicon::robots rubicon::behaviours rubicon::runs
   PRIVATE nlohmann_json::nlohmann_json rubicon_warnings)

@@ -27,9 +27,12 @@ rubicon_test(engine_tests
   engine/swept_volume_test.cpp
   engine/inverse_kinematics_test.cpp
 )
+rubicon_test(text_tests
+  text/lexer_test.cpp
+  text/expression_compile_test.cpp
+)
+target_link_libraries(text_tests PRIVATE rubicon::text)
 rubicon_test(robots_tests
-  robots/lexer_test.cpp
-  robots/expression_compile_test.cpp
   robots/robot_file_errors_test.cpp
   robots/robot_contract_test.cpp
   robots/mesh_test.cpp
@@ -67,6 +70,7 @@ target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp)
 rubicon_test(building_tests
   scenes/building_test.cpp
 )
+target_link_libraries(building_tests PRIVATE rubicon::text)
 
 # Reliability (docs/reliability.md): the bad-input catalogue, determinism, the audit of a whole
 # building, limits; most of it runs the rubicon program itself.

@@ -3,7 +3,7 @@
 #include <array>
 
 #include "rubicon/behaviours/script.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::behaviours {
 

@@ -9,8 +9,8 @@
 #include "exit_codes.hpp"
 #include "rubicon/behaviours/program.hpp"
 #include "rubicon/robots/robot_file.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
 #include "rubicon/scenes/task_plan.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::cli {
 

@@ -9,7 +9,7 @@
 
 #include "robot_loader.hpp"
 #include "rubicon/engine/motion.hpp"
-#include "rubicon/robots/transform_text.hpp"
+#include "rubicon/text/transform_text.hpp"
 
 namespace rubicon::robots {
 

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "rubicon/engine/robot_model.hpp"
-#include "rubicon/robots/expression.hpp"
 #include "rubicon/robots/robot_file.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/expression.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::robots::detail {
 

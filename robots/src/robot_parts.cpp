@@ -6,8 +6,8 @@
 
 #include "robot_loader.hpp"
 #include "rubicon/robots/mesh_import.hpp"
-#include "rubicon/robots/shape_text.hpp"
-#include "rubicon/robots/transform_text.hpp"
+#include "rubicon/text/shape_text.hpp"
+#include "rubicon/text/transform_text.hpp"
 
 namespace rubicon::robots::detail {
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "rubicon/engine/diagnostics.hpp"
-#include "rubicon/robots/expression.hpp"
 #include "rubicon/scenes/trace.hpp"
+#include "rubicon/text/expression.hpp"
 
 namespace rubicon::scenes {
 

@@ -5,9 +5,9 @@
 #include <charconv>
 #include <cmath>
 
-#include "rubicon/robots/shape_text.hpp"
 #include "rubicon/engine/motion.hpp"
-#include "rubicon/robots/transform_text.hpp"
+#include "rubicon/text/shape_text.hpp"
+#include "rubicon/text/transform_text.hpp"
 
 namespace rubicon::scenes {
 

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include "rubicon/robots/robot_file.hpp"
-#include "rubicon/robots/transform_text.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
 #include "rubicon/scenes/site.hpp"
+#include "rubicon/text/transform_text.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::scenes {
 

@@ -12,10 +12,10 @@
 
 #include "rubicon/robots/mesh_import.hpp"
 #include "rubicon/robots/robot_file.hpp"
-#include "rubicon/robots/shape_text.hpp"
-#include "rubicon/robots/transform_text.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
 #include "rubicon/scenes/site.hpp"
+#include "rubicon/text/shape_text.hpp"
+#include "rubicon/text/transform_text.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 #include "plan_world.hpp"
 
 namespace rubicon::scenes {

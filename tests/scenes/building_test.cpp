@@ -22,12 +22,12 @@
 
 #include "rubicon/engine/units.hpp"
 #include "rubicon/robots/robot_file.hpp"
-#include "rubicon/robots/transform_text.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
 #include "rubicon/scenes/building.hpp"
 #include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/site.hpp"
 #include "rubicon/scenes/task_plan.hpp"
+#include "rubicon/text/transform_text.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 #include "test_support.hpp"
 
 using namespace rubicon;

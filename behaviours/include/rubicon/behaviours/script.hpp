@@ -18,7 +18,7 @@
 
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/units.hpp"
-#include "rubicon/robots/expression.hpp"
+#include "rubicon/text/expression.hpp"
 
 namespace rubicon::behaviours {
 

@@ -9,7 +9,7 @@
 
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/shapes.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::robots {
 

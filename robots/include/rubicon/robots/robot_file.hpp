@@ -6,7 +6,7 @@
 
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/robot_model.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::robots {
 

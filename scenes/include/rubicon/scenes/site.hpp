@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "rubicon/engine/collision_world.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::scenes {
 

@@ -13,7 +13,7 @@
 #include "rubicon/behaviours/program.hpp"
 #include "rubicon/engine/collision_world.hpp"
 #include "rubicon/engine/diagnostics.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::scenes {
 

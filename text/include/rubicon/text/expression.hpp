@@ -17,7 +17,7 @@
 
 #include "rubicon/engine/expression.hpp"
 #include "rubicon/engine/units.hpp"
-#include "rubicon/robots/lexer.hpp"
+#include "rubicon/text/lexer.hpp"
 
 namespace rubicon::text {
 

@@ -1,4 +1,4 @@
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "rubicon/io/input_file.hpp"
-#include "rubicon/robots/expression.hpp"
+#include "rubicon/text/expression.hpp"
 
 namespace rubicon::text {
 

@@ -1,4 +1,4 @@
-#include "rubicon/robots/transform_text.hpp"
+#include "rubicon/text/transform_text.hpp"
 
 #include <fmt/format.h>
 

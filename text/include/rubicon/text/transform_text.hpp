@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "rubicon/engine/kinematics.hpp"
-#include "rubicon/robots/expression.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/expression.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::text {
 

@@ -1,4 +1,4 @@
-#include "rubicon/robots/shape_text.hpp"
+#include "rubicon/text/shape_text.hpp"
 
 namespace rubicon::text {
 

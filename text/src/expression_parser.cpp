@@ -1,6 +1,6 @@
 #include <fmt/format.h>
 
-#include "rubicon/robots/expression.hpp"
+#include "rubicon/text/expression.hpp"
 
 namespace rubicon::text {
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "rubicon/robots/expression.hpp"
+#include "rubicon/text/expression.hpp"
 
 namespace rubicon::text {
 

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "rubicon/engine/units.hpp"
-#include "rubicon/robots/lexer.hpp"
+#include "rubicon/text/lexer.hpp"
 
 using namespace rubicon;
 using text::TokenKind;

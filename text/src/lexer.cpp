@@ -1,4 +1,4 @@
-#include "rubicon/robots/lexer.hpp"
+#include "rubicon/text/lexer.hpp"
 
 #include <fmt/format.h>
 

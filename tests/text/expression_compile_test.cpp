@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "rubicon/engine/units.hpp"
-#include "rubicon/robots/expression.hpp"
+#include "rubicon/text/expression.hpp"
 
 using namespace rubicon;
 using units::Dimension;

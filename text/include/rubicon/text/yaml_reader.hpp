@@ -14,8 +14,8 @@
 
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/units.hpp"
-#include "rubicon/robots/expression.hpp"
-#include "rubicon/robots/lexer.hpp"
+#include "rubicon/text/expression.hpp"
+#include "rubicon/text/lexer.hpp"
 
 namespace rubicon::text {
 

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "rubicon/engine/shapes.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::text {
 
