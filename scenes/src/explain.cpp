@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "rubicon/engine/diagnostics.hpp"
-#include "rubicon/robots/expression.hpp"
 #include "rubicon/scenes/trace_reader.hpp"
+#include "rubicon/text/expression.hpp"
 
 namespace rubicon::scenes {
 
