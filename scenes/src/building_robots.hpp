@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "rubicon/engine/robot_model.hpp"
-#include "rubicon/robots/yaml_reader.hpp"
+#include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::scenes::detail {
 
