@@ -12,8 +12,7 @@ using units::Dimension;
 
 class Binder {
 public:
-    Binder(const Script& script, const engine::RobotModel& robot, Diagnostics& d)
-        : script_(script), robot_(robot), d_(d) {
+    Binder(const Script& script, const engine::RobotModel& robot, Diagnostics& d) : script_(script), robot_(robot), d_(d) {
         slots_.parameters = static_cast<std::uint32_t>(robot.parameterCount());
         // Named variables are found first, so that their slots are known before any use.
         collectVariables(script.statements);
@@ -52,8 +51,7 @@ private:
         if (std::optional<std::size_t> p = robot_.findParameter(name)) return p;
         const std::vector<std::size_t> candidates = robot_.findParameterCandidates(name);
         if (candidates.size() > 1) {
-            d_.error(where, fmt::format("'{}' is ambiguous for robot '{}': write 'base.{}' or 'tool.{}'", name, robot_.name(),
-                                        name, name));
+            d_.error(where, fmt::format("'{}' is ambiguous for robot '{}': write 'base.{}' or 'tool.{}'", name, robot_.name(), name, name));
             return std::nullopt;
         }
         std::vector<std::string> names;
@@ -144,8 +142,7 @@ private:
         b.parameter = *p;
         const engine::ParameterSpec& spec = robot_.parameter(*p);
         if (!spec.steppable()) {
-            d_.error(c.parameter.where, fmt::format("{} has no step of its own (its step is 0), so a command cannot move it",
-                                                    spec.qualifiedName()));
+            d_.error(c.parameter.where, fmt::format("{} has no step of its own (its step is 0), so a command cannot move it", spec.qualifiedName()));
             return b;
         }
         if (c.kind == Command::Kind::move_to) {
@@ -155,10 +152,10 @@ private:
         std::optional<text::CompiledExpression> e = compile(c.argument, std::nullopt);
         if (!e) return b;
         if (!e->dimension.dimensionless() && e->dimension != dimensionOf(*p)) {
-            d_.error(c.argument.where, fmt::format("move_dir takes a direction (a plain number) or an amount of {} ({}), "
-                                                   "not {}",
-                                                   spec.qualifiedName(), units::describeWithArticle(dimensionOf(*p)),
-                                                   units::describeWithArticle(e->dimension)));
+            d_.error(c.argument.where,
+                     fmt::format("move_dir takes a direction (a plain number) or an amount of {} ({}), "
+                                 "not {}",
+                                 spec.qualifiedName(), units::describeWithArticle(dimensionOf(*p)), units::describeWithArticle(e->dimension)));
             return b;
         }
         b.argumentIsAmount = !e->dimension.dimensionless();
@@ -196,9 +193,10 @@ private:
                 } else {
                     const auto index = static_cast<std::size_t>(std::find(variables_.begin(), variables_.end(), s.variable) - variables_.begin());
                     if (robot_.findParameter(s.variable) || !robot_.findParameterCandidates(s.variable).empty()) {
-                        d_.error(s.where, fmt::format("'{}' is a parameter of robot '{}' and cannot be assigned; "
-                                                      "use var({}) = ... for a value kept with it",
-                                                      s.variable, robot_.name(), s.variable));
+                        d_.error(s.where,
+                                 fmt::format("'{}' is a parameter of robot '{}' and cannot be assigned; "
+                                             "use var({}) = ... for a value kept with it",
+                                             s.variable, robot_.name(), s.variable));
                         break;
                     }
                     std::optional<text::CompiledExpression> e = compile(s.value, dimensions_[index]);
@@ -226,8 +224,7 @@ private:
 
 }  // namespace
 
-std::optional<Program> bindScript(const Script& script, std::shared_ptr<const engine::RobotModel> robot,
-                                  Diagnostics& diagnostics) {
+std::optional<Program> bindScript(const Script& script, std::shared_ptr<const engine::RobotModel> robot, Diagnostics& diagnostics) {
     std::optional<Program> program = Binder(script, *robot, diagnostics).bind();
     if (program) program->robot = std::move(robot);
     return program;

@@ -13,9 +13,7 @@ constexpr double kDone = engine::tolerance::kAtTarget;  // a command is at its t
 // A step that moves its parameter by less than this (metres or radians) does not move it.
 constexpr double kNoEffect = 1e-15;
 
-void mix(std::uint64_t& h, std::uint64_t v) {
-    h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-}
+void mix(std::uint64_t& h, std::uint64_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); }
 }  // namespace
 
 std::string_view name(Reason::What what) {
@@ -51,7 +49,8 @@ Cause Reason::cause() const {
 std::string Reason::sentence() const {
     if (of == Of::command || of == Of::run) return detail.empty() ? std::string("blocked") : detail;
     const bool chain = of == Of::chain;
-    std::string text = fmt::format("{}:{}: {}", where.path(), where.line, chain ? "chain failed: every command was blocked" : "each failed: every member failed");
+    std::string text =
+        fmt::format("{}:{}: {}", where.path(), where.line, chain ? "chain failed: every command was blocked" : "each failed: every member failed");
     for (std::size_t i = 0; i < parts.size(); ++i) {
         if (chain) text += fmt::format("; {}: {}", parts[i].command, parts[i].sentence());
         else text += fmt::format("; member {}: {}", i + 1, parts[i].sentence());
@@ -103,8 +102,8 @@ bool Situation::holds(Label label) const {
     return false;
 }
 
-Interpreter::Interpreter(const Program& program, std::span<const double> goals, Situation situation, Budget budget,
-                         Observer* observer, SearchProvider* search)
+Interpreter::Interpreter(const Program& program, std::span<const double> goals, Situation situation, Budget budget, Observer* observer,
+                         SearchProvider* search)
     : program_(program), model_(*program.robot), situation_(situation), budget_(budget), observer_(observer), search_(search) {
     const ProgramSlots& s = program.slots;
     slots_.assign(s.size(), 0.0);
@@ -124,9 +123,7 @@ void Interpreter::displaced() {
     stack_.push_back(Frame{Frame::Kind::sequence, &program_.statements, nullptr, 0, false, {}, false});
 }
 
-std::string Interpreter::where(const BoundStatement& s) const {
-    return fmt::format("{}:{}", program_.file, s.where.line);
-}
+std::string Interpreter::where(const BoundStatement& s) const { return fmt::format("{}:{}", program_.file, s.where.line); }
 
 double Interpreter::evaluate(const engine::Expression& e) { return e.evaluate(slots_); }
 
@@ -137,7 +134,6 @@ void Interpreter::refreshRelativeGoals(std::uint32_t mask) {
     for (std::size_t p = 0; p < model_.parameterCount(); ++p)
         if ((mask >> p) & 1u) slots_[program_.slots.relativeGoal(p)] = engine::relativeGoal(model_, now, goals, p);
 }
-
 
 Interpreter::Plan Interpreter::plan(const BoundCommand& command) {
     if (command.kind == Command::Kind::search) {
@@ -187,10 +183,8 @@ Interpreter::Plan Interpreter::plan(const BoundCommand& command) {
 
 std::uint64_t Interpreter::stateHash() const {
     std::uint64_t h = 0;
-    for (std::size_t i = 0; i < model_.parameterCount(); ++i)
-        mix(h, static_cast<std::uint64_t>(std::llround(slots_[i] * 1e9)));
-    for (std::size_t i = 5 * program_.slots.parameters; i < slots_.size(); ++i)
-        mix(h, static_cast<std::uint64_t>(std::llround(slots_[i] * 1e9)));
+    for (std::size_t i = 0; i < model_.parameterCount(); ++i) mix(h, static_cast<std::uint64_t>(std::llround(slots_[i] * 1e9)));
+    for (std::size_t i = 5 * program_.slots.parameters; i < slots_.size(); ++i) mix(h, static_cast<std::uint64_t>(std::llround(slots_[i] * 1e9)));
     for (const Frame& f : stack_) {
         mix(h, static_cast<std::uint64_t>(f.kind));
         mix(h, reinterpret_cast<std::uintptr_t>(f.statement ? static_cast<const void*>(f.statement) : f.list));
@@ -386,8 +380,8 @@ std::variant<Proposal, Finished> Interpreter::next(std::span<const double> confi
     const BoundStatement* current = stack_.empty() ? nullptr : stack_.back().statement;
     const std::string at = current ? where(*current) : program_.file;
     if (pending_) {  // the caller did not say what became of the last proposal
-        return finishRun(Finished::failed(
-            runReason(Reason::What::internal, fmt::format("{}: internal error: a proposal was neither committed nor refused", at))));
+        return finishRun(
+            Finished::failed(runReason(Reason::What::internal, fmt::format("{}: internal error: a proposal was neither committed nor refused", at))));
     }
     if (checkLivelock_) {
         checkLivelock_ = false;

@@ -132,8 +132,7 @@ private:
                     s.members.push_back(std::move(wrapped));
                 } else {
                     if (!atWord("chain") && !atWord("each") && !atWord("which"))
-                        fail(t_.peek(), fmt::format("a member of each is a command, a chain, an each or a which, not {}",
-                                                    text::quoted(t_.peek())));
+                        fail(t_.peek(), fmt::format("a member of each is a command, a chain, an each or a which, not {}", text::quoted(t_.peek())));
                     s.members.push_back(statement(depth + 1));
                 }
                 t_.accept(TokenKind::semicolon);
@@ -159,8 +158,7 @@ private:
                        !(t_.peek().kind == TokenKind::identifier && t_.peek(1).kind == TokenKind::colon)) {
                     if (t_.accept(TokenKind::semicolon)) continue;  // an empty module, or a stray ';'
                     m.body.push_back(statement(depth + 1));
-                    while (t_.accept(TokenKind::semicolon)) {
-                    }
+                    while (t_.accept(TokenKind::semicolon)) {}
                 }
                 s.modules.push_back(std::move(m));
             }
@@ -179,15 +177,16 @@ private:
             t_.next();
             t_.next();
             s.kind = Statement::Kind::assign;
-            static constexpr std::array kReserved{"chain", "each", "which", "move_to", "move_dir", "search", "units", "var",
-                                                   "goal", "r_goal", "dir", "axis", "min", "max"};
+            static constexpr std::array kReserved{"chain", "each", "which",  "move_to", "move_dir", "search", "units",
+                                                  "var",   "goal", "r_goal", "dir",     "axis",     "min",    "max"};
             for (const char* word : kReserved)
                 if (first.name == word) fail(first, fmt::format("'{}' is a word of the language and cannot be a variable", first.raw));
             s.variable = first.name;
             s.value = expression();
         } else if (atWord("move_to") || atWord("move_dir") || atWord("search")) {
-            fail(first, fmt::format("a command must be inside chain {{ ... }} or each {{ ... }}, like chain {{ {} }}",
-                                    std::string(first.raw) + (atWord("search") ? "" : "(...)")));
+            fail(first,
+                 fmt::format("a command must be inside chain {{ ... }} or each {{ ... }}, like chain {{ {} }}",
+                             std::string(first.raw) + (atWord("search") ? "" : "(...)")));
         } else {
             fail(first, fmt::format("expected a statement (chain, each, which or an assignment), found {}", text::quoted(first)));
         }

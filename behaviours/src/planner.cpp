@@ -4,12 +4,6 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-#include <functional>
-#include <limits>
-#include <map>
-#include <mutex>
-#include <numbers>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -33,6 +27,12 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <numbers>
 
 #include "resting.hpp"
 #include "rubicon/engine/kinematics.hpp"
@@ -100,7 +100,7 @@ struct Search {
     const engine::RobotModel& model;
     engine::Steering steering;
     detail::RestingRule resting;
-    std::vector<double> fixed;  // every parameter where it is now (those not searched stay so)
+    std::vector<double> fixed;        // every parameter where it is now (those not searched stay so)
     std::vector<SlewSector> sectors;  // the plan's slewing sectors for this robot
     std::uint64_t checks = 0;
     // Checks may not go past this: a motion is refused once the budget is spent, so that one long
@@ -140,10 +140,10 @@ struct Search {
     }
     void refused(const engine::StepVerdict& v) {
         ++refusals;
-        lastRefusal = !v.obstacle.empty()                                ? v.obstacle
-                      : v.outcome == engine::StepOutcome::over_capacity  ? std::string("the load chart")
-                      : v.outcome == engine::StepOutcome::outside_limits ? std::string("the robot's limits")
-                                                                         : std::string("something");
+        lastRefusal = !v.obstacle.empty()                      ? v.obstacle
+            : v.outcome == engine::StepOutcome::over_capacity  ? std::string("the load chart")
+            : v.outcome == engine::StepOutcome::outside_limits ? std::string("the robot's limits")
+                                                               : std::string("something");
         ++blockers[lastRefusal];
     }
     // A search keeps what stands on the ground (wheels, legs) over the ground: it does not drive a
@@ -485,8 +485,7 @@ std::string PlanOutcome::describe(const PlannerSettings& settings) const {
     return out;
 }
 
-PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robot, const PlanRequest& request,
-                       const PlannerSettings& settings) {
+PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robot, const PlanRequest& request, const PlannerSettings& settings) {
     PlanOutcome outcome;
     Search search(world, robot, request);
     const engine::RobotModel& model = search.model;
@@ -564,9 +563,10 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
         approaches.push_back(wayOut(search, g));
     }
     if (approaches.empty()) {
-        outcome.why = fmt::format("the goal itself is not free ({})", takenBy == "the load chart" ? "the load is over the load chart there"
-                                                                      : takenBy == "the robot's limits" ? "it is outside the robot's limits"
-                                                                                                        : fmt::format("'{}' is there", takenBy));
+        outcome.why = fmt::format("the goal itself is not free ({})",
+                                  takenBy == "the load chart"           ? "the load is over the load chart there"
+                                      : takenBy == "the robot's limits" ? "it is outside the robot's limits"
+                                                                        : fmt::format("'{}' is there", takenBy));
         outcome.checks = search.checks;
         outcome.nearest = (search.toolAt(now) - goalTool).norm();
         return outcome;
@@ -684,8 +684,7 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
         og::PathSimplifier simplifier(si);
         const auto spent = [&search, simplifyBudget] { return search.checks >= simplifyBudget; };
         simplifier.reduceVertices(*path);
-        for (int round = 0; round < 5 && !spent() && simplifier.shortcutPath(*path); ++round) {
-        }
+        for (int round = 0; round < 5 && !spent() && simplifier.shortcutPath(*path); ++round) {}
         if (!spent()) simplifier.reduceVertices(*path);
         if (!spent()) simplifier.collapseCloseVertices(*path);
         // A shortcut may end a rounding away from the goal it reached (a state made on the last
@@ -725,8 +724,8 @@ PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robo
         if (!whole) outcome.why = "its way could not be followed by the robot's steps";
     } else {
         outcome.why = status == ob::PlannerStatus::INVALID_START ? "it cannot start where the script stopped"
-                      : status == ob::PlannerStatus::INVALID_GOAL ? "the goal is not free"
-                                                                  : "no way within the budget";
+            : status == ob::PlannerStatus::INVALID_GOAL          ? "the goal is not free"
+                                                                 : "no way within the budget";
     }
     outcome.checks = search.checks;
     outcome.refusals = search.refusals;

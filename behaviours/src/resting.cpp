@@ -20,7 +20,8 @@ RestingRule::RestingRule(const engine::RobotModel& model, const engine::Pose& pl
         const engine::Pose& a = before[engine::RobotModel::toolFrame];
         const engine::Pose& b = after[engine::RobotModel::toolFrame];
         const Eigen::Vector3d d = b.translation() - a.translation();
-        vertical_[p] = d.head<2>().norm() < engine::tolerance::kAtTarget && std::abs(d.z()) > 0.0 && (a.linear() - b.linear()).norm() < engine::tolerance::kSame;
+        vertical_[p] =
+            d.head<2>().norm() < engine::tolerance::kAtTarget && std::abs(d.z()) > 0.0 && (a.linear() - b.linear()).norm() < engine::tolerance::kSame;
         if (vertical_[p] && !lifter_) lifter_ = std::make_pair(p, d.z() > 0.0 ? +1 : -1);
     }
 }

@@ -17,8 +17,8 @@ namespace rubicon::behaviours::detail {
 
 class RestingRule {
 public:
-    RestingRule(const engine::RobotModel& model, const engine::Pose& placement, std::span<const double> values,
-                std::vector<Eigen::Vector3d> points, double reach);
+    RestingRule(const engine::RobotModel& model, const engine::Pose& placement, std::span<const double> values, std::vector<Eigen::Vector3d> points,
+                double reach);
     // Whether a step of `parameter`, taken with the tool at `tool`, may rest on what it touches.
     bool allowsStep(std::size_t parameter, const Eigen::Vector3d& tool) const;
     // Whether the robot may stand touching something with its tool at `tool` (a lift-off's start,

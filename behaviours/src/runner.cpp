@@ -10,8 +10,8 @@
 
 #include "resting.hpp"
 #include "rubicon/engine/kinematics.hpp"
-#include "rubicon/engine/units.hpp"
 #include "rubicon/engine/tolerances.hpp"
+#include "rubicon/engine/units.hpp"
 
 namespace rubicon::behaviours {
 
@@ -59,12 +59,24 @@ class BothObservers final : public Observer {
 public:
     BothObservers(Observer* first, Observer* second) : first_(first), second_(second) {}
     Observer* single() { return first_ && second_ ? this : first_ ? first_ : second_; }
-    void committed(const Proposal& p) override { each([&](Observer& o) { o.committed(p); }); }
-    void refused(const Proposal& p, const engine::StepVerdict& v) override { each([&](Observer& o) { o.refused(p, v); }); }
-    void fellBack(const BoundStatement& chain, std::size_t to) override { each([&](Observer& o) { o.fellBack(chain, to); }); }
-    void replaced(const BoundStatement& each_, std::size_t by) override { each([&](Observer& o) { o.replaced(each_, by); }); }
-    void chose(const BoundStatement& which, const BoundModule& m) override { each([&](Observer& o) { o.chose(which, m); }); }
-    void finished(const Finished& f) override { each([&](Observer& o) { o.finished(f); }); }
+    void committed(const Proposal& p) override {
+        each([&](Observer& o) { o.committed(p); });
+    }
+    void refused(const Proposal& p, const engine::StepVerdict& v) override {
+        each([&](Observer& o) { o.refused(p, v); });
+    }
+    void fellBack(const BoundStatement& chain, std::size_t to) override {
+        each([&](Observer& o) { o.fellBack(chain, to); });
+    }
+    void replaced(const BoundStatement& each_, std::size_t by) override {
+        each([&](Observer& o) { o.replaced(each_, by); });
+    }
+    void chose(const BoundStatement& which, const BoundModule& m) override {
+        each([&](Observer& o) { o.chose(which, m); });
+    }
+    void finished(const Finished& f) override {
+        each([&](Observer& o) { o.finished(f); });
+    }
 
 private:
     template <class F>
@@ -145,9 +157,8 @@ struct PhaseDriver : SearchProvider {
                 std::vector<Eigen::Vector3d> restingPoints, const RunOptions& o, double startTime, std::uint64_t phaseSeed)
         : world(w), robot(r), situation(s), goals(g.begin(), g.end()), options(o),
           resting(w.model(r), w.placement(r), w.configuration(r), std::move(restingPoints), o.restingReach), trace(o.trace),
-          observers(o.observer, o.trace),
-          interpreter(program, g, s, o.budget, observers.single(), o.planner.enabled() ? this : nullptr), start(startTime),
-          seed(phaseSeed), now(startTime) {}
+          observers(o.observer, o.trace), interpreter(program, g, s, o.budget, observers.single(), o.planner.enabled() ? this : nullptr),
+          start(startTime), seed(phaseSeed), now(startTime) {}
     PhaseDriver(const PhaseDriver&) = delete;
     PhaseDriver& operator=(const PhaseDriver&) = delete;
 
@@ -170,8 +181,8 @@ struct PhaseDriver : SearchProvider {
         const auto began = std::chrono::steady_clock::now();
         PlanOutcome outcome = planMotion(world, robot, request, options.planner);
         const std::chrono::duration<double> took = std::chrono::steady_clock::now() - began;
-        run.searches.push_back({outcome.solved, forCommand, outcome.checks, outcome.states, outcome.steps.size(), outcome.describe(options.planner),
-                                took.count()});
+        run.searches.push_back(
+            {outcome.solved, forCommand, outcome.checks, outcome.states, outcome.steps.size(), outcome.describe(options.planner), took.count()});
         if (trace) trace->searched(run.searches.back(), now);
         return outcome;
     }
@@ -216,7 +227,8 @@ struct PhaseDriver : SearchProvider {
             if (std::isfinite(target[p]) && std::abs(configuration[p] - target[p]) > engine::tolerance::kAtTarget) atGoal = false;
         if (atGoal) return {Answer::Kind::done, {}, {}};
         const bool onWay = nextOnCommandWay < commandWay.size() && expected.size() == configuration.size() &&
-                           std::equal(expected.begin(), expected.end(), configuration.begin(), [](double a, double b) { return std::abs(a - b) < engine::tolerance::kSame; });
+            std::equal(expected.begin(), expected.end(), configuration.begin(),
+                       [](double a, double b) { return std::abs(a - b) < engine::tolerance::kSame; });
         if (!onWay) {
             if (searchesForCommands >= kSearchesForCommands)
                 return {Answer::Kind::cannot, {}, fmt::format("the planner has searched {} times in this phase already", searchesForCommands)};
@@ -425,8 +437,9 @@ struct PhaseDriver : SearchProvider {
                     Wait wait;
                     wait.start = time;
                     wait.forWhom = blocker;
-                    wait.why = crossed ? fmt::format("{} would cross where {}'s step under way passes", engine::describe(model, proposal.step), blocker)
-                                       : engine::describe(model, proposal.step, verdict);
+                    wait.why = crossed
+                        ? fmt::format("{} would cross where {}'s step under way passes", engine::describe(model, proposal.step), blocker)
+                        : engine::describe(model, proposal.step, verdict);
                     run.waits.push_back(std::move(wait));
                 }
                 pending = proposal;
@@ -482,16 +495,14 @@ struct PhaseDriver : SearchProvider {
     }
 };
 
-BehaviourRun runBehaviour(engine::CollisionWorld& world, engine::RobotId robot, const Program& program,
-                          std::span<const double> goals, Situation situation, std::span<const Eigen::Vector3d> restingPoints,
-                          double startTime, std::vector<CommittedStep>& trajectory, const RunOptions& options) {
-    PhaseDriver driver(world, robot, program, goals, situation, {restingPoints.begin(), restingPoints.end()}, options, startTime,
-                       options.planSeed);
+BehaviourRun runBehaviour(engine::CollisionWorld& world, engine::RobotId robot, const Program& program, std::span<const double> goals,
+                          Situation situation, std::span<const Eigen::Vector3d> restingPoints, double startTime,
+                          std::vector<CommittedStep>& trajectory, const RunOptions& options) {
+    PhaseDriver driver(world, robot, program, goals, situation, {restingPoints.begin(), restingPoints.end()}, options, startTime, options.planSeed);
     double time = startTime;
     const ExecutionHooks none;
     if (options.trace) options.trace->phaseStarted(situation.phase, time, world.configuration(robot));
-    while (driver.step(time, trajectory, none)) {
-    }
+    while (driver.step(time, trajectory, none)) {}
     if (options.trace) options.trace->phaseEnded(PhaseRun{situation.phase, driver.run, startTime, time});
     return driver.run;
 }
@@ -499,15 +510,14 @@ BehaviourRun runBehaviour(engine::CollisionWorld& world, engine::RobotId robot, 
 struct PickAndPlaceExecution::ActivePhase {
     PhaseRun record;
     PhaseDriver driver;
-    ActivePhase(PhaseRun r, engine::CollisionWorld& w, engine::RobotId robot, const Program& program, std::span<const double> goals,
-                Situation s, std::vector<Eigen::Vector3d> resting, const RunOptions& o, double startTime, std::uint64_t seed)
+    ActivePhase(PhaseRun r, engine::CollisionWorld& w, engine::RobotId robot, const Program& program, std::span<const double> goals, Situation s,
+                std::vector<Eigen::Vector3d> resting, const RunOptions& o, double startTime, std::uint64_t seed)
         : record(std::move(r)), driver(w, robot, program, goals, s, std::move(resting), o, startTime, seed) {}
 };
 
-PickAndPlaceExecution::PickAndPlaceExecution(engine::CollisionWorld& world, engine::RobotId robot, const Program& program,
-                                             PickAndPlaceTask task, double startTime, RunOptions options, ExecutionHooks hooks)
-    : world_(world), robot_(robot), program_(program), task_(std::move(task)), options_(options), hooks_(std::move(hooks)),
-      time_(startTime) {
+PickAndPlaceExecution::PickAndPlaceExecution(engine::CollisionWorld& world, engine::RobotId robot, const Program& program, PickAndPlaceTask task,
+                                             double startTime, RunOptions options, ExecutionHooks hooks)
+    : world_(world), robot_(robot), program_(program), task_(std::move(task)), options_(options), hooks_(std::move(hooks)), time_(startTime) {
     result_.start = startTime;
     result_.time = startTime;
     const engine::Pose pickTool = task_.pickPose * task_.holdPoint;
@@ -533,8 +543,7 @@ bool PickAndPlaceExecution::startPhase(Phase p, const engine::Pose& toolTarget, 
         record.phase = p;
         record.start = record.end = time_;
         record.run.success = false;
-        record.run.reason = fmt::format("the {} target is out of reach: the tool can come no nearer than {:.3f} m", name(p),
-                                        goal.positionError);
+        record.run.reason = fmt::format("the {} target is out of reach: the tool can come no nearer than {:.3f} m", name(p), goal.positionError);
         result_.phases.push_back(record);
         if (options_.trace) options_.trace->phaseEnded(record);
         fail(fmt::format("{}: {}", name(p), record.run.reason), TaskFailure::out_of_reach);
@@ -557,9 +566,7 @@ std::optional<engine::RobotId> PickAndPlaceExecution::waitsFor() const {
     return phase_->driver.heldBy ? phase_->driver.heldBy : phase_->driver.waitsForStepOf;
 }
 
-bool PickAndPlaceExecution::yieldTo(const std::string& other) {
-    return phase_ && phase_->driver.startYield(other, time_);
-}
+bool PickAndPlaceExecution::yieldTo(const std::string& other) { return phase_ && phase_->driver.startYield(other, time_); }
 
 bool PickAndPlaceExecution::yielding() const { return phase_ && phase_->driver.yielding; }
 
@@ -579,8 +586,9 @@ void PickAndPlaceExecution::stepPhase() {
     const Phase p = record.phase;
     phase_.reset();
     if (!record.run.success) {
-        const char* what = p == Phase::to_pickup ? "to the pick-up" : p == Phase::transport ? "transport"
-                         : p == Phase::placing   ? "placing"
+        const char* what = p == Phase::to_pickup ? "to the pick-up"
+            : p == Phase::transport              ? "transport"
+            : p == Phase::placing                ? "placing"
                                                  : "return";
         fail(fmt::format("{}: {}", what, reason), record.run.cause == Cause::over_capacity ? TaskFailure::over_capacity : TaskFailure::no_motion);
         return;
@@ -597,9 +605,10 @@ void PickAndPlaceExecution::next() {
             // A script may end without getting there: the crew connects the load only at the pick-up.
             const double off = (tool().translation() - (task_.pickPose * task_.holdPoint).translation()).norm();
             if (off > kArrivalTolerance) {
-                fail(fmt::format("to the pick-up: {}: the script ended with the tool {:.3f} m from the pick-up; the crew can connect "
-                                 "the load only there",
-                                 program_.file, off));
+                fail(
+                    fmt::format("to the pick-up: {}: the script ended with the tool {:.3f} m from the pick-up; the crew can connect "
+                                "the load only there",
+                                program_.file, off));
                 return;
             }
             stage_ = Stage::connect;
@@ -656,9 +665,10 @@ void PickAndPlaceExecution::next() {
             result_.angleError = Eigen::AngleAxisd(result_.finalPose.linear().transpose() * task_.placePose.linear()).angle();
             // A script may end short of the placement: a component is set down only there.
             if (result_.positionError > kArrivalTolerance || result_.angleError > kArrivalAngleTolerance) {
-                fail(fmt::format("placing: {}: the script ended with the load {:.3f} m and {:.2f} deg from its placement; it is set "
-                                 "down only there",
-                                 program_.file, result_.positionError, result_.angleError / units::degree));
+                fail(
+                    fmt::format("placing: {}: the script ended with the load {:.3f} m and {:.2f} deg from its placement; it is set "
+                                "down only there",
+                                program_.file, result_.positionError, result_.angleError / units::degree));
                 return;
             }
             stage_ = Stage::disconnect;
@@ -762,15 +772,14 @@ void PickAndPlaceExecution::advance() {
     }
 }
 
-TaskRun runPickAndPlace(engine::CollisionWorld& world, engine::RobotId robot, const Program& program,
-                        const PickAndPlaceTask& task, double startTime, const RunOptions& options) {
+TaskRun runPickAndPlace(engine::CollisionWorld& world, engine::RobotId robot, const Program& program, const PickAndPlaceTask& task, double startTime,
+                        const RunOptions& options) {
     PickAndPlaceExecution execution(world, robot, program, task, startTime, options);
     while (!execution.finished()) execution.advance();
     return execution.result();
 }
 
-engine::AuditTrack auditTrack(const engine::CollisionWorld& world, engine::RobotId robot, const TaskRun& run,
-                              const PickAndPlaceTask& task) {
+engine::AuditTrack auditTrack(const engine::CollisionWorld& world, engine::RobotId robot, const TaskRun& run, const PickAndPlaceTask& task) {
     engine::AuditTrack track{world.robotName(robot), nullptr, world.placement(robot), {}, {}};
     // The model is shared; the track keeps it alive on its own.
     struct NoDelete {

@@ -71,9 +71,8 @@ int runAudit(const AuditOptions& options) {
                                 {"other", f.other},
                                 {"depth_mm", std::round(millimetres(f.depth) * 100.0) / 100.0}});
         j["findings"] = std::move(findings);
-        j["counts"] = {{"findings", r.findings.size()}, {"frames", audit.frames},   {"bodies", audit.bodies},
-                       {"intervals", r.intervals},      {"samples", r.samples},    {"pair_tests", r.pairTests},
-                       {"coarse_intervals", r.coarse}};
+        j["counts"] = {{"findings", r.findings.size()}, {"frames", audit.frames},    {"bodies", audit.bodies},      {"intervals", r.intervals},
+                       {"samples", r.samples},          {"pair_tests", r.pairTests}, {"coarse_intervals", r.coarse}};
         j["deepest_mm"] = std::round(millimetres(r.deepest) * 100.0) / 100.0;
         j["clean"] = r.clean();
         // Replace invalid UTF-8 in names rather than fail: the JSON stays JSON.
@@ -81,8 +80,8 @@ int runAudit(const AuditOptions& options) {
         return r.clean() ? kExitOk : kExitRejected;
     }
     if (!options.quiet)
-        say("audit of {} (plan '{}'): {} frames, {} bodies, {:.2f} h of process time\n", printable(options.run.string()),
-            printable(audit.plan), grouped(audit.frames), grouped(audit.bodies), audit.duration / 3600.0);
+        say("audit of {} (plan '{}'): {} frames, {} bodies, {:.2f} h of process time\n", printable(options.run.string()), printable(audit.plan),
+            grouped(audit.frames), grouped(audit.bodies), audit.duration / 3600.0);
     for (const engine::PoseAuditFinding& f : r.findings)
         say("{}: {:.3f} s ({}): '{}' into '{}' by {:.1f} mm\n", f.task.empty() ? std::string("-") : printable(f.task), f.time, clock(f.time),
             printable(f.body), printable(f.other), millimetres(f.depth));

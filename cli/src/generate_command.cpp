@@ -53,9 +53,9 @@ int runGenerateBuilding(GenerateOptions options) {
     if (!options.quiet && fs::is_regular_file(options.output)) {
         const scenes::BuildingCounts c = scenes::countBuilding(options.building, planFolder);
         say("wrote {}: {} stories of {} units; {} wall panels, {} floor slabs, {} balcony slabs, {} pallets; "
-                   "{} robot tasks, {} crew tasks\n",
-                   printable(options.output.string()), options.building.stories, options.building.unitsPerFloor, c.wallPanels, c.floorSlabs,
-                   c.balconySlabs, c.pallets, c.robotTasks, c.crewTasks);
+            "{} robot tasks, {} crew tasks\n",
+            printable(options.output.string()), options.building.stories, options.building.unitsPerFloor, c.wallPanels, c.floorSlabs, c.balconySlabs,
+            c.pallets, c.robotTasks, c.crewTasks);
     }
     return kExitOk;
 }

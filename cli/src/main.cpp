@@ -1,6 +1,6 @@
 // rubicon: a simulator of robots in building construction (docs/cli.md).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
@@ -9,6 +9,7 @@
 #include "audit_command.hpp"
 #include "console.hpp"
 #include "exit_codes.hpp"
+#include "explain_command.hpp"
 #include "generate_command.hpp"
 #include "plan_commands.hpp"
 #include "render_command.hpp"
@@ -18,7 +19,6 @@
 #include "rubicon/render/render_error.hpp"
 #include "steps_command.hpp"
 #include "validate_command.hpp"
-#include "explain_command.hpp"
 #include "view_command.hpp"
 
 int main(int argc, char** argv) {
@@ -29,14 +29,12 @@ int main(int argc, char** argv) {
     bool quiet = false;
     app.add_flag("-q,--quiet", quiet, "print only errors and the final summary");
     bool force = false;
-    app.add_flag("--force", force,
-                 "replace an existing file of another kind, or write into a folder rubicon did not write (never over an input)");
+    app.add_flag("--force", force, "replace an existing file of another kind, or write into a folder rubicon did not write (never over an input)");
     app.set_version_flag("--version", "rubicon " RUBICON_VERSION);
 
     std::vector<std::filesystem::path> validateFiles;
     std::filesystem::path validateRobot;
-    CLI::App* validate =
-        app.add_subcommand("validate", "check input files (task plans, robot files, behaviour scripts) without simulating");
+    CLI::App* validate = app.add_subcommand("validate", "check input files (task plans, robot files, behaviour scripts) without simulating");
     validate->add_option("files", validateFiles, "files to check")->required();
     validate->add_option("--robot", validateRobot, "the robot file to check behaviour scripts against")->check(CLI::ExistingFile);
 
@@ -48,8 +46,7 @@ int main(int argc, char** argv) {
     SimulateOptions simulateOptions;
     CLI::App* simulate = app.add_subcommand("simulate", "simulate a task plan: every task's motion, time, cost and feasibility");
     simulate->add_option("plan", simulateOptions.plan, "the task plan (docs/task-plans.md)")->required();
-    simulate->add_option("-o,--out", simulateOptions.outputDirectory, "folder for report.json, timeline.csv, summary.txt, replay.rbr")
-        ->required();
+    simulate->add_option("-o,--out", simulateOptions.outputDirectory, "folder for report.json, timeline.csv, summary.txt, replay.rbr")->required();
     simulate->add_flag("--json", simulateOptions.json, "print report.json instead of the summary");
     bool noReplay = false;
     simulate->add_flag("--no-replay", noReplay, "do not write replay.rbr");
@@ -145,7 +142,9 @@ int main(int argc, char** argv) {
     viewCommand->add_option("-o,--out", viewOptions.folder, "the viewer's folder (default: RUN/viewer)");
     ReportCommandOptions reportOptions;
     CLI::App* reportCommand = app.add_subcommand("report", "write a simulated run's HTML report: RUN/report.html (docs/viewer.md)");
-    reportCommand->add_option("run", reportOptions.run, "the folder `rubicon simulate` wrote (report.json)")->required()->check(CLI::ExistingDirectory);
+    reportCommand->add_option("run", reportOptions.run, "the folder `rubicon simulate` wrote (report.json)")
+        ->required()
+        ->check(CLI::ExistingDirectory);
     reportCommand->add_option("-o,--out", reportOptions.file, "the HTML file (default: RUN/report.html)");
     ExplainOptions explainOptions;
     CLI::App* explainCommand =

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -86,8 +86,7 @@ int runSimulate(const SimulateOptions& options) {
     if (!video.empty()) {
         const render::VideoResult r = renderVideoTo(run.staging(), video, options.videoSettings, options.quiet || options.json);
         also += fmt::format("wrote {}: {} frame{} at {} fps, process time {} to {}\n", printable(options.video.string()), r.frames,
-                            r.frames == 1 ? "" : "s",
-                            options.videoSettings.fps, render::clockText(r.from), render::clockText(r.to));
+                            r.frames == 1 ? "" : "s", options.videoSettings.fps, render::clockText(r.from), render::clockText(r.to));
     }
     if (viewer) {
         for (const render::ViewerFile& file : render::viewerFiles(run.staging())) viewer->write(file.name, file.contents);
@@ -151,8 +150,8 @@ int runCompare(const CompareOptions& options) {
     {
         ProgressBar bar(fmt::format("tasks of {} plans", plans.size()), !options.quiet);
         std::atomic<std::size_t> done{0}, next{0};
-        const unsigned jobs = std::max(1u, std::min<unsigned>(options.jobs ? options.jobs : std::thread::hardware_concurrency(),
-                                                              static_cast<unsigned>(plans.size())));
+        const unsigned jobs =
+            std::max(1u, std::min<unsigned>(options.jobs ? options.jobs : std::thread::hardware_concurrency(), static_cast<unsigned>(plans.size())));
         auto worker = [&] {
             for (std::size_t i = next++; i < plans.size(); i = next++) {
                 try {

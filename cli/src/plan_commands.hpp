@@ -11,13 +11,13 @@ namespace rubicon::cli {
 struct SimulateOptions {
     std::filesystem::path plan;
     std::filesystem::path outputDirectory;
-    bool json = false;      // print report.json instead of the summary
+    bool json = false;  // print report.json instead of the summary
     bool quiet = false;
     bool force = false;
-    bool replay = true;     // write replay.rbr
-    bool trace = false;     // also write trace.jsonl (docs/trace-format.md)
-    bool viewer = false;    // also write OUTDIR/viewer
-    bool report = false;    // also write OUTDIR/report.html
+    bool replay = true;           // write replay.rbr
+    bool trace = false;           // also write trace.jsonl (docs/trace-format.md)
+    bool viewer = false;          // also write OUTDIR/viewer
+    bool report = false;          // also write OUTDIR/report.html
     std::filesystem::path video;  // also render the run to this MP4
     VideoSettings videoSettings;
 };

@@ -20,21 +20,22 @@ namespace fs = std::filesystem;
 void checkVideoSettings(const VideoSettings& s) {
     const render::PictureOptions& p = s.picture;
     if (p.width < 16 || p.width > 7680 || p.height < 16 || p.height > 4320 || p.width % 2 || p.height % 2)
-        throw ArgumentError(fmt::format("--width and --height must be even numbers of pixels from 16 by 16 to 7680 by 4320 (8K); got {} by {}",
-                                        p.width, p.height));
+        throw ArgumentError(
+            fmt::format("--width and --height must be even numbers of pixels from 16 by 16 to 7680 by 4320 (8K); got {} by {}", p.width, p.height));
     if (s.fps < 1 || s.fps > 240) throw ArgumentError(fmt::format("--fps must be from 1 to 240 frames a second; got {}", s.fps));
     if (!(s.speed > 0.0) || !std::isfinite(s.speed) || s.speed > 1e9)
         throw ArgumentError(fmt::format("--speed must be above 0 and at most 1e9 simulated seconds a second of video; got {:g}", s.speed));
     if (!(p.gridSpacing > 0.0) || !std::isfinite(p.gridSpacing) || p.gridSpacing > 10000.0)
         throw ArgumentError(fmt::format("--grid-spacing must be above 0 and at most 10 km; got {:g}", p.gridSpacing));
-    static constexpr std::array<std::string_view, 10> presets{"ultrafast", "superfast", "veryfast", "faster", "fast",
+    static constexpr std::array<std::string_view, 10> presets{"ultrafast", "superfast", "veryfast", "faster",   "fast",
                                                               "medium",    "slow",      "slower",   "veryslow", "placebo"};
     bool known = false;
     for (std::string_view name : presets) known = known || name == s.preset;
     if (!known)
-        throw ArgumentError(fmt::format("--preset '{}' is not a libx264 preset: ultrafast, superfast, veryfast, faster, fast, medium, slow, "
-                                        "slower, veryslow or placebo",
-                                        printable(s.preset)));
+        throw ArgumentError(
+            fmt::format("--preset '{}' is not a libx264 preset: ultrafast, superfast, veryfast, faster, fast, medium, slow, "
+                        "slower, veryslow or placebo",
+                        printable(s.preset)));
     if (s.crf < 0 || s.crf > 51) throw ArgumentError(fmt::format("--crf must be from 0 (best) to 51; got {}", s.crf));
 }
 
@@ -50,9 +51,7 @@ render::VideoResult renderVideoTo(const fs::path& run, const fs::path& staged, c
     job.encoder.preset = settings.preset;
     job.encoder.crf = settings.crf;
     ProgressBar bar("frames", !quiet);
-    job.progress = [&bar](std::int64_t done, std::int64_t total) {
-        bar.update(static_cast<std::size_t>(done), static_cast<std::size_t>(total));
-    };
+    job.progress = [&bar](std::int64_t done, std::int64_t total) { bar.update(static_cast<std::size_t>(done), static_cast<std::size_t>(total)); };
     return render::renderVideo(job);
 }
 
@@ -73,9 +72,9 @@ int runRender(const RenderCommandOptions& options) {
     std::string report;
     if (!video.empty()) {
         const render::VideoResult r = renderVideoTo(options.run, video, options.settings, options.quiet);
-        report += fmt::format("wrote {}: {} frame{} at {} fps, {}x{}, process time {} to {} at {:g} s a second\n",
-                              printable(options.video.string()), r.frames, r.frames == 1 ? "" : "s", options.settings.fps, options.settings.picture.width, options.settings.picture.height,
-                              render::clockText(r.from), render::clockText(r.to), options.settings.speed);
+        report += fmt::format("wrote {}: {} frame{} at {} fps, {}x{}, process time {} to {} at {:g} s a second\n", printable(options.video.string()),
+                              r.frames, r.frames == 1 ? "" : "s", options.settings.fps, options.settings.picture.width,
+                              options.settings.picture.height, render::clockText(r.from), render::clockText(r.to), options.settings.speed);
     }
     if (stills) {
         render::StillsJob job;
@@ -84,7 +83,8 @@ int runRender(const RenderCommandOptions& options) {
         job.task = options.stillsTask;
         job.overview = options.overview || options.stillsTask.has_value();
         job.picture = options.settings.picture;
-        for (const std::string& name : render::renderStills(job)) report += fmt::format("wrote {}\n", printable((options.run / "stills" / name).string()));
+        for (const std::string& name : render::renderStills(job))
+            report += fmt::format("wrote {}\n", printable((options.run / "stills" / name).string()));
         stills->setRunId(run.runId().hex());
     }
     outputs.commit();

@@ -39,8 +39,7 @@ struct RenderCommandOptions {
 int runRender(const RenderCommandOptions& options);
 
 // Renders a run's video into `staged` (a path an output transaction gave), with a progress bar.
-render::VideoResult renderVideoTo(const std::filesystem::path& run, const std::filesystem::path& staged, const VideoSettings& settings,
-                                  bool quiet);
+render::VideoResult renderVideoTo(const std::filesystem::path& run, const std::filesystem::path& staged, const VideoSettings& settings, bool quiet);
 
 struct ExportCommandOptions {
     std::filesystem::path run;   // the folder `rubicon simulate` wrote

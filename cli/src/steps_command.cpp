@@ -8,8 +8,8 @@
 #include "exit_codes.hpp"
 #include "outputs.hpp"
 #include "rubicon/engine/diagnostics.hpp"
-#include "rubicon/io/output.hpp"
 #include "rubicon/engine/motion.hpp"
+#include "rubicon/io/output.hpp"
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/step_script.hpp"
 
@@ -45,8 +45,8 @@ int runSteps(const StepsOptions& options) {
         const scenes::StepRecord& r = run.records[i];
         std::string values;
         for (std::size_t v = 0; v < r.values.size(); ++v) values += fmt::format("{}{:.9g}", v ? " " : "", r.values[v]);
-        csv += fmt::format("{},{},{:.3f},{},{},{},{},{}\n", i + 1, r.entry + 1, r.time, csvField(r.robot), csvField(r.step),
-                           outcomeName(r.outcome), csvField(r.detail), values);
+        csv += fmt::format("{},{},{:.3f},{},{},{},{},{}\n", i + 1, r.entry + 1, r.time, csvField(r.robot), csvField(r.step), outcomeName(r.outcome),
+                           csvField(r.detail), values);
     }
     std::string summary = fmt::format("step script: {}\nsteps tried: {}\ncommitted: {}\nrefused: {}\nprocess time: {:.2f} s\n",
                                       printable(options.script.string()), run.records.size(), run.committed, run.refused, run.time);

@@ -44,8 +44,9 @@ Input readInput(const fs::path& path, Diagnostics& d) {
     else if (in.yaml->root().IsMap() && in.yaml->root()["robot"]) in.kind = FileKind::robot;
     else if (in.yaml->root().IsMap() && in.yaml->root()["plan"]) in.kind = FileKind::plan;
     else
-        d.error(in.yaml->locate(in.yaml->root()), "cannot tell what kind of file this is; expected a task plan (*.plan.yaml, with a "
-                                                  "'plan:' key), a robot file (*.robot.yaml, with a 'robot:' key) or a behaviour script (*.motion)");
+        d.error(in.yaml->locate(in.yaml->root()),
+                "cannot tell what kind of file this is; expected a task plan (*.plan.yaml, with a "
+                "'plan:' key), a robot file (*.robot.yaml, with a 'robot:' key) or a behaviour script (*.motion)");
     return in;
 }
 

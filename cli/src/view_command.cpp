@@ -39,8 +39,8 @@ int runReport(const ReportCommandOptions& options) {
     const std::filesystem::path file = options.file.empty() ? options.run / "report.html" : options.file;
     const scenes::RunFolder run = scenes::RunFolder::open(options.run);
     io::OutputTransaction outputs(inputSet(run.files()), options.force);
-    const std::filesystem::path staged = outputs.file({file, options.file.empty() ? "the report (RUN/report.html)" : "the report (-o)",
-                                                       render::isReportHtml, /*stream=*/true});
+    const std::filesystem::path staged =
+        outputs.file({file, options.file.empty() ? "the report (RUN/report.html)" : "the report (-o)", render::isReportHtml, /*stream=*/true});
     outputs.write(staged, render::reportHtml(options.run));
     outputs.commit();
     // Written straight to a device or a FIFO (/dev/stdout), it speaks for itself.

@@ -52,9 +52,10 @@ RobotBodies robotBodies(const AuditTrack& track, const std::string& labelPrefix)
     for (const CarriedLoad& load : track.loads) {
         std::vector<Body> pieces;
         for (const ShapePiece& piece : load.pieces)
-            pieces.push_back({AuditShape{piece.shape, bullet::makeShape(piece.shape, kAuditMargin), piece.offset, {},
-                                         fmt::format("{}load '{}'", labelPrefix, load.name)},
-                              nullptr, boundingRadius(piece.shape) + piece.offset.translation().norm()});
+            pieces.push_back(
+                {AuditShape{
+                     piece.shape, bullet::makeShape(piece.shape, kAuditMargin), piece.offset, {}, fmt::format("{}load '{}'", labelPrefix, load.name)},
+                 nullptr, boundingRadius(piece.shape) + piece.offset.translation().norm()});
         bodies.loads.push_back(std::move(pieces));
     }
     return bodies;
@@ -82,9 +83,11 @@ double stepDisplacement(const AuditTrack& track, const RobotBodies& bodies, cons
     for (const Body& b : bodies.parts) measure([&](const std::vector<Pose>& f) { return partPose(*b.part, f) * b.shape.pose; }, b.radius);
     if (loadIndex >= 0)
         for (const Body& b : bodies.loads[static_cast<std::size_t>(loadIndex)])
-            measure([&](const std::vector<Pose>& f) {
-                return f[model.load()->frame] * track.loads[static_cast<std::size_t>(loadIndex)].toolToObject * b.shape.pose;
-            }, b.radius);
+            measure(
+                [&](const std::vector<Pose>& f) {
+                    return f[model.load()->frame] * track.loads[static_cast<std::size_t>(loadIndex)].toolToObject * b.shape.pose;
+                },
+                b.radius);
     for (const PartSpec* rope : bodies.ropes) {
         measure([&](const std::vector<Pose>& f) { return f[rope->rope->fromFrame]; }, 0.0);
         measure([&](const std::vector<Pose>& f) { return f[rope->rope->toFrame]; }, 0.0);
@@ -117,8 +120,7 @@ AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& tr
     std::vector<AuditShape> fixed;
     for (const AuditObstacle& a : obstacles)
         for (const ShapePiece& piece : a.spec.pieces) {
-            AuditShape s{piece.shape, bullet::makeShape(piece.shape, kAuditMargin), a.spec.pose * piece.offset, {}, a.spec.name,
-                         a.fromStep};
+            AuditShape s{piece.shape, bullet::makeShape(piece.shape, kAuditMargin), a.spec.pose * piece.offset, {}, a.spec.name, a.fromStep};
             s.bounds = boundsOf(piece.shape, s.pose);
             fixed.push_back(std::move(s));
         }
@@ -141,16 +143,15 @@ AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& tr
 
     // One finding per step, body and obstacle: the deepest.
     std::map<std::tuple<std::size_t, std::string, std::string>, std::size_t> reported;
-    auto testShape = [&](const ConvexShape& description, const btConvexShape* shape, const Pose& pose,
-                         const std::string& label, std::size_t stepIndex, double fraction) {
+    auto testShape = [&](const ConvexShape& description, const btConvexShape* shape, const Pose& pose, const std::string& label,
+                         std::size_t stepIndex, double fraction) {
         const Aabb bounds = boundsOf(description, pose);
         const btTransform at = toBt(pose);
         grid.forCandidates(bounds, [&](std::size_t i) {
             if (fixed[i].fromStep > stepIndex) return;
             btGjkEpaSolver2::sResults result;
             ++report.pairTests;
-            if (!btGjkEpaSolver2::Penetration(shape, at, fixed[i].shape.get(), toBt(fixed[i].pose), btVector3(1, 0, 0), result))
-                return;
+            if (!btGjkEpaSolver2::Penetration(shape, at, fixed[i].shape.get(), toBt(fixed[i].pose), btVector3(1, 0, 0), result)) return;
             const double depth = -result.distance;
             report.deepest = std::max(report.deepest, depth);
             if (depth <= settings.tolerance) return;
@@ -162,13 +163,11 @@ AuditReport audit(std::span<const AuditObstacle> obstacles, const AuditTrack& tr
 
     // `moving`: the frames that can move during the step (bit f: frame f). A part fixed in a frame
     // that does not move stands where it stood at the step's first sample: it is tested there only.
-    auto checkSample = [&](std::size_t stepIndex, double fraction, int loadIndex, std::uint64_t moving = ~std::uint64_t{0},
-                           bool loadMoving = true) {
+    auto checkSample = [&](std::size_t stepIndex, double fraction, int loadIndex, std::uint64_t moving = ~std::uint64_t{0}, bool loadMoving = true) {
         ++report.samples;
         computeFramePoses(model, track.placement, values, frames);
         for (const Body& b : parts)
-            if ((moving >> b.part->frame) & 1u)
-                testShape(b.shape.description, b.shape.shape.get(), bodyPose(b), b.shape.label, stepIndex, fraction);
+            if ((moving >> b.part->frame) & 1u) testShape(b.shape.description, b.shape.shape.get(), bodyPose(b), b.shape.label, stepIndex, fraction);
         if (loadIndex >= 0 && (loadMoving || ((moving >> model.load()->frame) & 1u)))
             for (const Body& b : loads[static_cast<std::size_t>(loadIndex)])
                 testShape(b.shape.description, b.shape.shape.get(), bodyPose(b), b.shape.label, stepIndex, fraction);

@@ -131,7 +131,9 @@ public:
 
 private:
     double end(std::size_t k) const { return track_.steps[k].start + track_.steps[k].duration; }
-    void add(const Body& b, const Pose& pose) { placed_.push_back({b.shape.shape.get(), toBt(pose), boundsOf(b.shape.description, pose), &b.shape.label}); }
+    void add(const Body& b, const Pose& pose) {
+        placed_.push_back({b.shape.shape.get(), toBt(pose), boundsOf(b.shape.description, pose), &b.shape.label});
+    }
 
     const AuditTrack& track_;
     const RobotModel& model_;
@@ -193,11 +195,9 @@ BetweenReport auditBetween(std::span<const AuditTrack> tracks, const AuditSettin
         if (apart > 0.0) return apart;
         candidates.clear();
         for (std::size_t a = 0; a < one.placed().size(); ++a)
-            for (std::size_t b = 0; b < two.placed().size(); ++b)
-                candidates.push_back({one.placed()[a].bounds.gap(two.placed()[b].bounds), a, b});
-        std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-            return std::tie(x.gap, x.a, x.b) < std::tie(y.gap, y.a, y.b);
-        });
+            for (std::size_t b = 0; b < two.placed().size(); ++b) candidates.push_back({one.placed()[a].bounds.gap(two.placed()[b].bounds), a, b});
+        std::sort(candidates.begin(), candidates.end(),
+                  [](const Candidate& x, const Candidate& y) { return std::tie(x.gap, x.a, x.b) < std::tie(y.gap, y.a, y.b); });
         double best = std::numeric_limits<double>::infinity();
         for (const Candidate& c : candidates) {
             if (c.gap > 0.0 && c.gap >= best) break;  // no pair after it can be nearer

@@ -4,18 +4,15 @@
 
 #include <stdexcept>
 
-#include "world_impl.hpp"
 #include "rubicon/engine/tolerances.hpp"
+#include "world_impl.hpp"
 
 namespace rubicon::engine {
 
 using namespace bullet;
 
 CollisionWorld::Impl::Impl(WorldSettings s)
-    : settings(s),
-      dispatcher(&configuration),
-      broadphase(&pairCache),
-      world(&dispatcher, &broadphase, &configuration) {
+    : settings(s), dispatcher(&configuration), broadphase(&pairCache), world(&dispatcher, &broadphase, &configuration) {
     // Bullet's own slack would report hits late; rubicon states its tolerances itself.
     world.getDispatchInfo().m_allowedCcdPenetration = 0.0;
 }
@@ -23,8 +20,10 @@ CollisionWorld::Impl::Impl(WorldSettings s)
 CollisionWorld::Impl::~Impl() {
     for (auto& r : robots) {
         if (!r) continue;
-        for (auto& p : r->pieces) if (p.object) world.removeCollisionObject(p.object.get());
-        for (auto& p : r->loadPieces) if (p.object) world.removeCollisionObject(p.object.get());
+        for (auto& p : r->pieces)
+            if (p.object) world.removeCollisionObject(p.object.get());
+        for (auto& p : r->loadPieces)
+            if (p.object) world.removeCollisionObject(p.object.get());
     }
     for (auto& o : obstacles) {
         if (!o) continue;
@@ -40,9 +39,7 @@ const ObstacleSlot& CollisionWorld::Impl::obstacleSlot(ObstacleId id) const {
         throw std::out_of_range("no such obstacle");
     return *obstacles[id.index];
 }
-RobotSlot& CollisionWorld::Impl::robotSlot(RobotId id) {
-    return const_cast<RobotSlot&>(static_cast<const Impl*>(this)->robotSlot(id));
-}
+RobotSlot& CollisionWorld::Impl::robotSlot(RobotId id) { return const_cast<RobotSlot&>(static_cast<const Impl*>(this)->robotSlot(id)); }
 const RobotSlot& CollisionWorld::Impl::robotSlot(RobotId id) const {
     if (id.index >= robots.size() || !robots[id.index]->alive || robots[id.index]->generation != id.generation)
         throw std::out_of_range("no such robot");
@@ -186,8 +183,7 @@ void CollisionWorld::removeObstacle(ObstacleId id) {
 }
 
 bool CollisionWorld::contains(ObstacleId id) const {
-    return id.index < impl_->obstacles.size() && impl_->obstacles[id.index]->alive &&
-           impl_->obstacles[id.index]->generation == id.generation;
+    return id.index < impl_->obstacles.size() && impl_->obstacles[id.index]->alive && impl_->obstacles[id.index]->generation == id.generation;
 }
 const ObstacleSpec& CollisionWorld::obstacle(ObstacleId id) const { return impl_->obstacleSlot(id).spec; }
 double CollisionWorld::obstacleMass(ObstacleId id) const { return impl_->obstacleSlot(id).mass; }
@@ -220,8 +216,7 @@ std::vector<ObstacleId> CollisionWorld::obstacles() const {
     return ids;
 }
 
-RobotId CollisionWorld::addRobot(std::string name, std::shared_ptr<const RobotModel> model, const Pose& placement,
-                                 std::span<const double> values) {
+RobotId CollisionWorld::addRobot(std::string name, std::shared_ptr<const RobotModel> model, const Pose& placement, std::span<const double> values) {
     if (!model) throw std::invalid_argument("addRobot needs a model");
     if (values.size() != model->parameterCount()) throw std::invalid_argument("configuration size does not match the robot");
     Impl& w = *impl_;

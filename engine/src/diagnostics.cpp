@@ -93,10 +93,8 @@ std::string shown(std::string_view cp, bool keepTab) {
     // what a terminal shows.
     std::uint32_t u = 0;
     if (cp.size() == 2) u = ((c & 0x1Fu) << 6) | (static_cast<unsigned char>(cp[1]) & 0x3Fu);
-    if (cp.size() == 3)
-        u = ((c & 0x0Fu) << 12) | ((static_cast<unsigned char>(cp[1]) & 0x3Fu) << 6) | (static_cast<unsigned char>(cp[2]) & 0x3Fu);
-    if ((u >= 0x80 && u <= 0x9F) || (u >= 0x202A && u <= 0x202E) || (u >= 0x2066 && u <= 0x2069) || u == 0x200E || u == 0x200F ||
-        u == 0x061C)
+    if (cp.size() == 3) u = ((c & 0x0Fu) << 12) | ((static_cast<unsigned char>(cp[1]) & 0x3Fu) << 6) | (static_cast<unsigned char>(cp[2]) & 0x3Fu);
+    if ((u >= 0x80 && u <= 0x9F) || (u >= 0x202A && u <= 0x202E) || (u >= 0x2066 && u <= 0x2069) || u == 0x200E || u == 0x200F || u == 0x061C)
         return fmt::format("\\u{:04x}", u);
     return std::string(cp);
 }
@@ -175,20 +173,15 @@ std::string printable(std::string_view text) {
 }
 
 std::string format(const Diagnostic& d) {
-    return fmt::format("{}: {}: {}\n{}", printable(d.where.describe()), severityName(d.severity), bounded(d.message),
-                       caretLines(d.where));
+    return fmt::format("{}: {}: {}\n{}", printable(d.where.describe()), severityName(d.severity), bounded(d.message), caretLines(d.where));
 }
 
 void Diagnostics::error(SourceLocation where, std::string message) {
     items_.push_back({Severity::error, std::move(where), std::move(message)});
     ++errorCount_;
 }
-void Diagnostics::warning(SourceLocation where, std::string message) {
-    items_.push_back({Severity::warning, std::move(where), std::move(message)});
-}
-void Diagnostics::note(SourceLocation where, std::string message) {
-    items_.push_back({Severity::note, std::move(where), std::move(message)});
-}
+void Diagnostics::warning(SourceLocation where, std::string message) { items_.push_back({Severity::warning, std::move(where), std::move(message)}); }
+void Diagnostics::note(SourceLocation where, std::string message) { items_.push_back({Severity::note, std::move(where), std::move(message)}); }
 void Diagnostics::append(const Diagnostics& other) {
     items_.insert(items_.end(), other.items_.begin(), other.items_.end());
     errorCount_ += other.errorCount_;
@@ -230,12 +223,12 @@ std::string Diagnostics::formatAll(std::size_t limit) const {
     }
     for (std::size_t f = 0; f < files.size(); ++f) {
         if (leftErrors[f] + leftOthers[f] == 0) continue;
-        out += fmt::format("{}: ... and {} more error{}{} not shown (the first {} are)\n", printable(files[f]), leftErrors[f],
-                           leftErrors[f] == 1 ? "" : "s",
-                           leftOthers[f] ? fmt::format(" and {} more warning{} or note{}", leftOthers[f], leftOthers[f] == 1 ? "" : "s",
-                                                       leftOthers[f] == 1 ? "" : "s")
-                                         : std::string(),
-                           limit);
+        out += fmt::format(
+            "{}: ... and {} more error{}{} not shown (the first {} are)\n", printable(files[f]), leftErrors[f], leftErrors[f] == 1 ? "" : "s",
+            leftOthers[f]
+                ? fmt::format(" and {} more warning{} or note{}", leftOthers[f], leftOthers[f] == 1 ? "" : "s", leftOthers[f] == 1 ? "" : "s")
+                : std::string(),
+            limit);
     }
     return out;
 }
@@ -253,10 +246,8 @@ Diagnostics single(SourceLocation where, std::string message) {
 }
 }  // namespace
 
-InputError::InputError(Diagnostics diagnostics)
-    : std::runtime_error(firstMessage(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+InputError::InputError(Diagnostics diagnostics) : std::runtime_error(firstMessage(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
-InputError::InputError(SourceLocation where, std::string message)
-    : InputError(single(std::move(where), std::move(message))) {}
+InputError::InputError(SourceLocation where, std::string message) : InputError(single(std::move(where), std::move(message))) {}
 
 }  // namespace rubicon

@@ -89,8 +89,7 @@ double Expression::run(std::span<const double> slots) const noexcept {
 }
 
 bool Expression::dependsOn(std::uint32_t slot) const {
-    return std::any_of(program_.begin(), program_.end(),
-                       [slot](const Instruction& in) { return in.op == Op::slot && in.slot == slot; });
+    return std::any_of(program_.begin(), program_.end(), [slot](const Instruction& in) { return in.op == Op::slot && in.slot == slot; });
 }
 
 bool Expression::isAffineIn(std::uint32_t slot) const {
@@ -125,8 +124,7 @@ bool Expression::isAffineIn(std::uint32_t slot) const {
 }
 
 std::optional<double> Expression::constantResult() const {
-    if (std::any_of(program_.begin(), program_.end(), [](const Instruction& in) { return in.op == Op::slot; }))
-        return std::nullopt;
+    if (std::any_of(program_.begin(), program_.end(), [](const Instruction& in) { return in.op == Op::slot; })) return std::nullopt;
     return evaluate({});
 }
 

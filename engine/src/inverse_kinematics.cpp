@@ -106,8 +106,7 @@ struct Problem {
 
 }  // namespace
 
-GoalSolution solveGoal(const RobotModel& model, const Pose& placement, std::span<const double> current,
-                       const Pose& toolTarget) {
+GoalSolution solveGoal(const RobotModel& model, const Pose& placement, std::span<const double> current, const Pose& toolTarget) {
     Problem problem{model, placement, toolTarget, movable(model), false, 1.0, {}};
     GoalSolution solution;
     solution.values.assign(current.begin(), current.end());
@@ -152,8 +151,7 @@ GoalSolution solveGoal(const RobotModel& model, const Pose& placement, std::span
         for (int k = -3; k <= 3; ++k) {
             const double candidate = solution.values[p] + k * kTwoPi;
             if (candidate < spec.minimum - kLimitSlack || candidate > spec.maximum + kLimitSlack) continue;
-            if (std::abs(candidate - current[p]) < std::abs(best - current[p]) || best < spec.minimum || best > spec.maximum)
-                best = candidate;
+            if (std::abs(candidate - current[p]) < std::abs(best - current[p]) || best < spec.minimum || best > spec.maximum) best = candidate;
         }
         solution.values[p] = std::clamp(best, spec.minimum, spec.maximum);
     }
@@ -165,8 +163,7 @@ GoalSolution solveGoal(const RobotModel& model, const Pose& placement, std::span
     return solution;
 }
 
-double relativeGoal(const RobotModel& model, std::span<const double> current, std::span<const double> goal,
-                    std::size_t parameter) {
+double relativeGoal(const RobotModel& model, std::span<const double> current, std::span<const double> goal, std::size_t parameter) {
     // How the configuration changes per unit of the parameter's step variable.
     std::array<double, kMaxParameters> moved{};
     applyStep(model, current, MotionStep{parameter, +1, 1.0}, std::span<double>(moved.data(), model.parameterCount()));

@@ -37,8 +37,7 @@ void applyElementary(Pose& pose, const ElementaryTransform& e, std::span<const d
 }
 }  // namespace
 
-void computeFramePoses(const RobotModel& model, const Pose& placement, std::span<const double> values,
-                       std::span<Pose> out) {
+void computeFramePoses(const RobotModel& model, const Pose& placement, std::span<const double> values, std::span<Pose> out) {
     std::array<double, 3 * kMaxParameters> slots{};
     fillSlots(model, values, slots);
     for (std::size_t index : model.frameOrder()) {
@@ -49,8 +48,8 @@ void computeFramePoses(const RobotModel& model, const Pose& placement, std::span
     }
 }
 
-void updateFramePoses(const RobotModel& model, const Pose& placement, std::span<const double> values,
-                      std::span<const Pose> current, std::uint64_t moved, std::span<Pose> out) {
+void updateFramePoses(const RobotModel& model, const Pose& placement, std::span<const double> values, std::span<const Pose> current,
+                      std::uint64_t moved, std::span<Pose> out) {
     std::array<double, 3 * kMaxParameters> slots{};
     fillSlots(model, values, slots);
     for (std::size_t index : model.frameOrder()) {

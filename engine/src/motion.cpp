@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "rubicon/engine/kinematics.hpp"
-#include "rubicon/engine/units.hpp"
 #include "rubicon/engine/tolerances.hpp"
+#include "rubicon/engine/units.hpp"
 
 namespace rubicon::engine {
 
@@ -20,8 +20,7 @@ MotionStep fullStep(const RobotModel& model, std::size_t parameter, int directio
     return MotionStep{parameter, direction >= 0 ? 1 : -1, model.parameter(parameter).step};
 }
 
-void applyStep(const RobotModel& model, std::span<const double> from, const MotionStep& step,
-               std::span<double> to) noexcept {
+void applyStep(const RobotModel& model, std::span<const double> from, const MotionStep& step, std::span<double> to) noexcept {
     const std::size_t n = model.parameterCount();
     std::array<double, 3 * kMaxParameters> slots{};
     fillSlots(model, from, slots);
@@ -56,8 +55,7 @@ std::optional<LimitViolation> findLimitViolation(const RobotModel& model, std::s
     return std::nullopt;
 }
 
-double landingMagnitude(const RobotModel& model, std::span<const double> from, const MotionStep& step,
-                        std::size_t target, double goal) {
+double landingMagnitude(const RobotModel& model, std::span<const double> from, const MotionStep& step, std::size_t target, double goal) {
     std::array<double, kMaxParameters> to{};
     const std::span<double> out(to.data(), model.parameterCount());
     auto valueAt = [&](double magnitude) {
@@ -102,9 +100,8 @@ std::string describe(const RobotModel& model, const MotionStep& step) {
 
 std::string describe(const RobotModel& model, const LimitViolation& violation) {
     const ParameterSpec& p = model.parameter(violation.parameter);
-    return fmt::format("{} would be {}, {} its {} {}", p.qualifiedName(), formatValue(p, violation.value),
-                       violation.aboveMaximum ? "above" : "below", violation.aboveMaximum ? "maximum" : "minimum",
-                       formatValue(p, violation.limit));
+    return fmt::format("{} would be {}, {} its {} {}", p.qualifiedName(), formatValue(p, violation.value), violation.aboveMaximum ? "above" : "below",
+                       violation.aboveMaximum ? "maximum" : "minimum", formatValue(p, violation.limit));
 }
 
 }  // namespace rubicon::engine

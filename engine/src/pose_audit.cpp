@@ -76,7 +76,7 @@ struct EndCarrier {
 struct State {
     const AuditedBody* spec = nullptr;
     std::vector<Piece> pieces;
-    double radius = 0.0;  // of the farthest point of its pieces from its frame's origin
+    double radius = 0.0;      // of the farthest point of its pieces from its frame's origin
     std::size_t applied = 0;  // keys whose end has passed
     Pose pose = Pose::Identity();
     Eigen::Vector3d ropeFrom = Eigen::Vector3d::Zero(), ropeTo = Eigen::Vector3d::Zero();
@@ -276,7 +276,7 @@ private:
             for (int q = 1; q <= 4; ++q) {
                 const Pose now = poseAt(b, t0 + (t1 - t0) * q / 4.0);
                 total += (now.translation() - previous.translation()).norm() +
-                         Eigen::AngleAxisd(previous.linear().transpose() * now.linear()).angle() * states_[b].radius;
+                    Eigen::AngleAxisd(previous.linear().transpose() * now.linear()).angle() * states_[b].radius;
                 previous = now;
             }
         }
@@ -479,9 +479,8 @@ private:
         if (changed) {
             std::sort(changed->begin(), changed->end());
             changed->erase(std::unique(changed->begin(), changed->end()), changed->end());
-            std::erase_if(*changed, [&](std::size_t b) {
-                return std::any_of(active_.begin(), active_.end(), [&](const auto& a) { return a.first == b; });
-            });
+            std::erase_if(*changed,
+                          [&](std::size_t b) { return std::any_of(active_.begin(), active_.end(), [&](const auto& a) { return a.first == b; }); });
         }
     }
 
@@ -582,7 +581,7 @@ private:
             const auto& [key, episode] = entry;
             if (episode.lastSample == sample_) return false;
             return states_[key.first].subjectAt == sample_ || states_[key.second].subjectAt == sample_ || !states_[key.first].present ||
-                   !states_[key.second].present;
+                !states_[key.second].present;
         });
     }
 

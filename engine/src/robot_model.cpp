@@ -54,8 +54,7 @@ std::vector<std::size_t> orderFrames(const std::vector<FrameSpec>& frames) {
         if (state[i] == 1) throw std::invalid_argument("frame '" + frames[i].name + "' is its own ancestor");
         state[i] = 1;
         if (frames[i].parent) {
-            if (*frames[i].parent >= frames.size())
-                throw std::invalid_argument("frame '" + frames[i].name + "' has no such parent");
+            if (*frames[i].parent >= frames.size()) throw std::invalid_argument("frame '" + frames[i].name + "' has no such parent");
             self(self, *frames[i].parent);
         }
         state[i] = 2;
@@ -65,8 +64,7 @@ std::vector<std::size_t> orderFrames(const std::vector<FrameSpec>& frames) {
     return order;
 }
 
-bool rotationDependsOn(const std::vector<FrameSpec>& frames, const SlotLayout& slots,
-                       const std::vector<std::size_t>& changed) {
+bool rotationDependsOn(const std::vector<FrameSpec>& frames, const SlotLayout& slots, const std::vector<std::size_t>& changed) {
     for (const FrameSpec& f : frames)
         for (const ElementaryTransform& e : f.chain) {
             if (e.kind == ElementaryTransform::Kind::translate) {

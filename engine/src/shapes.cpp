@@ -17,8 +17,7 @@ namespace {
 btConvexHullComputer computeHull(const std::vector<Eigen::Vector3d>& points, double inset) {
     btConvexHullComputer hull;
     if (points.size() < 4) return hull;
-    hull.compute(points.front().data(), static_cast<int>(sizeof(Eigen::Vector3d)), static_cast<int>(points.size()),
-                 inset, inset > 0 ? 0.9 : 0.0);
+    hull.compute(points.front().data(), static_cast<int>(sizeof(Eigen::Vector3d)), static_cast<int>(points.size()), inset, inset > 0 ? 0.9 : 0.0);
     return hull;
 }
 
@@ -44,8 +43,7 @@ double hullVolume(const btConvexHullComputer& hull) {
 
 double volume(const ConvexShape& shape) {
     if (const auto* box = std::get_if<BoxShape>(&shape)) return 8.0 * box->halfExtents.prod();
-    if (const auto* cyl = std::get_if<CylinderShape>(&shape))
-        return std::numbers::pi * cyl->radius * cyl->radius * 2.0 * cyl->halfLength;
+    if (const auto* cyl = std::get_if<CylinderShape>(&shape)) return std::numbers::pi * cyl->radius * cyl->radius * 2.0 * cyl->halfLength;
     return hullVolume(computeHull(std::get<ConvexHullShape>(shape).points, 0.0));
 }
 

@@ -9,8 +9,8 @@
 #include <optional>
 #include <tuple>
 
-#include "world_impl.hpp"
 #include "rubicon/engine/tolerances.hpp"
+#include "world_impl.hpp"
 
 namespace rubicon::engine {
 
@@ -73,8 +73,8 @@ struct ContactCallback : btCollisionWorld::ContactResultCallback {
         if (!ContactResultCallback::needsCollision(proxy)) return false;
         return !world->ignores(ignoredOwner, static_cast<const btCollisionObject*>(proxy->m_clientObject));
     }
-    btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper* a, int, int,
-                             const btCollisionObjectWrapper* b, int, int) override {
+    btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper* a, int, int, const btCollisionObjectWrapper* b, int,
+                             int) override {
         const btCollisionObject* other = a->getCollisionObject() == probe ? b->getCollisionObject() : a->getCollisionObject();
         const auto key = std::make_tuple(other->getUserIndex(), other->getUserIndex2(), other->getUserIndex3());
         auto [it, inserted] = closest.emplace(key, std::make_pair(other, point.getDistance()));
@@ -84,7 +84,8 @@ struct ContactCallback : btCollisionWorld::ContactResultCallback {
 };
 
 bool samePose(const Pose& a, const Pose& b) {
-    return (a.translation() - b.translation()).squaredNorm() < tolerance::kSameSquared && (a.linear() - b.linear()).squaredNorm() < tolerance::kSameSquared;
+    return (a.translation() - b.translation()).squaredNorm() < tolerance::kSameSquared &&
+        (a.linear() - b.linear()).squaredNorm() < tolerance::kSameSquared;
 }
 
 // A rope cut to `length` from its upper end, as a centred cylinder pose.
@@ -104,17 +105,14 @@ std::string describe(const RobotModel& model, const MotionStep& step, const Step
         case StepOutcome::valid: return fmt::format("{} is free", what);
         case StepOutcome::outside_limits: return describe(model, *verdict.limit);
         case StepOutcome::contact:
-            return fmt::format("{} would hit '{}' {:.0f}% into {}", verdict.movingBody, verdict.obstacle,
-                               100.0 * verdict.fraction, what);
+            return fmt::format("{} would hit '{}' {:.0f}% into {}", verdict.movingBody, verdict.obstacle, 100.0 * verdict.fraction, what);
         case StepOutcome::penetration:
-            return fmt::format("{} would end {:.1f} mm inside '{}' after {}", verdict.movingBody, 1000.0 * verdict.depth,
-                               verdict.obstacle, what);
+            return fmt::format("{} would end {:.1f} mm inside '{}' after {}", verdict.movingBody, 1000.0 * verdict.depth, verdict.obstacle, what);
         case StepOutcome::too_coarse:
-            return fmt::format("{} turns too far in one step to sweep reliably ({} sub-steps needed)", what,
-                               verdict.substeps);
+            return fmt::format("{} turns too far in one step to sweep reliably ({} sub-steps needed)", what, verdict.substeps);
         case StepOutcome::over_capacity:
-            return fmt::format("{} would exceed the capacity of {:.2f} t at {:.2f} m radius after {}", verdict.movingBody,
-                               verdict.capacity / 1000.0, verdict.radius, what);
+            return fmt::format("{} would exceed the capacity of {:.2f} t at {:.2f} m radius after {}", verdict.movingBody, verdict.capacity / 1000.0,
+                               verdict.radius, what);
     }
     return what;
 }
@@ -129,8 +127,8 @@ namespace {
 // `guarded`: strict checks use the pieces grown by kGuardInflation, as strict sweeps do (Bullet's
 // box-box test reports only touching and overlap, so the grown shape is how "within 0.1 mm" is
 // seen), for a configuration that must be one the robot can leave by a strict step.
-void checkEndPoses(const CollisionWorld::Impl& w, const RobotSlot& robot, std::span<const Pose> endFrames, ContactPolicy policy,
-                   StepVerdict& verdict, bool guarded = false) {
+void checkEndPoses(const CollisionWorld::Impl& w, const RobotSlot& robot, std::span<const Pose> endFrames, ContactPolicy policy, StepVerdict& verdict,
+                   bool guarded = false) {
     StepScratch& s = w.scratch;
     const std::size_t count = s.moving.size();
     const double tolerance = w.settings.restingTolerance;
@@ -179,8 +177,8 @@ void checkEndPoses(const CollisionWorld::Impl& w, const RobotSlot& robot, std::s
 // motion, then checks the end poses. `posesAt(fraction, out)` gives every moving piece's pose at a
 // fraction of the motion; `endFrames` are the robot's frames at the end (for ropes).
 template <class PosesAt>
-void sweepMoving(const CollisionWorld::Impl& w, const RobotSlot& robot, bool straight, PosesAt&& posesAt,
-                 std::span<const Pose> endFrames, ContactPolicy policy, StepVerdict& verdict) {
+void sweepMoving(const CollisionWorld::Impl& w, const RobotSlot& robot, bool straight, PosesAt&& posesAt, std::span<const Pose> endFrames,
+                 ContactPolicy policy, StepVerdict& verdict) {
     StepScratch& s = w.scratch;
     const std::size_t count = s.moving.size();
 
@@ -254,7 +252,8 @@ void sweepMoving(const CollisionWorld::Impl& w, const RobotSlot& robot, bool str
         std::optional<btCylinderShapeZ> ropeShapeHere;
         const btConvexShape* shape = nullptr;
         if (m.piece->rope) {
-            const double r = std::max(tolerance::kThinnestShape, m.piece->ropeRadius + (policy.allowResting ? -w.settings.restingTolerance : kGuardInflation));
+            const double r =
+                std::max(tolerance::kThinnestShape, m.piece->ropeRadius + (policy.allowResting ? -w.settings.restingTolerance : kGuardInflation));
             ropeShapeHere.emplace(btVector3(r, r, 0.5 * m.ropeLength));
             ropeShapeHere->setMargin(std::min(w.settings.shapeMargin, 0.5 * r));
             shape = &*ropeShapeHere;
@@ -511,8 +510,7 @@ std::vector<BodyContact> CollisionWorld::obstacleOverlaps(const ObstacleSpec& bo
     return found;
 }
 
-std::vector<BodyContact> CollisionWorld::contactsAt(RobotId id, std::span<const double> values,
-                                                    double minimumDepth) const {
+std::vector<BodyContact> CollisionWorld::contactsAt(RobotId id, std::span<const double> values, double minimumDepth) const {
     const Impl& w = *impl_;
     const RobotSlot& robot = w.robotSlot(id);
     std::vector<Pose> frames(robot.model->frames().size());

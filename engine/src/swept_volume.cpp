@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <array>
-#include <functional>
 #include <cmath>
+#include <functional>
 
-#include "world_impl.hpp"
 #include "rubicon/engine/tolerances.hpp"
+#include "world_impl.hpp"
 
 namespace rubicon::engine {
 
@@ -67,7 +67,7 @@ struct Tracked {
 
 // Where every tracked piece is at one moment of the motion.
 struct Moment {
-    std::vector<Eigen::Matrix3d> orientation;          // per tracked piece
+    std::vector<Eigen::Matrix3d> orientation;            // per tracked piece
     std::vector<std::array<Eigen::Vector3d, 8>> points;  // per tracked piece (ropes: the first two)
 };
 
@@ -80,8 +80,7 @@ constexpr std::uint32_t kMaxParts = 64;
 constexpr double kDeviationFactor = 2.0;
 constexpr double kVolumeMargin = 1e-3;  // metres, on every box
 
-void place(const std::vector<Tracked>& tracked, const std::function<Pose(const BodyPiece&)>& poseOf,
-           std::span<const Pose> frames, Moment& out) {
+void place(const std::vector<Tracked>& tracked, const std::function<Pose(const BodyPiece&)>& poseOf, std::span<const Pose> frames, Moment& out) {
     out.orientation.resize(tracked.size());
     out.points.resize(tracked.size());
     for (std::size_t i = 0; i < tracked.size(); ++i) {
@@ -105,8 +104,7 @@ std::size_t pointCount(const Tracked& t) { return t.piece->rope ? 2 : 8; }
 // How far tracked piece i is, at `mid`, from the chords between `a` and `b`.
 double deviation(const Tracked& t, std::size_t i, const Moment& a, const Moment& b, const Moment& mid) {
     double d = 0.0;
-    for (std::size_t c = 0; c < pointCount(t); ++c)
-        d = std::max(d, (mid.points[i][c] - 0.5 * (a.points[i][c] + b.points[i][c])).norm());
+    for (std::size_t c = 0; c < pointCount(t); ++c) d = std::max(d, (mid.points[i][c] - 0.5 * (a.points[i][c] + b.points[i][c])).norm());
     return d;
 }
 
@@ -115,7 +113,8 @@ OrientedBox boxOver(const Tracked& t, std::size_t i, const Moment& a, const Mome
     OrientedBox box;
     if (t.piece->rope) {
         const Eigen::Vector3d along = a.points[i][1] - a.points[i][0];
-        const Eigen::Vector3d z = along.norm() > tolerance::kAtTarget ? Eigen::Vector3d(along.normalized()) : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
+        const Eigen::Vector3d z =
+            along.norm() > tolerance::kAtTarget ? Eigen::Vector3d(along.normalized()) : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
         const Eigen::Vector3d x = z.unitOrthogonal();
         box.axes.col(0) = x;
         box.axes.col(1) = z.cross(x);
@@ -197,7 +196,8 @@ SweptVolume CollisionWorld::sweptVolume(RobotId id, const MotionStep& step) cons
         part.magnitude = step.magnitude * fraction;
         applyStep(model, robot.values, part, values);
         updateFramePoses(model, robot.placement, values, robot.frames, moved, frames);
-        place(tracked, [&](const BodyPiece& piece) { return w.piecePose(robot, piece, frames); }, frames, out);
+        place(
+            tracked, [&](const BodyPiece& piece) { return w.piecePose(robot, piece, frames); }, frames, out);
     };
     return sweep(tracked, model.stepEffect(step.parameter).straight, at);
 }
@@ -213,7 +213,8 @@ SweptVolume CollisionWorld::loadTurnVolume(RobotId id, const Pose& toolToObject)
     auto at = [&](double fraction, Moment& out) {
         const Pose offset = loadTurnOffset(start, toolToObject, fraction);
         std::size_t k = 0;
-        place(tracked, [&](const BodyPiece&) { return loadFrame * offset * robot.load->pieces[k++].offset; }, robot.frames, out);
+        place(
+            tracked, [&](const BodyPiece&) { return loadFrame * offset * robot.load->pieces[k++].offset; }, robot.frames, out);
     };
     const bool turns = Eigen::Quaterniond(start.linear()).angularDistance(Eigen::Quaterniond(toolToObject.linear())) > tolerance::kSame;
     return sweep(tracked, !turns, at);

@@ -6,12 +6,10 @@ namespace rubicon::units {
 
 namespace {
 constexpr std::array kUnits{
-    Unit{"mm", length, millimetre}, Unit{"cm", length, centimetre}, Unit{"m", length, metre},
-    Unit{"km", length, kilometre},  Unit{"deg", angle, degree},     Unit{"\u00b0", angle, degree},
-    Unit{"rad", angle, radian},     Unit{"ms", time, millisecond},  Unit{"s", time, second},
-    Unit{"min", time, minute},      Unit{"h", time, hour},          Unit{"d", time, day},
-    Unit{"kg", mass, kilogram},
-    Unit{"t", mass, tonne},
+    Unit{"mm", length, millimetre}, Unit{"cm", length, centimetre}, Unit{"m", length, metre},   Unit{"km", length, kilometre},
+    Unit{"deg", angle, degree},     Unit{"\u00b0", angle, degree},  Unit{"rad", angle, radian}, Unit{"ms", time, millisecond},
+    Unit{"s", time, second},        Unit{"min", time, minute},      Unit{"h", time, hour},      Unit{"d", time, day},
+    Unit{"kg", mass, kilogram},     Unit{"t", mass, tonne},
 };
 }  // namespace
 
@@ -30,8 +28,7 @@ std::string describe(const Dimension& d) {
         out += name;
         if (exponent != 1) out += "^" + std::to_string(exponent);
     };
-    const std::pair<const char*, int> parts[] = {
-        {"length", d.length}, {"angle", d.angle}, {"time", d.time}, {"mass", d.mass}};
+    const std::pair<const char*, int> parts[] = {{"length", d.length}, {"angle", d.angle}, {"time", d.time}, {"mass", d.mass}};
     for (auto [name, e] : parts) {
         if (e > 0) add(numerator, name, e);
         if (e < 0) add(denominator, name, -e);

@@ -1,10 +1,10 @@
 #pragma once
 // Engine-internal: the Bullet-side state behind CollisionWorld.
 
-#include <memory>
-#include <string>
 #include <functional>
+#include <memory>
 #include <queue>
+#include <string>
 #include <vector>
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
@@ -23,7 +23,7 @@ struct BodyPiece {
     // lies strictly inside the sweep's broadphase box, so the end-pose check sees it.
     std::unique_ptr<btConvexShape> guarded;
     std::unique_ptr<btCollisionObject> object;  // in the world, so that others see it
-    std::size_t part = 0;                   // index into the model's parts (unused for the load)
+    std::size_t part = 0;                       // index into the model's parts (unused for the load)
     bool isLoad = false;
     std::size_t frame = 0;           // the robot frame the piece is fixed in
     Pose offset = Pose::Identity();  // the piece's pose in that frame (part pose * piece pose, or T_O * piece pose)
@@ -31,7 +31,7 @@ struct BodyPiece {
     bool onGround = false;
     const RopeSpan* rope = nullptr;  // for a rope: the span (its shape is rebuilt as it changes length)
     double ropeRadius = 0.0;
-    int sweepMask = 0;               // groups this piece can collide with
+    int sweepMask = 0;                // groups this piece can collide with
     Pose current = Pose::Identity();  // world pose at the committed configuration (ropes: unused)
 };
 
@@ -46,7 +46,7 @@ struct RobotSlot {
     std::optional<CarriedLoad> load;
     std::uint32_t generation = 0;
     bool alive = false;
-    int owner = 0;  // the user index its collision objects carry
+    int owner = 0;                  // the user index its collision objects carry
     std::uint64_t bodyChanges = 0;  // CollisionWorld::bodyChanges
 };
 
@@ -63,7 +63,7 @@ struct ObstacleSlot {
 // A piece that moves during the step being checked.
 struct MovingPiece {
     const BodyPiece* piece = nullptr;
-    double ropeLength = 0.0;   // ropes: the part that is rigid through the step
+    double ropeLength = 0.0;     // ropes: the part that is rigid through the step
     std::uint32_t substeps = 1;  // sweeps needed for this piece
     std::size_t turnGroup = 0;   // pieces of one group turn alike (a robot frame; kMaxFrames: the load turning)
     bool hadCandidates = false;
@@ -79,7 +79,7 @@ struct StepScratch {
     std::vector<Pose> midPoses;  // the moving pieces half-way
     std::vector<MovingPiece> moving;
     std::vector<double> turnDeviation;  // per frame, radians; negative until computed
-    std::vector<Pose> piecePoses;  // flattened [boundary][moving piece]
+    std::vector<Pose> piecePoses;       // flattened [boundary][moving piece]
 };
 
 struct CollisionWorld::Impl {
@@ -117,8 +117,7 @@ struct CollisionWorld::Impl {
     // keep-out zones where its own crew works.
     bool ignores(int owner, const btCollisionObject* object) const {
         if (object->getUserIndex() == owner) return true;
-        if (object->getUserIndex() != kObstacleOwner || !(object->getBroadphaseHandle()->m_collisionFilterGroup & bullet::kKeepOut))
-            return false;
+        if (object->getUserIndex() != kObstacleOwner || !(object->getBroadphaseHandle()->m_collisionFilterGroup & bullet::kKeepOut)) return false;
         const auto index = static_cast<std::size_t>(object->getUserIndex2());
         return index < obstacles.size() && obstacles[index]->exemptOwner == owner;
     }
@@ -140,6 +139,5 @@ inline Pose loadTurnOffset(const Pose& from, const Pose& to, double fraction) {
 
 // How much strict sweeps grow a piece (metres): far below every tolerance rubicon states.
 inline constexpr double kGuardInflation = 1e-4;
-
 
 }  // namespace rubicon::engine

@@ -29,8 +29,7 @@ struct Descriptor {
 };
 
 [[noreturn]] void tooLarge(std::uint64_t limit, bool known, std::uint64_t size) {
-    if (known)
-        throw InputFault(fmt::format("file is {}; rubicon reads input files of at most {}", describeSize(size), describeSize(limit)));
+    if (known) throw InputFault(fmt::format("file is {}; rubicon reads input files of at most {}", describeSize(size), describeSize(limit)));
     throw InputFault(fmt::format("more than {} came from it; rubicon reads inputs of at most {}", describeSize(limit), describeSize(limit)));
 }
 
@@ -74,8 +73,7 @@ void requireRegularFile(const fs::path& path, std::uint64_t limit) {
         throw InputFault(code == ENOENT ? std::string("no such file") : fmt::format("cannot read it: {}", errnoText(code)));
     }
     if (!S_ISREG(st.st_mode)) {
-        if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode))
-            throw InputFault("is a pipe or a device; this input is read from a regular file only");
+        if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) throw InputFault("is a pipe or a device; this input is read from a regular file only");
         throw InputFault(kindRefused(st.st_mode));
     }
     if (static_cast<std::uint64_t>(st.st_size) > limit) tooLarge(limit, true, static_cast<std::uint64_t>(st.st_size));
@@ -112,8 +110,7 @@ std::string readBookkeeping(const fs::path& path, std::uint64_t limit) {
             const auto waited = std::chrono::steady_clock::now() - idleSince;
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(kIdleWait - waited);
             if (left.count() <= 0)
-                throw InputFault(fmt::format("nothing came from it for {} s (a pipe or FIFO that nothing writes to?)",
-                                             kIdleWait.count() / 1000));
+                throw InputFault(fmt::format("nothing came from it for {} s (a pipe or FIFO that nothing writes to?)", kIdleWait.count() / 1000));
             pollfd p{file.fd, POLLIN, 0};
             const int ready = ::poll(&p, 1, static_cast<int>(left.count()));
             if (ready < 0) {

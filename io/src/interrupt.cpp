@@ -24,7 +24,11 @@ extern "C" void onSignal(int signal) {
 }  // namespace
 
 Interrupted::Interrupted(int s)
-    : std::runtime_error(fmt::format("interrupted by {}", s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "a signal")), signal(s) {}
+    : std::runtime_error(fmt::format("interrupted by {}",
+                                     s == SIGINT        ? "SIGINT"
+                                         : s == SIGTERM ? "SIGTERM"
+                                                        : "a signal")),
+      signal(s) {}
 
 void installInterruptHandlers() {
     struct sigaction action;

@@ -66,8 +66,8 @@ void writeAll(int fd, std::string_view bytes, const fs::path& shownAs) {
             if (errno == EAGAIN || errno == EWOULDBLOCK) {
                 pollfd p{fd, POLLOUT, 0};
                 if (::poll(&p, 1, static_cast<int>(kIdleWait.count())) <= 0)
-                    throw OutputError(fmt::format("cannot write '{}': nothing took what was written for {} s", shownAs.string(),
-                                                  kIdleWait.count() / 1000));
+                    throw OutputError(
+                        fmt::format("cannot write '{}': nothing took what was written for {} s", shownAs.string(), kIdleWait.count() / 1000));
                 continue;
             }
             throw OutputError(fmt::format("cannot write '{}': {}", shownAs.string(), errnoText(errno)));
@@ -170,9 +170,7 @@ fs::path StagedFolder::stage(const std::string& name) {
     return staging_ / name;
 }
 
-void StagedFolder::write(const std::string& name, std::string_view contents) {
-    writeNewFile(stage(name), contents, target_ / name);
-}
+void StagedFolder::write(const std::string& name, std::string_view contents) { writeNewFile(stage(name), contents, target_ / name); }
 
 void StagedFolder::seal() {
     Manifest m;
@@ -233,13 +231,11 @@ OutputTransaction::~OutputTransaction() {
 
 void OutputTransaction::checkNotInput(const fs::path& path, const std::string& what) const {
     if (auto input = inputs_.sameFileAs(path))
-        throw OutputError(fmt::format("{} '{}' is an input of this command (the same file as '{}'); rubicon never writes over its inputs",
-                                      what, path.string(), input->string()));
+        throw OutputError(fmt::format("{} '{}' is an input of this command (the same file as '{}'); rubicon never writes over its inputs", what,
+                                      path.string(), input->string()));
 }
 
-bool OutputTransaction::isTarget(const fs::path& path) const {
-    return std::find(targets_.begin(), targets_.end(), resolved(path)) != targets_.end();
-}
+bool OutputTransaction::isTarget(const fs::path& path) const { return std::find(targets_.begin(), targets_.end(), resolved(path)) != targets_.end(); }
 
 void OutputTransaction::checkNotTargeted(const fs::path& path, const std::string& what) {
     if (isTarget(path)) throw OutputError(fmt::format("{} '{}' is given as another output of this command too", what, path.string()));
@@ -256,8 +252,8 @@ void OutputTransaction::createParents(const fs::path& folder, const std::string&
         p = p.parent_path();
     }
     if (!p.empty() && fs::exists(p, ec) && !fs::is_directory(p, ec))
-        throw OutputError(fmt::format("{} '{}' cannot be made: '{}' is {}, not a folder", what, folder.string(), p.string(),
-                                      kindOf(fs::status(p, ec))));
+        throw OutputError(
+            fmt::format("{} '{}' cannot be made: '{}' is {}, not a folder", what, folder.string(), p.string(), kindOf(fs::status(p, ec))));
     for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
         if (!fs::create_directory(*it, ec) && ec)
             throw OutputError(fmt::format("cannot make the folder '{}' for {}: {}", it->string(), what, ec.message()));
@@ -284,9 +280,10 @@ fs::path OutputTransaction::file(const FileTarget& target) {
             const std::string head = firstBytes(path);
             const bool empty = fs::file_size(path, ec) == 0;
             if (!empty && !force_ && !(target.recognise && target.recognise(head)))
-                throw OutputError(fmt::format("{} '{}' exists and is not a file rubicon writes there; rubicon does not replace it: "
-                                              "give another name, or --force to replace it",
-                                              what, spelt));
+                throw OutputError(
+                    fmt::format("{} '{}' exists and is not a file rubicon writes there; rubicon does not replace it: "
+                                "give another name, or --force to replace it",
+                                what, spelt));
         } else if ((fs::is_character_file(st) || fs::is_fifo(st)) && target.stream) {
             staged.direct = true;
             staged.staged = path;
@@ -344,8 +341,7 @@ StagedFolder& OutputTransaction::folder(const FolderTarget& target) {
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
     if (fs::exists(st)) {
-        if (!fs::is_directory(st))
-            throw OutputError(fmt::format("{} '{}' is {}; it is written as a folder", what, spelt, kindOf(st)));
+        if (!fs::is_directory(st)) throw OutputError(fmt::format("{} '{}' is {}; it is written as a folder", what, spelt, kindOf(st)));
         removeStaleStaging(path);
         std::optional<Manifest> manifest;
         bool damaged = false;
@@ -355,22 +351,25 @@ StagedFolder& OutputTransaction::folder(const FolderTarget& target) {
             damaged = true;
         }
         if (manifest && manifest->kind != target.kind && !force_)
-            throw OutputError(fmt::format("{} '{}' holds rubicon's {} output, not a {} folder (its {} says so); give another folder, "
-                                          "or --force to write into it",
-                                          what, spelt, manifest->kind, target.kind, kManifestName));
+            throw OutputError(
+                fmt::format("{} '{}' holds rubicon's {} output, not a {} folder (its {} says so); give another folder, "
+                            "or --force to write into it",
+                            what, spelt, manifest->kind, target.kind, kManifestName));
         if (damaged && !force_)
-            throw OutputError(fmt::format("{} '{}' has a {} that is damaged, so rubicon cannot tell which files are its own; give "
-                                          "another folder, or --force to write into it",
-                                          what, spelt, kManifestName));
+            throw OutputError(
+                fmt::format("{} '{}' has a {} that is damaged, so rubicon cannot tell which files are its own; give "
+                            "another folder, or --force to write into it",
+                            what, spelt, kManifestName));
         if (!manifest || manifest->kind != target.kind) {
             bool empty = true;
             for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
                 if (!isStagingName(it->path().filename().string())) empty = false;
             if (!empty && !force_)
-                throw OutputError(fmt::format("{} '{}' is not empty and was not written by rubicon (it has no {}): rubicon writes only "
-                                              "into a new or empty folder, or one it wrote itself, and never empties a folder of yours; "
-                                              "give another folder, or --force to write beside what is there",
-                                              what, spelt, kManifestName));
+                throw OutputError(
+                    fmt::format("{} '{}' is not empty and was not written by rubicon (it has no {}): rubicon writes only "
+                                "into a new or empty folder, or one it wrote itself, and never empties a folder of yours; "
+                                "give another folder, or --force to write beside what is there",
+                                what, spelt, kManifestName));
             folder->foreign_ = !empty || manifest.has_value() || damaged;
         }
     } else {
@@ -438,8 +437,7 @@ void OutputTransaction::commitFolder(StagedFolder& f, Undo& undo) {
         std::optional<Manifest> inner;
         try {
             inner = readManifest(p);
-        } catch (const ManifestFault&) {
-        }
+        } catch (const ManifestFault&) {}
         if (!inner) return;  // not provably rubicon's: left alone
         bool onlyListed = true;
         for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec)) {

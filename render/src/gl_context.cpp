@@ -21,9 +21,10 @@ std::unique_ptr<GlContext> createChosen(int width, int height) {
         const std::string name = chosen;
         if (name == "osmesa") return createOsmesaContext(width, height);
         if (name == "egl") return createEglContext(width, height);
-        throw RenderError(fmt::format("RUBICON_GL is '{}': it names the offscreen OpenGL backend, 'osmesa' or 'egl' "
-                                      "(or leave it unset to try OSMesa, then EGL)",
-                                      name));
+        throw RenderError(
+            fmt::format("RUBICON_GL is '{}': it names the offscreen OpenGL backend, 'osmesa' or 'egl' "
+                        "(or leave it unset to try OSMesa, then EGL)",
+                        name));
     }
     // OSMesa first: it needs nothing but a library. Mesa 25.1 removed it, and EGL takes over.
     try {
@@ -42,9 +43,10 @@ std::unique_ptr<GlContext> createChosen(int width, int height) {
 GlContext::GlContext(int width, int height) : width_(width), height_(height) {
     const auto fits = [](int size) { return size >= 16 && size <= 4096 && size % 2 == 0; };
     if (!fits(width) || !fits(height))
-        throw RenderError(fmt::format("a picture of {} x {} pixels cannot be drawn: width and height must be even and "
-                                      "from 16 to 4096 (the video encoder needs even sizes)",
-                                      width, height));
+        throw RenderError(
+            fmt::format("a picture of {} x {} pixels cannot be drawn: width and height must be even and "
+                        "from 16 to 4096 (the video encoder needs even sizes)",
+                        width, height));
 }
 
 GlContext::~GlContext() = default;

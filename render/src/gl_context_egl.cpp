@@ -35,8 +35,9 @@ public:
         if (users_ == 0) {
             const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
             if (!hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless"))
-                throw RenderError("EGL has no surfaceless platform (EGL_MESA_platform_surfaceless): Mesa's EGL "
-                                  "(libegl-mesa0) provides it");
+                throw RenderError(
+                    "EGL has no surfaceless platform (EGL_MESA_platform_surfaceless): Mesa's EGL "
+                    "(libegl-mesa0) provides it");
             auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
             if (getPlatformDisplay == nullptr) throw RenderError("EGL has no eglGetPlatformDisplayEXT (EGL_EXT_platform_base)");
             EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
@@ -87,13 +88,9 @@ private:
         EGLint configs = 0;
         if (!eglChooseConfig(display_, configAttributes, &config, 1, &configs) || configs == 0)
             throw RenderError(eglFailure("find a configuration for desktop OpenGL"));
-        const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                            3,
-                                            EGL_CONTEXT_MINOR_VERSION,
-                                            3,
-                                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                            EGL_NONE};
+        const EGLint contextAttributes[] = {
+            EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
         context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttributes);
         if (context_ == EGL_NO_CONTEXT) throw RenderError(eglFailure("create an OpenGL 3.3 core context"));
         makeCurrent();

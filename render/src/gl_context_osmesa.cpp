@@ -34,8 +34,7 @@ template <typename Function>
 void bindSymbol(void* library, const char* name, Function& function) {
     void* address = dlsym(library, name);
     if (address == nullptr)
-        throw RenderError(fmt::format("{} has no function {}: it is not the OSMesa rubicon was built for (Mesa 22 or later)",
-                                      kOsmesaSoname, name));
+        throw RenderError(fmt::format("{} has no function {}: it is not the OSMesa rubicon was built for (Mesa 22 or later)", kOsmesaSoname, name));
     function = reinterpret_cast<Function>(address);
 }
 
@@ -63,8 +62,7 @@ void* osmesaProcAddress(const char* name) { return reinterpret_cast<void*>(osmes
 
 class OsmesaContext final : public GlContext {
 public:
-    OsmesaContext(int width, int height)
-        : GlContext(width, height), pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
+    OsmesaContext(int width, int height) : GlContext(width, height), pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
         const int attributes[] = {OSMESA_FORMAT,
                                   OSMESA_RGBA,
                                   OSMESA_DEPTH_BITS,
@@ -82,8 +80,9 @@ public:
                                   0};
         context_ = osmesa().createContextAttribs(attributes, nullptr);
         if (context_ == nullptr)
-            throw RenderError("OSMesa could not create an OpenGL 3.3 core context (libosmesa6 from Mesa 22 or later "
-                              "gives one on llvmpipe)");
+            throw RenderError(
+                "OSMesa could not create an OpenGL 3.3 core context (libosmesa6 from Mesa 22 or later "
+                "gives one on llvmpipe)");
         try {
             makeCurrent();
             gl_ = std::make_unique<GlFunctions>(&osmesaProcAddress, "OSMesa");

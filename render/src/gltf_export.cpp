@@ -14,13 +14,13 @@
 #include <system_error>
 
 #include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/engine/tolerances.hpp"
 #include "rubicon/engine/units.hpp"
 #include "rubicon/io/interrupt.hpp"
 #include "rubicon/render/render_error.hpp"
 #include "rubicon/scenes/replay.hpp"
 #include "run_input.hpp"
 #include "scene_meshes.hpp"
-#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::render {
 
@@ -31,7 +31,6 @@ namespace {
 // A rope is the unit cylinder scaled along its length: scales within this (metres) are the same,
 // and no rope is drawn shorter.
 constexpr double kRopeScaleTolerance = 1e-6;
-
 
 struct Key {
     double time = 0.0;
@@ -191,7 +190,9 @@ ReadReplay readReplay(const scenes::RunFolder& run) {
     return r;
 }
 
-aiVector3D toAi(const Eigen::Vector3d& v) { return aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()), static_cast<ai_real>(v.z())); }
+aiVector3D toAi(const Eigen::Vector3d& v) {
+    return aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()), static_cast<ai_real>(v.z()));
+}
 aiQuaternion toAi(const Eigen::Quaterniond& q) {
     return aiQuaternion(static_cast<ai_real>(q.w()), static_cast<ai_real>(q.x()), static_cast<ai_real>(q.y()), static_cast<ai_real>(q.z()));
 }
@@ -358,7 +359,7 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
         animation->mChannels = new aiNodeAnim*[channels.size()];
         std::copy(channels.begin(), channels.end(), animation->mChannels);
         scene->mNumAnimations = 1;
-        scene->mAnimations = new aiAnimation*[1]{animation};
+        scene->mAnimations = new aiAnimation* [1] { animation };
     }
 
     Assimp::Exporter exporter;

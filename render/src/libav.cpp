@@ -21,10 +21,9 @@ namespace rubicon::render {
 namespace {
 
 // The versions rubicon was compiled against: another major version has another ABI.
-const std::array<std::string, 4> kSonames{fmt::format("libavutil.so.{}", LIBAVUTIL_VERSION_MAJOR),
-                                          fmt::format("libswscale.so.{}", LIBSWSCALE_VERSION_MAJOR),
-                                          fmt::format("libavcodec.so.{}", LIBAVCODEC_VERSION_MAJOR),
-                                          fmt::format("libavformat.so.{}", LIBAVFORMAT_VERSION_MAJOR)};
+const std::array<std::string, 4> kSonames{
+    fmt::format("libavutil.so.{}", LIBAVUTIL_VERSION_MAJOR), fmt::format("libswscale.so.{}", LIBSWSCALE_VERSION_MAJOR),
+    fmt::format("libavcodec.so.{}", LIBAVCODEC_VERSION_MAJOR), fmt::format("libavformat.so.{}", LIBAVFORMAT_VERSION_MAJOR)};
 
 Libav open() {
     std::array<void*, kSonames.size()> libraries{};
@@ -32,9 +31,10 @@ Libav open() {
         libraries[i] = dlopen(kSonames[i].c_str(), RTLD_NOW | RTLD_LOCAL);
         if (libraries[i] == nullptr) {
             const char* why = dlerror();
-            throw RenderError(fmt::format("FFmpeg's {} could not be opened ({}): rubicon writes video and PNG through "
-                                          "it (Debian 12's packages libavcodec59, libavformat59, libavutil57, libswscale6)",
-                                          kSonames[i], why != nullptr ? why : "not found"));
+            throw RenderError(
+                fmt::format("FFmpeg's {} could not be opened ({}): rubicon writes video and PNG through "
+                            "it (Debian 12's packages libavcodec59, libavformat59, libavutil57, libswscale6)",
+                            kSonames[i], why != nullptr ? why : "not found"));
         }
     }
     auto find = [&](const char* name) {

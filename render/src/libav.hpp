@@ -15,6 +15,8 @@ extern "C" {
 namespace rubicon::render {
 
 // Every FFmpeg function rubicon calls (the inline ones, av_q2d and the like, need no library).
+// (A list clang-format would not keep in rows.)
+// clang-format off
 #define RUBICON_LIBAV_FUNCTIONS(X)                                                                                     \
     X(av_dict_free) X(av_dict_set) X(av_find_best_stream) X(av_frame_alloc) X(av_frame_free) X(av_frame_get_buffer)   \
     X(av_frame_make_writable) X(av_frame_unref) X(av_get_pix_fmt_name) X(av_interleaved_write_frame)                 \
@@ -26,6 +28,7 @@ namespace rubicon::render {
     X(avcodec_send_packet) X(avformat_alloc_output_context2) X(avformat_close_input) X(avformat_find_stream_info)     \
     X(avformat_free_context) X(avformat_new_stream) X(avformat_open_input) X(avformat_write_header) X(avio_closep)    \
     X(avio_open) X(sws_freeContext) X(sws_getCoefficients) X(sws_getContext) X(sws_scale) X(sws_setColorspaceDetails)
+// clang-format on
 
 // The functions, each a member of the function's own name: `libav().avcodec_open2(...)`.
 struct Libav {

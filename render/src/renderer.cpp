@@ -10,9 +10,9 @@
 #include <map>
 
 #include "gl_functions.hpp"
+#include "rubicon/engine/tolerances.hpp"
 #include "scene_meshes.hpp"
 #include "text_overlay.hpp"
-#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::render {
 
@@ -125,7 +125,7 @@ bool isDefaultColour(const engine::Colour& c) {
 }
 
 Eigen::Vector3f colourOf(const scenes::ReplayBody& body) {
-    const auto vector = [](const float (&c)[3]) { return Eigen::Vector3f(c[0], c[1], c[2]); };
+    const auto vector = [](const float(&c)[3]) { return Eigen::Vector3f(c[0], c[1], c[2]); };
     if (!isDefaultColour(body.colour)) return {body.colour.r, body.colour.g, body.colour.b};
     if (body.componentKind == "ground") return vector(groundColour);
     if (body.kind == Kind::rope) return vector(ropeColour);
@@ -244,7 +244,8 @@ struct Renderer::Impl {
         gl.BindBuffer(GL_ARRAY_BUFFER, instanceBuffer);
         const std::size_t base = first * sizeof(Instance);
         for (GLuint column = 0; column < 4; ++column)
-            gl.VertexAttribPointer(2 + column, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), reinterpret_cast<const void*>(base + column * 4 * sizeof(float)));
+            gl.VertexAttribPointer(2 + column, 4, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                                   reinterpret_cast<const void*>(base + column * 4 * sizeof(float)));
         gl.VertexAttribPointer(6, 3, GL_FLOAT, GL_FALSE, sizeof(Instance), reinterpret_cast<const void*>(base + offsetof(Instance, colour)));
     }
 
@@ -321,7 +322,8 @@ struct Renderer::Impl {
         const Eigen::Vector4d terrainScale(terrainHalfSize, terrainHalfSize, 1.0, 1.0);
         Eigen::Matrix4d terrain = terrainScale.asDiagonal();
         terrain.block<3, 1>(0, 3) = Eigen::Vector3d(camera.eye.x(), camera.eye.y(), groundHeight);
-        meshes[terrainMesh].instances.push_back(instanceOf(terrain.cast<float>(), Eigen::Vector3f(terrainColour[0], terrainColour[1], terrainColour[2])));
+        meshes[terrainMesh].instances.push_back(
+            instanceOf(terrain.cast<float>(), Eigen::Vector3f(terrainColour[0], terrainColour[1], terrainColour[2])));
 
         staged.clear();
         for (Mesh& mesh : meshes) {
@@ -355,8 +357,7 @@ struct Renderer::Impl {
         const engine::Pose& pose = state.pose(b);
         for (const BodyPiece& piece : body.pieces) {
             const engine::Pose at = pose * piece.offset;
-            for (int corner = 0; corner < 8; ++corner)
-                box.extend(at * piece.localBox.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+            for (int corner = 0; corner < 8; ++corner) box.extend(at * piece.localBox.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
         }
         return box;
     }
@@ -427,8 +428,7 @@ struct Renderer::Impl {
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
         gl.UseProgram(program);
-        const Eigen::Matrix4f viewProjection =
-            (projectionMatrix(camera, static_cast<double>(width) / height) * viewMatrix(camera)).cast<float>();
+        const Eigen::Matrix4f viewProjection = (projectionMatrix(camera, static_cast<double>(width) / height) * viewMatrix(camera)).cast<float>();
         gl.UniformMatrix4fv(viewProjectionAt, 1, GL_FALSE, viewProjection.data());
         const Eigen::Vector3f eye = camera.eye.cast<float>();
         gl.Uniform3fv(eyeAt, 1, eye.data());

@@ -6,8 +6,8 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <tuple>
 #include <system_error>
+#include <tuple>
 
 #include "rubicon/render/render_error.hpp"
 #include "rubicon/render/viewer.hpp"
@@ -107,7 +107,9 @@ std::string reportHtml(const fs::path& run) {
     const std::optional<ChainsFired> chains = folder.hasTrace() ? std::optional<ChainsFired>(chainsFired(scenes::readTrace(folder))) : std::nullopt;
     const std::string currency = escapeHtml(r.currency);
     std::string html;
-    html += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+    html +=
+        "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, "
+        "initial-scale=1\">\n";
     html += fmt::format("{}\n", kReportGenerator);
     html += fmt::format("<title>{} · rubicon report</title>\n<style>\n{}</style>\n</head>\n<body>\n<div class=\"page\">\n", escapeHtml(r.plan),
                         viewer::asset("report.css"));
@@ -144,18 +146,24 @@ std::string reportHtml(const fs::path& run) {
     html += "</section>\n";
 
     // The schedule.
-    html += "<section>\n<h2>Schedule <span class=\"sub\">every task by agent, in process time; a robot task's phases shaded on its robot's row</span></h2>\n";
-    html += "<div class=\"legend\"><span style=\"--c:#4e79a7;--o:0.5\">to pick-up</span><span style=\"--c:#4e79a7\">transport</span>"
-            "<span style=\"--c:#4e79a7;--o:0.75\">placing</span><span style=\"--c:#4e79a7;--o:0.4\">returning</span>"
-            "<span class=\"rejected\">rejected (a red mark where it was)</span></div>\n";
-    html += "<figure>" + viewer::ganttSvg(r, true) + "<figcaption>Hover over a bar for the task; click it for its row below.</figcaption></figure>\n</section>\n";
+    html +=
+        "<section>\n<h2>Schedule <span class=\"sub\">every task by agent, in process time; a robot task's phases shaded on its robot's "
+        "row</span></h2>\n";
+    html +=
+        "<div class=\"legend\"><span style=\"--c:#4e79a7;--o:0.5\">to pick-up</span><span style=\"--c:#4e79a7\">transport</span>"
+        "<span style=\"--c:#4e79a7;--o:0.75\">placing</span><span style=\"--c:#4e79a7;--o:0.4\">returning</span>"
+        "<span class=\"rejected\">rejected (a red mark where it was)</span></div>\n";
+    html += "<figure>" + viewer::ganttSvg(r, true) +
+        "<figcaption>Hover over a bar for the task; click it for its row below.</figcaption></figure>\n</section>\n";
 
     html += "<section>\n<h2>Running cost <span class=\"sub\">each task's cost spread over its duration, waiting included</span></h2>\n";
     html += "<figure>" + viewer::costCurveSvg(r) + "</figure>\n</section>\n";
 
     // Cost by agent.
     html += "<section>\n<h2>Cost by agent</h2>\n<div class=\"split\">\n<figure>" + viewer::costByAgentSvg(r) + "</figure>\n";
-    html += "<table>\n<thead><tr><th>agent</th><th class=\"n\">tasks</th><th class=\"n\">busy</th><th class=\"n\">cost</th><th class=\"n\">share</th></tr></thead>\n<tbody>\n";
+    html +=
+        "<table>\n<thead><tr><th>agent</th><th class=\"n\">tasks</th><th class=\"n\">busy</th><th class=\"n\">cost</th><th "
+        "class=\"n\">share</th></tr></thead>\n<tbody>\n";
     for (const auto& [agent, cost] : r.costByAgent) {
         std::size_t tasks = 0;
         double busy = 0.0;
@@ -164,11 +172,14 @@ std::string reportHtml(const fs::path& run) {
                 ++tasks;
                 busy += std::max(t.end - t.start, 0.0);
             }
-        html += fmt::format("<tr><td>{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{} {}</td><td class=\"n\">{:.1f}%</td></tr>\n",
-                            escapeHtml(agent), tasks, clock(busy), grouped(cost), currency, r.cost > 0 ? 100.0 * cost / r.cost : 0.0);
+        html +=
+            fmt::format("<tr><td>{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{} {}</td><td class=\"n\">{:.1f}%</td></tr>\n",
+                        escapeHtml(agent), tasks, clock(busy), grouped(cost), currency, r.cost > 0 ? 100.0 * cost / r.cost : 0.0);
     }
-    html += fmt::format("<tr><td><strong>total</strong></td><td class=\"n\">{}</td><td class=\"n\"></td><td class=\"n\"><strong>{} {}</strong></td><td class=\"n\">100%</td></tr>\n",
-                        r.tasks.size(), grouped(r.cost), currency);
+    html += fmt::format(
+        "<tr><td><strong>total</strong></td><td class=\"n\">{}</td><td class=\"n\"></td><td class=\"n\"><strong>{} {}</strong></td><td "
+        "class=\"n\">100%</td></tr>\n",
+        r.tasks.size(), grouped(r.cost), currency);
     html += "</tbody>\n</table>\n</div>\n</section>\n";
 
     // Rejected tasks.
@@ -176,11 +187,14 @@ std::string reportHtml(const fs::path& run) {
     if (r.rejected == 0) {
         html += "<p class=\"none\">None: every task was feasible.</p>\n";
     } else {
-        html += "<table>\n<thead><tr><th>task</th><th>component</th><th>agent</th><th class=\"n\">when</th><th>code</th><th>reason</th></tr></thead>\n<tbody>\n";
+        html +=
+            "<table>\n<thead><tr><th>task</th><th>component</th><th>agent</th><th "
+            "class=\"n\">when</th><th>code</th><th>reason</th></tr></thead>\n<tbody>\n";
         for (const viewer::RunTask& t : r.tasks) {
             if (t.feasible) continue;
             html += fmt::format(
-                "<tr class=\"rejected\"><td><a href=\"#task-{0}\">{0}</a></td><td>{1}</td><td>{2}</td><td class=\"n\">{3}</td><td><code>{4}</code></td><td class=\"reason\">{5}</td></tr>\n",
+                "<tr class=\"rejected\"><td><a href=\"#task-{0}\">{0}</a></td><td>{1}</td><td>{2}</td><td "
+                "class=\"n\">{3}</td><td><code>{4}</code></td><td class=\"reason\">{5}</td></tr>\n",
                 escapeHtml(t.id), escapeHtml(t.component), escapeHtml(t.agent), clock(t.start), escapeHtml(t.reasonCode), escapeHtml(t.reason));
         }
         html += "</tbody>\n</table>\n";
@@ -188,9 +202,11 @@ std::string reportHtml(const fs::path& run) {
     html += "</section>\n";
 
     // Every task.
-    html += "<section>\n<h2>Every task <span class=\"sub\">in the plan's order</span></h2>\n<table>\n<thead><tr><th>task</th><th>kind</th><th>component</th>"
-            "<th>agent</th><th>crew</th><th class=\"n\">start</th><th class=\"n\">end</th><th class=\"n\">duration</th><th class=\"n\">steps</th>"
-            "<th class=\"n\">cost</th><th>moved by</th><th>status</th>";
+    html +=
+        "<section>\n<h2>Every task <span class=\"sub\">in the plan's "
+        "order</span></h2>\n<table>\n<thead><tr><th>task</th><th>kind</th><th>component</th>"
+        "<th>agent</th><th>crew</th><th class=\"n\">start</th><th class=\"n\">end</th><th class=\"n\">duration</th><th class=\"n\">steps</th>"
+        "<th class=\"n\">cost</th><th>moved by</th><th>status</th>";
     if (chains) html += "<th>script chains that moved it (line:column ×steps)</th>";
     html += "</tr></thead>\n<tbody>\n";
     for (const viewer::RunTask& t : r.tasks) {
@@ -199,7 +215,8 @@ std::string reportHtml(const fs::path& run) {
             phases += fmt::format("{}{} {}", phases.empty() ? "" : "; ", phaseName(p.name), clock(p.end - p.start));
         html += fmt::format(
             "<tr id=\"task-{0}\"{1}><td><strong>{0}</strong></td><td>{2}</td><td>{3}</td><td>{4}</td><td>{5}</td><td class=\"n\">{6}</td>"
-            "<td class=\"n\">{7}</td><td class=\"n\"{8}>{9}</td><td class=\"n\">{10}</td><td class=\"n\">{11}</td><td>{13}</td><td>{12}</td>{14}</tr>\n",
+            "<td class=\"n\">{7}</td><td class=\"n\"{8}>{9}</td><td class=\"n\">{10}</td><td "
+            "class=\"n\">{11}</td><td>{13}</td><td>{12}</td>{14}</tr>\n",
             escapeHtml(t.id), t.feasible ? "" : " class=\"rejected\"", escapeHtml(t.kind), escapeHtml(t.component), escapeHtml(t.agent),
             escapeHtml(t.crew), clock(t.start), clock(t.end), phases.empty() ? "" : fmt::format(" title=\"{}\"", escapeHtml(phases)),
             clock(t.end - t.start), t.steps, grouped(t.cost),
@@ -213,21 +230,26 @@ std::string reportHtml(const fs::path& run) {
 
     // The behaviours: which chains fired in which phase, and how often.
     if (chains) {
-        html += "<section id=\"chains\">\n<h2>Behaviour scripts <span class=\"sub\">the chains that moved the robots, by phase, from the run's trace</span></h2>\n";
-        html += "<table>\n<thead><tr><th>robot</th><th>script</th><th>phase</th><th>chain</th><th>its commands that moved</th><th class=\"n\">tasks</th>"
-                "<th class=\"n\">steps</th><th class=\"n\">refused</th></tr></thead>\n<tbody>\n";
+        html +=
+            "<section id=\"chains\">\n<h2>Behaviour scripts <span class=\"sub\">the chains that moved the robots, by phase, from the run's "
+            "trace</span></h2>\n";
+        html +=
+            "<table>\n<thead><tr><th>robot</th><th>script</th><th>phase</th><th>chain</th><th>its commands that moved</th><th class=\"n\">tasks</th>"
+            "<th class=\"n\">steps</th><th class=\"n\">refused</th></tr></thead>\n<tbody>\n";
         for (const ChainsFired::Total& c : chains->totals) {
             std::string commands;
             for (const std::string& command : c.commands) commands += (commands.empty() ? "" : " · ") + escapeHtml(command);
-            html += fmt::format("<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td><code>{}</code></td><td><code>{}</code></td><td class=\"n\">{}</td>"
-                                "<td class=\"n\">{}</td><td class=\"n\">{}</td></tr>\n",
-                                escapeHtml(c.robot), escapeHtml(c.behaviour), phaseName(c.phase), escapeHtml(c.chain), commands, c.tasks.size(),
-                                grouped(static_cast<double>(c.steps)), grouped(static_cast<double>(c.refused)));
+            html += fmt::format(
+                "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td><code>{}</code></td><td><code>{}</code></td><td class=\"n\">{}</td>"
+                "<td class=\"n\">{}</td><td class=\"n\">{}</td></tr>\n",
+                escapeHtml(c.robot), escapeHtml(c.behaviour), phaseName(c.phase), escapeHtml(c.chain), commands, c.tasks.size(),
+                grouped(static_cast<double>(c.steps)), grouped(static_cast<double>(c.refused)));
         }
         html += "</tbody>\n</table>\n</section>\n";
     }
     html += fmt::format(
-        "<footer>Written by <code>rubicon report</code> from the run's report.json (plan '{}', run {}). Times are process time from the start of the run; "
+        "<footer>Written by <code>rubicon report</code> from the run's report.json (plan '{}', run {}). Times are process time from the start of the "
+        "run; "
         "costs are each agent's hourly cost times the time it was busy, in {}.</footer>\n",
         escapeHtml(r.plan), folder.runId().hex(), currency);
     html += "</div>\n</body>\n</html>\n";

@@ -24,9 +24,7 @@ struct RunReplay {
 
     static std::ifstream open(const std::filesystem::path& path) {
         std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw InputError(SourceLocation{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1},
-                             "cannot read this replay");
+        if (!in) throw InputError(SourceLocation{std::make_shared<SourceText>(SourceText{path.string(), ""}), 0, 0, 1}, "cannot read this replay");
         return in;
     }
 };

@@ -13,9 +13,9 @@
 #include <variant>
 
 #include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/engine/tolerances.hpp"
 #include "rubicon/io/interrupt.hpp"
 #include "run_input.hpp"
-#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::render {
 
@@ -165,11 +165,10 @@ class Pictures {
 public:
     Pictures(const PictureOptions& options, const scenes::ReplayHeader& header, const scenes::RunReport& report, Eigen::AlignedBox3d bounds,
              Eigen::Vector2d overviewSide = Eigen::Vector2d(-1, -1))
-        : options_(options), report_(report), bounds_(bounds), overviewSide_(overviewSide), context_(GlContext::create(options.backend, options.width, options.height)),
-          renderer_(*context_, header) {
+        : options_(options), report_(report), bounds_(bounds), overviewSide_(overviewSide),
+          context_(GlContext::create(options.backend, options.width, options.height)), renderer_(*context_, header) {
         for (std::uint32_t b = 0; b < header.bodies.size(); ++b)
-            if (header.bodies[b].kind == scenes::ReplayBody::Kind::robot_part && header.bodies[b].name.ends_with(" cab") && !cab_)
-                cab_ = b;
+            if (header.bodies[b].kind == scenes::ReplayBody::Kind::robot_part && header.bodies[b].name.ends_with(" cab") && !cab_) cab_ = b;
     }
 
     void draw(const ReplayPlayer& player, double time, Image& out) {
@@ -231,9 +230,10 @@ std::int64_t videoFrames(double from, double to, double speed, int fps) {
     // Frame k shows the process time from + k * speed / fps; the last frame shows `to`.
     const double frames = std::floor((to - from) / (speed / fps) + engine::tolerance::kWhole) + 1.0;
     if (!(frames <= static_cast<double>(kMaxVideoFrames)))
-        throw RenderError(fmt::format("this video would have {:.0f} frames ({} to {} at {:g} s a second and {} fps); rubicon makes "
-                                      "videos of at most {} frames: raise --speed, or narrow it with --from-task and --to-task",
-                                      frames, clockText(from), clockText(to), speed, fps, kMaxVideoFrames));
+        throw RenderError(
+            fmt::format("this video would have {:.0f} frames ({} to {} at {:g} s a second and {} fps); rubicon makes "
+                        "videos of at most {} frames: raise --speed, or narrow it with --from-task and --to-task",
+                        frames, clockText(from), clockText(to), speed, fps, kMaxVideoFrames));
     return static_cast<std::int64_t>(frames);
 }
 

@@ -89,8 +89,7 @@ struct TextOverlay::Impl {
             g.advance = static_cast<int>(slot->advance.x >> 6);
             g.coverage.resize(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.rows));
             for (int y = 0; y < g.rows; ++y)
-                for (int x = 0; x < g.width; ++x)
-                    g.coverage[static_cast<std::size_t>(y * g.width + x)] = bitmap.buffer[y * bitmap.pitch + x];
+                for (int x = 0; x < g.width; ++x) g.coverage[static_cast<std::size_t>(y * g.width + x)] = bitmap.buffer[y * bitmap.pitch + x];
         }
         return glyphs.emplace(code, std::move(g)).first->second;
     }
@@ -100,9 +99,10 @@ TextOverlay::TextOverlay(int pictureHeight) : impl_(std::make_unique<Impl>()) {
     Impl& t = *impl_;
     if (FT_Init_FreeType(&t.library) != 0) throw RenderError("FreeType could not start, so the overlay's text cannot be drawn");
     if (!std::filesystem::exists(overlayFontFile) || FT_New_Face(t.library, overlayFontFile, 0, &t.face) != 0)
-        throw RenderError(fmt::format("the overlay's font {} is missing or unreadable: install the package fonts-dejavu-core "
-                                      "(or draw without the overlay)",
-                                      overlayFontFile));
+        throw RenderError(
+            fmt::format("the overlay's font {} is missing or unreadable: install the package fonts-dejavu-core "
+                        "(or draw without the overlay)",
+                        overlayFontFile));
     t.pixelSize = std::max(11, (pictureHeight + 20) / 40);
     if (FT_Set_Pixel_Sizes(t.face, 0, static_cast<FT_UInt>(t.pixelSize)) != 0)
         throw RenderError(fmt::format("the overlay's font {} has no size of {} pixels", overlayFontFile, t.pixelSize));

@@ -122,21 +122,21 @@ void checkPicture(const Image& image, std::string_view what) {
                                       rgbBytes(image.width, image.height)));
 }
 
-constexpr std::array<std::string_view, 10> x264Presets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+constexpr std::array<std::string_view, 10> x264Presets = {"ultrafast", "superfast", "veryfast", "faster",   "fast",
                                                           "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
 void checkOptions(const VideoOptions& options) {
     if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192 || options.width % 2 != 0 ||
         options.height % 2 != 0)
-        throw RenderError(fmt::format("a video's width and height must be even numbers from 16 to 8192 (got {}x{})", options.width,
-                                      options.height));
+        throw RenderError(fmt::format("a video's width and height must be even numbers from 16 to 8192 (got {}x{})", options.width, options.height));
     if (options.fps <= 0 || options.fps > 1000)
         throw RenderError(fmt::format("a video's frame rate must be from 1 to 1000 frames a second (got {})", options.fps));
     if (options.crf < 0 || options.crf > 51) throw RenderError(fmt::format("the video quality (crf) must be from 0 to 51 (got {})", options.crf));
     if (options.threads < 1 || options.threads > 64)
-        throw RenderError(fmt::format("the encoder's threads must be from 1 to 64 (got {}): the video's bytes depend on them, so they are "
-                                      "never left to the machine",
-                                      options.threads));
+        throw RenderError(
+            fmt::format("the encoder's threads must be from 1 to 64 (got {}): the video's bytes depend on them, so they are "
+                        "never left to the machine",
+                        options.threads));
     bool known = false;
     for (std::string_view preset : x264Presets) known = known || preset == options.preset;
     if (!known) throw RenderError(fmt::format("'{}' is not a libx264 preset ({})", options.preset, fmt::join(x264Presets, ", ")));
@@ -146,10 +146,8 @@ void checkOptions(const VideoOptions& options) {
 // untagged, some would show SD's BT.601 colours on HD frames and others not.
 void useBt709(SwsContext* scaler, bool toYuv) {
     const int* bt709 = libav().sws_getCoefficients(SWS_CS_ITU709);
-    if (toYuv)
-        libav().sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
-    else
-        libav().sws_setColorspaceDetails(scaler, bt709, 0, bt709, 1, 0, 1 << 16, 1 << 16);
+    if (toYuv) libav().sws_setColorspaceDetails(scaler, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+    else libav().sws_setColorspaceDetails(scaler, bt709, 0, bt709, 1, 0, 1 << 16, 1 << 16);
 }
 
 }  // namespace
@@ -223,8 +221,8 @@ void VideoWriter::Impl::open() {
     encoderOptions.set("crf", std::to_string(options.crf));
     lastLibavError.clear();
     if (int code = libav().avcodec_open2(encoder.get(), x264, &encoderOptions.entries); code < 0)
-        throw RenderError(fmt::format("libx264 cannot encode a {}x{} video at {} fps with preset {}: {}", options.width, options.height,
-                                      options.fps, options.preset, libavSays(code)));
+        throw RenderError(fmt::format("libx264 cannot encode a {}x{} video at {} fps with preset {}: {}", options.width, options.height, options.fps,
+                                      options.preset, libavSays(code)));
 
     stream = allocated(libav().avformat_new_stream(muxer.get(), nullptr));
     if (int code = libav().avcodec_parameters_from_context(stream->codecpar, encoder.get()); code < 0)
@@ -243,7 +241,7 @@ void VideoWriter::Impl::open() {
             throw RenderError(fmt::format("cannot write '{}': {}", file.string(), libavSays(code)));
 
         toYuv.reset(libav().sws_getContext(options.width, options.height, AV_PIX_FMT_RGB24, options.width, options.height, AV_PIX_FMT_YUV420P,
-                                   SWS_BILINEAR, nullptr, nullptr, nullptr));
+                                           SWS_BILINEAR, nullptr, nullptr, nullptr));
         if (!toYuv) throw RenderError("libswscale cannot convert RGB to yuv420p");
         useBt709(toYuv.get(), true);
         picture = newFrame();
@@ -459,11 +457,12 @@ Image toRgb(const AVFrame& frame) {
     if (format == AV_PIX_FMT_RGB24) {
         // Copied, not converted, so that a PNG comes back exactly.
         const auto rowBytes = rgbBytes(frame.width, 1);
-        for (int y = 0; y < frame.height; ++y) std::memcpy(image.pixel(0, y), frame.data[0] + static_cast<std::ptrdiff_t>(y) * frame.linesize[0], rowBytes);
+        for (int y = 0; y < frame.height; ++y)
+            std::memcpy(image.pixel(0, y), frame.data[0] + static_cast<std::ptrdiff_t>(y) * frame.linesize[0], rowBytes);
         return image;
     }
     ScalerPtr scaler(libav().sws_getContext(frame.width, frame.height, format, frame.width, frame.height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr,
-                                    nullptr, nullptr));
+                                            nullptr, nullptr));
     if (!scaler) throw RenderError(fmt::format("libswscale cannot convert {} to RGB", libav().av_get_pix_fmt_name(format)));
     if (frame.colorspace == AVCOL_SPC_BT709) useBt709(scaler.get(), false);
     std::uint8_t* const rows[1] = {image.rgb.data()};
@@ -483,8 +482,7 @@ VideoInfo readVideoInfo(const fs::path& file) {
     info.pixelFormat = pixelFormat ? pixelFormat : "unknown";
     info.width = parameters.width;
     info.height = parameters.height;
-    if (video.container().duration != AV_NOPTS_VALUE)
-        info.duration = static_cast<double>(video.container().duration) / AV_TIME_BASE;
+    if (video.container().duration != AV_NOPTS_VALUE) info.duration = static_cast<double>(video.container().duration) / AV_TIME_BASE;
     else if (video.stream().duration != AV_NOPTS_VALUE)
         info.duration = static_cast<double>(video.stream().duration) * av_q2d(video.stream().time_base);
     const AVRational rate = video.stream().avg_frame_rate.num > 0 ? video.stream().avg_frame_rate : video.stream().r_frame_rate;
@@ -535,7 +533,8 @@ std::string encodePng(const Image& image) {
     frame->height = image.height;
     if (int code = libav().av_frame_get_buffer(frame.get(), 0); code < 0) throw std::bad_alloc();
     const auto rowBytes = rgbBytes(image.width, 1);
-    for (int y = 0; y < image.height; ++y) std::memcpy(frame->data[0] + static_cast<std::ptrdiff_t>(y) * frame->linesize[0], image.pixel(0, y), rowBytes);
+    for (int y = 0; y < image.height; ++y)
+        std::memcpy(frame->data[0] + static_cast<std::ptrdiff_t>(y) * frame->linesize[0], image.pixel(0, y), rowBytes);
 
     PacketPtr packet = newPacket();
     int code = libav().avcodec_send_frame(encoder.get(), frame.get());

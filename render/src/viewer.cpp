@@ -60,12 +60,13 @@ std::string viewerIndexHtml(const fs::path& run) {
     const viewer::RunReport report = viewer::readRunReport(folder.report());
     const std::string facts = fmt::format("{} task{} · {} rejected · {} {}", report.tasks.size(), report.tasks.size() == 1 ? "" : "s",
                                           report.rejected, viewer::grouped(report.cost), viewer::escapeHtml(report.currency));
-    return viewer::filled(viewer::asset("index.html"), {{"PLAN", viewer::escapeHtml(report.plan)},
-                                                        {"END", viewer::clock(report.makespan)},
-                                                        {"FACTS", facts},
-                                                        {"RUN", folder.runId().hex()},
-                                                        {"GANTT", viewer::ganttSvg(report, false, chartLayout)},
-                                                        {"COST", viewer::costCurveSvg(report, chartLayout)}});
+    return viewer::filled(viewer::asset("index.html"),
+                          {{"PLAN", viewer::escapeHtml(report.plan)},
+                           {"END", viewer::clock(report.makespan)},
+                           {"FACTS", facts},
+                           {"RUN", folder.runId().hex()},
+                           {"GANTT", viewer::ganttSvg(report, false, chartLayout)},
+                           {"COST", viewer::costCurveSvg(report, chartLayout)}});
 }
 
 std::vector<ViewerFile> viewerFiles(const fs::path& run, const ViewerOptions& options, ViewerSummary* summary) {

@@ -16,7 +16,6 @@ namespace {
 // A run of no cost still divides its bars by something.
 constexpr double kLeastCost = 1e-9;
 
-
 // Tableau's ten colours: distinct, and readable in print.
 constexpr std::array<const char*, 10> palette = {"#4e79a7", "#f28e2b", "#59a14f", "#b07aa1", "#76b7b2",
                                                  "#edc948", "#9c755f", "#ff9da7", "#bab0ac", "#e15759"};
@@ -64,8 +63,8 @@ std::string timeGrid(const Axis& axis, double y0, double y1, double labelY) {
         if (t > axis.end * (1.0 + engine::tolerance::kWhole)) break;
         const double x = axis.x(t);
         svg += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#d5d9de" stroke-width="1"/>)", n(x), n(y0), n(y1));
-        svg += fmt::format(R"(<text x="{}" y="{}" text-anchor="middle" font-size="11" fill="#5b6570">{}</text>)", n(x), n(labelY),
-                           tickLabel(t, step));
+        svg +=
+            fmt::format(R"(<text x="{}" y="{}" text-anchor="middle" font-size="11" fill="#5b6570">{}</text>)", n(x), n(labelY), tickLabel(t, step));
     }
     return svg + "</g>";
 }
@@ -108,7 +107,8 @@ std::string ganttSvg(const RunReport& run, bool links, const ChartLayout& layout
     const double rowsBottom = top + rowHeight * static_cast<double>(std::max<std::size_t>(agents.size(), 1));
     const double height = rowsBottom + axisHeight;
     std::string svg = rootAttributes(axis, height, "gantt", "Gantt chart of every task by agent");
-    svg += R"~(<defs><pattern id="rejected-hatch" width="6" height="6" patternUnits="userSpaceOnUse" patternTransform="rotate(45)"><rect width="6" height="6" fill="#f6d5d6"/><line x1="0" y1="0" x2="0" y2="6" stroke="#c0262d" stroke-width="3"/></pattern></defs>)~";
+    svg +=
+        R"~(<defs><pattern id="rejected-hatch" width="6" height="6" patternUnits="userSpaceOnUse" patternTransform="rotate(45)"><rect width="6" height="6" fill="#f6d5d6"/><line x1="0" y1="0" x2="0" y2="6" stroke="#c0262d" stroke-width="3"/></pattern></defs>)~";
     // Rows: a band each, the agent's name at the left.
     for (std::size_t i = 0; i < agents.size(); ++i) {
         const double y = top + rowHeight * static_cast<double>(i);

@@ -12,16 +12,16 @@
 #include <variant>
 
 #include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/engine/tolerances.hpp"
 #include "rubicon/engine/units.hpp"
+#include "rubicon/io/interrupt.hpp"
 #include "rubicon/render/renderer.hpp"
 #include "rubicon/render/viewer.hpp"
-#include "rubicon/io/interrupt.hpp"
 #include "rubicon/scenes/replay.hpp"
 #include "rubicon/scenes/trace_reader.hpp"
 #include "run_input.hpp"
 #include "scene_meshes.hpp"
 #include "viewer_run.hpp"
-#include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::render {
 
@@ -239,7 +239,8 @@ ordered_json traceData(const scenes::RunTrace& trace, const viewer::RunReport& r
         for (const scenes::TraceRow& row : t.rows) {
             if (row.kind != scenes::TraceRow::Kind::steps) continue;
             std::string refused;
-            for (const scenes::TraceRefusal& r : row.refused) refused += fmt::format("{}{} x {}: {}", refused.empty() ? "" : "\n", r.count, r.what, r.why);
+            for (const scenes::TraceRefusal& r : row.refused)
+                refused += fmt::format("{}{} x {}: {}", refused.empty() ? "" : "\n", r.count, r.what, r.why);
             const long long start = std::llround(row.start * 1000.0);
             moves.push_back({robot->second, task->second, row.phase, start, std::llround(row.end * 1000.0), row.line, row.column, row.command, row.by,
                              row.steps, refused});
@@ -413,9 +414,8 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
     ordered_json agents = ordered_json::array();
     for (const auto& [agent, cost] : report.costByAgent) agents.push_back({{"id", agent}, {"cost", cost}});
     data["agents"] = std::move(agents);
-    data["totals"] = {{"cost", report.cost},         {"feasible", report.feasible}, {"rejected", report.rejected},
-                      {"steps", report.steps},       {"distance_m", report.distance}, {"waited_s", report.waited},
-                      {"tasks", report.tasks.size()}};
+    data["totals"] = {{"cost", report.cost},           {"feasible", report.feasible}, {"rejected", report.rejected}, {"steps", report.steps},
+                      {"distance_m", report.distance}, {"waited_s", report.waited},   {"tasks", report.tasks.size()}};
 
     std::string text = "// rubicon viewer data (docs/viewer.md)\nwindow.RUBICON_VIEWER_DATA = ";
     // JSON is JavaScript; U+2028 and U+2029 are escaped by dump()'s ASCII mode, so any name is safe.

@@ -21,8 +21,8 @@ namespace rubicon::robots {
 namespace fs = std::filesystem;
 using engine::TriangleMesh;
 
-std::optional<TriangleMesh> importMesh(const fs::path& path, const MeshImportOptions& options,
-                                       const SourceLocation& where, Diagnostics& diagnostics) {
+std::optional<TriangleMesh> importMesh(const fs::path& path, const MeshImportOptions& options, const SourceLocation& where,
+                                       Diagnostics& diagnostics) {
     std::error_code ec;
     if (!fs::exists(path, ec)) {
         diagnostics.error(where, fmt::format("mesh file '{}' does not exist", path.string()));
@@ -36,8 +36,8 @@ std::optional<TriangleMesh> importMesh(const fs::path& path, const MeshImportOpt
     }
     Assimp::Importer importer;
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                                aiProcess_PreTransformVertices | aiProcess_SortByPType);
+    const aiScene* scene = importer.ReadFile(
+        path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices | aiProcess_SortByPType);
     if (!scene || !scene->mRootNode) {
         diagnostics.error(where, fmt::format("cannot read mesh '{}': {}", path.string(), importer.GetErrorString()));
         return std::nullopt;
@@ -49,8 +49,9 @@ std::optional<TriangleMesh> importMesh(const fs::path& path, const MeshImportOpt
     std::size_t vertices = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) vertices += scene->mMeshes[m]->mNumVertices;
     if (vertices > kMaxMeshVertices) {
-        diagnostics.error(where, fmt::format("mesh '{}' has {} vertices; rubicon takes meshes of at most {} (simplify it)", path.string(),
-                                             vertices, kMaxMeshVertices));
+        diagnostics.error(
+            where,
+            fmt::format("mesh '{}' has {} vertices; rubicon takes meshes of at most {} (simplify it)", path.string(), vertices, kMaxMeshVertices));
         return std::nullopt;
     }
     TriangleMesh mesh;
@@ -78,8 +79,9 @@ std::optional<TriangleMesh> importMesh(const fs::path& path, const MeshImportOpt
             return std::nullopt;
         }
         if (p.cast<double>().norm() > text::kMaxLength) {
-            diagnostics.error(where, fmt::format("mesh '{}' has a vertex {:g} m from its origin; rubicon takes lengths of at most {:g} km",
-                                                 path.string(), p.cast<double>().norm(), text::kMaxLength / 1000));
+            diagnostics.error(where,
+                              fmt::format("mesh '{}' has a vertex {:g} m from its origin; rubicon takes lengths of at most {:g} km", path.string(),
+                                          p.cast<double>().norm(), text::kMaxLength / 1000));
             return std::nullopt;
         }
     }
@@ -217,23 +219,22 @@ std::vector<engine::ShapePiece> decompose(const TriangleMesh& mesh, const std::v
 
 }  // namespace
 
-std::vector<engine::ShapePiece> convexPieces(const TriangleMesh& mesh, const SourceLocation& where,
-                                             Diagnostics& diagnostics) {
+std::vector<engine::ShapePiece> convexPieces(const TriangleMesh& mesh, const SourceLocation& where, Diagnostics& diagnostics) {
     std::vector<engine::ShapePiece> pieces;
     const std::vector<std::vector<std::uint32_t>> components = connectedComponents(mesh);
     if (components.size() > engine::kMaxPiecesPerBody) {
-        diagnostics.error(where, fmt::format("the mesh has {} separate parts; rubicon takes at most {} convex pieces for one body (join "
-                                             "its parts, or simplify it)",
-                                             components.size(), engine::kMaxPiecesPerBody));
+        diagnostics.error(where,
+                          fmt::format("the mesh has {} separate parts; rubicon takes at most {} convex pieces for one body (join "
+                                      "its parts, or simplify it)",
+                                      components.size(), engine::kMaxPiecesPerBody));
         return pieces;
     }
     for (const std::vector<std::uint32_t>& component : components) {
         std::vector<Eigen::Vector3d> points;
         for (std::uint32_t t : component)
             for (int k = 0; k < 3; ++k) points.push_back(mesh.positions[mesh.indices[3 * t + k]].cast<double>());
-        std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
-            return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-        });
+        std::sort(points.begin(), points.end(),
+                  [](const auto& a, const auto& b) { return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3); });
         points.erase(std::unique(points.begin(), points.end()), points.end());
         if (points.size() < 4) continue;  // a flat scrap has no volume to collide with
         engine::ShapePiece hull = hullOf(points);
@@ -241,9 +242,10 @@ std::vector<engine::ShapePiece> convexPieces(const TriangleMesh& mesh, const Sou
             const auto& cloud = std::get<engine::ConvexHullShape>(piece.shape).points;
             if (cloud.size() <= kMaxHullPoints) return piece;
             const std::vector<Eigen::Vector3d> cover = coveringPolytope(cloud);
-            diagnostics.warning(where, fmt::format("a convex part of {} points would make every step slow to check; a polytope "
-                                                   "of {} vertices that covers it stands in for it",
-                                                   cloud.size(), cover.size()));
+            diagnostics.warning(where,
+                                fmt::format("a convex part of {} points would make every step slow to check; a polytope "
+                                            "of {} vertices that covers it stands in for it",
+                                            cloud.size(), cover.size()));
             return hullOf(cover);
         };
         const double hullVolume = engine::volume(hull.shape);
@@ -254,9 +256,10 @@ std::vector<engine::ShapePiece> convexPieces(const TriangleMesh& mesh, const Sou
             continue;
         }
         if (component.size() > kMaxDecomposedTriangles) {
-            diagnostics.warning(where, fmt::format("a non-convex part of {} triangles is too large to split; its convex "
-                                                   "hull stands in for it, which covers it but also its hollows",
-                                                   component.size()));
+            diagnostics.warning(where,
+                                fmt::format("a non-convex part of {} triangles is too large to split; its convex "
+                                            "hull stands in for it, which covers it but also its hollows",
+                                            component.size()));
             pieces.push_back(bounded(std::move(hull)));
             continue;
         }
@@ -288,8 +291,7 @@ std::optional<MeshShape> readMeshShape(const text::YamlFile& file, const YAML::N
         std::optional<units::Unit> unit = name ? units::findUnit(*name) : std::nullopt;
         if (name && (!unit || unit->dimension != units::length))
             d.error(file.locate(*u), fmt::format("'{}' is not a unit of length (mm, cm, m)", *name));
-        else if (unit)
-            options.scale *= unit->toSi;
+        else if (unit) options.scale *= unit->toSi;
     }
     if (auto up = m.optional("up")) {
         std::optional<std::string> axis = text::readString(file, *up, "a mesh's up axis", d);
@@ -309,9 +311,10 @@ std::optional<MeshShape> readMeshShape(const text::YamlFile& file, const YAML::N
         return std::nullopt;
     }
     if (shape.pieces.size() > engine::kMaxPiecesPerBody) {
-        d.error(where, fmt::format("mesh '{}' splits into {} convex pieces; rubicon takes at most {} for one body (join its parts, "
-                                   "or simplify it)",
-                                   *path, shape.pieces.size(), engine::kMaxPiecesPerBody));
+        d.error(where,
+                fmt::format("mesh '{}' splits into {} convex pieces; rubicon takes at most {} for one body (join its parts, "
+                            "or simplify it)",
+                            *path, shape.pieces.size(), engine::kMaxPiecesPerBody));
         return std::nullopt;
     }
     shape.triangles = std::move(*triangles);

@@ -59,9 +59,10 @@ text::NameResolver RobotLoader::parameterResolver() const {
             if (p.qualifiedName() == parameterName || engine::name(p.axis) == parameterName) matches.push_back(i);
         }
         if (matches.size() > 1) {
-            diagnostics.error(node.where, fmt::format("'{}' is ambiguous: the base and the tool both have it; write "
-                                                      "'base.{}' or 'tool.{}'",
-                                                      node.name, node.name, node.name));
+            diagnostics.error(node.where,
+                              fmt::format("'{}' is ambiguous: the base and the tool both have it; write "
+                                          "'base.{}' or 'tool.{}'",
+                                          node.name, node.name, node.name));
             return std::nullopt;
         }
         if (matches.empty()) {
@@ -69,8 +70,7 @@ text::NameResolver RobotLoader::parameterResolver() const {
                 const auto dot = broken.find('.');
                 if (broken == parameterName || broken.substr(dot + 1) == parameterName) return std::nullopt;
             }
-            diagnostics.error(node.where, fmt::format("unknown name '{}'; {}", node.name,
-                                                      text::suggestion(node.name, knownNames())));
+            diagnostics.error(node.where, fmt::format("unknown name '{}'; {}", node.name, text::suggestion(node.name, knownNames())));
             return std::nullopt;
         }
         const std::size_t p = matches.front();
@@ -91,11 +91,10 @@ void RobotLoader::readParameters(TransformId transform, const YAML::Node& node) 
         const std::string axisName = text::canonicalName(key.Scalar());
         std::optional<Axis> axis = engine::axisFromName(axisName);
         if (!axis) {
-            d.error(file.locate(key), fmt::format("unknown parameter '{}'; expected x, y, z, psi, phi or theta{}", key.Scalar(),
-                                                  [&] {
-                                                      auto best = text::closestMatch(axisName, {"x", "y", "z", "psi", "phi", "theta"});
-                                                      return best ? fmt::format(" (did you mean '{}'?)", *best) : std::string();
-                                                  }()));
+            d.error(file.locate(key), fmt::format("unknown parameter '{}'; expected x, y, z, psi, phi or theta{}", key.Scalar(), [&] {
+                        auto best = text::closestMatch(axisName, {"x", "y", "z", "psi", "phi", "theta"});
+                        return best ? fmt::format(" (did you mean '{}'?)", *best) : std::string();
+                    }()));
             continue;
         }
         ParameterSpec p;
@@ -128,25 +127,25 @@ void RobotLoader::readParameters(TransformId transform, const YAML::Node& node) 
         p.maximum = *maximum;
         bool ok = true;
         if (p.step < 0.0) {
-            d.error(valueAt["step"], fmt::format("step of {} is {}; a step must not be negative (its sign is "
-                                                            "chosen when it is taken)",
-                                                            qualified, engine::formatValue(p, p.step)));
+            d.error(valueAt["step"],
+                    fmt::format("step of {} is {}; a step must not be negative (its sign is "
+                                "chosen when it is taken)",
+                                qualified, engine::formatValue(p, p.step)));
             ok = false;
         }
         if (p.minimum > p.maximum) {
-            d.error(valueAt["min"], fmt::format("min of {} ({}) is greater than its max ({})", qualified,
-                                                           engine::formatValue(p, p.minimum), engine::formatValue(p, p.maximum)));
+            d.error(valueAt["min"],
+                    fmt::format("min of {} ({}) is greater than its max ({})", qualified, engine::formatValue(p, p.minimum),
+                                engine::formatValue(p, p.maximum)));
             ok = false;
         } else if (p.initial < p.minimum || p.initial > p.maximum) {
             d.error(valueAt["initial"],
-                    fmt::format("initial value of {} ({}) is outside its limits [{}, {}]", qualified,
-                                engine::formatValue(p, p.initial), engine::formatValue(p, p.minimum),
-                                engine::formatValue(p, p.maximum)));
+                    fmt::format("initial value of {} ({}) is outside its limits [{}, {}]", qualified, engine::formatValue(p, p.initial),
+                                engine::formatValue(p, p.minimum), engine::formatValue(p, p.maximum)));
             ok = false;
         }
-        const bool duplicate = std::any_of(def.parameters.begin(), def.parameters.end(), [&](const ParameterSpec& q) {
-            return q.transform == p.transform && q.axis == p.axis;
-        });
+        const bool duplicate = std::any_of(def.parameters.begin(), def.parameters.end(),
+                                           [&](const ParameterSpec& q) { return q.transform == p.transform && q.axis == p.axis; });
         if (duplicate) {
             d.error(file.locate(key), fmt::format("parameter {} is given twice (ψ, ϕ, θ are psi, phi, theta)", qualified));
             ok = false;
@@ -182,17 +181,19 @@ void RobotLoader::readDimensions(const std::optional<YAML::Node>& node, const Co
                 const std::string name = key.Scalar();
                 const std::string canonical = text::canonicalName(name);
                 const bool identifier = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
-                                        std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+                    std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
                 if (!identifier) {
-                    d.error(file.locate(key), fmt::format("a dimension's name is a word of letters, digits and '_' (like 'height' or "
-                                                          "'jib_length'); '{}' is not",
-                                                          name));
+                    d.error(file.locate(key),
+                            fmt::format("a dimension's name is a word of letters, digits and '_' (like 'height' or "
+                                        "'jib_length'); '{}' is not",
+                                        name));
                     continue;
                 }
                 if (engine::axisFromName(canonical) || name.ends_with("_step") || name.ends_with("_initial")) {
-                    d.error(file.locate(key), fmt::format("'{}' is the name of a parameter (or of its step or initial value); give the "
-                                                          "dimension another name",
-                                                          name));
+                    d.error(file.locate(key),
+                            fmt::format("'{}' is the name of a parameter (or of its step or initial value); give the "
+                                        "dimension another name",
+                                        name));
                     continue;
                 }
                 MapReader fields(file, value, fmt::format("dimension '{}'", name), d);
@@ -217,14 +218,15 @@ void RobotLoader::readDimensions(const std::optional<YAML::Node>& node, const Co
                 fields.finish();
                 if (!byDefault || !minimum || !maximum) continue;
                 if (*minimum > *maximum) {
-                    d.error(file.locate(key), fmt::format("the min of dimension '{}' ({}) is greater than its max ({})", name,
-                                                          shownIn(dimension, *minimum), shownIn(dimension, *maximum)));
+                    d.error(file.locate(key),
+                            fmt::format("the min of dimension '{}' ({}) is greater than its max ({})", name, shownIn(dimension, *minimum),
+                                        shownIn(dimension, *maximum)));
                     continue;
                 }
                 if (*byDefault < *minimum || *byDefault > *maximum) {
-                    d.error(file.locate(*defaultNode), fmt::format("the default of dimension '{}' ({}) is outside its range [{}, {}]", name,
-                                                                   shownIn(dimension, *byDefault), shownIn(dimension, *minimum),
-                                                                   shownIn(dimension, *maximum)));
+                    d.error(file.locate(*defaultNode),
+                            fmt::format("the default of dimension '{}' ({}) is outside its range [{}, {}]", name, shownIn(dimension, *byDefault),
+                                        shownIn(dimension, *minimum), shownIn(dimension, *maximum)));
                     continue;
                 }
                 if (text::findConstant(constants, name)) continue;  // a duplicate key is reported by the YAML reader
@@ -242,24 +244,26 @@ void RobotLoader::readDimensions(const std::optional<YAML::Node>& node, const Co
         const auto it = std::find(names.begin(), names.end(), setting.name);
         if (it == names.end()) {
             d.error(setting.nameWhere,
-                    names.empty() ? fmt::format("robot file '{}' declares no dimensions, so it has none called '{}' to set",
-                                                file.source()->path, setting.name)
-                                  : fmt::format("robot file '{}' has no dimension '{}'; {}", file.source()->path, setting.name,
-                                                text::suggestion(setting.name, names)));
+                    names.empty()
+                        ? fmt::format("robot file '{}' declares no dimensions, so it has none called '{}' to set", file.source()->path, setting.name)
+                        : fmt::format("robot file '{}' has no dimension '{}'; {}", file.source()->path, setting.name,
+                                      text::suggestion(setting.name, names)));
             continue;
         }
         const std::size_t i = static_cast<std::size_t>(it - names.begin());
         const Declared& dim = declared[i];
         const units::Dimension kind = dim.constant.dimension;
         if (setting.unit && *setting.unit != kind) {
-            d.error(setting.where, fmt::format("dimension '{}' is {}, not {}", setting.name, units::describeWithArticle(kind),
-                                               units::describeWithArticle(*setting.unit)));
+            d.error(setting.where,
+                    fmt::format("dimension '{}' is {}, not {}", setting.name, units::describeWithArticle(kind),
+                                units::describeWithArticle(*setting.unit)));
             continue;
         }
         const double value = setting.unit ? setting.value : setting.value * setting.defaults.factorFor(kind);
         if (!std::isfinite(value) || value < dim.minimum || value > dim.maximum) {
-            d.error(setting.where, fmt::format("dimension '{}' = {} is outside its range [{}, {}] (robot file '{}')", setting.name,
-                                               shownIn(kind, value), shownIn(kind, dim.minimum), shownIn(kind, dim.maximum), file.source()->path));
+            d.error(setting.where,
+                    fmt::format("dimension '{}' = {} is outside its range [{}, {}] (robot file '{}')", setting.name, shownIn(kind, value),
+                                shownIn(kind, dim.minimum), shownIn(kind, dim.maximum), file.source()->path));
             continue;
         }
         if (set[i]) {
@@ -291,8 +295,7 @@ void RobotLoader::readRules(const YAML::Node& node) {
         std::optional<text::ExprNode> expression = text::parseExpression(tokens);
         if (!expression) continue;
         if (!tokens.at(text::TokenKind::end)) {
-            d.error(tokens.peek().where, fmt::format("expected an operator or the end of the rule, found {}",
-                                                     text::quoted(tokens.peek())));
+            d.error(tokens.peek().where, fmt::format("expected an operator or the end of the rule, found {}", text::quoted(tokens.peek())));
             continue;
         }
         text::ExprNode targetNode;
@@ -307,14 +310,11 @@ void RobotLoader::readRules(const YAML::Node& node) {
             continue;
         }
         const std::size_t p = binding->slot;
-        std::optional<text::CompiledExpression> compiled =
-            text::compileExpression(*expression, parameterResolver(), defaults, binding->dimension, d);
+        std::optional<text::CompiledExpression> compiled = text::compileExpression(*expression, parameterResolver(), defaults, binding->dimension, d);
         if (!compiled) continue;
-        const bool twice = std::any_of(def.rules.begin(), def.rules.end(),
-                                       [&](const engine::MotionRule& r) { return r.target == p; });
+        const bool twice = std::any_of(def.rules.begin(), def.rules.end(), [&](const engine::MotionRule& r) { return r.target == p; });
         if (twice) {
-            d.error(target->where, fmt::format("{} already has a rule; a parameter has at most one",
-                                               def.parameters[p].qualifiedName()));
+            d.error(target->where, fmt::format("{} already has a rule; a parameter has at most one", def.parameters[p].qualifiedName()));
             continue;
         }
         engine::MotionRule rule;
@@ -333,8 +333,7 @@ std::vector<engine::ElementaryTransform> defaultChain(const engine::RobotDefinit
     const engine::SlotLayout layout{static_cast<std::uint32_t>(def.parameters.size())};
     auto slotOf = [&](Axis axis) -> engine::Expression {
         for (std::size_t i = 0; i < def.parameters.size(); ++i)
-            if (def.parameters[i].transform == transform && def.parameters[i].axis == axis)
-                return engine::Expression::slotValue(layout.value(i));
+            if (def.parameters[i].transform == transform && def.parameters[i].axis == axis) return engine::Expression::slotValue(layout.value(i));
         return engine::Expression::constant(0.0);
     };
     using Kind = engine::ElementaryTransform::Kind;
@@ -347,15 +346,13 @@ std::vector<engine::ElementaryTransform> defaultChain(const engine::RobotDefinit
 }
 }  // namespace
 
-void RobotLoader::readFrames(const std::optional<YAML::Node>& base, const std::optional<YAML::Node>& tool,
-                             const std::optional<YAML::Node>& named) {
+void RobotLoader::readFrames(const std::optional<YAML::Node>& base, const std::optional<YAML::Node>& tool, const std::optional<YAML::Node>& named) {
     auto transformOf = [&](const std::optional<YAML::Node>& transform, TransformId id, engine::FrameSpec& frame) {
         if (!transform) {
             frame.chain = defaultChain(def, id);
             return;
         }
-        std::optional<text::TransformText> t =
-            text::readTransform(file, *transform, false, parameterResolver(), defaults, d);
+        std::optional<text::TransformText> t = text::readTransform(file, *transform, false, parameterResolver(), defaults, d);
         if (t) frame.chain = std::move(t->chain);
         frame.where = file.locate(*transform);
     };
@@ -493,9 +490,10 @@ void RobotLoader::readGoals(const YAML::Node& node) {
         if (name.name == "target.yaw") return text::NameBinding{layout.targetYaw(), units::angle};
         std::optional<text::NameBinding> b = parameters(name, diagnostics);
         if (b && b->slot >= n) {
-            diagnostics.error(name.where, fmt::format("a goal formula reads the parameters and target.x, target.y, target.z, "
-                                                      "target.yaw; '{}' is not one of them",
-                                                      name.name));
+            diagnostics.error(name.where,
+                              fmt::format("a goal formula reads the parameters and target.x, target.y, target.z, "
+                                          "target.yaw; '{}' is not one of them",
+                                          name.name));
             return std::nullopt;
         }
         return b;
@@ -531,9 +529,10 @@ void RobotLoader::readGoals(const YAML::Node& node) {
     for (std::size_t p = 0; p < n; ++p) {
         const bool ruled = std::any_of(def.rules.begin(), def.rules.end(), [&](const engine::MotionRule& r) { return r.target == p; });
         if ((def.parameters[p].steppable() || ruled) && !formulas[p])
-            d.error(file.locate(node), fmt::format("'goals' gives no formula for {}, which moves; give one for every "
-                                                   "parameter that moves, or leave 'goals' out for numerical inverse kinematics",
-                                                   def.parameters[p].qualifiedName()));
+            d.error(file.locate(node),
+                    fmt::format("'goals' gives no formula for {}, which moves; give one for every "
+                                "parameter that moves, or leave 'goals' out for numerical inverse kinematics",
+                                def.parameters[p].qualifiedName()));
     }
     def.goalFormulas = std::move(formulas);
 }
@@ -551,8 +550,7 @@ std::shared_ptr<const engine::RobotModel> loadRobotFile(const std::filesystem::p
     return loadRobotFile(*file, diagnostics, configuration);
 }
 
-std::shared_ptr<const engine::RobotModel> loadRobotFile(const text::YamlFile& parsed, Diagnostics& diagnostics,
-                                                        const Configuration& configuration) {
+std::shared_ptr<const engine::RobotModel> loadRobotFile(const text::YamlFile& parsed, Diagnostics& diagnostics, const Configuration& configuration) {
     Diagnostics d;
     const YamlFile* file = &parsed;
     MapReader root(*file, file->root(), "a robot file", d);
@@ -578,7 +576,8 @@ std::shared_ptr<const engine::RobotModel> loadRobotFile(const text::YamlFile& pa
         if (auto dt = text::readQuantity(*file, *n, units::time, loader.defaults, "'time_step'", d, &loader.constants)) {
             if (*dt <= 0.0) d.error(file->locate(*n), "'time_step' must be positive");
             else if (*dt > kMaxTimeStep)
-                d.error(file->locate(*n), fmt::format("'time_step' is {:g} s; rubicon takes time steps of at most {:g} s (an hour)", *dt, kMaxTimeStep));
+                d.error(file->locate(*n),
+                        fmt::format("'time_step' is {:g} s; rubicon takes time steps of at most {:g} s (an hour)", *dt, kMaxTimeStep));
             else def.timeStep = *dt;
         }
     }
@@ -605,16 +604,13 @@ std::shared_ptr<const engine::RobotModel> loadRobotFile(const text::YamlFile& pa
         for (std::size_t p = 0; p < def.parameters.size(); ++p) {
             if (!def.parameters[p].steppable()) continue;
             const engine::SlotLayout layout{static_cast<std::uint32_t>(def.parameters.size())};
-            const bool ownRule = std::any_of(def.rules.begin(), def.rules.end(), [&](const engine::MotionRule& r) {
-                return r.target == p;
-            });
-            const bool used = std::any_of(def.rules.begin(), def.rules.end(), [&](const engine::MotionRule& r) {
-                return r.expression.dependsOn(layout.step(p));
-            });
+            const bool ownRule = std::any_of(def.rules.begin(), def.rules.end(), [&](const engine::MotionRule& r) { return r.target == p; });
+            const bool used =
+                std::any_of(def.rules.begin(), def.rules.end(), [&](const engine::MotionRule& r) { return r.expression.dependsOn(layout.step(p)); });
             if (ownRule && !used)
                 d.warning(def.parameters[p].where,
-                          fmt::format("{} has a step but no rule uses {}_step, so its step moves nothing",
-                                      def.parameters[p].qualifiedName(), def.parameters[p].qualifiedName()));
+                          fmt::format("{} has a step but no rule uses {}_step, so its step moves nothing", def.parameters[p].qualifiedName(),
+                                      def.parameters[p].qualifiedName()));
         }
     }
     std::shared_ptr<const engine::RobotModel> model;

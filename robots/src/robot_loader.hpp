@@ -32,8 +32,7 @@ struct RobotLoader {
 
     void readParameters(engine::TransformId transform, const YAML::Node& node);
     void readRules(const YAML::Node& node);
-    void readFrames(const std::optional<YAML::Node>& base, const std::optional<YAML::Node>& tool,
-                    const std::optional<YAML::Node>& named);
+    void readFrames(const std::optional<YAML::Node>& base, const std::optional<YAML::Node>& tool, const std::optional<YAML::Node>& named);
     void readParts(const YAML::Node& node);
     void readLoad(const YAML::Node& node);
     void readGoals(const YAML::Node& node);

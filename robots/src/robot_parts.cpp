@@ -31,8 +31,7 @@ std::optional<std::size_t> frameIndex(const RobotLoader& loader, const YAML::Nod
     if (!name) return std::nullopt;
     auto it = std::find(loader.frameNames.begin(), loader.frameNames.end(), *name);
     if (it == loader.frameNames.end()) {
-        loader.d.error(loader.file.locate(node),
-                       fmt::format("unknown frame '{}'; {}", *name, text::suggestion(*name, loader.frameNames)));
+        loader.d.error(loader.file.locate(node), fmt::format("unknown frame '{}'; {}", *name, text::suggestion(*name, loader.frameNames)));
         return std::nullopt;
     }
     return static_cast<std::size_t>(it - loader.frameNames.begin());

@@ -108,7 +108,9 @@ std::string durationText(double seconds) {
 
 // The robot files as the plan names them, relative to its folder (or absolute).
 std::string craneFileName(const BuildingParameters& p) { return p.craneFile.empty() ? p.robotsFolder + "/tower-crane.robot.yaml" : p.craneFile; }
-std::string towMotorFileName(const BuildingParameters& p) { return p.towMotorFile.empty() ? p.robotsFolder + "/tow-motor.robot.yaml" : p.towMotorFile; }
+std::string towMotorFileName(const BuildingParameters& p) {
+    return p.towMotorFile.empty() ? p.robotsFolder + "/tow-motor.robot.yaml" : p.towMotorFile;
+}
 
 // The robots the plan names, each file read once.
 BuildingRobots robotsOf(const BuildingParameters& p, const fs::path& planFolder) {
@@ -141,9 +143,9 @@ void requireSteps(const CrewSteps& s, const char* name) {
 // Checks the parameters, against the robots too, and returns the cranes' figures as the plan
 // configures them: crane 1's, and crane 2's (crane2Raise taller) when there are two.
 std::vector<CraneFigures> validate(const BuildingParameters& p, const BuildingRobots& robots) {
-    require(!p.name.empty() && std::all_of(p.name.begin(), p.name.end(), [](char c) {
-                return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-            }),
+    require(!p.name.empty() &&
+                std::all_of(p.name.begin(), p.name.end(),
+                            [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'; }),
             "name must be letters, digits, '-', '_' and '.'");
     require(p.stories >= 1 && p.stories <= 30, fmt::format("stories must be from 1 to 30 (it is {})", p.stories));
     require(p.unitsPerFloor >= 1 && p.unitsPerFloor <= 40, fmt::format("unitsPerFloor must be from 1 to 40 (it is {})", p.unitsPerFloor));
@@ -211,18 +213,18 @@ std::vector<CraneFigures> validate(const BuildingParameters& p, const BuildingRo
 
 struct Crane {
     std::string id;
-    Point base;     // the mast's foot, on the ground
-    Point pickAt;   // the middle of the bed it picks from; z is the bed's top
-    CraneFigures figures;  // as configured: figures.height is the hook's highest point above the base
+    Point base;              // the mast's foot, on the ground
+    Point pickAt;            // the middle of the bed it picks from; z is the bed's top
+    CraneFigures figures;    // as configured: figures.height is the hook's highest point above the base
     bool heightSet = false;  // the plan sets its height (`configure: {height: ...}`): not the file's default
 };
 
 struct Site {
-    double length = 0.0;       // of the building, along x
-    double outerDepth = 0.0;   // to the balconies' outer edge
+    double length = 0.0;      // of the building, along x
+    double outerDepth = 0.0;  // to the balconies' outer edge
     std::vector<Crane> cranes;
     Point office;
-    Point towPark;  // the tow-motor's base at the start, facing +x
+    Point towPark;           // the tow-motor's base at the start, facing +x
     double forkReach = 0.0;  // the tow-motor's tool (fork tops) ahead of its base
 };
 
@@ -282,14 +284,14 @@ enum class Kind : std::uint8_t { wall, slab, balcony, pallet };
 struct Component {
     std::string id;
     Kind kind = Kind::wall;
-    Point size;        // the box (pallets: their overall size)
+    Point size;  // the box (pallets: their overall size)
     Pose placement;
     Pose delivery;
     double hold = 0.0;       // the hold point's height above the frame
     double holdAlong = 0.0;  // ... and how far along the frame's x
     double craneHold = 0.0;  // where a crane's hook takes it (above the frame), if not there
-    double mass = 0.0;  // kg
-    int level = 0;      // the floor (walls, pallets: the floor they are for) or slab layer, 0-based
+    double mass = 0.0;       // kg
+    int level = 0;           // the floor (walls, pallets: the floor they are for) or slab layer, 0-based
     std::size_t crane = 0;
     std::optional<Pose> staging;  // pallets: where the tow-motor sets it down for the crane
 
@@ -318,7 +320,7 @@ Component concrete(const BuildingParameters& p, std::string id, Kind kind, Point
 // The faces of the cross wall (end or party wall) on grid line `line` (0 .. units), along x.
 std::pair<double, double> crossWallFaces(const BuildingParameters& p, int line) {
     const double x = line * p.unitWidth, t = p.partyWallThickness;
-    if (line == 0) return {0.0, t};                     // the end walls stand inside the footprint
+    if (line == 0) return {0.0, t};  // the end walls stand inside the footprint
     if (line == p.unitsPerFloor) return {x - t, x};
     return {x - t / 2, x + t / 2};
 }
@@ -350,9 +352,9 @@ void addWalls(const BuildingParameters& p, int floor, std::vector<Component>& ou
     const double from = te + j, panel = (D - 2 * te - 4 * j) / 3;
     for (int line = 0; line <= p.unitsPerFloor; ++line) {
         const auto [left, right] = crossWallFaces(p, line);
-        const std::string name = line == 0                    ? fmt::format("{}-end", unitName(0))
-                                 : line == p.unitsPerFloor ? fmt::format("{}-end", unitName(line - 1))
-                                                           : fmt::format("{}-{}", unitName(line - 1), unitName(line));
+        const std::string name = line == 0 ? fmt::format("{}-end", unitName(0))
+            : line == p.unitsPerFloor      ? fmt::format("{}-end", unitName(line - 1))
+                                           : fmt::format("{}-{}", unitName(line - 1), unitName(line));
         for (int k = 0; k < 3; ++k)
             wall(fmt::format("W-{}-{}-{}", level, name, k + 1), panel, right - left, (left + right) / 2, from + k * (panel + j) + panel / 2, 90.0);
     }
@@ -469,16 +471,13 @@ std::vector<std::string> taskIds(const std::vector<const Component*>& components
 
 // The components of one kind and level, in the order their crane should place them: farthest
 // first, so that a load run out along the jib passes over places that are still empty.
-std::vector<const Component*> select(const std::vector<Component>& all, const Site& site, Kind kind, int level,
-                                     BuildingParameters::Order order) {
+std::vector<const Component*> select(const std::vector<Component>& all, const Site& site, Kind kind, int level, BuildingParameters::Order order) {
     std::vector<const Component*> out;
     for (const Component& c : all)
         if (c.kind == kind && c.level == level) out.push_back(&c);
     if (order == BuildingParameters::Order::along_the_building) {
         // From one end of the building to the other, as the units are numbered.
-        std::stable_sort(out.begin(), out.end(), [](const Component* a, const Component* b) {
-            return a->placement.at.x < b->placement.at.x - 1e-9;
-        });
+        std::stable_sort(out.begin(), out.end(), [](const Component* a, const Component* b) { return a->placement.at.x < b->placement.at.x - 1e-9; });
         return out;
     }
     auto reach = [&](const Component* c) { return horizontalDistance(site.cranes[c->crane].base, c->hookAt(c->placement)); };
@@ -489,8 +488,8 @@ std::vector<const Component*> select(const std::vector<Component>& all, const Si
 // The tow-motor stages the next floor's pallets while the crane works on this one: unit by unit
 // (its way to each spot passes the spots after it), each spot once the pallet staged there a floor
 // below has been lifted away (`stagingBefore`, by unit).
-void addStagingTasks(const BuildingParameters& p, const std::vector<const Component*>& pallets,
-                     const std::vector<std::string>& stagingBefore, std::vector<Task>& tasks) {
+void addStagingTasks(const BuildingParameters& p, const std::vector<const Component*>& pallets, const std::vector<std::string>& stagingBefore,
+                     std::vector<Task>& tasks) {
     for (std::size_t u = 0; u < pallets.size(); ++u) {
         Task t;
         t.id = pallets[u]->task() + "-stage";
@@ -525,7 +524,7 @@ std::vector<Task> schedule(const BuildingParameters& p, const Site& site, const 
         tasks.push_back(std::move(t));
     };
     std::vector<std::string> previousSlabs, previousPallets;  // of the layer below, the pallets on it
-    std::vector<std::string> stagingBefore(p.unitsPerFloor);   // the lift that last emptied each staging spot
+    std::vector<std::string> stagingBefore(p.unitsPerFloor);  // the lift that last emptied each staging spot
     for (int f = 0; f < p.stories; ++f) {
         const bool palletsAbove = f + 1 < p.stories;
         std::vector<const Component*> pallets;  // the next floor's, unit by unit
@@ -606,14 +605,14 @@ void writeSite(const BuildingParameters& p, const Site& site, std::string& out) 
     }
     minX = std::floor(minX - 15.0), maxX = std::ceil(maxX + 15.0), minY = std::floor(minY - 15.0), maxY = std::ceil(maxY + 15.0);
     out += "site:\n";
-    out += fmt::format("  ground: {{size: [{}, {}], centre: [{}, {}]}}\n", number(maxX - minX), number(maxY - minY),
-                       number((minX + maxX) / 2), number((minY + maxY) / 2));
+    out += fmt::format("  ground: {{size: [{}, {}], centre: [{}, {}]}}\n", number(maxX - minX), number(maxY - minY), number((minX + maxX) / 2),
+                       number((minY + maxY) / 2));
     out += "  obstacles:\n";
     auto obstacle = [&](const std::string& id, Point size, Point centre, const std::string& extra) {
         out += fmt::format("    {}: {{kind: site, box: {}, pose: \"{}\"{}}}\n", id, boxText(size), poseText({centre, 0.0}), extra);
     };
-    obstacle("foundation", {site.length, site.outerDepth, p.foundationThickness},
-             {site.length / 2, site.outerDepth / 2, p.foundationThickness / 2}, fmt::format(", density: {:.0f} kg/m3", p.density));
+    obstacle("foundation", {site.length, site.outerDepth, p.foundationThickness}, {site.length / 2, site.outerDepth / 2, p.foundationThickness / 2},
+             fmt::format(", density: {:.0f} kg/m3", p.density));
     const Crane& first = site.cranes.front();
     obstacle("truck-1", {kBedLength, kBedWidth, kBedHeight}, {first.pickAt.x, first.pickAt.y, kBedHeight / 2}, "");
     obstacle("site-office", {6.0, 3.0, 3.0}, site.office, "");
@@ -655,8 +654,8 @@ void writeAgents(const BuildingParameters& p, const Site& site, std::string& out
     for (const Crane& crane : site.cranes) {
         // It starts and ends with its hook 30 m above the middle of its bed.
         const double slew = slewTowards(crane, crane.pickAt), radius = horizontalDistance(crane.base, crane.pickAt);
-        out += fmt::format("  {}:\n    robot: \"{}\"\n    behaviour: \"{}/tower-crane.site.motion\"\n", crane.id, craneFileName(p),
-                           p.behavioursFolder);
+        out +=
+            fmt::format("  {}:\n    robot: \"{}\"\n    behaviour: \"{}/tower-crane.site.motion\"\n", crane.id, craneFileName(p), p.behavioursFolder);
         out += fmt::format("    placement: \"{}\"\n", poseText({crane.base, 0.0}));
         if (crane.heightSet) out += fmt::format("    configure: {{height: {} m}}\n", number(crane.figures.height));
         out += fmt::format("    initial: {{theta: {}, x: {}, z: {}}}\n", number(slew), number(radius), number(30.0));
@@ -666,14 +665,14 @@ void writeAgents(const BuildingParameters& p, const Site& site, std::string& out
         if (site.cranes.size() > 1) out += "    go_home: after_each_task\n";
         out += fmt::format("    hourly_cost: {:.0f}\n", p.craneHourlyCost);
     }
-    out += fmt::format("  tow-1:\n    robot: \"{}\"\n    behaviour: \"{}/tow-motor.motion\"\n", towMotorFileName(p),
-                       p.behavioursFolder);
+    out += fmt::format("  tow-1:\n    robot: \"{}\"\n    behaviour: \"{}/tow-motor.motion\"\n", towMotorFileName(p), p.behavioursFolder);
     out += fmt::format("    placement: \"{}\"\n", poseText({site.towPark, 0.0}));
     out += fmt::format("    home: \"{}\"\n", poseText({{site.towPark.x + site.forkReach, site.towPark.y, 0.3}, 0.0}));
     out += fmt::format("    hourly_cost: {:.0f}\n", p.towMotorHourlyCost);
     for (const auto& [id, size] : {std::pair{"crew-a", p.crewASize}, std::pair{"crew-b", p.crewBSize}})
         out += fmt::format("  {}:\n    crew: {}\n    hourly_cost: {:.0f}\n", id, size, p.workerHourlyCost);
-    if (site.cranes.size() > 1 && p.crewPerCrane) out += fmt::format("  crew-c:\n    crew: {}\n    hourly_cost: {:.0f}\n", p.crewASize, p.workerHourlyCost);
+    if (site.cranes.size() > 1 && p.crewPerCrane)
+        out += fmt::format("  crew-c:\n    crew: {}\n    hourly_cost: {:.0f}\n", p.crewASize, p.workerHourlyCost);
 }
 
 void writeZones(const BuildingParameters& p, const Site& site, std::string& out) {
@@ -682,8 +681,7 @@ void writeZones(const BuildingParameters& p, const Site& site, std::string& out)
                        poseText({{site.office.x, site.office.y, 10.0}, 0.0}));
     // While a floor's joints are grouted, no load comes within 4 m above that floor.
     for (int f = 0; f < p.stories; ++f)
-        out += fmt::format("  grouting-{}: {{box: {}, pose: \"{}\", during: [G-{}]}}\n", floorName(f),
-                           boxText({site.length, p.unitDepth, 4.0}),
+        out += fmt::format("  grouting-{}: {{box: {}, pose: \"{}\", during: [G-{}]}}\n", floorName(f), boxText({site.length, p.unitDepth, 4.0}),
                            poseText({{site.length / 2, p.unitDepth / 2, floorLevel(p, f) + 2.0}, 0.0}), floorName(f));
 }
 

@@ -42,7 +42,7 @@ public:
     // dimension, a load; the tow-motor's load).
     BuildingRobots(const std::filesystem::path& craneFile, const std::filesystem::path& towMotorFile);
 
-    double defaultHeight() const { return height_.value; }    // the crane's `height` when the plan sets none
+    double defaultHeight() const { return height_.value; }     // the crane's `height` when the plan sets none
     double greatestHeight() const { return height_.maximum; }  // the highest the file allows
     // The crane with its `height` set; `height` within the file's range.
     CraneFigures crane(double height) const;

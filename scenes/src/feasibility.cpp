@@ -70,8 +70,8 @@ PreCheck checkBeforeMotion(const TaskPlan& plan, const TaskSpec& task, const eng
         const engine::GoalSolution goal = engine::solveGoal(model, world.placement(robot), world.configuration(robot), toolTarget);
         if (!goal.reachable())
             return {Rejection::out_of_reach,
-                    fmt::format("the {} of '{}' is out of reach of '{}': its tool comes no nearer than {:.2f} m within its limits",
-                                what, component.id, world.robotName(robot), goal.positionError)};
+                    fmt::format("the {} of '{}' is out of reach of '{}': its tool comes no nearer than {:.2f} m within its limits", what,
+                                component.id, world.robotName(robot), goal.positionError)};
         engine::computeFramePoses(model, world.placement(robot), goal.values, frames);
         const double radius = engine::toolRadius(frames);
         const double capacity = load.capacityAt(radius);

@@ -21,7 +21,7 @@ using Json = nlohmann::json;
 namespace {
 
 constexpr char magic[16] = "RUBICON-REPLAY";  // 14 characters, padded with zero bytes to 16
-constexpr std::uint32_t formatVersion = 2;  // 2: the end record names the run
+constexpr std::uint32_t formatVersion = 2;    // 2: the end record names the run
 constexpr std::uint64_t headerStart = 24;     // magic, version, header length
 constexpr std::uint32_t maximumHeaderLength = 256u << 20;
 constexpr std::uint8_t endRecord = 0, frameRecord = 1;
@@ -32,8 +32,8 @@ constexpr std::size_t maximumJsonDepth = 256;
 // farther was not written as a rotation.
 constexpr double quaternionTolerance = 1e-4;
 
-constexpr std::array<ReplayBody::Kind, 4> bodyKinds = {ReplayBody::Kind::robot_part, ReplayBody::Kind::rope,
-                                                       ReplayBody::Kind::component, ReplayBody::Kind::site};
+constexpr std::array<ReplayBody::Kind, 4> bodyKinds = {ReplayBody::Kind::robot_part, ReplayBody::Kind::rope, ReplayBody::Kind::component,
+                                                       ReplayBody::Kind::site};
 
 }  // namespace
 
@@ -44,8 +44,7 @@ bool eventMayHaveNoBody(ReplayEventKind kind) {
 namespace {
 
 bool knownEventKind(std::uint8_t kind) {
-    return kind >= static_cast<std::uint8_t>(ReplayEventKind::task_started) &&
-           kind <= static_cast<std::uint8_t>(ReplayEventKind::component_placed);
+    return kind >= static_cast<std::uint8_t>(ReplayEventKind::task_started) && kind <= static_cast<std::uint8_t>(ReplayEventKind::component_placed);
 }
 
 // ---- numbers -------------------------------------------------------------------------------
@@ -66,15 +65,12 @@ std::optional<Eigen::Quaterniond> canonicalRotation(const Eigen::Quaterniond& q)
     return unit;
 }
 
-bool fitsFloat32(double value) {
-    return std::isfinite(value) && std::abs(value) <= static_cast<double>(std::numeric_limits<float>::max());
-}
+bool fitsFloat32(double value) { return std::isfinite(value) && std::abs(value) <= static_cast<double>(std::numeric_limits<float>::max()); }
 
 // A float32 of `value`, with -0 written as +0 (they are the same coordinate; equal bytes).
 // `what` and `body` only make the message: nothing is formatted unless the value is refused.
 float toFloat32(double value, const char* what, std::uint32_t body) {
-    if (!fitsFloat32(value))
-        throw std::invalid_argument(fmt::format("replay: {} of body {} ({}) does not fit a float32", what, body, value));
+    if (!fitsFloat32(value)) throw std::invalid_argument(fmt::format("replay: {} of body {} ({}) does not fit a float32", what, body, value));
     const auto narrowed = static_cast<float>(value);
     return narrowed == 0.0f ? 0.0f : narrowed;
 }
@@ -166,16 +162,15 @@ Json pieceJson(const engine::ShapePiece& piece, const std::string& what) {
     std::optional<Eigen::Quaterniond> q = canonicalRotation(Eigen::Quaterniond(piece.offset.linear()));
     if (!q) throw std::invalid_argument(fmt::format("replay: {}'s offset has no rotation", what));
     const std::string rotation = what + "'s offset rotation";
-    j["quaternion"] = Json::array({finiteNumber(q->x(), rotation), finiteNumber(q->y(), rotation),
-                                   finiteNumber(q->z(), rotation), finiteNumber(q->w(), rotation)});
+    j["quaternion"] =
+        Json::array({finiteNumber(q->x(), rotation), finiteNumber(q->y(), rotation), finiteNumber(q->z(), rotation), finiteNumber(q->w(), rotation)});
     return j;
 }
 
 Json bodyJson(const ReplayBody& body, std::size_t index) {
     const std::string what = fmt::format("body {} ('{}')", index, body.name);
     Json pieces = Json::array();
-    for (std::size_t i = 0; i < body.pieces.size(); ++i)
-        pieces.push_back(pieceJson(body.pieces[i], fmt::format("{} piece {}", what, i)));
+    for (std::size_t i = 0; i < body.pieces.size(); ++i) pieces.push_back(pieceJson(body.pieces[i], fmt::format("{} piece {}", what, i)));
     return Json{
         {"name", body.name},
         {"kind", replayBodyKindName(body.kind)},
@@ -183,9 +178,9 @@ Json bodyJson(const ReplayBody& body, std::size_t index) {
         {"componentKind", body.componentKind},
         {"pieces", std::move(pieces)},
         {"ropeRadius", finiteNumber(body.ropeRadius, what + "'s rope radius")},
-        {"colour", Json::array({shortestDecimal(body.colour.r, what + "'s colour"),
-                                shortestDecimal(body.colour.g, what + "'s colour"),
-                                shortestDecimal(body.colour.b, what + "'s colour")})},
+        {"colour",
+         Json::array({shortestDecimal(body.colour.r, what + "'s colour"), shortestDecimal(body.colour.g, what + "'s colour"),
+                      shortestDecimal(body.colour.b, what + "'s colour")})},
     };
 }
 
@@ -242,8 +237,7 @@ std::string stringOf(const Json& j, const std::string& what) {
 
 const Json& arrayOf(const Json& j, std::size_t size, const std::string& what) {
     if (!j.is_array() || (size != 0 && j.size() != size))
-        throw HeaderFault{size ? fmt::format("{} must be a list of {} numbers", what, size)
-                               : fmt::format("{} must be a list", what)};
+        throw HeaderFault{size ? fmt::format("{} must be a list of {} numbers", what, size) : fmt::format("{} must be a list", what)};
     return j;
 }
 
@@ -269,8 +263,7 @@ engine::ShapePiece pieceOf(const Json& j, const std::string& what) {
                                             numberOf(member(j, "halfLength", what), what + "'s halfLength")};
     } else if (shape == "hull") {
         engine::ConvexHullShape hull;
-        for (const Json& p : arrayOf(member(j, "points", what), 0, what + "'s points"))
-            hull.points.push_back(vectorOf(p, what + "'s point"));
+        for (const Json& p : arrayOf(member(j, "points", what), 0, what + "'s points")) hull.points.push_back(vectorOf(p, what + "'s point"));
         piece.shape = std::move(hull);
     } else {
         throw HeaderFault{fmt::format("{} has shape '{}'; expected box, cylinder or hull", what, shape)};
@@ -287,8 +280,7 @@ ReplayBody bodyOf(const Json& j, std::size_t index) {
     body.name = stringOf(member(j, "name", what), what + "'s name");
     const std::string kind = stringOf(member(j, "kind", what), what + "'s kind");
     auto known = std::find_if(bodyKinds.begin(), bodyKinds.end(), [&](ReplayBody::Kind k) { return kind == replayBodyKindName(k); });
-    if (known == bodyKinds.end())
-        throw HeaderFault{fmt::format("{} has kind '{}'; expected robot_part, rope, component or site", what, kind)};
+    if (known == bodyKinds.end()) throw HeaderFault{fmt::format("{} has kind '{}'; expected robot_part, rope, component or site", what, kind)};
     body.kind = *known;
     body.owner = stringOf(member(j, "owner", what), what + "'s owner");
     body.componentKind = stringOf(member(j, "componentKind", what), what + "'s componentKind");
@@ -354,13 +346,11 @@ const char* replayBodyKindName(ReplayBody::Kind kind) {
 // ---- ReplayWriter --------------------------------------------------------------------------
 
 ReplayWriter::ReplayWriter(std::ostream& out, const ReplayHeader& header) : out_(out) {
-    if (header.bodies.size() > std::numeric_limits<std::uint32_t>::max())
-        throw std::invalid_argument("replay: too many bodies for 32-bit body ids");
+    if (header.bodies.size() > std::numeric_limits<std::uint32_t>::max()) throw std::invalid_argument("replay: too many bodies for 32-bit body ids");
     for (const ReplayBody& body : header.bodies) kinds_.push_back(body.kind);
     const std::string json = headerText(header);
     if (json.size() > maximumHeaderLength)
-        throw std::invalid_argument(fmt::format("replay: the header is {} bytes; at most {} are allowed", json.size(),
-                                                maximumHeaderLength));
+        throw std::invalid_argument(fmt::format("replay: the header is {} bytes; at most {} are allowed", json.size(), maximumHeaderLength));
     ByteWriter bytes;
     bytes.raw(magic, sizeof magic);
     bytes.u32(formatVersion);
@@ -373,15 +363,13 @@ void ReplayWriter::write(const ReplayFrame& frame) {
     if (finished_) throw std::logic_error("replay: a frame written after finish()");
     if (!std::isfinite(frame.time)) throw std::invalid_argument(fmt::format("replay: frame time {} is not finite", frame.time));
     if (lastTime_ && frame.time < *lastTime_)
-        throw std::invalid_argument(
-            fmt::format("replay: frame time {} s is before the previous frame's {} s", frame.time, *lastTime_));
+        throw std::invalid_argument(fmt::format("replay: frame time {} s is before the previous frame's {} s", frame.time, *lastTime_));
     constexpr std::size_t mostEntries = std::numeric_limits<std::uint32_t>::max();
     if (frame.poses.size() > mostEntries || frame.ropes.size() > mostEntries || frame.events.size() > mostEntries)
         throw std::invalid_argument("replay: a frame holds more than 2^32 - 1 entries of one kind");
     auto checkBody = [&](std::uint32_t body, bool rope, const char* what) {
         if (body >= kinds_.size())
-            throw std::invalid_argument(
-                fmt::format("replay: {} names body {}, but the header has {} bodies", what, body, kinds_.size()));
+            throw std::invalid_argument(fmt::format("replay: {} names body {}, but the header has {} bodies", what, body, kinds_.size()));
         if (rope != (kinds_[body] == ReplayBody::Kind::rope))
             throw std::invalid_argument(fmt::format("replay: {} names body {}, which is {}a rope", what, body, rope ? "not " : ""));
     };
@@ -394,12 +382,9 @@ void ReplayWriter::write(const ReplayFrame& frame) {
     for (const BodyPose& pose : frame.poses) {
         checkBody(pose.body, false, "a pose");
         std::optional<Eigen::Quaterniond> q = canonicalRotation(pose.orientation);
-        if (!q)
-            throw std::invalid_argument(
-                fmt::format("replay: the orientation of body {} is a zero or non-finite quaternion", pose.body));
+        if (!q) throw std::invalid_argument(fmt::format("replay: the orientation of body {} is a zero or non-finite quaternion", pose.body));
         bytes.u32(pose.body);
-        for (double c : {pose.position.x(), pose.position.y(), pose.position.z()})
-            bytes.f32(toFloat32(c, "the position", pose.body));
+        for (double c : {pose.position.x(), pose.position.y(), pose.position.z()}) bytes.f32(toFloat32(c, "the position", pose.body));
         for (double c : {q->x(), q->y(), q->z(), q->w()}) bytes.f32(toFloat32(c, "the orientation", pose.body));
     }
     bytes.u32(static_cast<std::uint32_t>(frame.ropes.size()));
@@ -414,8 +399,7 @@ void ReplayWriter::write(const ReplayFrame& frame) {
         const auto kind = static_cast<std::uint8_t>(event.kind);
         if (!knownEventKind(kind)) throw std::invalid_argument(fmt::format("replay: unknown event kind {}", kind));
         if (event.body >= kinds_.size() && !(event.body == kNoBody && eventMayHaveNoBody(event.kind)))
-            throw std::invalid_argument(
-                fmt::format("replay: an event names body {}, but the header has {} bodies", event.body, kinds_.size()));
+            throw std::invalid_argument(fmt::format("replay: an event names body {}, but the header has {} bodies", event.body, kinds_.size()));
         bytes.u8(kind);
         bytes.u32(event.task);
         bytes.u32(event.body);
@@ -442,8 +426,7 @@ void ReplayWriter::emit(const std::string& bytes) {
 
 // ---- ReplayReader --------------------------------------------------------------------------
 
-ReplayReader::ReplayReader(std::istream& in, std::string name)
-    : in_(in), source_(std::make_shared<SourceText>(SourceText{std::move(name), ""})) {
+ReplayReader::ReplayReader(std::istream& in, std::string name) : in_(in), source_(std::make_shared<SourceText>(SourceText{std::move(name), ""})) {
     char start[headerStart] = {};
     in_.read(start, static_cast<std::streamsize>(sizeof start));
     offset_ = static_cast<std::uint64_t>(in_.gcount());
@@ -453,11 +436,9 @@ ReplayReader::ReplayReader(std::istream& in, std::string name)
         fail(0, "not a rubicon replay (the magic 'RUBICON-REPLAY' is missing)");
     if (offset_ < sizeof start) fail(0, fmt::format("truncated header (the file ends at byte {})", offset_));
     const std::uint32_t version = u32At(start + 16);
-    if (version != formatVersion)
-        fail(16, fmt::format("unknown replay format version {} (this rubicon reads version {})", version, formatVersion));
+    if (version != formatVersion) fail(16, fmt::format("unknown replay format version {} (this rubicon reads version {})", version, formatVersion));
     const std::uint32_t length = u32At(start + 20);
-    if (length > maximumHeaderLength)
-        fail(20, fmt::format("the header claims {} bytes; at most {} are allowed", length, maximumHeaderLength));
+    if (length > maximumHeaderLength) fail(20, fmt::format("the header claims {} bytes; at most {} are allowed", length, maximumHeaderLength));
 
     // Read in pieces rather than allocating the claimed length up front: a damaged length must
     // not cost 256 MiB before the truncation is found.
@@ -517,8 +498,8 @@ std::optional<ReplayFrame> ReplayReader::next() {
         return std::nullopt;
     }
     if (static_cast<std::uint8_t>(type) != frameRecord)
-        fail(recordStart, fmt::format("unknown record type {} (expected 1, a frame, or 0, the end)",
-                                      static_cast<unsigned>(static_cast<unsigned char>(type))));
+        fail(recordStart,
+             fmt::format("unknown record type {} (expected 1, a frame, or 0, the end)", static_cast<unsigned>(static_cast<unsigned char>(type))));
 
     const auto bodyCount = static_cast<std::uint32_t>(header_.bodies.size());
     auto checkBody = [&](std::uint32_t body, std::uint64_t at, const char* what) {
@@ -550,8 +531,7 @@ std::optional<ReplayFrame> ReplayReader::next() {
         pose.body = u32At(b);
         checkBody(pose.body, at, "a pose");
         if (header_.bodies[pose.body].kind == ReplayBody::Kind::rope)
-            fail(at, fmt::format("a pose names body {} ('{}'), a rope: ropes have rope poses", pose.body,
-                                 header_.bodies[pose.body].name));
+            fail(at, fmt::format("a pose names body {} ('{}'), a rope: ropes have rope poses", pose.body, header_.bodies[pose.body].name));
         pose.position = {f32At(b + 4), f32At(b + 8), f32At(b + 12)};
         Eigen::Quaterniond q(f32At(b + 28), f32At(b + 16), f32At(b + 20), f32At(b + 24));
         if (!pose.position.allFinite()) fail(at, fmt::format("the position of body {} is not finite", pose.body));
@@ -571,8 +551,7 @@ std::optional<ReplayFrame> ReplayReader::next() {
         rope.body = u32At(b);
         checkBody(rope.body, at, "a rope pose");
         if (header_.bodies[rope.body].kind != ReplayBody::Kind::rope)
-            fail(at, fmt::format("a rope pose names body {} ('{}'), which is not a rope", rope.body,
-                                 header_.bodies[rope.body].name));
+            fail(at, fmt::format("a rope pose names body {} ('{}'), which is not a rope", rope.body, header_.bodies[rope.body].name));
         rope.from = {f32At(b + 4), f32At(b + 8), f32At(b + 12)};
         rope.to = {f32At(b + 16), f32At(b + 20), f32At(b + 24)};
         if (!rope.from.allFinite() || !rope.to.allFinite()) fail(at, fmt::format("the ends of rope {} are not finite", rope.body));
@@ -598,9 +577,7 @@ std::optional<ReplayFrame> ReplayReader::next() {
 // ---- ReplayState ---------------------------------------------------------------------------
 
 ReplayState::ReplayState(const ReplayHeader& header)
-    : poses_(header.bodies.size(), engine::Pose::Identity()),
-      ropes_(header.bodies.size()),
-      appeared_(header.bodies.size(), false) {
+    : poses_(header.bodies.size(), engine::Pose::Identity()), ropes_(header.bodies.size()), appeared_(header.bodies.size(), false) {
     for (const ReplayBody& body : header.bodies) kinds_.push_back(body.kind);
 }
 
@@ -636,8 +613,6 @@ const RopePose* ReplayState::rope(std::uint32_t body) const {
     return rope ? &*rope : nullptr;
 }
 
-bool ReplayState::visible(std::uint32_t body) const {
-    return kinds_.at(body) != ReplayBody::Kind::component || appeared_[body];
-}
+bool ReplayState::visible(std::uint32_t body) const { return kinds_.at(body) != ReplayBody::Kind::component || appeared_[body]; }
 
 }  // namespace rubicon::scenes

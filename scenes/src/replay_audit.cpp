@@ -231,9 +231,9 @@ private:
     ReplayAuditInput out_;
     std::map<std::string, std::size_t> groups_;  // robot id -> group
     std::vector<std::string> groupNames_;
-    std::vector<std::size_t> bodyGroup_;  // by body: its robot's group (parts and ropes), or kNone
-    std::vector<std::size_t> carriedBy_;  // by body: the group carrying it, or kNone
-    std::vector<std::size_t> carrying_;   // by group: the body it carries, or kNone
+    std::vector<std::size_t> bodyGroup_;   // by body: its robot's group (parts and ropes), or kNone
+    std::vector<std::size_t> carriedBy_;   // by body: the group carrying it, or kNone
+    std::vector<std::size_t> carrying_;    // by group: the body it carries, or kNone
     std::vector<double> latest_, before_;  // by group: its latest frame's time, and the one before
     std::vector<bool> touched_;
     std::vector<std::size_t> spanOf_;  // by task: its span in out_.poses.tasks
@@ -250,8 +250,7 @@ ReplayAuditInput readReplayForAudit(ReplayReader& reader, const std::function<vo
     return r.finish();
 }
 
-RunAudit auditRun(const std::filesystem::path& folder, const engine::AuditSettings& settings,
-                  const std::function<void(double, double)>& progress) {
+RunAudit auditRun(const std::filesystem::path& folder, const engine::AuditSettings& settings, const std::function<void(double, double)>& progress) {
     const RunFolder run = RunFolder::open(folder);
     const std::filesystem::path path = run.replay();
     std::ifstream in(path, std::ios::binary);

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "rubicon/engine/units.hpp"
 
@@ -136,11 +136,8 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
             // Each wait: whom for, why, and whether the limit ran out (docs/cli.md, "waits").
             ordered_json waits = ordered_json::array();
             for (const behaviours::Wait& w : p.run.waits)
-                waits.push_back({{"for", w.forWhom},
-                                 {"start_s", seconds(w.start)},
-                                 {"end_s", seconds(w.end)},
-                                 {"why", w.why},
-                                 {"gave_up", w.gaveUp}});
+                waits.push_back(
+                    {{"for", w.forWhom}, {"start_s", seconds(w.start)}, {"end_s", seconds(w.end)}, {"why", w.why}, {"gave_up", w.gaveUp}});
             phase["waits"] = std::move(waits);
             ordered_json yields = ordered_json::array();
             for (const behaviours::Yield& y : p.run.yields)
@@ -202,8 +199,8 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
 std::string timelineCsv(const SimulationResult& result) {
     std::string csv = "task,agent,activity,start_s,end_s,duration_s,detail\n";
     for (const TimelineRow& row : result.timeline)
-        csv += fmt::format("{},{},{},{:.3f},{:.3f},{:.3f},{}\n", csvField(row.task), csvField(row.agent), csvField(row.activity), row.start,
-                           row.end, row.end - row.start, csvField(row.detail));
+        csv += fmt::format("{},{},{},{:.3f},{:.3f},{:.3f},{}\n", csvField(row.task), csvField(row.agent), csvField(row.activity), row.start, row.end,
+                           row.end - row.start, csvField(row.detail));
     return csv;
 }
 
@@ -218,11 +215,9 @@ std::string summaryText(const TaskPlan& plan, const SimulationResult& result) {
         out += fmt::format("makespan: {} ({:.0f} s)\n", hours(result.makespan), result.makespan);
         out += fmt::format("cost: {} {}\n", grouped(result.totalCost), currency);
         for (const RobotAgent& r : plan.robots)
-            out += fmt::format("  {}: {} {}\n", r.id, grouped(result.costByAgent.count(r.id) ? result.costByAgent.at(r.id) : 0.0),
-                               currency);
+            out += fmt::format("  {}: {} {}\n", r.id, grouped(result.costByAgent.count(r.id) ? result.costByAgent.at(r.id) : 0.0), currency);
         for (const CrewAgent& c : plan.crews)
-            out += fmt::format("  {}: {} {}\n", c.id, grouped(result.costByAgent.count(c.id) ? result.costByAgent.at(c.id) : 0.0),
-                               currency);
+            out += fmt::format("  {}: {} {}\n", c.id, grouped(result.costByAgent.count(c.id) ? result.costByAgent.at(c.id) : 0.0), currency);
         double waited = 0.0;
         std::size_t metZones = 0;
         for (const TaskOutcome& t : result.tasks) {
@@ -246,16 +241,14 @@ std::string summaryText(const TaskPlan& plan, const SimulationResult& result) {
             plannedTasks += here > 0 ? 1 : 0;
         }
         const bool anyPlanner = std::any_of(plan.robots.begin(), plan.robots.end(), [](const RobotAgent& r) { return r.planner.enabled(); });
-        if (!anyPlanner)
-            out += "planner: none (every robot's script runs alone)\n";
-        else if (searches == 0)
-            out += "planner: not needed (the scripts moved every phase)\n";
+        if (!anyPlanner) out += "planner: none (every robot's script runs alone)\n";
+        else if (searches == 0) out += "planner: not needed (the scripts moved every phase)\n";
         else if (plannedPhases == 0)
             out += fmt::format("planner: {} search{}, {} of which found a way; it moved no phase\n", searches, searches == 1 ? "" : "es", found);
         else
             out += fmt::format("planner: {} phase{} of {} task{} moved in part by the planner ({} steps); {} search{}, {} of which found a way\n",
-                               plannedPhases, plannedPhases == 1 ? "" : "s", plannedTasks, plannedTasks == 1 ? "" : "s", grouped(static_cast<double>(plannedSteps)),
-                               searches, searches == 1 ? "" : "es", found);
+                               plannedPhases, plannedPhases == 1 ? "" : "s", plannedTasks, plannedTasks == 1 ? "" : "s",
+                               grouped(static_cast<double>(plannedSteps)), searches, searches == 1 ? "" : "es", found);
     } else {
         out += "feasibility only: no motion was simulated (rubicon simulate finds collision-free motion)\n";
     }

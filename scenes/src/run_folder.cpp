@@ -37,9 +37,10 @@ RunFolder RunFolder::open(const fs::path& folder) {
         refuse(folder / io::kManifestName, e.what());
     }
     if (!manifest)
-        refuse(folder, fmt::format("not a complete rubicon run: it has no {} (`rubicon simulate` writes it when a run is complete; "
-                                   "a folder written by rubicon 0.1, or by a run that was interrupted, has none): simulate again",
-                                   io::kManifestName));
+        refuse(folder,
+               fmt::format("not a complete rubicon run: it has no {} (`rubicon simulate` writes it when a run is complete; "
+                           "a folder written by rubicon 0.1, or by a run that was interrupted, has none): simulate again",
+                           io::kManifestName));
     if (manifest->kind != kRunFolderKind)
         refuse(folder, fmt::format("this is rubicon's {} folder, not a run folder (its {} says so)", manifest->kind, io::kManifestName));
     if (!io::parseDigest(manifest->runId, run.runId_)) refuse(folder / io::kManifestName, "its run id is not 32 hex digits");
@@ -60,9 +61,10 @@ RunFolder RunFolder::open(const fs::path& folder) {
             refuse(path, e.what());
         }
         if (ec || size != f.bytes || hash != f.hash)
-            refuse(path, fmt::format("this is not the {} of run {}: its bytes differ from what {} lists, so the folder mixes files of "
-                                     "different runs or the file was changed since; simulate again",
-                                     f.name, run.manifest_.runId, io::kManifestName));
+            refuse(path,
+                   fmt::format("this is not the {} of run {}: its bytes differ from what {} lists, so the folder mixes files of "
+                               "different runs or the file was changed since; simulate again",
+                               f.name, run.manifest_.runId, io::kManifestName));
     }
     // report.json names its run near its start.
     std::string head(4096, '\0');
@@ -73,8 +75,7 @@ RunFolder RunFolder::open(const fs::path& folder) {
     }
     const std::string reported = reportedRunId(head);
     if (reported != run.manifest_.runId)
-        refuse(run.report(), fmt::format("it belongs to run '{}', but the folder's {} to run {}", reported, io::kManifestName,
-                                         run.manifest_.runId));
+        refuse(run.report(), fmt::format("it belongs to run '{}', but the folder's {} to run {}", reported, io::kManifestName, run.manifest_.runId));
     return run;
 }
 

@@ -71,7 +71,8 @@ RunReport readRunReport(const fs::path& reportJson) {
         if (!j.is_object() || !j.contains("format") || j["format"] != "rubicon report 1")
             fault(source, 0, "not a rubicon report: expected \"format\": \"rubicon report 1\"");
         if (j.at("mode") != "simulate")
-            fault(source, 0, "this report is from `rubicon check`, which moves nothing: pictures, the viewer and the report need a `rubicon simulate` run");
+            fault(source, 0,
+                  "this report is from `rubicon check`, which moves nothing: pictures, the viewer and the report need a `rubicon simulate` run");
         RunReport run;
         run.plan = j.at("plan").get<std::string>();
         run.currency = j.at("currency").get<std::string>();

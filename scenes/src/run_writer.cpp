@@ -27,9 +27,7 @@ ReplaySink* RunWriter::replaySink() { return replay_ ? &*replay_ : nullptr; }
 TraceWriter* RunWriter::traceWriter() { return trace_.get(); }
 
 WrittenRun RunWriter::finish(const SimulationResult& result) {
-    const auto cannot = [&](const char* name) {
-        return io::OutputError(fmt::format("cannot write '{}'", (folder_.target() / name).string()));
-    };
+    const auto cannot = [&](const char* name) { return io::OutputError(fmt::format("cannot write '{}'", (folder_.target() / name).string())); };
     RunIdBuilder id(options_.program);
     for (const auto& [name, value] : options_.settings) id.setting(name, value);
     for (const std::filesystem::path& input : inputs_) {

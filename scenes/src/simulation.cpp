@@ -73,17 +73,14 @@ ReplayBodies describeBodies(const TaskPlan& plan, ReplayHeader& header) {
     return bodies;
 }
 
-BodyPose poseOf(std::uint32_t body, const engine::Pose& pose) {
-    return BodyPose{body, pose.translation(), Eigen::Quaterniond(pose.linear())};
-}
+BodyPose poseOf(std::uint32_t body, const engine::Pose& pose) { return BodyPose{body, pose.translation(), Eigen::Quaterniond(pose.linear())}; }
 
 class Simulation {
 public:
     Simulation(const TaskPlan& plan, const SimulationOptions& options)
-        : plan_(plan), options_(options), w_(plan), status_(plan.tasks.size(), Status::pending),
-          robotBusy_(plan.robots.size(), false), crewBusy_(plan.crews.size(), false),
-          componentObstacle_(plan.components.size()), zoneObstacle_(plan.zones.size()), lastTool_(plan.robots.size()),
-          underWay_(plan.robots.size()) {
+        : plan_(plan), options_(options), w_(plan), status_(plan.tasks.size(), Status::pending), robotBusy_(plan.robots.size(), false),
+          crewBusy_(plan.crews.size(), false), componentObstacle_(plan.components.size()), zoneObstacle_(plan.zones.size()),
+          lastTool_(plan.robots.size()), underWay_(plan.robots.size()) {
         result_.plan = plan.name;
         result_.currency = plan.currency;
         result_.tasks.resize(plan.tasks.size());
@@ -178,7 +175,7 @@ private:
     };
     struct Running {
         std::size_t task;
-        std::unique_ptr<KeepOutLog> keepOut;  // outlives the execution that reports to it
+        std::unique_ptr<KeepOutLog> keepOut;                   // outlives the execution that reports to it
         std::unique_ptr<behaviours::ExecutionObserver> trace;  // likewise
         std::unique_ptr<PickAndPlaceExecution> execution;
         std::optional<std::size_t> givingWayTo;  // the robot (plan index) it backs off for
@@ -403,8 +400,9 @@ private:
         run.sectors = agent.sectors;
         // Each task's searches have a seed of their own, from the plan's and the task's place in it.
         run.planSeed = agent.planner.seed * 0x9e3779b97f4a7c15ull + t + 1;
-        running_.push_back({t, std::move(keepOut), std::move(trace), std::make_unique<PickAndPlaceExecution>(w_.world, robot, *agent.behaviour, std::move(job), now, run,
-                                                                       std::move(hooks)), std::nullopt});
+        running_.push_back({t, std::move(keepOut), std::move(trace),
+                            std::make_unique<PickAndPlaceExecution>(w_.world, robot, *agent.behaviour, std::move(job), now, run, std::move(hooks)),
+                            std::nullopt});
     }
 
     // A committed motion: the tool's path, and the replay frame of what moved.
@@ -443,8 +441,7 @@ private:
 
     // The step of another robot under way at `time` whose region meets the one a robot's step
     // would pass through. Each region is computed only when a robot moving at the same time asks.
-    std::optional<behaviours::StepInProgress> stepCrossed(std::size_t robot, const std::function<engine::SweptVolume()>& region,
-                                                          double time) {
+    std::optional<behaviours::StepInProgress> stepCrossed(std::size_t robot, const std::function<engine::SweptVolume()>& region, double time) {
         std::optional<engine::SweptVolume> mine;
         for (std::size_t r = 0; r < underWay_.size(); ++r) {
             StepUnderWay& other = underWay_[r];
@@ -587,9 +584,9 @@ private:
             w_.world.removeObstacle(*execution.task().standing);
             componentObstacle_[task.component].reset();
         }
-        const Rejection why = run.failure == behaviours::TaskFailure::over_capacity  ? Rejection::over_capacity
-                            : run.failure == behaviours::TaskFailure::out_of_reach ? Rejection::out_of_reach
-                                                                                  : Rejection::no_collision_free_motion;
+        const Rejection why = run.failure == behaviours::TaskFailure::over_capacity ? Rejection::over_capacity
+            : run.failure == behaviours::TaskFailure::out_of_reach                  ? Rejection::out_of_reach
+                                                                                    : Rejection::no_collision_free_motion;
         reject(t, out.end, why, run.reason, true);
     }
 
@@ -687,7 +684,7 @@ private:
     std::vector<std::size_t> startPosition_;  // each task's place in startOrder_
     std::vector<Running> running_;
     std::vector<StepUnderWay> underWay_;  // per robot
-    std::vector<Running> completions_;  // finished executions whose end time has not come yet
+    std::vector<Running> completions_;    // finished executions whose end time has not come yet
     std::vector<CrewWork> crewWork_;
     std::vector<ReplayFrame> unsent_;  // replay frames not yet in time order for certain
     std::size_t finished_ = 0;

@@ -32,8 +32,7 @@ std::optional<double> readDensity(const text::YamlFile& file, const YAML::Node& 
     while (!text.empty() && text.back() == ' ') text.pop_back();
     double value = 0.0;
     const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value) ||
-        value < 0.0) {
+    if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value) || value < 0.0) {
         d.error(file.locate(node), fmt::format("{}; found '{}'", expectation, node.Scalar()));
         return std::nullopt;
     }
@@ -58,9 +57,8 @@ std::optional<engine::ConvexShape> readShape(const text::YamlFile& file, MapRead
     return *shape;
 }
 
-std::optional<std::vector<double>> readConfiguration(const text::YamlFile& file, const YAML::Node& node,
-                                                     const engine::RobotModel& model, const std::string& robotName,
-                                                     const units::DefaultUnits& defaults, Diagnostics& d) {
+std::optional<std::vector<double>> readConfiguration(const text::YamlFile& file, const YAML::Node& node, const engine::RobotModel& model,
+                                                     const std::string& robotName, const units::DefaultUnits& defaults, Diagnostics& d) {
     std::vector<double> values = model.initialValues();
     MapReader map(file, node, fmt::format("initial values of '{}'", robotName), d);
     if (!map.valid()) return std::nullopt;
@@ -69,23 +67,23 @@ std::optional<std::vector<double>> readConfiguration(const text::YamlFile& file,
         map.optional(key.Scalar());
         std::optional<std::size_t> p = model.findParameter(text::canonicalName(key.Scalar()));
         if (!p) {
-            d.error(file.locate(key), fmt::format("robot '{}' has no parameter '{}' (an ambiguous bare name needs 'base.' or "
-                                                  "'tool.')",
-                                                  robotName, key.Scalar()));
+            d.error(file.locate(key),
+                    fmt::format("robot '{}' has no parameter '{}' (an ambiguous bare name needs 'base.' or "
+                                "'tool.')",
+                                robotName, key.Scalar()));
             ok = false;
             continue;
         }
         const engine::ParameterSpec& spec = model.parameter(*p);
-        std::optional<double> v = text::readQuantity(file, value, spec.angular() ? units::angle : units::length, defaults,
-                                                     spec.qualifiedName(), d);
+        std::optional<double> v = text::readQuantity(file, value, spec.angular() ? units::angle : units::length, defaults, spec.qualifiedName(), d);
         if (!v) {
             ok = false;
             continue;
         }
         if (*v < spec.minimum || *v > spec.maximum) {
-            d.error(file.locate(value), fmt::format("{} = {} is outside its limits [{}, {}]", spec.qualifiedName(),
-                                                    engine::formatValue(spec, *v), engine::formatValue(spec, spec.minimum),
-                                                    engine::formatValue(spec, spec.maximum)));
+            d.error(file.locate(value),
+                    fmt::format("{} = {} is outside its limits [{}, {}]", spec.qualifiedName(), engine::formatValue(spec, *v),
+                                engine::formatValue(spec, spec.minimum), engine::formatValue(spec, spec.maximum)));
             ok = false;
             continue;
         }
@@ -96,8 +94,8 @@ std::optional<std::vector<double>> readConfiguration(const text::YamlFile& file,
     return values;
 }
 
-std::vector<engine::ObstacleSpec> readObstacles(const text::YamlFile& file, const YAML::Node& node,
-                                                const units::DefaultUnits& defaults, Diagnostics& d) {
+std::vector<engine::ObstacleSpec> readObstacles(const text::YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults,
+                                                Diagnostics& d) {
     std::vector<engine::ObstacleSpec> obstacles;
     MapReader map(file, node, "'obstacles'", d);
     if (!map.valid()) return obstacles;
@@ -115,8 +113,8 @@ std::vector<engine::ObstacleSpec> readObstacles(const text::YamlFile& file, cons
             else if (k == "component") spec.kind = engine::ObstacleKind::component;
             else if (k == "keep_out") spec.kind = engine::ObstacleKind::keep_out;
             else if (k) {
-                d.error(file.locate(*kind), fmt::format("unknown obstacle kind '{}'; {}", *k,
-                                                        text::suggestion(*k, {"ground", "site", "component", "keep_out"})));
+                d.error(file.locate(*kind),
+                        fmt::format("unknown obstacle kind '{}'; {}", *k, text::suggestion(*k, {"ground", "site", "component", "keep_out"})));
                 ok = false;
             }
         }

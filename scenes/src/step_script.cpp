@@ -13,8 +13,7 @@ using text::MapReader;
 
 namespace {
 
-void readRobots(const text::YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults,
-                StepScript& script, Diagnostics& d) {
+void readRobots(const text::YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults, StepScript& script, Diagnostics& d) {
     MapReader map(file, node, "'robots'", d);
     if (!map.valid()) return;
     for (const auto& [key, value] : map.entries()) {
@@ -95,8 +94,7 @@ void readSteps(const text::YamlFile& file, const YAML::Node& node, StepScript& s
         if (it == script.robots.end()) {
             std::vector<std::string> names;
             for (const ScriptRobot& r : script.robots) names.push_back(r.name);
-            d.error(file.locate(*fields.optional("robot")), fmt::format("unknown robot '{}'; {}", *robotName,
-                                                                       text::suggestion(*robotName, names)));
+            d.error(file.locate(*fields.optional("robot")), fmt::format("unknown robot '{}'; {}", *robotName, text::suggestion(*robotName, names)));
             continue;
         }
         step.robot = static_cast<std::size_t>(it - script.robots.begin());

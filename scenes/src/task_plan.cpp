@@ -10,13 +10,13 @@
 #include <queue>
 #include <tuple>
 
+#include "plan_world.hpp"
 #include "rubicon/robots/mesh_import.hpp"
 #include "rubicon/robots/robot_file.hpp"
 #include "rubicon/scenes/site.hpp"
 #include "rubicon/text/shape_text.hpp"
 #include "rubicon/text/transform_text.hpp"
 #include "rubicon/text/yaml_reader.hpp"
-#include "plan_world.hpp"
 
 namespace rubicon::scenes {
 
@@ -77,8 +77,7 @@ private:
             try {
                 value = std::stoll(text, &used);
                 whole = used == text.size() && !text.empty();
-            } catch (const std::exception&) {
-            }
+            } catch (const std::exception&) {}
         }
         if (!whole || value < least || value > most) {
             d_.error(at(n), fmt::format("{} is a whole number from {} to {}", what, least, most));
@@ -105,8 +104,7 @@ private:
                 std::string message = fmt::format("no planner '{}'; {}", *text, text::suggestion(*text, choices));
                 if (text::closestMatch(*text, choices)) {
                     message += " (the planners are ";
-                    for (std::size_t i = 0; i < choices.size(); ++i)
-                        message += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+                    for (std::size_t i = 0; i < choices.size(); ++i) message += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
                     message += ")";
                 }
                 d_.error(at(name), message);
@@ -138,8 +136,9 @@ private:
 
     bool durationBounded(double seconds, const YAML::Node& n, std::string_view what) {
         if (seconds <= kMaxDuration) return true;
-        d_.error(at(n), fmt::format("{} is {:.10g} s ({:.4g} days); rubicon takes durations of at most 365 days ({:.0f} s)", what, seconds,
-                                    seconds / 86400.0, kMaxDuration));
+        d_.error(at(n),
+                 fmt::format("{} is {:.10g} s ({:.4g} days); rubicon takes durations of at most 365 days ({:.0f} s)", what, seconds,
+                             seconds / 86400.0, kMaxDuration));
         return false;
     }
 
@@ -152,9 +151,10 @@ private:
             return std::nullopt;
         }
         if (*cost > kMaxHourlyCost) {
-            d_.error(at(n), fmt::format("an hourly cost is {:.10g}; rubicon takes hourly costs of at most {:.0f} (a robot, or a person of a "
-                                        "crew)",
-                                        *cost, kMaxHourlyCost));
+            d_.error(at(n),
+                     fmt::format("an hourly cost is {:.10g}; rubicon takes hourly costs of at most {:.0f} (a robot, or a person of a "
+                                 "crew)",
+                                 *cost, kMaxHourlyCost));
             return std::nullopt;
         }
         return *cost + 0.0;  // never -0
@@ -162,9 +162,8 @@ private:
 
     std::optional<std::string> id(const YAML::Node& key, std::string_view what) {
         const std::string name = key.Scalar();
-        const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
-            return std::isalnum(c) || c == '-' || c == '_' || c == '.';
-        });
+        const bool ok = !name.empty() &&
+            std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_' || c == '.'; });
         if (!ok) {
             d_.error(at(key), fmt::format("'{}' is not a valid {} id: use letters, digits, '-', '_' and '.'", name, what));
             return std::nullopt;
@@ -186,8 +185,7 @@ private:
                     return;
                 }
                 for (std::size_t i = 0; i < 2; ++i)
-                    if (auto q = text::readQuantity(file_, n[i], units::length, defaults_, what, d_))
-                        out[static_cast<Eigen::Index>(i)] = *q;
+                    if (auto q = text::readQuantity(file_, n[i], units::length, defaults_, what, d_)) out[static_cast<Eigen::Index>(i)] = *q;
             };
             if (auto n = ground.optional("size")) pair(*n, size, "the ground's size");
             if (auto n = ground.optional("centre")) pair(*n, centre, "the ground's centre");
@@ -259,9 +257,10 @@ private:
             f.finish();
             if (ok && (piecesInPlan_ += c.pieces.size()) > kMaxPlanPieces) {
                 if (!reportedTooManyPieces_)
-                    d_.error(c.where, fmt::format("with component '{}' the plan has more than {} convex pieces in all; rubicon takes at "
-                                                  "most that many",
-                                                  c.id, kMaxPlanPieces));
+                    d_.error(c.where,
+                             fmt::format("with component '{}' the plan has more than {} convex pieces in all; rubicon takes at "
+                                         "most that many",
+                                         c.id, kMaxPlanPieces));
                 reportedTooManyPieces_ = true;
                 ok = false;
             }
@@ -277,8 +276,7 @@ private:
 
     engine::Colour readColour(const YAML::Node& n) {
         unsigned r = 0, g = 0, b = 0;
-        if (n.IsScalar() && n.Scalar().size() == 7 && n.Scalar()[0] == '#' &&
-            std::sscanf(n.Scalar().c_str() + 1, "%2x%2x%2x", &r, &g, &b) == 3)
+        if (n.IsScalar() && n.Scalar().size() == 7 && n.Scalar()[0] == '#' && std::sscanf(n.Scalar().c_str() + 1, "%2x%2x%2x", &r, &g, &b) == 3)
             return engine::Colour{float(r) / 255.f, float(g) / 255.f, float(b) / 255.f};
         d_.error(at(n), "a colour is written '#rrggbb', like '#b8b0a0'");
         return {};
@@ -314,8 +312,9 @@ private:
             return false;
         }
         if (boxes->size() > engine::kMaxPiecesPerBody) {
-            d_.error(at(*boxes), fmt::format("component '{}' has {} boxes; rubicon takes at most {} pieces for one body", c.id,
-                                             boxes->size(), engine::kMaxPiecesPerBody));
+            d_.error(at(*boxes),
+                     fmt::format("component '{}' has {} boxes; rubicon takes at most {} pieces for one body", c.id, boxes->size(),
+                                 engine::kMaxPiecesPerBody));
             return false;
         }
         bool ok = true;
@@ -364,9 +363,10 @@ private:
         for (const engine::ParameterSpec& p : robot.model->parameters())
             slews = slews || (p.transform == engine::TransformId::tool && p.axis == engine::Axis::theta && p.steppable());
         if (!slews) {
-            d_.error(where, fmt::format("robot '{}' does not slew (its tool has no theta of its own): slewing sectors are for cranes; "
-                                        "keep a robot that drives out of a place with a keep-out zone",
-                                        robot.id));
+            d_.error(where,
+                     fmt::format("robot '{}' does not slew (its tool has no theta of its own): slewing sectors are for cranes; "
+                                 "keep a robot that drives out of a place with a keep-out zone",
+                                 robot.id));
             return std::nullopt;
         }
         if (!node.IsSequence() || node.size() == 0) {
@@ -527,8 +527,7 @@ private:
         if (auto n = f.optional("go_home")) {
             const std::string when = n->IsScalar() ? n->Scalar() : std::string();
             if (when == "after_each_task") robot.homeAfterEachTask = true;
-            else if (when != "after_last_task")
-                d_.error(at(*n), "'go_home' is 'after_last_task' (the default) or 'after_each_task'");
+            else if (when != "after_last_task") d_.error(at(*n), "'go_home' is 'after_last_task' (the default) or 'after_each_task'");
             if (!f.optional("home")) d_.error(at(*n), "'go_home' needs a 'home' to go to");
         }
         if (auto n = f.optional("hourly_cost")) {
@@ -543,8 +542,9 @@ private:
         }
         f.finish();
         if (ok && robot.model && !robot.model->load()) {
-            d_.error(robot.where, fmt::format("robot '{}' ({}) has no 'load' section in its robot file, so it cannot carry components",
-                                              robot.id, robot.robotFile.string()));
+            d_.error(robot.where,
+                     fmt::format("robot '{}' ({}) has no 'load' section in its robot file, so it cannot carry components", robot.id,
+                                 robot.robotFile.string()));
             ok = false;
         }
         if (ok) {
@@ -577,9 +577,11 @@ private:
                 sign = tokens[i].kind == text::TokenKind::minus ? -1.0 : 1.0;
                 ++i;
             }
-            if (lexing.hasErrors() || i + 2 != tokens.size() || tokens[i].kind != text::TokenKind::number || tokens[i + 1].kind != text::TokenKind::end) {
-                d_.error(at(value), fmt::format("a dimension's value is a number with its unit, like '40 m'; found '{}'",
-                                                value.IsScalar() ? value.Scalar() : std::string("a list or a mapping")));
+            if (lexing.hasErrors() || i + 2 != tokens.size() || tokens[i].kind != text::TokenKind::number ||
+                tokens[i + 1].kind != text::TokenKind::end) {
+                d_.error(at(value),
+                         fmt::format("a dimension's value is a number with its unit, like '40 m'; found '{}'",
+                                     value.IsScalar() ? value.Scalar() : std::string("a list or a mapping")));
                 ok = false;
                 continue;
             }
@@ -604,17 +606,15 @@ private:
         d_.append(robotErrors);
         // Where the errors are the plan's own (its settings of the robot's dimensions), the robot
         // file is not to blame.
-        const bool fileErrors = std::any_of(robotErrors.all().begin(), robotErrors.all().end(), [&](const Diagnostic& e) {
-            return e.severity == Severity::error && e.where.source != file_.source();
-        });
+        const bool fileErrors = std::any_of(robotErrors.all().begin(), robotErrors.all().end(),
+                                            [&](const Diagnostic& e) { return e.severity == Severity::error && e.where.source != file_.source(); });
         if (!model && fileErrors) d_.note(at(where), fmt::format("robot file '{}' named here has errors", path.string()));
         robots_[key] = model;
         return model;
     }
 
     std::shared_ptr<const behaviours::Program> loadBehaviour(const fs::path& path, const std::string& robotKey,
-                                                             std::shared_ptr<const engine::RobotModel> model,
-                                                             const YAML::Node& where) {
+                                                             std::shared_ptr<const engine::RobotModel> model, const YAML::Node& where) {
         const std::string key = fs::weakly_canonical(path).string() + "|" + robotKey;
         if (auto it = programs_.find(key); it != programs_.end()) return it->second;
         if (!fs::is_regular_file(path)) {
@@ -696,8 +696,7 @@ private:
                 optionalPose("place", task.place);
                 optionalPose("hold", task.hold);
                 if (auto n = f.optional("final")) task.final = text::readBool(file_, *n, "'final'", d_).value_or(true);
-                if (auto n = f.optional("duration"))
-                    d_.error(at(*n), "a robot task's duration comes from its motion; 'duration' is for crew tasks");
+                if (auto n = f.optional("duration")) d_.error(at(*n), "a robot task's duration comes from its motion; 'duration' is for crew tasks");
             } else {
                 task.kind = TaskSpec::Kind::crew;
                 if (!crew) {
@@ -760,8 +759,8 @@ private:
 
     // Resolves a reference to something declared under another key; `other` is where a reference of
     // the wrong kind would be found (a crew given as a robot).
-    bool resolve(const YAML::Node& n, const std::map<std::string, std::size_t>& index, const std::vector<std::string>& broken,
-                 std::string_view what, std::size_t& out, const std::map<std::string, std::size_t>* other = nullptr) {
+    bool resolve(const YAML::Node& n, const std::map<std::string, std::size_t>& index, const std::vector<std::string>& broken, std::string_view what,
+                 std::size_t& out, const std::map<std::string, std::size_t>* other = nullptr) {
         if (!n.IsScalar()) {
             d_.error(at(n), fmt::format("a {} is named by its id", what));
             return false;
@@ -822,8 +821,9 @@ private:
                 for (const YAML::Node& t : *during) {
                     auto it = t.IsScalar() ? taskIndex_.find(t.Scalar()) : taskIndex_.end();
                     if (it == taskIndex_.end()) {
-                        d_.error(at(t), fmt::format("no task '{}'; {}", t.IsScalar() ? t.Scalar() : std::string("?"),
-                                                    text::suggestion(t.IsScalar() ? t.Scalar() : "", taskNames())));
+                        d_.error(at(t),
+                                 fmt::format("no task '{}'; {}", t.IsScalar() ? t.Scalar() : std::string("?"),
+                                             text::suggestion(t.IsScalar() ? t.Scalar() : "", taskNames())));
                         ok = false;
                         continue;
                     }
@@ -856,9 +856,10 @@ private:
             if (t.kind == TaskSpec::Kind::robot && t.final) placed[t.component] = true;
         for (std::size_t c = 0; c < plan.components.size(); ++c)
             if (!placed[c])
-                d_.error(plan.components[c].where, fmt::format("component '{}' is placed by no task (a robot task with "
-                                                               "'component: {}' and final placement)",
-                                                               plan.components[c].id, plan.components[c].id));
+                d_.error(plan.components[c].where,
+                         fmt::format("component '{}' is placed by no task (a robot task with "
+                                     "'component: {}' and final placement)",
+                                     plan.components[c].id, plan.components[c].id));
         // Depth-first search for a cycle; report it once, as the chain of tasks. The search keeps
         // its own stack: a chain of 100,000 tasks, each after the next, must not overflow the
         // program's.
@@ -929,9 +930,10 @@ private:
             for (std::size_t t : zone.duringTasks) {
                 const TaskSpec& task = plan.tasks[t];
                 if (task.kind != TaskSpec::Kind::robot) continue;
-                d_.warning(zone.where, fmt::format("keep-out zone '{}' is active during '{}', a task of robot '{}': it keeps other "
-                                                   "robots' loads out, not that robot's own (docs/task-plans.md, \"keep_out\")",
-                                                   zone.id, task.id, plan.robots[task.robot].id));
+                d_.warning(zone.where,
+                           fmt::format("keep-out zone '{}' is active during '{}', a task of robot '{}': it keeps other "
+                                       "robots' loads out, not that robot's own (docs/task-plans.md, \"keep_out\")",
+                                       zone.id, task.id, plan.robots[task.robot].id));
             }
     }
 

@@ -259,20 +259,13 @@ public:
                          .str("summary", a.summary)
                          .done());
     }
-    void yieldStarted(const behaviours::Yield& y) override {
-        writer_.line(start("yield_started").num("time", y.start).str("to", y.toWhom).done());
-    }
+    void yieldStarted(const behaviours::Yield& y) override { writer_.line(start("yield_started").num("time", y.start).str("to", y.toWhom).done()); }
     void yieldEnded(const behaviours::Yield& y) override {
         writer_.line(start("yield_ended").num("time", y.end).str("to", y.toWhom).count("steps_back", y.stepsBack).str("why", y.why).done());
     }
     void waitEnded(const behaviours::Wait& w) override {
-        writer_.line(start("wait_ended")
-                         .num("time", w.end)
-                         .str("for", w.forWhom)
-                         .num("started", w.start)
-                         .flag("gave_up", w.gaveUp)
-                         .str("why", w.why)
-                         .done());
+        writer_.line(
+            start("wait_ended").num("time", w.end).str("for", w.forWhom).num("started", w.start).flag("gave_up", w.gaveUp).str("why", w.why).done());
     }
     void phaseEnded(const behaviours::PhaseRun& p) override {
         Line l = start("phase_ended");
@@ -323,8 +316,9 @@ TraceWriter::TraceWriter(std::ostream& out, const TaskPlan& plan) : out_(out), p
         // The script's text too, so that a trace explains itself wherever it is read (the viewer
         // shows the line that moved a robot beside the script).
         const behaviours::Program& program = *robot.behaviour;
-        const std::string_view script =
-            !program.statements.empty() && program.statements.front().where.source ? std::string_view(program.statements.front().where.source->text) : "";
+        const std::string_view script = !program.statements.empty() && program.statements.front().where.source
+            ? std::string_view(program.statements.front().where.source->text)
+            : "";
         line(Line("robot")
                  .str("robot", robot.id)
                  .str("behaviour", program.file)
@@ -344,8 +338,9 @@ std::size_t TraceWriter::commandId(const behaviours::BoundCommand& command, cons
     l.count("id", it->second).str("behaviour", program.file).count("line", command.where.line).count("column", command.where.column);
     l.str("text", command.text);
     if (command.kind == behaviours::Command::Kind::search) l.str("kind", "search");
-    else l.str("kind", command.kind == behaviours::Command::Kind::move_to ? "move_to" : "move_dir")
-             .str("parameter", program.robot->parameter(command.parameter).qualifiedName());
+    else
+        l.str("kind", command.kind == behaviours::Command::Kind::move_to ? "move_to" : "move_dir")
+            .str("parameter", program.robot->parameter(command.parameter).qualifiedName());
     if (const behaviours::BoundStatement* chain = chainOf(program.statements, command)) l.str("chain", located(chain->where));
     line(l.done());
     return it->second;
@@ -362,9 +357,7 @@ void TraceWriter::taskStarted(std::size_t task, double time) {
     line(l.done());
 }
 
-std::unique_ptr<behaviours::ExecutionObserver> TraceWriter::observeTask(std::size_t task) {
-    return std::make_unique<TaskObserver>(*this, task);
-}
+std::unique_ptr<behaviours::ExecutionObserver> TraceWriter::observeTask(std::size_t task) { return std::make_unique<TaskObserver>(*this, task); }
 
 void TraceWriter::taskEnded(const TaskOutcome& outcome) {
     Line l("task_ended");

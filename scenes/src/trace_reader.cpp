@@ -82,7 +82,10 @@ public:
             const std::string activity = e.value("activity", "");
             const double end = e.value("end", time);
             note("", time, end,
-                 fmt::format("the crew {} the load ({})", activity == "connect" ? "connects" : activity == "disconnect" ? "disconnects" : "aligns",
+                 fmt::format("the crew {} the load ({})",
+                             activity == "connect"          ? "connects"
+                                 : activity == "disconnect" ? "disconnects"
+                                                            : "aligns",
                              seconds(end - time)));
         } else if (kind == "wait_ended") {
             close();
@@ -95,7 +98,8 @@ public:
         } else if (kind == "yield_ended") {
             close();
             const std::uint64_t back = e.value("steps_back", std::uint64_t{0});
-            note(phase, time, time, fmt::format("gave way to {}: {} step{} back; {}", e.value("to", ""), back, back == 1 ? "" : "s", e.value("why", "")));
+            note(phase, time, time,
+                 fmt::format("gave way to {}: {} step{} back; {}", e.value("to", ""), back, back == 1 ? "" : "s", e.value("why", "")));
         } else if (kind == "search") {
             close();
             note(phase, time, time,
@@ -106,8 +110,12 @@ public:
         } else if (kind == "phase_ended") {
             close();
             if (!e.value("success", true))
-                note(phase, time, time, fmt::format("the {} phase failed ({})", phase == "to_pickup" ? "to the pick-up" : phase == "returning" ? "return" : phase,
-                                                   e.value("cause", "")));
+                note(phase, time, time,
+                     fmt::format("the {} phase failed ({})",
+                                 phase == "to_pickup"       ? "to the pick-up"
+                                     : phase == "returning" ? "return"
+                                                            : phase,
+                                 e.value("cause", "")));
         }
     }
 
@@ -254,8 +262,9 @@ RunTrace readTrace(const RunFolder& run, std::optional<std::string_view> only) {
         if (line.starts_with("{\"event\":\"end\"")) {
             const json end = trace.parse(line);
             if (end.value("run_id", "") != run.runId().hex())
-                trace.fail(trace.number(), fmt::format("this trace belongs to run {}, not to the run of its folder ({})", end.value("run_id", ""),
-                                                       run.runId().hex()));
+                trace.fail(
+                    trace.number(),
+                    fmt::format("this trace belongs to run {}, not to the run of its folder ({})", end.value("run_id", ""), run.runId().hex()));
             ended = true;
             continue;
         }

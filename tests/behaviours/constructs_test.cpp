@@ -62,9 +62,7 @@ private:
     std::optional<behaviours::Program> program_;
 };
 
-int count(const std::vector<std::string>& events, const std::string& e) {
-    return static_cast<int>(std::count(events.begin(), events.end(), e));
-}
+int count(const std::vector<std::string>& events, const std::string& e) { return static_cast<int>(std::count(events.begin(), events.end(), e)); }
 
 }  // namespace
 
@@ -78,7 +76,7 @@ TEST(Chain, FallsBackWhenBlockedAndReturnsToThePreviousCommand) {
     // touch it, which a strict step may not, so z = 2 after four raises. After every raise the
     // chain tries x again, refused until the box clears.
     EXPECT_DOUBLE_EQ(b.value("z"), 2.0);
-    const std::vector<std::string> expected{"+move_to(x, 4)", "+move_to(x, 4)", "-move_to(x, 4)", "+move_dir(z, 1)",
+    const std::vector<std::string> expected{"+move_to(x, 4)", "+move_to(x, 4)",  "-move_to(x, 4)", "+move_dir(z, 1)",
                                             "-move_to(x, 4)", "+move_dir(z, 1)", "-move_to(x, 4)", "+move_dir(z, 1)",
                                             "-move_to(x, 4)", "+move_dir(z, 1)", "+move_to(x, 4)"};
     ASSERT_GE(b.log.events.size(), expected.size());
@@ -121,8 +119,7 @@ TEST(Chain, ALimitBlocksLikeAnObstacle) {
     EXPECT_EQ(run.cause, behaviours::Cause::blocked);
     ASSERT_FALSE(b.log.events.empty());
     EXPECT_EQ(b.log.events.back(), "failed: blocked");
-    EXPECT_NE(run.reason.find("chain failed: every command was blocked; move_to(x, 3): body would hit 'wall'"), std::string::npos)
-        << run.reason;
+    EXPECT_NE(run.reason.find("chain failed: every command was blocked; move_to(x, 3): body would hit 'wall'"), std::string::npos) << run.reason;
     EXPECT_NE(run.reason.find("move_dir(y, -1): base.y would be"), std::string::npos) << run.reason;
     EXPECT_DOUBLE_EQ(b.value("y"), -1000.0);  // it went to its limit first
     // The same as data: the chain, where it is, and what stopped each command.

@@ -66,9 +66,7 @@ struct CraneScene {
 };
 
 // The panel stands on the trailer along the jib and goes onto a slab 1 m high across the way.
-behaviours::PickAndPlaceTask panelOverTheWall() {
-    return test::wallPanelTask("W1", at(-15, 10, 0.5 + 1.35, 146), at(18, 8, 1.0 + 1.35, 0));
-}
+behaviours::PickAndPlaceTask panelOverTheWall() { return test::wallPanelTask("W1", at(-15, 10, 0.5 + 1.35, 146), at(18, 8, 1.0 + 1.35, 0)); }
 
 std::vector<std::size_t> linesOf(const std::vector<test::Run>& runs, Phase phase) {
     std::vector<std::size_t> lines;

@@ -27,9 +27,9 @@ std::string first(const std::string& script, const std::string& robot = "tower-c
 }  // namespace
 
 TEST(Scripts, TheShippedScriptsBindToTheirRobots) {
-    for (const auto& [script, robot] : {std::pair{"tower-crane.paper.motion", "tower-crane.robot.yaml"},
-                                       std::pair{"tower-crane.site.motion", "tower-crane.robot.yaml"},
-                                       std::pair{"tow-motor.motion", "tow-motor.robot.yaml"}}) {
+    for (const auto& [script, robot] :
+         {std::pair{"tower-crane.paper.motion", "tower-crane.robot.yaml"}, std::pair{"tower-crane.site.motion", "tower-crane.robot.yaml"},
+          std::pair{"tow-motor.motion", "tow-motor.robot.yaml"}}) {
         EXPECT_NO_THROW(behaviours::loadProgram(test::sourceRoot() / "behaviours" / script, test::shippedRobot(robot))) << script;
     }
     auto paper = behaviours::loadProgram(test::sourceRoot() / "behaviours/tower-crane.paper.motion", test::shippedRobot("tower-crane.robot.yaml"));
@@ -55,7 +55,8 @@ TEST(Scripts, SyntaxErrorsAreLocated) {
 }
 
 TEST(Scripts, SeveralSyntaxErrorsInOnePass) {
-    const auto all = errors("chain { move_to(z, ) };\nchain { move_to(x 1) };\nchain { move_to(θ, goal(θ)) };\nwhich { nowhere: chain { move_to(z, 1) }; };\n");
+    const auto all =
+        errors("chain { move_to(z, ) };\nchain { move_to(x 1) };\nchain { move_to(θ, goal(θ)) };\nwhich { nowhere: chain { move_to(z, 1) }; };\n");
     ASSERT_EQ(all.size(), 3u);
     EXPECT_EQ(all[0].substr(0, 4), "1:20");
     EXPECT_EQ(all[1].substr(0, 4), "2:19");
@@ -65,7 +66,8 @@ TEST(Scripts, SeveralSyntaxErrorsInOnePass) {
 TEST(Scripts, NamesAndDimensionsAreCheckedAgainstTheRobot) {
     EXPECT_EQ(first("chain { move_to(w, 1) };"), "1:17: robot 'tower-crane' has no parameter 'w'; did you mean 'x'?");
     EXPECT_EQ(first("chain { move_to(z, 30 deg) };"), "1:20: expected a length, but this is an angle");
-    EXPECT_EQ(first("chain { move_dir(z, 5 deg) };"), "1:21: move_dir takes a direction (a plain number) or an amount of tool.z (a length), not an angle");
+    EXPECT_EQ(first("chain { move_dir(z, 5 deg) };"),
+              "1:21: move_dir takes a direction (a plain number) or an amount of tool.z (a length), not an angle");
     EXPECT_EQ(first("chain { move_to(θ, goal(x)) };"), "1:20: expected an angle, but this is a length");
     EXPECT_EQ(first("chain { move_to(z, clear) };\nclear = 3;"), "1:20: variable 'clear' is used before it is set");
     EXPECT_EQ(first("z = 3;"), "1:1: 'z' is a parameter of robot 'tower-crane' and cannot be assigned; use var(z) = ... for a value kept with it");

@@ -101,7 +101,6 @@ TEST(SearchCommand, AsAChainsFallbackItTakesTheRestOfThePhase) {
     const auto firstPlanned = std::find_if(f.trajectory.begin(), f.trajectory.end(), [](const auto& s) { return s.planned; });
     EXPECT_TRUE(std::all_of(firstPlanned, f.trajectory.end(), [](const auto& s) { return s.planned; }));
     EXPECT_EQ(firstPlanned - f.trajectory.begin(), 2) << "x from 0 to 1 m, where the wall refuses the next step";
-
 }
 
 TEST(SearchCommand, WithNoPlannerBehindTheScriptItSaysSo) {

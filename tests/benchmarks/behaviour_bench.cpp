@@ -47,8 +47,7 @@ struct Scene {
         world.setConfiguration(id, start);
         behaviours::RunOptions options;
         options.observer = observer;
-        return behaviours::runBehaviour(world, id, program, goal.values, {behaviours::Phase::transport, true}, {}, 0.0,
-                                        trajectory, options);
+        return behaviours::runBehaviour(world, id, program, goal.values, {behaviours::Phase::transport, true}, {}, 0.0, trajectory, options);
     }
 };
 
@@ -62,8 +61,8 @@ void setUpCrane(Scene& s) {
     s.start[*s.robot->findParameter("x")] = std::hypot(15.0, 10.0);
     s.start[*s.robot->findParameter("z")] = 3.2;
     s.id = s.world.addRobot("crane", s.robot, engine::Pose::Identity(), s.start);
-    s.world.attachLoad(s.id, engine::CarriedLoad{"W1", {{engine::BoxShape{Eigen::Vector3d(2.5, 0.09, 1.35)}, engine::Pose::Identity()}},
-                                                 at(0, 0, -1.35), 5832});
+    s.world.attachLoad(
+        s.id, engine::CarriedLoad{"W1", {{engine::BoxShape{Eigen::Vector3d(2.5, 0.09, 1.35)}, engine::Pose::Identity()}}, at(0, 0, -1.35), 5832});
     s.goal = engine::solveGoal(*s.robot, engine::Pose::Identity(), s.start, at(18, 8, 1.0 + 2.7));
 }
 
@@ -75,8 +74,8 @@ void setUpTowMotor(Scene& s) {
     s.start[*s.robot->findParameter("x")] = -1.85;
     s.start[*s.robot->findParameter("z")] = 0.3;
     s.id = s.world.addRobot("tow", s.robot, engine::Pose::Identity(), s.start);
-    s.world.attachLoad(s.id, engine::CarriedLoad{"P1", {{engine::BoxShape{Eigen::Vector3d(0.6, 0.5, 0.072)}, engine::Pose::Identity()}},
-                                                 at(0, 0, -0.028), 1000});
+    s.world.attachLoad(
+        s.id, engine::CarriedLoad{"P1", {{engine::BoxShape{Eigen::Vector3d(0.6, 0.5, 0.072)}, engine::Pose::Identity()}}, at(0, 0, -0.028), 1000});
     s.goal = engine::solveGoal(*s.robot, engine::Pose::Identity(), s.start, at(20, 0, 0.3));
 }
 
@@ -84,8 +83,8 @@ void setUpTowMotor(Scene& s) {
 struct Recording : behaviours::Observer {
     struct Outcome {
         bool committed;
-        std::vector<double> after;      // committed: the configuration it led to
-        engine::StepVerdict verdict;    // refused: why
+        std::vector<double> after;    // committed: the configuration it led to
+        engine::StepVerdict verdict;  // refused: why
     };
     const engine::CollisionWorld* world = nullptr;
     engine::RobotId id;

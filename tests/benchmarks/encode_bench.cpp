@@ -39,8 +39,9 @@ Image constructionFrame(int k) {
     const int horizon = 430;
     for (int y = 0; y < height; ++y) {
         const auto shade = static_cast<std::uint8_t>(y < horizon ? 150 + y * 90 / horizon : 110 - (y - horizon) / 8);
-        const std::array<std::uint8_t, 3> colour = y < horizon ? std::array<std::uint8_t, 3>{static_cast<std::uint8_t>(shade / 2), static_cast<std::uint8_t>(shade - 20), shade}
-                                                               : std::array<std::uint8_t, 3>{shade, static_cast<std::uint8_t>(shade - 10), static_cast<std::uint8_t>(shade / 2)};
+        const std::array<std::uint8_t, 3> colour = y < horizon
+            ? std::array<std::uint8_t, 3>{static_cast<std::uint8_t>(shade / 2), static_cast<std::uint8_t>(shade - 20), shade}
+            : std::array<std::uint8_t, 3>{shade, static_cast<std::uint8_t>(shade - 10), static_cast<std::uint8_t>(shade / 2)};
         fill(image, 0, y, width, y + 1, colour);
     }
     const int pan = -3 * k;  // the camera moves, so every block of the frame changes
@@ -81,8 +82,7 @@ constexpr std::array<const char*, 3> presets = {"ultrafast", "superfast", "veryf
 // Spins the calling thread, standing in for the renderer's share of a frame.
 void busyFor(std::chrono::microseconds span) {
     const auto until = std::chrono::steady_clock::now() + span;
-    while (std::chrono::steady_clock::now() < until) {
-    }
+    while (std::chrono::steady_clock::now() < until) {}
 }
 
 void encode(benchmark::State& state, std::chrono::microseconds renderingPerFrame) {
@@ -117,12 +117,7 @@ void encode(benchmark::State& state, std::chrono::microseconds renderingPerFrame
 }
 
 void BM_Encode(benchmark::State& state) { encode(state, std::chrono::microseconds(0)); }
-BENCHMARK(BM_Encode)
-    ->ArgsProduct({{0, 1, 2}, {1, 2}})
-    ->ArgNames({"preset", "threads"})
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+BENCHMARK(BM_Encode)->ArgsProduct({{0, 1, 2}, {1, 2}})->ArgNames({"preset", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // The caller spends 16 ms a frame (about 60 fps) before each write(), as the renderer would: if
 // encoding overlaps it, the pace stays near 60 fps; if not, it drops to 1 / (16 ms + encoding).

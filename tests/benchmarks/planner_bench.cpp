@@ -61,8 +61,8 @@ struct Block {
         return std::hypot(dx, dy);
     }
     std::string yaml(const std::string& name) const {
-        return fmt::format("    {}: {{kind: site, box: [{:.3f}, {:.3f}, {:.3f}], pose: \"translate({:.3f}, {:.3f}, {:.3f}) * rotate_z({:.3f})\"}}\n", name,
-                           length, width, height, x, y, height / 2, yaw / kDeg);
+        return fmt::format("    {}: {{kind: site, box: [{:.3f}, {:.3f}, {:.3f}], pose: \"translate({:.3f}, {:.3f}, {:.3f}) * rotate_z({:.3f})\"}}\n",
+                           name, length, width, height, x, y, height / 2, yaw / kDeg);
     }
 };
 
@@ -100,7 +100,7 @@ std::string craneCourse(std::uint64_t seed) {
         const bool across = r.chance(0.7);
         const double angle = across ? pa + r.uniform(0.2, 0.8) * shortWay : r.uniform(-180, 180) * kDeg;
         const double tall = r.chance(0.5) ? r.uniform(47.5, 49) : r.uniform(30, 47);  // half of them too tall to pass over
-        if (r.chance(0.5)) {  // a tower
+        if (r.chance(0.5)) {                                                          // a tower
             const double radius = across ? std::clamp(r.uniform(std::min(rp, rq) - 8, std::max(rp, rq) + 8), 8.0, 48.0) : r.uniform(8, 46);
             b = {radius * std::cos(angle), radius * std::sin(angle), r.uniform(0, 90) * kDeg, r.uniform(3, 10), r.uniform(3, 10), tall};
         } else {  // a radial wall
@@ -123,8 +123,7 @@ std::string craneCourse(std::uint64_t seed) {
     y += fmt::format(
         "agents:\n  crane:\n    robot: {}\n    behaviour: {}\n    initial: {{theta: {:.3f}, x: {:.3f}, z: 45}}\n    hourly_cost: 25000\n"
         "  crew:\n    crew: 4\n    hourly_cost: 4500\n",
-        (kRoot / "robots/tower-crane.robot.yaml").string(), (kRoot / "behaviours/tower-crane.paper.motion").string(), pa / kDeg,
-        std::hypot(px, py));
+        (kRoot / "robots/tower-crane.robot.yaml").string(), (kRoot / "behaviours/tower-crane.paper.motion").string(), pa / kDeg, std::hypot(px, py));
     y += "tasks:\n  - {id: T-panel, component: W-panel, robot: crane, crew: crew, connect: 3 min, align: 2 min, disconnect: 4 min}\n";
     return y;
 }
@@ -172,8 +171,8 @@ std::string towCourse(std::uint64_t seed) {
             yaw = r.uniform(-180, 180) * kDeg;
             bool free = clearance(blocks, x, y) > 1.6;
             for (double d = 1.0; free && d <= 6.0; d += 0.5)
-                free = clearance(blocks, x - d * std::cos(yaw), y - d * std::sin(yaw)) > 1.6 &&
-                       std::abs(x - d * std::cos(yaw)) < 28 && std::abs(y - d * std::sin(yaw)) < 28;
+                free = clearance(blocks, x - d * std::cos(yaw), y - d * std::sin(yaw)) > 1.6 && std::abs(x - d * std::cos(yaw)) < 28 &&
+                    std::abs(y - d * std::sin(yaw)) < 28;
             for (const auto& [tx, ty] : taken) free = free && std::hypot(x - tx, y - ty) > 5;
             if (free) return;
         }
@@ -194,8 +193,10 @@ std::string towCourse(std::uint64_t seed) {
         "    mass: 1 t\n    delivery: \"translate({:.3f}, {:.3f}, 0.072) * rotate_z({:.3f})\"\n"
         "    placement: \"translate({:.3f}, {:.3f}, 0.072) * rotate_z({:.3f})\"\n    hold: \"translate(-0.03, 0, 0.028)\"\n",
         px, py, pyaw / kDeg, qx, qy, qyaw / kDeg);
-    y += fmt::format("agents:\n  tow:\n    robot: {}\n    behaviour: {}\n    placement: \"translate({:.3f}, {:.3f}, 0) * rotate_z({:.3f})\"\n    hourly_cost: 6000\n",
-                     (kRoot / "robots/tow-motor.robot.yaml").string(), (kRoot / "behaviours/tow-motor.motion").string(), sx, sy, syaw / kDeg);
+    y += fmt::format(
+        "agents:\n  tow:\n    robot: {}\n    behaviour: {}\n    placement: \"translate({:.3f}, {:.3f}, 0) * rotate_z({:.3f})\"\n    hourly_cost: "
+        "6000\n",
+        (kRoot / "robots/tow-motor.robot.yaml").string(), (kRoot / "behaviours/tow-motor.motion").string(), sx, sy, syaw / kDeg);
     y += "tasks:\n  - {id: T-pallet, component: P-1, robot: tow}\n";
     return y;
 }
@@ -259,7 +260,9 @@ struct Options {
 };
 
 [[noreturn]] void usage(const std::string& why) {
-    std::fprintf(stderr, "planner_bench: %s\nusage: planner_bench [--crane N] [--tow N] [--seed S] [--planners A,B,...|all] [--truth-factor F] [--keep DIR] [--failures]\n",
+    std::fprintf(stderr,
+                 "planner_bench: %s\nusage: planner_bench [--crane N] [--tow N] [--seed S] [--planners A,B,...|all] [--truth-factor F] [--keep DIR] "
+                 "[--failures]\n",
                  why.c_str());
     std::exit(2);
 }
@@ -327,7 +330,8 @@ void runKind(const std::string& kind, int count, const Options& o, std::string (
         }
         const scenes::TaskPlan& course = *loaded;
         if (!searchOnly)
-            searchOnly = std::make_shared<const behaviours::Program>(behaviours::loadProgram(kRoot / "tests/data/search-only.motion", course.robots.front().model));
+            searchOnly = std::make_shared<const behaviours::Program>(
+                behaviours::loadProgram(kRoot / "tests/data/search-only.motion", course.robots.front().model));
         bool any = false;
         for (std::size_t m = 0; m < modes.size(); ++m) {
             outcomes[m][static_cast<std::size_t>(i)] = runTask(course, modes[m], searchOnly);
@@ -347,11 +351,14 @@ void runKind(const std::string& kind, int count, const Options& o, std::string (
     std::fprintf(stderr, "\n");
     const auto solvableCount = std::count(solvable.begin(), solvable.end(), true);
     const auto truthRuns = std::count(truthRun.begin(), truthRun.end(), true);
-    std::printf("\n### %s: %d courses, %ld solvable (%ld solved by none of the ways below; the long run, %g times the default budget, "
-                "solved %ld of them); %.0f s in all\n\n",
-                kind.c_str(), count, static_cast<long>(solvableCount), static_cast<long>(truthRuns), o.truthFactor,
-                static_cast<long>(solvableCount - (count - truthRuns)), took.count());
-    std::printf("| way | solved of solvable | planner ran on | planning time per task: median | p95 | process time against the script's (tasks both solve) |\n");
+    std::printf(
+        "\n### %s: %d courses, %ld solvable (%ld solved by none of the ways below; the long run, %g times the default budget, "
+        "solved %ld of them); %.0f s in all\n\n",
+        kind.c_str(), count, static_cast<long>(solvableCount), static_cast<long>(truthRuns), o.truthFactor,
+        static_cast<long>(solvableCount - (count - truthRuns)), took.count());
+    std::printf(
+        "| way | solved of solvable | planner ran on | planning time per task: median | p95 | process time against the script's (tasks both solve) "
+        "|\n");
     std::printf("|---|---|---|---|---|---|\n");
     for (std::size_t m = 0; m < modes.size(); ++m) {
         int solved = 0, ran = 0;
@@ -372,7 +379,8 @@ void runKind(const std::string& kind, int count, const Options& o, std::string (
                 script += alone.motion;
             }
         }
-        const std::string share = solvableCount ? fmt::format("{} of {} ({:.1f}%)", solved, solvableCount, 100.0 * solved / static_cast<double>(solvableCount)) : "-";
+        const std::string share =
+            solvableCount ? fmt::format("{} of {} ({:.1f}%)", solved, solvableCount, 100.0 * solved / static_cast<double>(solvableCount)) : "-";
         const std::string median = planning.empty() ? "-" : fmt::format("{:.3f} s", quantile(planning, 0.5));
         const std::string p95 = planning.empty() ? "-" : fmt::format("{:.3f} s", quantile(planning, 0.95));
         const std::string ratio = both && script > 0 ? fmt::format("{:.2f} ({} tasks)", mine / script, both) : "-";

@@ -59,12 +59,7 @@ void BM_RenderBuilding(benchmark::State& state) {
     state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.SetLabel(fmt::format("{}% built, {}, {}", state.range(0), robots ? "robots" : "fast", context->backend()));
 }
-BENCHMARK(BM_RenderBuilding)
-    ->ArgsProduct({{50, 100}, {1, 0}, {1}})
-    ->Args({100, 1, 2})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(3.0);
+BENCHMARK(BM_RenderBuilding)->ArgsProduct({{50, 100}, {1, 0}, {1}})->Args({100, 1, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 }  // namespace
 

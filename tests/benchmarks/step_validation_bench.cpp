@@ -38,8 +38,7 @@ std::vector<engine::ObstacleSpec> building() {
     for (int floor = 0; floor < 5; ++floor) {
         const double base = floor * 2.9;
         for (int i = 0; i < 16; ++i)
-            for (int j = 0; j < 4; ++j)
-                b.push_back(panel("slab", {3, 6, 0.2}, {1.5 + 3 * i, 3.0 + 6 * j, base + 0.1}));
+            for (int j = 0; j < 4; ++j) b.push_back(panel("slab", {3, 6, 0.2}, {1.5 + 3 * i, 3.0 + 6 * j, base + 0.1}));
         for (int line = 0; line <= 8; ++line)  // walls along x, every 3 m in y
             for (int k = 0; k < 9; ++k) b.push_back(panel("wall", {5, 0.18, 2.7}, {2.9 + 5.3 * k, 3.0 * line, base + 0.2 + 1.35}));
         for (int line = 0; line <= 16; ++line)  // walls along y, every 3 m in x
@@ -88,11 +87,16 @@ struct Case {
     int direction;
 };
 constexpr Case kCases[] = {
-    {"free_air/slew", -1, &Scene::theta, +1},        {"free_air/trolley", -1, &Scene::x, +1},
-    {"free_air/hoist", -1, &Scene::z, -1},           {"1m_above_roof/slew", 1.0, &Scene::theta, +1},
-    {"1m_above_roof/trolley", 1.0, &Scene::x, +1},   {"1m_above_roof/hoist", 1.0, &Scene::z, -1},
-    {"0.3m_above_roof/slew", 0.3, &Scene::theta, +1}, {"0.3m_above_roof/trolley", 0.3, &Scene::x, +1},
-    {"5mm_above_roof/slew", 0.005, &Scene::theta, +1}, {"5mm_above_roof/hoist_up", 0.005, &Scene::z, +1},
+    {"free_air/slew", -1, &Scene::theta, +1},
+    {"free_air/trolley", -1, &Scene::x, +1},
+    {"free_air/hoist", -1, &Scene::z, -1},
+    {"1m_above_roof/slew", 1.0, &Scene::theta, +1},
+    {"1m_above_roof/trolley", 1.0, &Scene::x, +1},
+    {"1m_above_roof/hoist", 1.0, &Scene::z, -1},
+    {"0.3m_above_roof/slew", 0.3, &Scene::theta, +1},
+    {"0.3m_above_roof/trolley", 0.3, &Scene::x, +1},
+    {"5mm_above_roof/slew", 0.005, &Scene::theta, +1},
+    {"5mm_above_roof/hoist_up", 0.005, &Scene::z, +1},
 };
 
 // One world per case holds the building, the crane and its panel. Each iteration validates the
@@ -170,8 +174,7 @@ void compare(benchmark::State& state, const Case& c) {
 }
 
 const int registered = [] {
-    for (const Case& c : kCases)
-        benchmark::RegisterBenchmark(c.name, [c](benchmark::State& st) { compare(st, c); });
+    for (const Case& c : kCases) benchmark::RegisterBenchmark(c.name, [c](benchmark::State& st) { compare(st, c); });
     return 0;
 }();
 

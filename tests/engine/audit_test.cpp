@@ -49,8 +49,7 @@ TEST(Audit, ConfirmsThatMotionCommittedBySweepsIsCollisionFree) {
     const std::size_t theta = *crane->findParameter("theta"), z = *crane->findParameter("z");
     start[z] = 6.0;
     auto id = world.addRobot("crane", crane, engine::Pose::Identity(), start);
-    engine::CarriedLoad panel{"W1", {{engine::BoxShape{Eigen::Vector3d(2.5, 0.09, 1.35)}, engine::Pose::Identity()}},
-                              engine::Pose::Identity(), 5800};
+    engine::CarriedLoad panel{"W1", {{engine::BoxShape{Eigen::Vector3d(2.5, 0.09, 1.35)}, engine::Pose::Identity()}}, engine::Pose::Identity(), 5800};
     panel.toolToObject.translation() = Eigen::Vector3d(0, 0, -1.35);
     world.attachLoad(id, panel);
 

@@ -76,13 +76,12 @@ TEST(Goals, TheTowMotorMatchesPositionAndHeading) {
 
 TEST(Goals, RelativeGoalsFollowEachParametersOwnStep) {
     auto tow = test::shippedRobot("tow-motor.robot.yaml");
-    const std::size_t x = *tow->findParameter("x"), y = *tow->findParameter("y"), theta = *tow->findParameter("theta"),
-                      z = *tow->findParameter("z");
+    const std::size_t x = *tow->findParameter("x"), y = *tow->findParameter("y"), theta = *tow->findParameter("theta"), z = *tow->findParameter("z");
     std::vector<double> now = tow->initialValues();
     now[theta] = 90 * units::degree;  // facing +y
     std::vector<double> goal = now;
-    goal[x] = 1.0;                    // one metre to its right
-    goal[y] = 5.0;                    // five metres ahead
+    goal[x] = 1.0;  // one metre to its right
+    goal[y] = 5.0;  // five metres ahead
     goal[z] = 1.0;
     EXPECT_NEAR(engine::relativeGoal(*tow, now, goal, x), 5.0, 1e-12) << "along its axis";
     EXPECT_NEAR(engine::relativeGoal(*tow, now, goal, y), -1.0, 1e-12) << "across it (to the left is +)";

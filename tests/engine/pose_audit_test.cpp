@@ -19,8 +19,7 @@ Pose at(const Eigen::Vector3d& position, double turnZ = 0.0) {
     return p;
 }
 
-AuditedBody boxBody(const std::string& name, const std::string& group, Kind kind, const Eigen::Vector3d& half, const Pose& offset,
-                    const Pose& pose) {
+AuditedBody boxBody(const std::string& name, const std::string& group, Kind kind, const Eigen::Vector3d& half, const Pose& offset, const Pose& pose) {
     AuditedBody b;
     b.name = name;
     b.group = group;
@@ -39,7 +38,8 @@ PoseAuditInput slewPastPost(double postRadius) {
     jib.keys.push_back({0.0, 10.0, at({0, 0, 0}, std::numbers::pi / 2)});
     input.bodies.push_back(std::move(jib));
     const double a = std::numbers::pi / 4;
-    input.bodies.push_back(boxBody("post", "post", Kind::site, {0.1, 0.1, 3}, Pose::Identity(), at({postRadius * std::cos(a), postRadius * std::sin(a), 0})));
+    input.bodies.push_back(
+        boxBody("post", "post", Kind::site, {0.1, 0.1, 3}, Pose::Identity(), at({postRadius * std::cos(a), postRadius * std::sin(a), 0})));
     input.tasks.push_back({"T-slew", "crane", 0.0, 10.0});
     return input;
 }

@@ -26,8 +26,7 @@ struct BoxWorld {
     engine::RobotId robot;
     std::size_t x, y, z, theta;
 
-    explicit BoxWorld(Eigen::Vector3d size = {1, 1, 1}, double step = 0.5, Eigen::Vector3d start = {0, 0, 0},
-                      engine::WorldSettings settings = {})
+    explicit BoxWorld(Eigen::Vector3d size = {1, 1, 1}, double step = 0.5, Eigen::Vector3d start = {0, 0, 0}, engine::WorldSettings settings = {})
         : model(test::boxRobot(size, step)), world(settings) {
         x = *model->findParameter("x");
         y = *model->findParameter("y");

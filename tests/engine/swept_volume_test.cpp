@@ -96,8 +96,8 @@ struct LoadedCrane {
         std::vector<double> start = model->initialValues();
         start[*model->findParameter("z")] = 12.0;
         id = world.addRobot("crane", model, engine::Pose::Identity(), start);
-        engine::CarriedLoad panel{"W1", {{engine::BoxShape{Eigen::Vector3d(2.5, 0.09, 1.35)}, engine::Pose::Identity()}},
-                                  engine::Pose::Identity(), 5800};
+        engine::CarriedLoad panel{
+            "W1", {{engine::BoxShape{Eigen::Vector3d(2.5, 0.09, 1.35)}, engine::Pose::Identity()}}, engine::Pose::Identity(), 5800};
         panel.toolToObject.translation() = Eigen::Vector3d(0, 0, -1.35);
         world.attachLoad(id, panel);
     }

@@ -16,8 +16,7 @@ std::shared_ptr<const rubicon::engine::RobotModel> crane() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    auto source = std::make_shared<rubicon::SourceText>(
-        rubicon::SourceText{"fuzz.motion", std::string(reinterpret_cast<const char*>(data), size)});
+    auto source = std::make_shared<rubicon::SourceText>(rubicon::SourceText{"fuzz.motion", std::string(reinterpret_cast<const char*>(data), size)});
     rubicon::Diagnostics diagnostics;
     std::optional<rubicon::behaviours::Script> script = rubicon::behaviours::parseScript(source, diagnostics);
     if (script) rubicon::behaviours::bindScript(*script, crane(), diagnostics);

@@ -203,7 +203,8 @@ TEST(Manifest, ADamagedManifestIsAFaultNotAGuess) {
     const fs::path dir = test::temporaryFolder();
     put(dir / io::kManifestName, "{\"format\": \"rubicon manifest 1\", \"kind\": \"run\"");
     EXPECT_THROW(io::readManifest(dir), io::ManifestFault);
-    put(dir / io::kManifestName, R"({"format": "rubicon manifest 1", "kind": "run", "run_id": "", "files": [{"name": "../x", "bytes": 1, "xxh3_128": "00000000000000000000000000000000"}], "derived": []})");
+    put(dir / io::kManifestName,
+        R"({"format": "rubicon manifest 1", "kind": "run", "run_id": "", "files": [{"name": "../x", "bytes": 1, "xxh3_128": "00000000000000000000000000000000"}], "derived": []})");
     EXPECT_THROW(io::readManifest(dir), io::ManifestFault);
     EXPECT_FALSE(io::readManifest(test::temporaryFolder() / "nothing").has_value());
 }

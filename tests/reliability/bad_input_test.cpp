@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "run_folders.hpp"
 #include "rubicon_process.hpp"
+#include "run_folders.hpp"
 #include "test_support.hpp"
 
 using namespace rubicon;
@@ -115,11 +115,13 @@ void expectRefused(const test::ProcessResult& r, const Case& c) {
     ASSERT_FALSE(c.expected.empty()) << "empty .expected";
     const std::vector<std::string> errors = errorLines(r.err);
     ASSERT_FALSE(errors.empty()) << "no error printed:\n" << r.err;
-    EXPECT_TRUE(matches(errors.front(), c.expected.front())) << "expected first: " << c.expected.front().text << "\nprinted first: "
-                                                             << errors.front() << "\nall:\n" << r.err;
+    EXPECT_TRUE(matches(errors.front(), c.expected.front()))
+        << "expected first: " << c.expected.front().text << "\nprinted first: " << errors.front() << "\nall:\n"
+        << r.err;
     for (std::size_t i = 1; i < c.expected.size(); ++i)
         EXPECT_TRUE(std::any_of(errors.begin(), errors.end(), [&](const std::string& l) { return matches(l, c.expected[i]); }))
-            << "expected: " << c.expected[i].text << "\nprinted:\n" << r.err;
+            << "expected: " << c.expected[i].text << "\nprinted:\n"
+            << r.err;
 }
 
 // The folders of earlier good runs: a simulation of the good plan, a compare CSV of it and its
@@ -278,11 +280,10 @@ TEST(BadInputCatalogue, TheGoodFileOfEachFormatIsAccepted) {
 
 // Each format has a case of each class that applies to it.
 TEST(BadInputCatalogue, CoversEveryClassForEveryFormat) {
-    const std::vector<std::string> classes{"syntax", "unknown", "unit", "range", "nan", "infinity", "missing", "cycle", "duplicate",
-                                           "empty",  "huge",    "binary"};
+    const std::vector<std::string> classes{"syntax",  "unknown", "unit",      "range", "nan",  "infinity",
+                                           "missing", "cycle",   "duplicate", "empty", "huge", "binary"};
     // What does not apply: scripts have no ids or cycles; a replay has no units, ids or cycles.
-    const std::map<std::string, std::vector<std::string>> notApplicable{
-        {"behaviour", {"cycle"}}, {"replay", {"unit", "cycle", "duplicate"}}};
+    const std::map<std::string, std::vector<std::string>> notApplicable{{"behaviour", {"cycle"}}, {"replay", {"unit", "cycle", "duplicate"}}};
     std::map<std::string, std::set<std::string>> found;
     for (const Case& c : allCases())
         for (const std::string& k : classes)

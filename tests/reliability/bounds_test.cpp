@@ -185,7 +185,8 @@ std::string piecesPlan(int components, int boxes, bool extra = false) {
     for (int i = 0; i < boxes; ++i) out += fmt::format("      - {{box: [0.1, 0.1, 0.1], pose: \"translate({}, 0, 0)\"}}\n", i * 0.2);
     out += "    mass: 1 t\n    delivery: \"translate(0, 0, 1)\"\n    placement: \"translate(0, 0, 1)\"\n";
     for (int c = 1; c < components; ++c)
-        out += fmt::format("  C-{}: {{kind: block, boxes: *many, mass: 1 t, delivery: \"translate(0, 0, 1)\", placement: \"translate(0, 0, 1)\"}}\n", c);
+        out +=
+            fmt::format("  C-{}: {{kind: block, boxes: *many, mass: 1 t, delivery: \"translate(0, 0, 1)\", placement: \"translate(0, 0, 1)\"}}\n", c);
     if (extra) out += "  C-extra: {kind: block, box: [1, 1, 1], mass: 1 t, delivery: \"translate(0, 0, 1)\", placement: \"translate(0, 0, 1)\"}\n";
     out += fmt::format("agents:\n  crane: {{robot: {}, behaviour: {}}}\ntasks:\n", (test::sourceRoot() / "robots/tower-crane.robot.yaml").string(),
                        (test::sourceRoot() / "behaviours/tower-crane.paper.motion").string());
@@ -272,8 +273,8 @@ TEST(Bounds, AMeshVertexFartherThan10KmIsLocated) {
 
 TEST(Bounds, AVideoOfMoreThanAMillionFramesIsRefusedBeforeAnyIsDrawn) {
     const fs::path work = test::temporaryFolder();
-    const auto sim = test::runRubicon({"simulate", (test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml").string(), "-o",
-                                       (work / "run").string(), "-q"});
+    const auto sim =
+        test::runRubicon({"simulate", (test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml").string(), "-o", (work / "run").string(), "-q"});
     ASSERT_EQ(sim.status, 0) << sim.err;
     const auto before = test::snapshot(work);
     const auto r = test::runRubicon({"render", (work / "run").string(), "--video", (work / "new" / "far.mp4").string(), "--speed", "1e-6"});

@@ -57,8 +57,7 @@ TEST(Limits, ABehaviourThatComesBackToWhereItWasIsStoppedAtOnceWithItsPlace) {
     test::writeBytes(work / "swing.plan.yaml", scriptOnly(plan));
     const auto r = test::runRubicon({"simulate", (work / "swing.plan.yaml").string(), "-o", (work / "out").string()});
     EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_NE(summaryReason(r).find("tower-crane.swing.motion:1: livelock: the behaviour came back to a configuration"), std::string::npos)
-        << r.out;
+    EXPECT_NE(summaryReason(r).find("tower-crane.swing.motion:1: livelock: the behaviour came back to a configuration"), std::string::npos) << r.out;
     EXPECT_LT(r.seconds, 20 * kSlower);
     // With the planner behind it, the livelock is where the search starts, and the panel is placed.
     test::writeBytes(work / "planned.plan.yaml", plan);
@@ -92,9 +91,10 @@ std::string manyComponents(int n) {
     std::string text = fmt::format("plan: many-{}\nsite:\n  ground: {{size: [400, 400]}}\ncomponents:\n", n);
     const int side = static_cast<int>(std::ceil(std::sqrt(n)));
     for (int i = 0; i < n; ++i)
-        text += fmt::format("  C-{}:\n    kind: block\n    box: [0.1, 0.1, 0.1]\n    mass: 10\n    delivery: \"translate(35, 0, 0.05)\"\n"
-                            "    placement: \"translate({:.4f}, {:.4f}, 0.05)\"\n",
-                            i, 5.0 + 25.0 * (i % side) / side, -12.5 + 25.0 * (i / side) / side);
+        text += fmt::format(
+            "  C-{}:\n    kind: block\n    box: [0.1, 0.1, 0.1]\n    mass: 10\n    delivery: \"translate(35, 0, 0.05)\"\n"
+            "    placement: \"translate({:.4f}, {:.4f}, 0.05)\"\n",
+            i, 5.0 + 25.0 * (i % side) / side, -12.5 + 25.0 * (i / side) / side);
     text += fmt::format("agents:\n  crane:\n    robot: {}\n    behaviour: {}\n    placement: \"translate(0, 0, 0)\"\ntasks:\n",
                         (test::sourceRoot() / "robots/tower-crane.robot.yaml").string(),
                         (test::sourceRoot() / "behaviours/tower-crane.site.motion").string());
@@ -118,12 +118,14 @@ TEST(Limits, APlanOf100000ComponentsIsCheckedWithinBoundedTimeAndMemory) {
 
 // Crew tasks, each after the one before; `reversed` lists the last first.
 std::string chain(int n, bool reversed) {
-    std::string text = fmt::format("plan: chain-{}\nsite:\n  ground: {{size: [100, 100]}}\ncomponents: {{}}\n"
-                                   "agents:\n  crew:\n    crew: 2\n    hourly_cost: 4000\ntasks:\n",
-                                   n);
+    std::string text = fmt::format(
+        "plan: chain-{}\nsite:\n  ground: {{size: [100, 100]}}\ncomponents: {{}}\n"
+        "agents:\n  crew:\n    crew: 2\n    hourly_cost: 4000\ntasks:\n",
+        n);
     for (int k = 0; k < n; ++k) {
         const int i = reversed ? n - 1 - k : k;
-        text += i == 0 ? "  - {id: G-0, crew: crew, duration: 1 s}\n" : fmt::format("  - {{id: G-{}, crew: crew, duration: 1 s, after: [G-{}]}}\n", i, i - 1);
+        text += i == 0 ? "  - {id: G-0, crew: crew, duration: 1 s}\n"
+                       : fmt::format("  - {{id: G-{}, crew: crew, duration: 1 s, after: [G-{}]}}\n", i, i - 1);
     }
     return text;
 }
@@ -133,19 +135,19 @@ TEST(Limits, ALongChainOfPredecessorsNeitherOverflowsTheStackNorSlowsTheSimulati
     // Listed last first, the search for cycles goes 20,000 tasks deep: on a 1 MiB stack that
     // crashed the recursive search rubicon had (under AddressSanitizer, 4,000 on the usual stack).
     test::writeBytes(work / "reversed.plan.yaml", chain(20000 / kShrink, true));
-    const auto checked = test::runRubicon({"validate", (work / "reversed.plan.yaml").string()}, std::chrono::seconds(300),
-                                            kShrink == 1 ? "ulimit -s 1024;" : "");
+    const auto checked =
+        test::runRubicon({"validate", (work / "reversed.plan.yaml").string()}, std::chrono::seconds(300), kShrink == 1 ? "ulimit -s 1024;" : "");
     EXPECT_EQ(checked.status, 0) << checked.err.substr(0, 2000);
     // `check` orders the tasks depth first too; on a 256 KiB stack its recursive search crashed.
-    const auto feasibility = test::runRubicon({"check", (work / "reversed.plan.yaml").string()}, std::chrono::seconds(300),
-                                              kShrink == 1 ? "ulimit -s 256;" : "");
+    const auto feasibility =
+        test::runRubicon({"check", (work / "reversed.plan.yaml").string()}, std::chrono::seconds(300), kShrink == 1 ? "ulimit -s 256;" : "");
     EXPECT_EQ(feasibility.status, 0) << feasibility.err.substr(0, 2000);
     EXPECT_NE(feasibility.out.find(fmt::format("rejected: 0 of {} tasks", 20000 / kShrink)), std::string::npos) << feasibility.out.substr(0, 2000);
     // In order, 10,000 tasks run one after another, an hour of them every 3,600.
     const int n = 10000 / kShrink;
     test::writeBytes(work / "chain.plan.yaml", chain(n, false));
-    const auto r = test::runRubicon({"simulate", (work / "chain.plan.yaml").string(), "-o", (work / "out").string(), "-q"},
-                                    std::chrono::seconds(300));
+    const auto r =
+        test::runRubicon({"simulate", (work / "chain.plan.yaml").string(), "-o", (work / "out").string(), "-q"}, std::chrono::seconds(300));
     EXPECT_EQ(r.status, 0) << r.err.substr(0, 2000);
     EXPECT_NE(r.out.find(fmt::format("makespan: {:.2f} h ({} s)", n / 3600.0, n)), std::string::npos) << r.out.substr(0, 2000);
     EXPECT_LT(r.seconds, 30 * kSlower);
@@ -212,8 +214,8 @@ TEST(Limits, AMeshOfAMillionTrianglesIsSimulatedWithinBoundedTimeAndMemory) {
     const fs::path work = test::temporaryFolder();
     writeSphere(work / "sphere.obj", 1000000 / kShrink, 1.0);
     test::writeBytes(work / "sphere.plan.yaml", planWithMesh(work / "sphere.obj"));
-    const auto r = test::runRubicon({"simulate", (work / "sphere.plan.yaml").string(), "-o", (work / "out").string(), "-q"},
-                                    std::chrono::seconds(600));
+    const auto r =
+        test::runRubicon({"simulate", (work / "sphere.plan.yaml").string(), "-o", (work / "out").string(), "-q"}, std::chrono::seconds(600));
     EXPECT_EQ(r.status, 0) << r.err.substr(0, 2000) << r.out;
     EXPECT_LT(r.seconds, 60 * kSlower);
     EXPECT_LT(test::peakChildMemory(), static_cast<long>(2500 * kSlower) * kMiB);

@@ -1,7 +1,7 @@
 #include "rubicon_process.hpp"
 
-#include <fmt/format.h>
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <grp.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -48,8 +48,8 @@ ProcessResult runRubicon(const std::vector<std::string>& args, std::chrono::seco
     r.command = quoted(rubiconProgram().string());
     for (const std::string& a : args) r.command += " " + quoted(a);
     // coreutils' timeout stops a hang; its own status for that is 124.
-    const std::string shell = fmt::format("{} timeout -k 5 {} {} </dev/null >{} 2>{}", shellPrefix, limit.count(), r.command,
-                                          quoted(out.string()), quoted(err.string()));
+    const std::string shell =
+        fmt::format("{} timeout -k 5 {} {} </dev/null >{} 2>{}", shellPrefix, limit.count(), r.command, quoted(out.string()), quoted(err.string()));
     const auto start = std::chrono::steady_clock::now();
     const int raw = std::system(shell.c_str());
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

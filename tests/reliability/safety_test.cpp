@@ -221,8 +221,7 @@ void expectEveryTrajectoryToPassTheAudit(const Building& b) {
     std::vector<std::size_t> robotTasks;
     std::size_t robotTaskCount = 0;
     for (std::size_t t = 0; t < b.plan.tasks.size(); ++t)
-        if (b.plan.tasks[t].kind == scenes::TaskSpec::Kind::robot && robotTaskCount++ % kAuditedTaskStride == 0)
-            robotTasks.push_back(t);
+        if (b.plan.tasks[t].kind == scenes::TaskSpec::Kind::robot && robotTaskCount++ % kAuditedTaskStride == 0) robotTasks.push_back(t);
     EXPECT_EQ(robotTaskCount, 719u);
     // Two workers (the audits are independent): half the tasks each.
     auto audit = [&](std::size_t part) {
@@ -240,8 +239,8 @@ void expectEveryTrajectoryToPassTheAudit(const Building& b) {
         samples += report.samples;
         deepest = std::max(deepest, report.deepest);
         for (const engine::AuditFinding& f : report.findings)
-            ADD_FAILURE() << fmt::format("{}: step {} ({:.0f}% into it): {} in '{}' by {:.1f} mm", b.plan.tasks[t].id, f.step,
-                                         100 * f.fraction, f.body, f.obstacle, 1000 * f.depth);
+            ADD_FAILURE() << fmt::format("{}: step {} ({:.0f}% into it): {} in '{}' by {:.1f} mm", b.plan.tasks[t].id, f.step, 100 * f.fraction,
+                                         f.body, f.obstacle, 1000 * f.depth);
     }
     EXPECT_EQ(reports.size(), (719u + kAuditedTaskStride - 1) / kAuditedTaskStride);
     EXPECT_GT(steps, 200000u / kAuditedTaskStride);
@@ -372,8 +371,7 @@ TEST(SafetyOfResults, AScriptThatStopsShortOfItsPickUpOrPlacementRejectsTheTask)
         test::writeBytes(plan, test::goodPlan("behaviours/tower-crane.paper.motion", file.string()));
         const auto r = test::runRubicon({"simulate", plan.string(), "-o", (work / c.name).string()});
         EXPECT_EQ(r.status, 1) << r.err;
-        EXPECT_NE(r.out.find("T-panel: no_collision_free_motion: W-panel: " + fmt::format(fmt::runtime(c.reason), file.string())),
-                  std::string::npos)
+        EXPECT_NE(r.out.find("T-panel: no_collision_free_motion: W-panel: " + fmt::format(fmt::runtime(c.reason), file.string())), std::string::npos)
             << r.out;
         const std::string report = test::readBytes(work / c.name / "report.json");
         EXPECT_NE(report.find("\"feasible\": false"), std::string::npos);

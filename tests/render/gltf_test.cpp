@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "rubicon/render/gltf_export.hpp"
-#include "rubicon/scenes/run_report.hpp"
 #include "rubicon/render/sequence.hpp"
+#include "rubicon/scenes/run_report.hpp"
 #include "run_fixture.hpp"
 #include "test_support.hpp"
 

@@ -397,7 +397,8 @@ TEST(KindColour, GivesEachComponentKindItsOwnColourAndOthersGrey) {
     const auto same = [](const engine::Colour& a, const engine::Colour& b) { return a.r == b.r && a.g == b.g && a.b == b.b; };
     const std::vector<std::string> kinds{"wall_panel", "floor_slab", "balcony_slab", "pallet", "other"};
     for (std::size_t i = 0; i < kinds.size(); ++i)
-        for (std::size_t j = i + 1; j < kinds.size(); ++j) EXPECT_FALSE(same(kindColour(kinds[i]), kindColour(kinds[j]))) << kinds[i] << " " << kinds[j];
+        for (std::size_t j = i + 1; j < kinds.size(); ++j)
+            EXPECT_FALSE(same(kindColour(kinds[i]), kindColour(kinds[j]))) << kinds[i] << " " << kinds[j];
     const engine::Colour grey = kindColour("something else");
     EXPECT_TRUE(grey.r == grey.g && grey.g == grey.b);
     EXPECT_TRUE(same(grey, kindColour("")));

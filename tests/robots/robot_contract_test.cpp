@@ -24,9 +24,7 @@ struct RobotVariant {
     robots::Configuration configuration;
 };
 
-std::shared_ptr<const engine::RobotModel> load(const RobotVariant& v, Diagnostics& d) {
-    return robots::loadRobotFile(v.file, d, v.configuration);
-}
+std::shared_ptr<const engine::RobotModel> load(const RobotVariant& v, Diagnostics& d) { return robots::loadRobotFile(v.file, d, v.configuration); }
 std::shared_ptr<const engine::RobotModel> load(const RobotVariant& v) {
     Diagnostics d;
     auto model = load(v, d);
@@ -94,8 +92,7 @@ std::size_t follow(engine::CollisionWorld& world, engine::RobotId id, const std:
     const auto actual = world.framePoses(id);
     for (std::size_t f = 0; f < expected.size(); ++f)
         if (!actual[f].isApprox(expected[f], 1e-6))
-            return ::testing::AssertionFailure() << "frame " << model.frames()[f].name << " is at "
-                                                 << actual[f].translation().transpose() << ", not "
+            return ::testing::AssertionFailure() << "frame " << model.frames()[f].name << " is at " << actual[f].translation().transpose() << ", not "
                                                  << expected[f].translation().transpose();
     return ::testing::AssertionSuccess();
 }
@@ -140,8 +137,7 @@ TEST_P(RobotContract, EveryParameterStepsBothWaysAndBack) {
             engine::computeFramePoses(*model, engine::Pose::Identity(), returned, back);
             double moved = 0.0;
             for (std::size_t f = 0; f < before.size(); ++f) {
-                moved = std::max(moved, (after[f].translation() - before[f].translation()).norm() +
-                                            (after[f].linear() - before[f].linear()).norm());
+                moved = std::max(moved, (after[f].translation() - before[f].translation()).norm() + (after[f].linear() - before[f].linear()).norm());
                 EXPECT_TRUE(back[f].isApprox(before[f], 1e-9)) << model->frames()[f].name;
             }
             EXPECT_GT(moved, 0.0) << model->parameter(p).qualifiedName() << " moves no frame";
@@ -167,8 +163,7 @@ TEST_P(RobotContract, MovesFreelyInAnEmptyWorldWithALoad) {
     auto model = load(GetParam());
     engine::CollisionWorld world;
     auto id = world.addRobot("robot", model, engine::Pose::Identity(), middle(*model));
-    engine::CarriedLoad load{"pallet", {{engine::BoxShape{Eigen::Vector3d(0.5, 0.4, 0.3)}, engine::Pose::Identity()}},
-                             engine::Pose::Identity(), 500};
+    engine::CarriedLoad load{"pallet", {{engine::BoxShape{Eigen::Vector3d(0.5, 0.4, 0.3)}, engine::Pose::Identity()}}, engine::Pose::Identity(), 500};
     load.toolToObject.translation() = Eigen::Vector3d(0, 0, model->kind().find("crane") != std::string::npos ? -0.3 : 0.3);
     world.attachLoad(id, load);
     for (std::size_t p = 0; p < model->parameterCount(); ++p) {
@@ -255,7 +250,7 @@ TEST(GantryCrane, ARobotTypeDefinedOnlyByAFileMovesAsItsRulesSay) {
         }
         return engine::StepVerdict{};
     };
-    EXPECT_TRUE(stepMany(y, +1, 4).valid());  // trolley 1 m along the bridge
+    EXPECT_TRUE(stepMany(y, +1, 4).valid());   // trolley 1 m along the bridge
     EXPECT_TRUE(stepMany(z, -1, 20).valid());  // hook down to 2 m
     auto blocked = stepMany(x, +1, 40);        // bridge travel: the hook meets the stack
     EXPECT_EQ(blocked.outcome, engine::StepOutcome::contact);

@@ -10,8 +10,7 @@ namespace {
 // A valid file with one line replaced, so that each test names only what it breaks.
 std::string robotWith(const std::string& parameterLines, const std::string& extra = "",
                       const std::string& parts = "  hook: {frame: tool, box: [1, 1, 1]}\n") {
-    return "robot: test\ntool:\n  parameters:\n" + parameterLines + "  transform: translate(x, 0, z)\n" + extra +
-           "parts:\n" + parts;
+    return "robot: test\ntool:\n  parameters:\n" + parameterLines + "  transform: translate(x, 0, z)\n" + extra + "parts:\n" + parts;
 }
 const std::string kGood = "    x: {initial: 1, step: 0.5, min: 0, max: 10}\n    z: {initial: 1, step: 0.5, min: 0, max: 10}\n";
 
@@ -19,8 +18,7 @@ const std::string kGood = "    x: {initial: 1, step: 0.5, min: 0, max: 10}\n    
 std::string firstError(const std::string& yaml) {
     Diagnostics d = test::robotErrors(yaml);
     for (const Diagnostic& item : d.all())
-        if (item.severity == Severity::error)
-            return std::to_string(item.where.line) + ":" + std::to_string(item.where.column) + ": " + item.message;
+        if (item.severity == Severity::error) return std::to_string(item.where.line) + ":" + std::to_string(item.where.column) + ": " + item.message;
     return "(no error)";
 }
 
@@ -34,8 +32,7 @@ TEST(RobotFileErrors, UnknownParameter) {
 }
 
 TEST(RobotFileErrors, RuleNamingAnUnknownVariable) {
-    EXPECT_EQ(firstError(robotWith(kGood, "rules:\n  - x <- x + q_step\n")),
-              "8:14: unknown name 'q_step'; did you mean 'x_step'?");
+    EXPECT_EQ(firstError(robotWith(kGood, "rules:\n  - x <- x + q_step\n")), "8:14: unknown name 'q_step'; did you mean 'x_step'?");
 }
 
 TEST(RobotFileErrors, MinimumGreaterThanMaximum) {
@@ -55,8 +52,8 @@ TEST(RobotFileErrors, NegativeStep) {
 
 TEST(RobotFileErrors, NotANumberAndInfinity) {
     for (const char* bad : {".nan", ".inf", "-.inf", "nan", "inf", "1e999"}) {
-        const std::string line = std::string("    x: {initial: ") + bad + ", step: 0.5, min: 0, max: 10}\n" +
-                                 "    z: {initial: 1, step: 0.5, min: 0, max: 10}\n";
+        const std::string line =
+            std::string("    x: {initial: ") + bad + ", step: 0.5, min: 0, max: 10}\n" + "    z: {initial: 1, step: 0.5, min: 0, max: 10}\n";
         const std::string message = firstError(robotWith(line));
         EXPECT_EQ(message.substr(0, 5), "4:18:") << bad << ": " << message;
         EXPECT_NE(message.find("initial of tool.x must be a length"), std::string::npos) << message;
@@ -81,24 +78,25 @@ TEST(RobotFileErrors, UnreadableMesh) {
 }
 
 TEST(RobotFileErrors, AmbiguousBareName) {
-    const std::string yaml = "robot: t\nbase:\n  parameters:\n    x: {initial: 0, step: 1, min: -5, max: 5}\n"
-                             "tool:\n  parameters:\n    x: {initial: 0, step: 1, min: -5, max: 5}\n"
-                             "rules:\n  - base.x <- x + base.x_step\nparts:\n  b: {box: [1, 1, 1]}\n";
+    const std::string yaml =
+        "robot: t\nbase:\n  parameters:\n    x: {initial: 0, step: 1, min: -5, max: 5}\n"
+        "tool:\n  parameters:\n    x: {initial: 0, step: 1, min: -5, max: 5}\n"
+        "rules:\n  - base.x <- x + base.x_step\nparts:\n  b: {box: [1, 1, 1]}\n";
     EXPECT_EQ(firstError(yaml), "9:15: 'x' is ambiguous: the base and the tool both have it; write 'base.x' or 'tool.x'");
 }
 
 TEST(RobotFileErrors, UnknownAndDuplicateKeys) {
-    EXPECT_EQ(firstError(robotWith(kGood, "colour: red\n")), "7:1: unknown key 'colour' in a robot file; expected robot, kind, "
-                                                             "description, sources, units, dimensions, time_step, base, tool, rules, frames, parts, load or goals");
-    EXPECT_EQ(firstError(robotWith(kGood, "", "  hook: {frame: tool, box: [1, 1, 1], frame: base}\n")),
-              "8:39: duplicate key 'frame' in part 'hook'");
+    EXPECT_EQ(firstError(robotWith(kGood, "colour: red\n")),
+              "7:1: unknown key 'colour' in a robot file; expected robot, kind, "
+              "description, sources, units, dimensions, time_step, base, tool, rules, frames, parts, load or goals");
+    EXPECT_EQ(firstError(robotWith(kGood, "", "  hook: {frame: tool, box: [1, 1, 1], frame: base}\n")), "8:39: duplicate key 'frame' in part 'hook'");
 }
 
 TEST(RobotFileErrors, SyntaxErrorsInRulesAndTransforms) {
-    EXPECT_EQ(firstError(robotWith(kGood, "rules:\n  - x <- x + * 2\n")),
-              "8:14: expected a number, a name or '(', found '*'");
+    EXPECT_EQ(firstError(robotWith(kGood, "rules:\n  - x <- x + * 2\n")), "8:14: expected a number, a name or '(', found '*'");
     EXPECT_EQ(firstError(robotWith(kGood, "rules:\n  - x = x + x_step\n")), "8:7: expected '<-' after the rule's parameter, found '='");
-    EXPECT_EQ(firstError(robotWith(kGood, "rules:\n  - x <- x + theta\n")), "8:14: unknown name 'theta'; expected tool.x, tool.x_initial, tool.x_step, tool.z, "
+    EXPECT_EQ(firstError(robotWith(kGood, "rules:\n  - x <- x + theta\n")),
+              "8:14: unknown name 'theta'; expected tool.x, tool.x_initial, tool.x_step, tool.z, "
               "tool.z_initial, tool.z_step, x, x_initial, x_step, z, z_initial or z_step");
     EXPECT_EQ(firstError("robot: t\ntool:\n  parameters:\n" + kGood + "  transform: translate(x, 0) * rotat_z(z)\nparts:\n  b: {box: [1, 1, 1]}\n"),
               "6:14: translate takes 3 arguments, not 2");
@@ -118,7 +116,7 @@ TEST(RobotFileErrors, EmptyBinaryAndNonYamlFiles) {
 }
 
 TEST(RobotFileErrors, SeveralErrorsInOnePass) {
-    Diagnostics d = test::robotErrors(robotWith("    x: {initial: 11, step: -1, min: 0, max: 10}\n    w: {}\n", "",
-                                                   "  hook: {frame: tol, box: [1, 1, 1]}\n"));
+    Diagnostics d =
+        test::robotErrors(robotWith("    x: {initial: 11, step: -1, min: 0, max: 10}\n    w: {}\n", "", "  hook: {frame: tol, box: [1, 1, 1]}\n"));
     EXPECT_GE(d.errorCount(), 3u) << d.formatAll();
 }

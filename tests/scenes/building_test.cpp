@@ -268,7 +268,7 @@ std::vector<std::string> overlaps(const std::vector<Box>& boxes) {
 struct CraneFile {
     engine::LoadSpec load;  // its maximum and chart, as the loader read them
     double minRadius = 0.0, maxRadius = 0.0, hookRange = 0.0;
-    Box hook;  // the hook block in the tool frame
+    Box hook;                // the hook block in the tool frame
     std::vector<Box> fixed;  // the parts that never move (foundation, mast) in the base frame
 
     double capacity(double radius) const { return load.capacityAt(radius); }
@@ -434,21 +434,17 @@ TEST(BuildingPlan, IdsAreUniqueAndReadable) {
     const std::regex idPattern("[A-Za-z0-9_.-]+");
     for (const PlanComponent& c : plan.components) EXPECT_TRUE(std::regex_match(c.id, idPattern)) << c.id;
     for (const PlanTask& t : plan.tasks) EXPECT_TRUE(std::regex_match(t.id, idPattern)) << t.id;
-    for (const char* id : {"W-F1-U03-front-a", "W-F1-U03-back-b", "W-F1-U03-inner-a", "W-F1-U01-end-1", "W-F1-U03-U04-2",
-                           "W-F5-U08-end-3", "S-F1-U03-2-1", "B-F1-U03", "P-F2-U03"})
+    for (const char* id : {"W-F1-U03-front-a", "W-F1-U03-back-b", "W-F1-U03-inner-a", "W-F1-U01-end-1", "W-F1-U03-U04-2", "W-F5-U08-end-3",
+                           "S-F1-U03-2-1", "B-F1-U03", "P-F2-U03"})
         EXPECT_TRUE(plan.componentIndex.count(id)) << id;
     std::set<std::string> taskIds;
     for (const PlanTask& t : plan.tasks) taskIds.insert(t.id);
     for (const char* id : {"T-W-F1-U03-front-a", "T-P-F2-U03-stage", "T-P-F2-U03", "G-F1", "G-F5"}) EXPECT_TRUE(taskIds.count(id)) << id;
 }
 
-TEST(BuildingPlan, NothingPlacedOverlapsAndTheYardAndStagingSpotsAreClear) {
-    expectNothingOverlaps(defaultPlan());
-}
+TEST(BuildingPlan, NothingPlacedOverlapsAndTheYardAndStagingSpotsAreClear) { expectNothingOverlaps(defaultPlan()); }
 
-TEST(BuildingPlan, EveryCraneLiftIsWithinTheLoadChart) {
-    expectLiftsWithinTheChart(defaultPlan());
-}
+TEST(BuildingPlan, EveryCraneLiftIsWithinTheLoadChart) { expectLiftsWithinTheChart(defaultPlan()); }
 
 TEST(BuildingPlan, CraneLoadsArriveTurnedToTheirPlacementAndTheForksNeverTurnAPallet) {
     const Plan& plan = defaultPlan();
@@ -709,7 +705,11 @@ TEST(BuildingParameters, OutOfRangeParametersAreRefused) {
         {"no stories", [](BuildingParameters& p) { p.stories = 0; }},
         {"31 stories", [](BuildingParameters& p) { p.stories = 31; }},
         {"a crane taller than 90 m", [](BuildingParameters& p) { p.stories = 26; }},
-        {"two cranes, the taller over 90 m", [](BuildingParameters& p) { p.stories = 24; p.cranes = 2; }},
+        {"two cranes, the taller over 90 m",
+         [](BuildingParameters& p) {
+             p.stories = 24;
+             p.cranes = 2;
+         }},
         {"no units", [](BuildingParameters& p) { p.unitsPerFloor = 0; }},
         {"41 units", [](BuildingParameters& p) { p.unitsPerFloor = 41; }},
         {"negative width", [](BuildingParameters& p) { p.unitWidth = -6.0; }},

@@ -69,8 +69,7 @@ engine::AuditReport audited(const scenes::TaskPlan& plan, const scenes::TaskOutc
     std::vector<engine::AuditObstacle> withPallet = obstacles;
     withPallet.push_back({{c.id, engine::ObstacleKind::component, c.pieces, job.pickPose, 0.0, {}}, 0});
     engine::AuditReport report = engine::audit(withPallet, before);
-    obstacles.push_back({{c.id, engine::ObstacleKind::component, c.pieces, job.placePose, 0.0, {}},
-                         setDown - lifted});
+    obstacles.push_back({{c.id, engine::ObstacleKind::component, c.pieces, job.placePose, 0.0, {}}, setDown - lifted});
     const engine::AuditReport second = engine::audit(obstacles, after);
     report.findings.insert(report.findings.end(), second.findings.begin(), second.findings.end());
     report.samples += second.samples;
@@ -142,12 +141,13 @@ TEST_P(WhereTheScriptIsStuck, WithoutThePlannerTheScriptFailsWithItsOwnReason) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, WhereTheScriptIsStuck,
-                         ::testing::Values(Stuck{"trolley-in", "tower-crane.paper.motion:14: chain failed: every command was blocked; "
-                                                               "move_to (θ, goal(θ)): load 'W-panel' would hit 'tower'"},
-                                           Stuck{"other-way-round", "tower-crane.paper.motion:14: chain failed: every command was blocked; "
-                                                                    "move_to (θ, goal(θ)): load 'W-panel' would hit 'wall'"},
-                                           Stuck{"gap-on-the-other-side", "tow-motor.motion:"},
-                                           Stuck{"dead-end", "tow-motor.motion:"},
+                         ::testing::Values(Stuck{"trolley-in",
+                                                 "tower-crane.paper.motion:14: chain failed: every command was blocked; "
+                                                 "move_to (θ, goal(θ)): load 'W-panel' would hit 'tower'"},
+                                           Stuck{"other-way-round",
+                                                 "tower-crane.paper.motion:14: chain failed: every command was blocked; "
+                                                 "move_to (θ, goal(θ)): load 'W-panel' would hit 'wall'"},
+                                           Stuck{"gap-on-the-other-side", "tow-motor.motion:"}, Stuck{"dead-end", "tow-motor.motion:"},
                                            Stuck{"two-walls", "tow-motor.motion:"}),
                          [](const auto& param) {
                              std::string name = param.param.scene;
@@ -205,9 +205,9 @@ TEST(PlannerScenes, TheTowMotorBacksOutOfTheDeadEnd) {
 // Where there is no way, the task is rejected within the budget, and its sentence says where the
 // script stopped and what the planner tried.
 TEST(PlannerScenes, WhereNoWayExistsTheTaskIsRejectedWithBothHalvesOfTheSentence) {
-    for (const auto& [file, script] : {std::pair<std::string, std::string>{"scenes/planner/courtyard.plan.yaml", "tower-crane.paper.motion:14: chain failed"},
-                                       std::pair<std::string, std::string>{"scenes/infeasible/no-collision-free-motion.plan.yaml",
-                                                                           "tower-crane.site.motion:14: chain failed"}}) {
+    for (const auto& [file, script] :
+         {std::pair<std::string, std::string>{"scenes/planner/courtyard.plan.yaml", "tower-crane.paper.motion:14: chain failed"},
+          std::pair<std::string, std::string>{"scenes/infeasible/no-collision-free-motion.plan.yaml", "tower-crane.site.motion:14: chain failed"}}) {
         SCOPED_TRACE(file);
         const scenes::TaskPlan plan = scenes::loadTaskPlan(test::sourceRoot() / file);
         const scenes::SimulationResult result = run(plan);

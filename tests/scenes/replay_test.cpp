@@ -53,8 +53,8 @@ ReplayHeader sampleHeader() {
     rope.ropeRadius = 0.012;
     ReplayBody wall = bodyOf("W-1-01-A", ReplayBody::Kind::component, "W-1-01-A");
     wall.componentKind = "wall_panel";
-    wall.pieces.push_back({engine::ConvexHullShape{{{-2.5, -0.09, -1.35}, {2.5, -0.09, -1.35}, {0.0, 0.09, 1.35}, {0.0, 0.0, 1.35}}},
-                           engine::Pose::Identity()});
+    wall.pieces.push_back(
+        {engine::ConvexHullShape{{{-2.5, -0.09, -1.35}, {2.5, -0.09, -1.35}, {0.0, 0.09, 1.35}, {0.0, 0.0, 1.35}}}, engine::Pose::Identity()});
     wall.colour = {0.7f, 0.7f, 0.65f};
     ReplayBody site = bodyOf("site fence", ReplayBody::Kind::site, "");
     site.pieces.push_back({engine::BoxShape{Eigen::Vector3d(50.0, 0.05, 1.0)}, rotatedAboutZ(0.0, {0.0, -40.0, 1.0})});
@@ -134,8 +134,7 @@ void expectSameHeader(const ReplayHeader& expected, const ReplayHeader& actual) 
                 EXPECT_EQ(std::get<engine::CylinderShape>(a.pieces[p].shape).radius, cylinder->radius);
                 EXPECT_EQ(std::get<engine::CylinderShape>(a.pieces[p].shape).halfLength, cylinder->halfLength);
             } else {
-                EXPECT_EQ(std::get<engine::ConvexHullShape>(a.pieces[p].shape).points,
-                          std::get<engine::ConvexHullShape>(e.pieces[p].shape).points);
+                EXPECT_EQ(std::get<engine::ConvexHullShape>(a.pieces[p].shape).points, std::get<engine::ConvexHullShape>(e.pieces[p].shape).points);
             }
         }
     }
@@ -204,8 +203,7 @@ std::string refusal(const std::string& bytes) {
     std::istringstream in(bytes, std::ios::binary);
     try {
         ReplayReader reader(in, "bad.replay");
-        while (reader.next()) {
-        }
+        while (reader.next()) {}
     } catch (const InputError& e) {
         return e.what();
     }
@@ -251,15 +249,13 @@ TEST(ReplayFile, HasTheDocumentedLayout) {
     EXPECT_EQ(json.back(), '}');
     // Compact, keys sorted, the colour as the shortest decimal of its float.
     EXPECT_NE(json.find(R"("bodies":[{"colour":[0.9,0.8,0.1],"componentKind":"","kind":"robot_part")"), std::string::npos) << json;
-    EXPECT_NE(json.find(R"("meta":{"tasks":[{"component":"W-1-01-A","id":"T1"}]},"plan":"two-storey demo"})"),
-              std::string::npos)
-        << json;
+    EXPECT_NE(json.find(R"("meta":{"tasks":[{"component":"W-1-01-A","id":"T1"}]},"plan":"two-storey demo"})"), std::string::npos) << json;
     std::size_t expectedSize = 24 + json.size() + 17;  // the end record: its type and the run id
     for (const ReplayFrame& frame : frames) expectedSize += frameSize(frame);
     EXPECT_EQ(bytes.size(), expectedSize);
     const std::size_t first = firstRecord(bytes);
     EXPECT_EQ(bytes[first], 1);
-    EXPECT_EQ(u32At(bytes, first + 9), 3u);  // poses in the first frame
+    EXPECT_EQ(u32At(bytes, first + 9), 3u);    // poses in the first frame
     EXPECT_EQ(u32At(bytes, first + 13), jib);  // its first pose's body
     EXPECT_EQ(bytes[first + frameSize(frames[0])], 1);
     EXPECT_EQ(bytes[bytes.size() - 17], 0);
@@ -278,8 +274,7 @@ TEST(ReplayFile, TheEndRecordNamesTheRun) {
         std::istringstream in(bytes, std::ios::binary);
         ReplayReader reader(in, "run.replay");
         reader.expectRun(run);
-        while (reader.next()) {
-        }
+        while (reader.next()) {}
         ASSERT_TRUE(reader.runId().has_value());
         EXPECT_EQ(*reader.runId(), run);
     }
@@ -290,12 +285,12 @@ TEST(ReplayFile, TheEndRecordNamesTheRun) {
     ReplayReader reader(in, "run.replay");
     reader.expectRun(other);
     try {
-        while (reader.next()) {
-        }
+        while (reader.next()) {}
         FAIL() << "another run's replay was accepted";
     } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()), fmt::format("run.replay: byte {}: this replay is of run {}, not of run {} (the run folder's)",
-                                                     bytes.size() - 16, run.hex(), other.hex()));
+        EXPECT_EQ(std::string(e.what()),
+                  fmt::format("run.replay: byte {}: this replay is of run {}, not of run {} (the run folder's)", bytes.size() - 16, run.hex(),
+                              other.hex()));
     }
     // An end record cut short is truncated.
     EXPECT_EQ(refusal(bytes.substr(0, bytes.size() - 3)),
@@ -323,8 +318,7 @@ TEST(ReplayFile, MetaComesBackCompactWithSortedKeys) {
     ReplayHeader header = sampleHeader();
     header.meta = R"({ "tasks": [ {"id": "T1", "component": "W-1-01-A"} ],
                        "currency": "JPY" })";
-    EXPECT_EQ(readReplay(writeReplay(header, {})).header.meta,
-              R"({"currency":"JPY","tasks":[{"component":"W-1-01-A","id":"T1"}]})");
+    EXPECT_EQ(readReplay(writeReplay(header, {})).header.meta, R"({"currency":"JPY","tasks":[{"component":"W-1-01-A","id":"T1"}]})");
 }
 
 TEST(ReplayFile, IdenticalInputGivesIdenticalBytes) {
@@ -506,8 +500,7 @@ TEST(ReplayReader, RefusesTimeGoingBack) {
     std::string bytes = writeReplay(sampleHeader(), frames);
     const std::size_t thirdTime = firstRecord(bytes) + frameSize(frames[0]) + frameSize(frames[1]) + 1;
     putF64(bytes, thirdTime, 12.25);
-    EXPECT_EQ(refusal(bytes),
-              fmt::format("bad.replay: byte {}: the frame's time 12.25 s is before the previous frame's 12.5 s", thirdTime));
+    EXPECT_EQ(refusal(bytes), fmt::format("bad.replay: byte {}: the frame's time 12.25 s is before the previous frame's 12.5 s", thirdTime));
     putF64(bytes, thirdTime, std::numeric_limits<double>::infinity());
     EXPECT_EQ(refusal(bytes), fmt::format("bad.replay: byte {}: the frame's time is not finite", thirdTime));
 }
@@ -529,8 +522,7 @@ TEST(ReplayReader, MessagesAreLocatedDiagnostics) {
     } catch (const InputError& e) {
         ASSERT_EQ(e.diagnostics().errorCount(), 1u);
         EXPECT_EQ(e.diagnostics().all()[0].where.path(), "site/plan.replay");
-        EXPECT_EQ(e.diagnostics().formatAll(),
-                  "site/plan.replay: error: byte 16: unknown replay format version 7 (this rubicon reads version 2)\n");
+        EXPECT_EQ(e.diagnostics().formatAll(), "site/plan.replay: error: byte 16: unknown replay format version 7 (this rubicon reads version 2)\n");
     }
 }
 

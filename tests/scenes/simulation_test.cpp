@@ -4,17 +4,17 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <cstdio>
-#include <random>
-#include <unistd.h>
 #include <numeric>
+#include <random>
+#include <sstream>
 
 #include "rubicon/behaviours/runner.hpp"
 #include "rubicon/engine/audit.hpp"
@@ -186,8 +186,7 @@ TEST(Simulation, EveryReasonForRejectingATask) {
         {"scenes/infeasible/out-of-reach.plan.yaml", "T-far", Rejection::out_of_reach, "out of reach of 'crane'"},
         {"scenes/infeasible/over-capacity.plan.yaml", "T-heavy", Rejection::over_capacity, "8.44 t at 38.0 m radius"},
         {"scenes/infeasible/placement-occupied.plan.yaml", "T-second", Rejection::placement_occupied, "intersects 'W-first'"},
-        {"scenes/infeasible/no-collision-free-motion.plan.yaml", "T-covered", Rejection::no_collision_free_motion,
-         "tower-crane.site.motion:"},
+        {"scenes/infeasible/no-collision-free-motion.plan.yaml", "T-covered", Rejection::no_collision_free_motion, "tower-crane.site.motion:"},
         {"scenes/infeasible/predecessor-rejected.plan.yaml", "T-span", Rejection::predecessor_rejected, "after 'T-east'"},
     };
     for (const Case& c : cases) {
@@ -261,8 +260,8 @@ TEST(Simulation, TheReportHoldsEveryTaskAndTheTotals) {
     const auto r = scenes::simulate(plan);
     const auto report = nlohmann::json::parse(scenes::reportJson(plan, r));
     ASSERT_EQ(report["tasks"].size(), 3u);
-    for (const char* key : {"id", "component", "agent", "start_s", "end_s", "duration_s", "steps", "distance_m", "cost", "feasible",
-                            "reason_code", "reason"})
+    for (const char* key :
+         {"id", "component", "agent", "start_s", "end_s", "duration_s", "steps", "distance_m", "cost", "feasible", "reason_code", "reason"})
         EXPECT_TRUE(report["tasks"][0].contains(key)) << key;
     EXPECT_EQ(report["tasks"][0]["reason_code"], "out_of_reach");
     EXPECT_EQ(report["tasks"][1]["feasible"], true);
@@ -371,15 +370,18 @@ TEST(Simulation, ATaskListedBeforeItsPredecessorOnTheSameCraneStillRuns) {
 TEST(Simulation, ARejectedTaskThatSetItsComponentDownLeavesNothingBehind) {
     std::string text = paperPanelText();
     // Home inside the truck's deck: no way there, so every task fails on its way home.
-    text.replace(text.find("    home: \"translate(-15, 10, 12)\""), 34, "    home: \"translate(-15, 10, 0.6)\"\n    go_home: after_each_task\n    planner: none");
+    text.replace(text.find("    home: \"translate(-15, 10, 12)\""), 34,
+                 "    home: \"translate(-15, 10, 0.6)\"\n    go_home: after_each_task\n    planner: none");
     // A second panel for the standing wall's place, by the same crane, after it (no predecessor).
     const std::size_t panel = text.find("  W-panel:");
-    text.insert(panel, "  W-again:\n    kind: wall_panel\n    box: [6, 0.18, 2.7]\n    density: 2400 kg/m3\n"
-                       "    delivery: \"translate(-15, 10, 2.55) * rotate_z(146.31)\"\n"
-                       "    placement: \"translate(1.6211, 18.5292, 1.55) * rotate_z(85)\"\n    hold: \"translate(0, 0, 1.35)\"\n");
-    text.replace(text.find("  - {id: T-panel"), text.size() - text.find("  - {id: T-panel"),
-                 "  - {id: T-again, component: W-again, robot: crane, crew: crew, connect: 3 min, align: 2 min, disconnect: 4 min}\n"
-                 "  - {id: T-panel, component: W-panel, robot: crane, crew: crew, connect: 3 min, align: 2 min, disconnect: 4 min, after: [T-standing]}\n");
+    text.insert(panel,
+                "  W-again:\n    kind: wall_panel\n    box: [6, 0.18, 2.7]\n    density: 2400 kg/m3\n"
+                "    delivery: \"translate(-15, 10, 2.55) * rotate_z(146.31)\"\n"
+                "    placement: \"translate(1.6211, 18.5292, 1.55) * rotate_z(85)\"\n    hold: \"translate(0, 0, 1.35)\"\n");
+    text.replace(
+        text.find("  - {id: T-panel"), text.size() - text.find("  - {id: T-panel"),
+        "  - {id: T-again, component: W-again, robot: crane, crew: crew, connect: 3 min, align: 2 min, disconnect: 4 min}\n"
+        "  - {id: T-panel, component: W-panel, robot: crane, crew: crew, connect: 3 min, align: 2 min, disconnect: 4 min, after: [T-standing]}\n");
     const auto plan = scenes::loadTaskPlan(test::writeFile("home-in-the-truck.plan.yaml", text));
     scenes::SimulationOptions options;
     const auto r = scenes::simulate(plan, options);
@@ -508,11 +510,12 @@ TEST(Simulation, TwoCranesWithTheirOwnCrewsBuildTheDemoBuildingWithNothingReject
     // waits while another robot's step under way meets its region): crane against crane, load
     // against crane, rope against jib, nothing overlaps at any moment.
     EXPECT_TRUE(audit.clean()) << audit.findings.size() << " overlaps, the first: "
-                               << (audit.findings.empty() ? std::string()
-                                                          : fmt::format("{} in {} at {} s, {:.1f} mm", audit.findings[0].body, audit.findings[0].obstacle,
-                                                                        audit.findings[0].time, 1000 * audit.findings[0].depth));
-    fmt::print("two cranes: makespan {:.0f} s (one crane {:.0f} s), audit nearest {:.3f} m, {} samples\n", two.makespan, one.makespan,
-               audit.nearest, audit.samples);
+                               << (audit.findings.empty()
+                                       ? std::string()
+                                       : fmt::format("{} in {} at {} s, {:.1f} mm", audit.findings[0].body, audit.findings[0].obstacle,
+                                                     audit.findings[0].time, 1000 * audit.findings[0].depth));
+    fmt::print("two cranes: makespan {:.0f} s (one crane {:.0f} s), audit nearest {:.3f} m, {} samples\n", two.makespan, one.makespan, audit.nearest,
+               audit.samples);
 }
 
 // A 20-story building (2,944 tasks) with two cranes, each as tall as the building needs (the

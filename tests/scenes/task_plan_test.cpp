@@ -45,23 +45,30 @@ struct PlanText {
 )yaml";
     PlanText() {
         const std::string root = test::sourceRoot().string();
-        agents = "agents:\n"
-                 "  crane:\n"
-                 "    robot: " + root + "/robots/tower-crane.robot.yaml\n"
-                 "    behaviour: " + root + "/behaviours/tower-crane.site.motion\n"
-                 "    initial: {theta: 146, x: 18, z: 12}\n"
-                 "    hourly_cost: 25000\n"
-                 "  tow:\n"
-                 "    robot: " + root + "/robots/tow-motor.robot.yaml\n"
-                 "    behaviour: " + root + "/behaviours/tow-motor.motion\n"
-                 "    placement: \"translate(-18, -20, 0)\"\n"
-                 "  crew:\n"
-                 "    crew: 4\n"
-                 "    hourly_cost: 4500\n";
+        agents =
+            "agents:\n"
+            "  crane:\n"
+            "    robot: " +
+            root +
+            "/robots/tower-crane.robot.yaml\n"
+            "    behaviour: " +
+            root +
+            "/behaviours/tower-crane.site.motion\n"
+            "    initial: {theta: 146, x: 18, z: 12}\n"
+            "    hourly_cost: 25000\n"
+            "  tow:\n"
+            "    robot: " +
+            root +
+            "/robots/tow-motor.robot.yaml\n"
+            "    behaviour: " +
+            root +
+            "/behaviours/tow-motor.motion\n"
+            "    placement: \"translate(-18, -20, 0)\"\n"
+            "  crew:\n"
+            "    crew: 4\n"
+            "    hourly_cost: 4500\n";
     }
-    std::string text() const {
-        return "plan: test\ncurrency: JPY\nsite:\n  ground: {size: [120, 120]}\n" + components + agents + zones + tasks;
-    }
+    std::string text() const { return "plan: test\ncurrency: JPY\nsite:\n  ground: {size: [120, 120]}\n" + components + agents + zones + tasks; }
 };
 
 scenes::TaskPlan load(const std::string& text, const std::string& name = "test.plan.yaml") {
@@ -133,8 +140,9 @@ TEST(TaskPlan, JsonIsAcceptedToo) {
     const std::string json = std::string(R"json({"plan": "json", "site": {"ground": {"size": [50, 50]}},
  "components": {"W-1": {"kind": "wall_panel", "box": [5, 0.18, 2.7], "mass": "5.8 t",
    "delivery": "translate(-15, 10, 2.55)", "placement": "translate(18, 8, 1.35)"}},
- "agents": {"crane": {"robot": ")json") + root + R"json(/robots/tower-crane.robot.yaml", "behaviour": ")json" + root +
-                             R"json(/behaviours/tower-crane.site.motion"}},
+ "agents": {"crane": {"robot": ")json") +
+        root + R"json(/robots/tower-crane.robot.yaml", "behaviour": ")json" + root +
+        R"json(/behaviours/tower-crane.site.motion"}},
  "tasks": [{"id": "T-1", "component": "W-1", "robot": "crane"}]})json";
     const scenes::TaskPlan plan = load(json, "test.plan.json");
     EXPECT_EQ(plan.name, "json");
@@ -181,8 +189,9 @@ TEST(TaskPlanErrors, MissingBehaviourFile) {
 
 TEST(TaskPlanErrors, ComponentPlacedByNoTask) {
     PlanText p;
-    p.components += "  W-2:\n    kind: wall_panel\n    box: [3, 0.18, 2.7]\n    mass: 3 t\n"
-                    "    delivery: \"translate(-15, 10, 2.55)\"\n    placement: \"translate(10, 8, 1.35)\"\n";
+    p.components +=
+        "  W-2:\n    kind: wall_panel\n    box: [3, 0.18, 2.7]\n    mass: 3 t\n"
+        "    delivery: \"translate(-15, 10, 2.55)\"\n    placement: \"translate(10, 8, 1.35)\"\n";
     const std::string text = p.text();
     EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "W-2:"), "component 'W-2' is placed by no task"));
 }
@@ -215,8 +224,8 @@ TEST(TaskPlanErrors, CycleInPredecessors) {
     const auto errors = errorsOf(text);
     ASSERT_FALSE(errors.empty());
     bool found = false;
-    for (const std::string& e : errors) found = found || (e.find("cycle") != std::string::npos && e.find("T-1") != std::string::npos &&
-                                                          e.find("G-1") != std::string::npos);
+    for (const std::string& e : errors)
+        found = found || (e.find("cycle") != std::string::npos && e.find("T-1") != std::string::npos && e.find("G-1") != std::string::npos);
     EXPECT_TRUE(found) << errors.front();
 }
 
@@ -254,8 +263,9 @@ TEST(TaskPlanErrors, DuplicateTaskIds) {
 
 TEST(TaskPlanErrors, DuplicateComponentIds) {
     PlanText p;
-    p.components += "  W-1:\n    kind: wall_panel\n    box: [3, 0.18, 2.7]\n    mass: 3 t\n"
-                    "    delivery: \"translate(-15, 10, 2.55)\"\n    placement: \"translate(10, 8, 1.35)\"\n";
+    p.components +=
+        "  W-1:\n    kind: wall_panel\n    box: [3, 0.18, 2.7]\n    mass: 3 t\n"
+        "    delivery: \"translate(-15, 10, 2.55)\"\n    placement: \"translate(10, 8, 1.35)\"\n";
     const std::string text = p.text();
     const auto errors = errorsOf(text);
     ASSERT_FALSE(errors.empty());
@@ -266,7 +276,8 @@ TEST(TaskPlanErrors, DuplicateComponentIds) {
 
 TEST(TaskPlanErrors, MissingRequiredKey) {
     PlanText p;
-    p.components.replace(p.components.find("    placement: \"translate(18"), p.components.find("    hold:") - p.components.find("    placement: \"translate(18"), "");
+    p.components.replace(p.components.find("    placement: \"translate(18"),
+                         p.components.find("    hold:") - p.components.find("    placement: \"translate(18"), "");
     const std::string text = p.text();
     EXPECT_TRUE(hasError(errorsOf(text), lineOf(text, "  W-1:") + 1, "placement"));
 }
@@ -341,9 +352,14 @@ PlanText withSecondCrane(const std::string& settings) {
     const std::string root = test::sourceRoot().string();
     p.agents.replace(p.agents.find("  crew:\n"), 0,
                      "  crane-2:\n"
-                     "    robot: " + root + "/robots/tower-crane.robot.yaml\n"
-                     "    behaviour: " + root + "/behaviours/tower-crane.site.motion\n"
-                     "    placement: \"translate(60, 0, 0)\"\n" + settings);
+                     "    robot: " +
+                         root +
+                         "/robots/tower-crane.robot.yaml\n"
+                         "    behaviour: " +
+                         root +
+                         "/behaviours/tower-crane.site.motion\n"
+                         "    placement: \"translate(60, 0, 0)\"\n" +
+                         settings);
     return p;
 }
 

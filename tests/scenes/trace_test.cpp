@@ -61,7 +61,8 @@ std::vector<std::string> keys(const json& line) {
 using Keys = std::vector<std::string>;
 
 // The first line of `event` for which `pick` holds, which must exist.
-json first(const Traced& t, const std::string& event, const std::function<bool(const json&)>& pick = [](const json&) { return true; }) {
+json first(
+    const Traced& t, const std::string& event, const std::function<bool(const json&)>& pick = [](const json&) { return true; }) {
     for (const json& l : t.of(event))
         if (pick(l)) return l;
     ADD_FAILURE() << "no " << event << " line of that kind";
@@ -78,8 +79,7 @@ TEST(Trace, ThePaperPanelsTraceHasEveryLineOfAPickAndPlaceWithItsKeys) {
 
     const json robot = first(t, "robot");
     EXPECT_EQ(keys(robot), (Keys{"event", "robot", "behaviour", "parameters", "configuration", "script"}));
-    EXPECT_NE(robot["script"].get<std::string>().find("chain { move_to (θ, goal(θ)),"), std::string::npos)
-        << "the script's text, as it was read";
+    EXPECT_NE(robot["script"].get<std::string>().find("chain { move_to (θ, goal(θ)),"), std::string::npos) << "the script's text, as it was read";
     EXPECT_EQ(robot["parameters"], json::parse(R"([{"name":"tool.theta","unit":"rad"},{"name":"tool.x","unit":"m"},{"name":"tool.z","unit":"m"}])"));
     EXPECT_NEAR(robot["configuration"][0].get<double>(), 120.0 * M_PI / 180.0, 1e-8);  // initial: {theta: 120, x: 14, z: 12}
 
@@ -94,15 +94,17 @@ TEST(Trace, ThePaperPanelsTraceHasEveryLineOfAPickAndPlaceWithItsKeys) {
     EXPECT_TRUE(command["chain"].get<std::string>().ends_with("behaviours/tower-crane.paper.motion:14:1")) << command["chain"];
 
     const json committed = first(t, "step", [](const json& l) { return l["decision"] == "committed" && l["by"] == "script"; });
-    EXPECT_EQ(keys(committed), (Keys{"event", "task", "phase", "time", "by", "command", "parameter", "direction", "magnitude", "decision",
-                                     "duration", "configuration"}));
+    EXPECT_EQ(
+        keys(committed),
+        (Keys{"event", "task", "phase", "time", "by", "command", "parameter", "direction", "magnitude", "decision", "duration", "configuration"}));
     EXPECT_EQ(committed["parameter"], "tool.theta");
     EXPECT_NEAR(committed["magnitude"].get<double>(), M_PI / 180.0, 1e-9);  // the crane's slew step, 1 degree
 
     // The standing wall refuses the panel's slew: what it would hit, where in the step, and why.
     const json refused = first(t, "step", [](const json& l) { return l["decision"] == "refused" && l["hit"] == "W-standing"; });
-    EXPECT_EQ(keys(refused), (Keys{"event", "task", "phase", "time", "by", "command", "parameter", "direction", "magnitude", "decision",
-                                   "outcome", "body", "hit", "hit_kind", "fraction", "why"}));
+    EXPECT_EQ(keys(refused),
+              (Keys{"event", "task", "phase", "time", "by", "command", "parameter", "direction", "magnitude", "decision", "outcome", "body", "hit",
+                    "hit_kind", "fraction", "why"}));
     EXPECT_EQ(refused["task"], "T-panel");
     EXPECT_EQ(refused["phase"], "transport");
     EXPECT_EQ(refused["outcome"], "contact");
@@ -122,7 +124,8 @@ TEST(Trace, ThePaperPanelsTraceHasEveryLineOfAPickAndPlaceWithItsKeys) {
     EXPECT_EQ(keys(chose), (Keys{"event", "task", "phase", "time", "which", "module", "module_at"}));
     EXPECT_TRUE(chose["which"].get<std::string>().ends_with("behaviours/tower-crane.paper.motion:21:1")) << chose["which"];
     EXPECT_EQ(keys(first(t, "script_ended")), (Keys{"event", "task", "phase", "time", "success", "cause"}));
-    EXPECT_EQ(keys(first(t, "phase_ended")), (Keys{"event", "task", "phase", "time", "success", "moved_by", "committed", "refused", "planned", "waited"}));
+    EXPECT_EQ(keys(first(t, "phase_ended")),
+              (Keys{"event", "task", "phase", "time", "success", "moved_by", "committed", "refused", "planned", "waited"}));
     const json crew = first(t, "crew");
     EXPECT_EQ(keys(crew), (Keys{"event", "task", "activity", "time", "end"}));
     EXPECT_EQ(crew["activity"], "connect");  // at the truck, before the transport
@@ -167,8 +170,9 @@ TEST(Trace, ATracedRunGivesTheSameResultsAsOneNotTraced) {
 TEST(Trace, AWaitForAnotherRobotIsAStepWaitingAndAWaitEnded) {
     const Traced t = traced(shipped("tests/data/plans/two-tow-motors.plan.yaml"));
     const json waiting = first(t, "step", [](const json& l) { return l["decision"] == "waiting"; });
-    EXPECT_EQ(keys(waiting), (Keys{"event", "task", "phase", "time", "by", "command", "parameter", "direction", "magnitude", "decision", "for",
-                                   "outcome", "body", "hit", "hit_kind", "fraction", "why"}));
+    EXPECT_EQ(keys(waiting),
+              (Keys{"event", "task", "phase", "time", "by", "command", "parameter", "direction", "magnitude", "decision", "for", "outcome", "body",
+                    "hit", "hit_kind", "fraction", "why"}));
     EXPECT_EQ(waiting["task"], "T-1");
     EXPECT_EQ(waiting["for"], "tow-2");
     EXPECT_EQ(waiting["hit_kind"], "robot");
@@ -194,8 +198,8 @@ TEST(Trace, GivingWayIsAYieldOfStepsBack) {
     EXPECT_EQ(keys(ended), (Keys{"event", "task", "phase", "time", "to", "steps_back", "why"}));
     EXPECT_EQ(started["to"], ended["to"]);
     const json back = first(t, "step", [](const json& l) { return l["by"] == "giving_way" && l["decision"] == "committed"; });
-    EXPECT_EQ(keys(back), (Keys{"event", "task", "phase", "time", "by", "parameter", "direction", "magnitude", "decision", "duration",
-                                "configuration"}));
+    EXPECT_EQ(keys(back),
+              (Keys{"event", "task", "phase", "time", "by", "parameter", "direction", "magnitude", "decision", "duration", "configuration"}));
     std::size_t backSteps = 0, yielded = 0;
     for (const json& l : t.of("step")) backSteps += l["by"] == "giving_way" && l["decision"] == "committed" ? 1 : 0;
     for (const json& y : t.of("yield_ended")) yielded += y["steps_back"].get<std::size_t>();
@@ -241,8 +245,8 @@ TEST(Trace, ARejectedTaskEndsWithItsReasonCodeAndAFailedPhase) {
     // A task rejected on the way: its failed phase says why, as the report does.
     const Traced stuck = traced(shipped("scenes/infeasible/no-collision-free-motion.plan.yaml"));
     const json phase = first(stuck, "phase_ended", [](const json& l) { return !l["success"].get<bool>(); });
-    EXPECT_EQ(keys(phase), (Keys{"event", "task", "phase", "time", "success", "moved_by", "committed", "refused", "planned", "waited", "cause",
-                                 "reason"}));
+    EXPECT_EQ(keys(phase),
+              (Keys{"event", "task", "phase", "time", "success", "moved_by", "committed", "refused", "planned", "waited", "cause", "reason"}));
     EXPECT_EQ(phase["cause"], "blocked");
     EXPECT_EQ(first(stuck, "task_ended")["reason_code"], "no_collision_free_motion");
 }

@@ -53,8 +53,7 @@ std::shared_ptr<const engine::RobotModel> shippedRobot(const std::string& fileNa
     return robots::loadRobotFile(sourceRoot() / "robots" / fileName);
 }
 
-engine::ObstacleSpec box(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& centre,
-                         engine::ObstacleKind kind) {
+engine::ObstacleSpec box(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& centre, engine::ObstacleKind kind) {
     engine::ObstacleSpec spec;
     spec.name = name;
     spec.kind = kind;

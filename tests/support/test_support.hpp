@@ -28,7 +28,6 @@ engine::ObstacleSpec box(const std::string& name, const Eigen::Vector3d& size, c
                          engine::ObstacleKind kind = engine::ObstacleKind::site);
 
 // A free-flying box robot: base x, y, z, theta (rule 2 each), one box part of the given size.
-std::shared_ptr<const engine::RobotModel> boxRobot(const Eigen::Vector3d& size, double linearStep = 0.5,
-                                                   double angularStepDeg = 5.0);
+std::shared_ptr<const engine::RobotModel> boxRobot(const Eigen::Vector3d& size, double linearStep = 0.5, double angularStepDeg = 5.0);
 
 }  // namespace rubicon::test

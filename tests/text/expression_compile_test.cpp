@@ -46,14 +46,14 @@ std::string error(const std::string& s, std::optional<Dimension> expected = std:
 }  // namespace
 
 TEST(ExpressionCompile, BareNumbersTakeTheDefaultUnitOfTheirContext) {
-    EXPECT_DOUBLE_EQ(eval("x + 30", units::length), 32.0);                       // metres
+    EXPECT_DOUBLE_EQ(eval("x + 30", units::length), 32.0);  // metres
     EXPECT_DOUBLE_EQ(eval("x + 30 cm", units::length), 2.3);
     units::DefaultUnits cm;
     cm.length = units::centimetre;
-    EXPECT_DOUBLE_EQ(eval("x + 30", units::length, cm), 2.3);                    // a script's declared unit
-    EXPECT_DOUBLE_EQ(eval("theta + 90", units::angle), std::numbers::pi);        // degrees
-    EXPECT_DOUBLE_EQ(eval("sin(30)"), 0.5);                                      // an angle in degrees
-    EXPECT_DOUBLE_EQ(eval("2 * x", units::length), 4.0);                         // a factor stays a number
+    EXPECT_DOUBLE_EQ(eval("x + 30", units::length, cm), 2.3);              // a script's declared unit
+    EXPECT_DOUBLE_EQ(eval("theta + 90", units::angle), std::numbers::pi);  // degrees
+    EXPECT_DOUBLE_EQ(eval("sin(30)"), 0.5);                                // an angle in degrees
+    EXPECT_DOUBLE_EQ(eval("2 * x", units::length), 4.0);                   // a factor stays a number
     EXPECT_DOUBLE_EQ(eval("max(x, 30 + 5)", units::length), 35.0);
     EXPECT_DOUBLE_EQ(eval("5", units::length), 5.0);
     EXPECT_NEAR(eval("atan2(x, 2)"), std::numbers::pi / 4, 1e-15);

@@ -21,11 +21,11 @@ std::vector<TokenKind> kinds(const std::vector<text::Token>& tokens) {
 
 TEST(Lexer, ReadsTheRuleLanguage) {
     auto t = lex("x <- x + x_step * cos(theta) - y_step * sin(θ)");
-    EXPECT_EQ(kinds(t), (std::vector<TokenKind>{TokenKind::identifier, TokenKind::arrow, TokenKind::identifier, TokenKind::plus,
-                                                TokenKind::identifier, TokenKind::star, TokenKind::identifier, TokenKind::left_paren,
-                                                TokenKind::identifier, TokenKind::right_paren, TokenKind::minus, TokenKind::identifier,
-                                                TokenKind::star, TokenKind::identifier, TokenKind::left_paren, TokenKind::identifier,
-                                                TokenKind::right_paren, TokenKind::end}));
+    EXPECT_EQ(kinds(t),
+              (std::vector<TokenKind>{TokenKind::identifier, TokenKind::arrow, TokenKind::identifier, TokenKind::plus, TokenKind::identifier,
+                                      TokenKind::star, TokenKind::identifier, TokenKind::left_paren, TokenKind::identifier, TokenKind::right_paren,
+                                      TokenKind::minus, TokenKind::identifier, TokenKind::star, TokenKind::identifier, TokenKind::left_paren,
+                                      TokenKind::identifier, TokenKind::right_paren, TokenKind::end}));
     EXPECT_EQ(t[15].name, "theta");
     EXPECT_EQ(t[15].raw, "θ");
     EXPECT_EQ(t[15].where.column, 45u);  // columns count code points

@@ -14,10 +14,10 @@
 #include "rubicon/render/viewer.hpp"
 #include "rubicon/scenes/replay.hpp"
 #include "rubicon/scenes/report.hpp"
-#include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/run_folder.hpp"
-#include "run_folders.hpp"
+#include "rubicon/scenes/simulation.hpp"
 #include "run_fixture.hpp"
+#include "run_folders.hpp"
 #include "test_support.hpp"
 
 namespace rubicon {
@@ -42,7 +42,8 @@ fs::path simulated(const std::string& plan, const std::string& name, bool replay
 render::ViewerSummary writeViewer(const fs::path& run, const fs::path& folder) {
     fs::create_directories(folder);
     render::ViewerSummary summary;
-    for (const render::ViewerFile& file : render::viewerFiles(run, {}, &summary)) std::ofstream(folder / file.name, std::ios::binary) << file.contents;
+    for (const render::ViewerFile& file : render::viewerFiles(run, {}, &summary))
+        std::ofstream(folder / file.name, std::ios::binary) << file.contents;
     return summary;
 }
 
@@ -342,7 +343,13 @@ TEST(ReportHtml, RejectedTasksAreMarkedWithTheirReasons) {
             std::string reason = r.at("reason").get<std::string>();
             // As HTML writes it.
             std::string escaped;
-            for (char c : reason) escaped += c == '\'' ? std::string("&#39;") : c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : c == '&' ? std::string("&amp;") : c == '"' ? std::string("&quot;") : std::string(1, c);
+            for (char c : reason)
+                escaped += c == '\'' ? std::string("&#39;")
+                    : c == '<'       ? std::string("&lt;")
+                    : c == '>'       ? std::string("&gt;")
+                    : c == '&'       ? std::string("&amp;")
+                    : c == '"'       ? std::string("&quot;")
+                                     : std::string(1, c);
             EXPECT_NE(html.find(escaped), std::string::npos) << reason;
             EXPECT_NE(html.find("<code>" + r.at("reason_code").get<std::string>() + "</code>"), std::string::npos);
         }

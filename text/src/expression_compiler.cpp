@@ -152,8 +152,8 @@ private:
             Op op;
         };
         static constexpr Function kFunctions[] = {
-            {"sin", 1, Op::sin},   {"cos", 1, Op::cos},   {"tan", 1, Op::tan}, {"atan2", 2, Op::atan2},
-            {"sqrt", 1, Op::sqrt}, {"abs", 1, Op::abs},   {"min", 2, Op::min}, {"max", 2, Op::max},
+            {"sin", 1, Op::sin},   {"cos", 1, Op::cos}, {"tan", 1, Op::tan}, {"atan2", 2, Op::atan2},
+            {"sqrt", 1, Op::sqrt}, {"abs", 1, Op::abs}, {"min", 2, Op::min}, {"max", 2, Op::max},
         };
         const Function* f = nullptr;
         for (const Function& candidate : kFunctions)
@@ -167,8 +167,7 @@ private:
             return std::nullopt;
         }
         if (n.children.size() != f->arity) {
-            d_.error(n.where, fmt::format("{} takes {} argument{}, not {}", f->name, f->arity, f->arity == 1 ? "" : "s",
-                                          n.children.size()));
+            d_.error(n.where, fmt::format("{} takes {} argument{}, not {}", f->name, f->arity, f->arity == 1 ? "" : "s", n.children.size()));
             return std::nullopt;
         }
         std::vector<Typed> args;
@@ -221,8 +220,7 @@ private:
                 const bool bothBare = args[0].bare && args[1].bare;
                 if (bothBare && f->op != Op::atan2) {
                     Typed t = args[0];
-                    t.bareValue = f->op == Op::min ? std::min(args[0].bareValue, args[1].bareValue)
-                                                   : std::max(args[0].bareValue, args[1].bareValue);
+                    t.bareValue = f->op == Op::min ? std::min(args[0].bareValue, args[1].bareValue) : std::max(args[0].bareValue, args[1].bareValue);
                     return t;
                 }
                 materialise(args[0]);
@@ -269,25 +267,21 @@ private:
 
 }  // namespace
 
-std::optional<CompiledExpression> compileExpression(const ExprNode& node, const NameResolver& resolve,
-                                                    const units::DefaultUnits& defaults,
-                                                    std::optional<units::Dimension> expected,
-                                                    Diagnostics& diagnostics) {
+std::optional<CompiledExpression> compileExpression(const ExprNode& node, const NameResolver& resolve, const units::DefaultUnits& defaults,
+                                                    std::optional<units::Dimension> expected, Diagnostics& diagnostics) {
     return compileExpression(node, resolve, defaults, expected, diagnostics, CompileOptions{});
 }
 
-std::optional<CompiledExpression> compileExpression(const ExprNode& node, const NameResolver& resolve,
-                                                    const units::DefaultUnits& defaults,
-                                                    std::optional<units::Dimension> expected,
-                                                    Diagnostics& diagnostics, const CompileOptions& options) {
+std::optional<CompiledExpression> compileExpression(const ExprNode& node, const NameResolver& resolve, const units::DefaultUnits& defaults,
+                                                    std::optional<units::Dimension> expected, Diagnostics& diagnostics,
+                                                    const CompileOptions& options) {
     Compiler compiler(resolve, defaults, diagnostics, options);
     std::optional<Typed> t = compiler.compile(node);
     if (!t) return std::nullopt;
     if (expected) {
         compiler.adopt(*t, *expected);
         if (t->dimension != *expected) {
-            diagnostics.error(node.where, fmt::format("expected {}, but this is {}", units::describeWithArticle(*expected),
-                                                      dimensionName(*t)));
+            diagnostics.error(node.where, fmt::format("expected {}, but this is {}", units::describeWithArticle(*expected), dimensionName(*t)));
             return std::nullopt;
         }
     }

@@ -20,8 +20,7 @@ public:
             const Token& op = t_.next();
             std::optional<ExprNode> right = term(depth);
             if (!right) return std::nullopt;
-            left = binary(op.kind == TokenKind::plus ? ExprNode::Kind::add : ExprNode::Kind::subtract, op,
-                          std::move(*left), std::move(*right));
+            left = binary(op.kind == TokenKind::plus ? ExprNode::Kind::add : ExprNode::Kind::subtract, op, std::move(*left), std::move(*right));
         }
         return left;
     }
@@ -42,8 +41,7 @@ private:
             const Token& op = t_.next();
             std::optional<ExprNode> right = unary(depth);
             if (!right) return std::nullopt;
-            left = binary(op.kind == TokenKind::star ? ExprNode::Kind::multiply : ExprNode::Kind::divide, op,
-                          std::move(*left), std::move(*right));
+            left = binary(op.kind == TokenKind::star ? ExprNode::Kind::multiply : ExprNode::Kind::divide, op, std::move(*left), std::move(*right));
         }
         return left;
     }
@@ -100,8 +98,7 @@ private:
             }
             if (!t_.at(TokenKind::right_paren)) {
                 t_.diagnostics().error(t_.peek().where,
-                                       fmt::format("expected ')' to close '(' at column {}, found {}",
-                                                   open.where.column, quoted(t_.peek())));
+                                       fmt::format("expected ')' to close '(' at column {}, found {}", open.where.column, quoted(t_.peek())));
                 return std::nullopt;
             }
             t_.next();
@@ -113,8 +110,7 @@ private:
             if (!inner) return std::nullopt;
             if (!t_.at(TokenKind::right_paren)) {
                 t_.diagnostics().error(t_.peek().where,
-                                       fmt::format("expected ')' to close '(' at column {}, found {}",
-                                                   open.where.column, quoted(t_.peek())));
+                                       fmt::format("expected ')' to close '(' at column {}, found {}", open.where.column, quoted(t_.peek())));
                 return std::nullopt;
             }
             t_.next();

@@ -33,8 +33,8 @@ std::string_view describe(TokenKind kind) {
 
 namespace {
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 4> kGreek{{
-    {"\u03b8", "theta"}, {"\u03c8", "psi"}, {"\u03d5", "phi"}, {"\u03c6", "phi"}}};
+constexpr std::array<std::pair<std::string_view, std::string_view>, 4> kGreek{
+    {{"\u03b8", "theta"}, {"\u03c8", "psi"}, {"\u03d5", "phi"}, {"\u03c6", "phi"}}};
 
 // Length in bytes of a Greek parameter letter at the start of s, or 0.
 std::size_t greekAt(std::string_view s) {
@@ -133,10 +133,8 @@ private:
         while (bytes < r.size() && (static_cast<unsigned char>(r[bytes]) & 0xC0u) == 0x80u) ++bytes;
         Token bad = make(TokenKind::invalid, bytes);
         const unsigned char first = static_cast<unsigned char>(c);
-        if (first < 0x20 || first == 0x7f)
-            diagnostics_.error(bad.where, fmt::format("unexpected control character 0x{:02x}", first));
-        else
-            diagnostics_.error(bad.where, fmt::format("unexpected character '{}'", bad.raw));
+        if (first < 0x20 || first == 0x7f) diagnostics_.error(bad.where, fmt::format("unexpected control character 0x{:02x}", first));
+        else diagnostics_.error(bad.where, fmt::format("unexpected character '{}'", bad.raw));
         return bad;
     }
 
@@ -248,14 +246,11 @@ std::vector<Token> tokenize(std::string_view text, const SourceLocation& start, 
     return Scanner(text, origin, diagnostics).run();
 }
 
-TokenStream::TokenStream(std::vector<Token> tokens, Diagnostics& diagnostics)
-    : tokens_(std::move(tokens)), diagnostics_(diagnostics) {
+TokenStream::TokenStream(std::vector<Token> tokens, Diagnostics& diagnostics) : tokens_(std::move(tokens)), diagnostics_(diagnostics) {
     if (tokens_.empty() || tokens_.back().kind != TokenKind::end) tokens_.push_back(Token{});
 }
 
-const Token& TokenStream::peek(std::size_t ahead) const {
-    return tokens_[std::min(index_ + ahead, tokens_.size() - 1)];
-}
+const Token& TokenStream::peek(std::size_t ahead) const { return tokens_[std::min(index_ + ahead, tokens_.size() - 1)]; }
 
 const Token& TokenStream::next() {
     const Token& t = tokens_[index_];

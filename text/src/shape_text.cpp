@@ -2,8 +2,8 @@
 
 namespace rubicon::text {
 
-std::optional<engine::BoxShape> readBox(const YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults,
-                                        Diagnostics& d, const Constants* constants) {
+std::optional<engine::BoxShape> readBox(const YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults, Diagnostics& d,
+                                        const Constants* constants) {
     if (!node.IsSequence() || node.size() != 3) {
         d.error(file.locate(node), "a box is a list of three side lengths, like [5, 0.18, 2.7]");
         return std::nullopt;
@@ -21,8 +21,8 @@ std::optional<engine::BoxShape> readBox(const YamlFile& file, const YAML::Node& 
     return engine::BoxShape{0.5 * size};
 }
 
-std::optional<engine::CylinderShape> readCylinder(const YamlFile& file, const YAML::Node& node,
-                                                  const units::DefaultUnits& defaults, Diagnostics& d, const Constants* constants) {
+std::optional<engine::CylinderShape> readCylinder(const YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults, Diagnostics& d,
+                                                  const Constants* constants) {
     MapReader fields(file, node, "a cylinder", d);
     if (!fields.valid()) return std::nullopt;
     std::optional<double> radius, length;

@@ -41,15 +41,15 @@ NameResolver constantResolver(const Constants& constants) {
         }
         std::vector<std::string> names;
         for (const NamedConstant& c : constants) names.push_back(c.name);
-        d.error(name.where, fmt::format("'{}' cannot be used here: this must be constant, made of numbers and the robot's dimensions; {}",
-                                        name.name, suggestion(name.name, names)));
+        d.error(name.where,
+                fmt::format("'{}' cannot be used here: this must be constant, made of numbers and the robot's dimensions; {}", name.name,
+                            suggestion(name.name, names)));
         return std::nullopt;
     };
 }
 
-std::optional<TransformText> readTransform(const YamlFile& file, const YAML::Node& node, bool allowParent,
-                                           const NameResolver& resolve, const units::DefaultUnits& defaults,
-                                           Diagnostics& diagnostics) {
+std::optional<TransformText> readTransform(const YamlFile& file, const YAML::Node& node, bool allowParent, const NameResolver& resolve,
+                                           const units::DefaultUnits& defaults, Diagnostics& diagnostics) {
     if (!node.IsScalar()) {
         diagnostics.error(file.locate(node), "a transform must be written as text, like 'translate(0, 0, 2) * rotate_z(90)'");
         return std::nullopt;
@@ -59,8 +59,7 @@ std::optional<TransformText> readTransform(const YamlFile& file, const YAML::Nod
     std::optional<ExprNode> tree = parseExpression(tokens);
     if (!tree) return std::nullopt;
     if (!tokens.at(TokenKind::end)) {
-        diagnostics.error(tokens.peek().where, fmt::format("expected '*' or the end of the transform, found {}",
-                                                           quoted(tokens.peek())));
+        diagnostics.error(tokens.peek().where, fmt::format("expected '*' or the end of the transform, found {}", quoted(tokens.peek())));
         return std::nullopt;
     }
     std::vector<const ExprNode*> factors;
@@ -76,8 +75,9 @@ std::optional<TransformText> readTransform(const YamlFile& file, const YAML::Nod
                 result.parentWhere = f.where;
                 continue;
             }
-            diagnostics.error(f.where, allowParent ? fmt::format("a frame name ('{}') may only come first", f.name)
-                                                   : fmt::format("expected translate(...), rotate_x/y/z(...) or identity, found '{}'", f.name));
+            diagnostics.error(f.where,
+                              allowParent ? fmt::format("a frame name ('{}') may only come first", f.name)
+                                          : fmt::format("expected translate(...), rotate_x/y/z(...) or identity, found '{}'", f.name));
             continue;
         }
         if (f.kind != ExprNode::Kind::call) {
@@ -96,13 +96,13 @@ std::optional<TransformText> readTransform(const YamlFile& file, const YAML::Nod
         } else if (f.name == "rotate_z") {
             e.kind = ElementaryTransform::Kind::rotate_z;
         } else {
-            diagnostics.error(f.where, fmt::format("unknown transform '{}'; {}", f.name,
-                                                   suggestion(f.name, {"translate", "rotate_x", "rotate_y", "rotate_z", "identity"})));
+            diagnostics.error(
+                f.where,
+                fmt::format("unknown transform '{}'; {}", f.name, suggestion(f.name, {"translate", "rotate_x", "rotate_y", "rotate_z", "identity"})));
             continue;
         }
         if (f.children.size() != arity) {
-            diagnostics.error(f.where, fmt::format("{} takes {} argument{}, not {}", f.name, arity, arity == 1 ? "" : "s",
-                                                   f.children.size()));
+            diagnostics.error(f.where, fmt::format("{} takes {} argument{}, not {}", f.name, arity, arity == 1 ? "" : "s", f.children.size()));
             continue;
         }
         const units::Dimension wanted = arity == 3 ? units::length : units::angle;
@@ -132,17 +132,17 @@ engine::Pose evaluateConstantChain(const std::vector<ElementaryTransform>& chain
     return pose;
 }
 
-std::optional<engine::Pose> readConstantPose(const YamlFile& file, const YAML::Node& node,
-                                             const units::DefaultUnits& defaults, Diagnostics& diagnostics,
-                                             const Constants* constants) {
+std::optional<engine::Pose> readConstantPose(const YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults,
+                                             Diagnostics& diagnostics, const Constants* constants) {
     std::optional<TransformText> t =
         readTransform(file, node, false, constants ? constantResolver(*constants) : constantsOnly(), defaults, diagnostics);
     if (!t) return std::nullopt;
     engine::Pose pose = evaluateConstantChain(t->chain);
     if (const double far = pose.translation().norm(); far > kMaxLength) {
-        diagnostics.error(file.locate(node), fmt::format("this pose is {:g} m from the origin; rubicon takes positions of at most {:g} km "
-                                                         "from it",
-                                                         far, kMaxLength / 1000));
+        diagnostics.error(file.locate(node),
+                          fmt::format("this pose is {:g} m from the origin; rubicon takes positions of at most {:g} km "
+                                      "from it",
+                                      far, kMaxLength / 1000));
         return std::nullopt;
     }
     return pose;

@@ -184,13 +184,11 @@ SourceLocation MapReader::keyLocation(std::string_view key) const {
 void MapReader::finish() {
     for (std::size_t i = 0; i < keys_.size(); ++i) {
         if (used_[i]) continue;
-        d_.error(file_.locate(entries_[i].first),
-                 fmt::format("unknown key '{}' in {}; {}", keys_[i], what_, suggestion(keys_[i], asked_)));
+        d_.error(file_.locate(entries_[i].first), fmt::format("unknown key '{}' in {}; {}", keys_[i], what_, suggestion(keys_[i], asked_)));
     }
 }
 
-std::optional<std::string> readString(const YamlFile& file, const YAML::Node& node, std::string_view what,
-                                      Diagnostics& diagnostics) {
+std::optional<std::string> readString(const YamlFile& file, const YAML::Node& node, std::string_view what, Diagnostics& diagnostics) {
     if (!node.IsScalar()) {
         diagnostics.error(file.locate(node), fmt::format("{} must be a string", what));
         return std::nullopt;
@@ -198,8 +196,7 @@ std::optional<std::string> readString(const YamlFile& file, const YAML::Node& no
     return node.Scalar();
 }
 
-std::optional<bool> readBool(const YamlFile& file, const YAML::Node& node, std::string_view what,
-                             Diagnostics& diagnostics) {
+std::optional<bool> readBool(const YamlFile& file, const YAML::Node& node, std::string_view what, Diagnostics& diagnostics) {
     if (node.IsScalar()) {
         const std::string& s = node.Scalar();
         if (s == "true" || s == "yes" || s == "on") return true;
@@ -213,14 +210,12 @@ std::vector<Token> scalarTokens(const YamlFile& file, const YAML::Node& node, Di
     return tokenize(node.Scalar(), file.scalarStart(node), diagnostics);
 }
 
-std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node, units::Dimension expected,
-                                   const units::DefaultUnits& defaults, std::string_view what,
-                                   Diagnostics& diagnostics, const Constants* constants) {
+std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node, units::Dimension expected, const units::DefaultUnits& defaults,
+                                   std::string_view what, Diagnostics& diagnostics, const Constants* constants) {
     const std::string kind = units::describe(expected);
     const bool vowel = !kind.empty() && std::string_view("aeiou").find(kind[0]) != std::string_view::npos;
-    const std::string expectation = fmt::format("{} must be {}", what,
-                                                expected.dimensionless() ? std::string("a number")
-                                                                         : (vowel ? "an " : "a ") + kind);
+    const std::string expectation =
+        fmt::format("{} must be {}", what, expected.dimensionless() ? std::string("a number") : (vowel ? "an " : "a ") + kind);
     if (!node.IsScalar()) {
         diagnostics.error(file.locate(node), expectation);
         return std::nullopt;
@@ -233,8 +228,7 @@ std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node,
         negative = tokens[i].kind == TokenKind::minus;
         ++i;
     }
-    const bool shaped = !lexing.hasErrors() && i + 2 == tokens.size() && tokens[i].kind == TokenKind::number &&
-                        tokens[i + 1].kind == TokenKind::end;
+    const bool shaped = !lexing.hasErrors() && i + 2 == tokens.size() && tokens[i].kind == TokenKind::number && tokens[i + 1].kind == TokenKind::end;
     const bool named = std::any_of(tokens.begin(), tokens.end(), [](const Token& t) { return t.kind == TokenKind::identifier; });
     if (!shaped && named && constants && !constants->empty() && !lexing.hasErrors()) {
         // An expression of the file's constants.
@@ -253,17 +247,18 @@ std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node,
             return std::nullopt;
         }
         if (expected == units::length && std::abs(value) > kMaxLength) {
-            diagnostics.error(file.locate(node), fmt::format("{} is {:g} m; rubicon takes lengths of at most {:g} km", what, value, kMaxLength / 1000));
+            diagnostics.error(file.locate(node),
+                              fmt::format("{} is {:g} m; rubicon takes lengths of at most {:g} km", what, value, kMaxLength / 1000));
             return std::nullopt;
         }
         return value;
     }
     if (!shaped) {
         const char* example = expected == units::angle ? "'90 deg' or '1.5 rad'"
-                              : expected == units::mass ? "'6 t' or '500 kg'"
-                              : expected == units::time ? "'0.25 s' or '2 min'"
-                              : expected == units::length ? "'2.5 m' or '30 cm'"
-                                                          : "'2' or '0.5'";
+            : expected == units::mass                  ? "'6 t' or '500 kg'"
+            : expected == units::time                  ? "'0.25 s' or '2 min'"
+            : expected == units::length                ? "'2.5 m' or '30 cm'"
+                                                       : "'2' or '0.5'";
         diagnostics.error(file.locate(node), fmt::format("{}, like {}; found '{}'", expectation, example, node.Scalar()));
         return std::nullopt;
     }
@@ -271,8 +266,8 @@ std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node,
     double value = number.value;
     if (number.unit) {
         if (number.unit->dimension != expected) {
-            diagnostics.error(number.where, fmt::format("{}, but '{}' is a unit of {}", expectation, number.unit->name,
-                                                        units::describe(number.unit->dimension)));
+            diagnostics.error(number.where,
+                              fmt::format("{}, but '{}' is a unit of {}", expectation, number.unit->name, units::describe(number.unit->dimension)));
             return std::nullopt;
         }
     } else {
@@ -283,15 +278,14 @@ std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node,
         return std::nullopt;
     }
     if (expected == units::length && std::abs(value) > kMaxLength) {
-        diagnostics.error(number.where, fmt::format("{} is {:g} m; rubicon takes lengths of at most {:g} km", what, negative ? -value : value,
-                                                    kMaxLength / 1000));
+        diagnostics.error(number.where,
+                          fmt::format("{} is {:g} m; rubicon takes lengths of at most {:g} km", what, negative ? -value : value, kMaxLength / 1000));
         return std::nullopt;
     }
     return negative ? -value : value;
 }
 
-units::DefaultUnits readDefaultUnits(const YamlFile& file, const std::optional<YAML::Node>& node,
-                                     Diagnostics& diagnostics) {
+units::DefaultUnits readDefaultUnits(const YamlFile& file, const std::optional<YAML::Node>& node, Diagnostics& diagnostics) {
     units::DefaultUnits defaults;
     if (!node) return defaults;
     MapReader map(file, *node, "'units'", diagnostics);

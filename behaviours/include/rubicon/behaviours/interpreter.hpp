@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "rubicon/behaviours/program.hpp"
-#include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/collision_world.hpp"
+#include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/inverse_kinematics.hpp"
 #include "rubicon/engine/motion.hpp"
 
@@ -91,9 +91,9 @@ enum class NodeStatus : std::uint8_t { running, done, failed };
 
 struct Finished {
     bool success = true;
-    std::string reason;  // why it failed: why.sentence()
+    std::string reason;         // why it failed: why.sentence()
     Cause cause = Cause::none;  // why.cause()
-    Reason why;          // what failed, and where
+    Reason why;                 // what failed, and where
     static Finished done() { return {}; }
     static Finished failed(Reason why);
 };
@@ -129,8 +129,8 @@ class Interpreter {
 public:
     // `goals` holds goal(p) for every parameter (NaN where there is none). `search` answers the
     // script's search commands (none: they cannot move).
-    Interpreter(const Program& program, std::span<const double> goals, Situation situation, Budget budget = {},
-                Observer* observer = nullptr, SearchProvider* search = nullptr);
+    Interpreter(const Program& program, std::span<const double> goals, Situation situation, Budget budget = {}, Observer* observer = nullptr,
+                SearchProvider* search = nullptr);
 
     // From the current configuration, the next step to test, or the end of the script.
     std::variant<Proposal, Finished> next(std::span<const double> configuration);
@@ -152,10 +152,10 @@ private:
         enum class Kind : std::uint8_t { sequence, chain, each, which } kind = Kind::sequence;
         const std::vector<BoundStatement>* list = nullptr;  // sequence
         const BoundStatement* statement = nullptr;          // chain, each, which
-        std::size_t index = 0;  // sequence: next statement; chain: current command; each: active member
-        bool entered = false;   // each, which: the member or module frame is on the stack
-        std::vector<Reason> stopped;  // chain: why each command could not go; each: why each member failed
-        bool searching = false;       // chain: its search command has taken a step and keeps the chain
+        std::size_t index = 0;                              // sequence: next statement; chain: current command; each: active member
+        bool entered = false;                               // each, which: the member or module frame is on the stack
+        std::vector<Reason> stopped;                        // chain: why each command could not go; each: why each member failed
+        bool searching = false;                             // chain: its search command has taken a step and keeps the chain
     };
     struct Plan {
         enum class Kind : std::uint8_t { step, done, cannot } kind = Kind::done;

@@ -30,7 +30,7 @@ inline constexpr std::uint64_t kDefaultPlannerBudget = 100000;
 struct PlannerSettings {
     std::string algorithm = "RRTConnect";  // one of plannerAlgorithms(), or "none"
     std::uint64_t budget = kDefaultPlannerBudget;
-    std::uint64_t seed = 1;                // mixed with the task and the phase
+    std::uint64_t seed = 1;  // mixed with the task and the phase
     bool enabled() const { return algorithm != "none"; }
 };
 
@@ -54,18 +54,18 @@ struct PlanRequest {
     std::vector<double> goal;  // goal(p) for every parameter (NaN: keep where it is)
     std::vector<Eigen::Vector3d> restingPoints;
     double restingReach = 0.35;
-    std::uint64_t seed = 1;  // this search's
+    std::uint64_t seed = 1;           // this search's
     std::vector<SlewSector> sectors;  // where the robot may not slew
 };
 
 struct PlanOutcome {
     bool solved = false;
-    std::vector<engine::MotionStep> steps;  // from where the robot is, to the goal
-    std::size_t checks = 0;                 // step and state checks spent
-    std::size_t states = 0;                 // states the search kept
-    std::size_t waypoints = 0;              // of the path, after simplification
+    std::vector<engine::MotionStep> steps;                     // from where the robot is, to the goal
+    std::size_t checks = 0;                                    // step and state checks spent
+    std::size_t states = 0;                                    // states the search kept
+    std::size_t waypoints = 0;                                 // of the path, after simplification
     double nearest = std::numeric_limits<double>::infinity();  // metres: the tool's closest approach to its goal
-    std::string blocker;            // what refused the most steps and states
+    std::string blocker;                                       // what refused the most steps and states
     std::size_t blockerRefusals = 0, refusals = 0;
     std::string why;  // not solved: why ("the goal itself is taken by 'wall'", "no way within the budget")
     // "the planner (RRTConnect, a budget of 20000 step checks) found a way of 412 steps" or what it
@@ -75,7 +75,6 @@ struct PlanOutcome {
 
 // Searches from the robot's current configuration in `world` to `request.goal`. Other robots
 // stand where they are now.
-PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robot, const PlanRequest& request,
-                       const PlannerSettings& settings);
+PlanOutcome planMotion(const engine::CollisionWorld& world, engine::RobotId robot, const PlanRequest& request, const PlannerSettings& settings);
 
 }  // namespace rubicon::behaviours

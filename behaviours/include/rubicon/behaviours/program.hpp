@@ -69,8 +69,7 @@ struct Program {
 
 // Binds a parsed script to a robot; reports unknown or ambiguous names, commands on parameters
 // without a step of their own, dimension mistakes and variables used before they are set.
-std::optional<Program> bindScript(const Script& script, std::shared_ptr<const engine::RobotModel> robot,
-                                  Diagnostics& diagnostics);
+std::optional<Program> bindScript(const Script& script, std::shared_ptr<const engine::RobotModel> robot, Diagnostics& diagnostics);
 
 // Loads, parses and binds; throws InputError with every diagnostic.
 Program loadProgram(const std::filesystem::path& path, std::shared_ptr<const engine::RobotModel> robot);

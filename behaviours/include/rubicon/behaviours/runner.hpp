@@ -27,7 +27,7 @@ struct CommittedStep {
     std::vector<double> from;  // the configuration it started from
     double start = 0.0;        // process time, seconds
     double duration = 0.0;
-    bool resting = false;      // resting contact was allowed (lift-off, set-down)
+    bool resting = false;  // resting contact was allowed (lift-off, set-down)
     Phase phase = Phase::transport;
     const BoundCommand* command = nullptr;  // what proposed it (robot steps; none: the planner, after the script)
     bool planned = false;                   // the planner proposed it (after the script, or for a search command)
@@ -38,8 +38,8 @@ class ExecutionObserver;
 
 struct RunOptions {
     Budget budget;
-    Observer* observer = nullptr;         // hears the interpreter's decisions
-    ExecutionObserver* trace = nullptr;   // hears every decision of the run (and, as an Observer, the interpreter's)
+    Observer* observer = nullptr;        // hears the interpreter's decisions
+    ExecutionObserver* trace = nullptr;  // hears every decision of the run (and, as an Observer, the interpreter's)
     // A vertical step of the tool within this height above or below a pick-up or placement point,
     // and within 1 mm of it sideways, is a lift-off or set-down: resting contact is allowed.
     double restingReach = 0.35;
@@ -114,9 +114,9 @@ struct StepDecision {
     double turn = 0.0;                         // crew turns: radians about the hook's vertical axis
     Decision decision = Decision::committed;
     const engine::StepVerdict* verdict = nullptr;  // refused and waiting: why
-    std::string_view waitingFor;                    // waiting: the robot or zone
-    double duration = 0.0;                          // committed: seconds
-    std::span<const double> configuration;          // committed: where the robot now is
+    std::string_view waitingFor;                   // waiting: the robot or zone
+    double duration = 0.0;                         // committed: seconds
+    std::span<const double> configuration;         // committed: where the robot now is
 };
 
 // Observes a pick-and-place (or one behaviour run) as it goes, for a trace; it must not change
@@ -144,8 +144,8 @@ struct BehaviourRun {
     Reason why;                 // failed: what stopped the script, and where (cause is why.cause())
     std::size_t committed = 0;
     std::size_t refused = 0;
-    double duration = 0.0;  // seconds from its start to its end
-    double waited = 0.0;    // of which spent waiting for another robot or a closing zone
+    double duration = 0.0;    // seconds from its start to its end
+    double waited = 0.0;      // of which spent waiting for another robot or a closing zone
     std::size_t planned = 0;  // of the committed steps, those the planner proposed
     std::vector<PlannerAttempt> searches;
     std::vector<Wait> waits;
@@ -156,22 +156,22 @@ struct BehaviourRun {
 
 // Runs `program` from the robot's current configuration towards `goals` (goal(p) per parameter).
 // Committed steps are appended to `trajectory`, timed from `startTime`.
-BehaviourRun runBehaviour(engine::CollisionWorld& world, engine::RobotId robot, const Program& program,
-                          std::span<const double> goals, Situation situation, std::span<const Eigen::Vector3d> restingPoints,
-                          double startTime, std::vector<CommittedStep>& trajectory, const RunOptions& options = {});
+BehaviourRun runBehaviour(engine::CollisionWorld& world, engine::RobotId robot, const Program& program, std::span<const double> goals,
+                          Situation situation, std::span<const Eigen::Vector3d> restingPoints, double startTime,
+                          std::vector<CommittedStep>& trajectory, const RunOptions& options = {});
 
 // One component to pick up and place.
 struct PickAndPlaceTask {
     std::string component;
-    std::vector<engine::ShapePiece> pieces;  // its shape in its own frame
-    double mass = 0.0;                       // kg
+    std::vector<engine::ShapePiece> pieces;             // its shape in its own frame
+    double mass = 0.0;                                  // kg
     engine::Pose pickPose = engine::Pose::Identity();   // where it is picked up (its frame, U_O)
     engine::Pose placePose = engine::Pose::Identity();  // where it is placed
     // Where the tool takes hold of it, in its own frame: the hook above a panel's lifting
     // anchors, or the fork tops under a pallet's deck.
     engine::Pose holdPoint = engine::Pose::Identity();
-    std::optional<engine::Pose> returnTool;  // where the tool goes afterwards (none: stay)
-    double crewTurnStep = 0.0872664626;  // radians per step when the crew turns the load (5 deg)
+    std::optional<engine::Pose> returnTool;                           // where the tool goes afterwards (none: stay)
+    double crewTurnStep = 0.0872664626;                               // radians per step when the crew turns the load (5 deg)
     double connectTime = 0.0, alignTime = 0.0, disconnectTime = 0.0;  // crew work, seconds
     // The component standing at its pick-up, as an obstacle in the world until it is lifted.
     std::optional<engine::ObstacleId> standing;
@@ -199,8 +199,8 @@ struct TaskRun {
     std::vector<PhaseRun> phases;
     std::vector<CommittedStep> trajectory;
     double start = 0.0;
-    double time = 0.0;     // when it ended
-    double waited = 0.0;   // seconds spent waiting for other robots and closing zones
+    double time = 0.0;                                  // when it ended
+    double waited = 0.0;                                // seconds spent waiting for other robots and closing zones
     engine::Pose finalPose = engine::Pose::Identity();  // where the component ended up
     double positionError = 0.0, angleError = 0.0;       // from its placement pose
     std::optional<engine::ObstacleId> placed;           // the component, now an obstacle
@@ -236,8 +236,8 @@ struct ExecutionHooks {
 // one action: a proposed step (committed, refused, or waiting) or a crew step.
 class PickAndPlaceExecution {
 public:
-    PickAndPlaceExecution(engine::CollisionWorld& world, engine::RobotId robot, const Program& program,
-                          PickAndPlaceTask task, double startTime, RunOptions options = {}, ExecutionHooks hooks = {});
+    PickAndPlaceExecution(engine::CollisionWorld& world, engine::RobotId robot, const Program& program, PickAndPlaceTask task, double startTime,
+                          RunOptions options = {}, ExecutionHooks hooks = {});
     ~PickAndPlaceExecution();
     PickAndPlaceExecution(const PickAndPlaceExecution&) = delete;
     PickAndPlaceExecution& operator=(const PickAndPlaceExecution&) = delete;
@@ -290,11 +290,10 @@ private:
 };
 
 // Runs a whole pick-and-place; on success the component is left in the world as an obstacle.
-TaskRun runPickAndPlace(engine::CollisionWorld& world, engine::RobotId robot, const Program& program,
-                        const PickAndPlaceTask& task, double startTime = 0.0, const RunOptions& options = {});
+TaskRun runPickAndPlace(engine::CollisionWorld& world, engine::RobotId robot, const Program& program, const PickAndPlaceTask& task,
+                        double startTime = 0.0, const RunOptions& options = {});
 
 // The committed trajectory as the audit takes it (robot steps and load turns).
-engine::AuditTrack auditTrack(const engine::CollisionWorld& world, engine::RobotId robot, const TaskRun& run,
-                              const PickAndPlaceTask& task);
+engine::AuditTrack auditTrack(const engine::CollisionWorld& world, engine::RobotId robot, const TaskRun& run, const PickAndPlaceTask& task);
 
 }  // namespace rubicon::behaviours

@@ -89,18 +89,18 @@ enum class HitKind : std::uint8_t { none, ground, site, component, keep_out, rob
 
 struct StepVerdict {
     StepOutcome outcome = StepOutcome::valid;
-    std::vector<double> values;          // the configuration after the step
+    std::vector<double> values;           // the configuration after the step
     std::optional<LimitViolation> limit;  // for outside_limits
-    std::string movingBody;              // the robot part or load that would touch
-    std::string obstacle;                // what it would touch
-    HitKind hitKind = HitKind::none;     // what kind of thing that is (another robot or its load: robot)
-    ObstacleId hitObstacle;              // when it is an obstacle
-    std::optional<RobotId> hitRobot;     // when it is another robot (or the load it carries)
+    std::string movingBody;               // the robot part or load that would touch
+    std::string obstacle;                 // what it would touch
+    HitKind hitKind = HitKind::none;      // what kind of thing that is (another robot or its load: robot)
+    ObstacleId hitObstacle;               // when it is an obstacle
+    std::optional<RobotId> hitRobot;      // when it is another robot (or the load it carries)
     double capacity = 0.0, radius = 0.0;  // over_capacity: the capacity (kg) at that radius (m)
-    double fraction = 1.0;               // where along the step the contact is found, 0..1
-    double depth = 0.0;                  // penetration depth at the end pose, metres
-    std::uint32_t substeps = 1;          // sweeps per moving piece
-    std::uint32_t sweeps = 0;            // convex sweeps done
+    double fraction = 1.0;                // where along the step the contact is found, 0..1
+    double depth = 0.0;                   // penetration depth at the end pose, metres
+    std::uint32_t substeps = 1;           // sweeps per moving piece
+    std::uint32_t sweeps = 0;             // convex sweeps done
     bool valid() const { return outcome == StepOutcome::valid; }
 };
 
@@ -132,8 +132,7 @@ public:
     // The horizontal extent of the ground obstacles (what vehicles stand on), if there are any.
     std::optional<Eigen::AlignedBox2d> groundExtent() const;
 
-    RobotId addRobot(std::string name, std::shared_ptr<const RobotModel> model, const Pose& placement,
-                     std::span<const double> values);
+    RobotId addRobot(std::string name, std::shared_ptr<const RobotModel> model, const Pose& placement, std::span<const double> values);
     const RobotModel& model(RobotId id) const;
     const std::string& robotName(RobotId id) const;
     const Pose& placement(RobotId id) const;

@@ -17,8 +17,21 @@ double axisAngle(double p, double v);
 class Expression {
 public:
     enum class Op : std::uint8_t {
-        constant, slot, negate, add, subtract, multiply, divide,
-        sin, cos, tan, atan2, sqrt, abs, min, max,
+        constant,
+        slot,
+        negate,
+        add,
+        subtract,
+        multiply,
+        divide,
+        sin,
+        cos,
+        tan,
+        atan2,
+        sqrt,
+        abs,
+        min,
+        max,
         sign,  // -1, 0 or +1 (0 within 1e-9 of zero)
         axis,  // axis(p, v): v moved by whole half-turns to within a quarter-turn of p
     };
@@ -37,9 +50,7 @@ public:
     explicit Expression(std::vector<Instruction> program);
 
     static Expression constant(double value) { return Expression(constantValue(value)); }
-    static Expression slotValue(std::uint32_t slot) {
-        return Expression(std::vector<Instruction>{{Op::slot, slot, 0.0}});
-    }
+    static Expression slotValue(std::uint32_t slot) { return Expression(std::vector<Instruction>{{Op::slot, slot, 0.0}}); }
 
     // Evaluates with the given slot values; a slot beyond the span reads as 0.
     double evaluate(std::span<const double> slots) const noexcept {

@@ -17,13 +17,12 @@ void fillSlots(const RobotModel& model, std::span<const double> values, std::spa
 
 // Poses of every frame in the universal frame. `placement` puts the robot on the site (its base
 // chain is applied after it); `out` must hold model.frames().size() poses.
-void computeFramePoses(const RobotModel& model, const Pose& placement, std::span<const double> values,
-                       std::span<Pose> out);
+void computeFramePoses(const RobotModel& model, const Pose& placement, std::span<const double> values, std::span<Pose> out);
 
 // The same, recomputing only the frames in `moved` (bit per frame) and copying the others from
 // `current`: what a step cannot move stays where it is.
-void updateFramePoses(const RobotModel& model, const Pose& placement, std::span<const double> values,
-                      std::span<const Pose> current, std::uint64_t moved, std::span<Pose> out);
+void updateFramePoses(const RobotModel& model, const Pose& placement, std::span<const double> values, std::span<const Pose> current,
+                      std::uint64_t moved, std::span<Pose> out);
 
 // U_B and B_T from the frame poses.
 inline Pose universalToBase(std::span<const Pose> frames) { return frames[RobotModel::baseFrame]; }

@@ -23,8 +23,7 @@ MotionStep fullStep(const RobotModel& model, std::size_t parameter, int directio
 
 // Values after the step (no limit check). `to` must hold parameterCount() values and may not
 // alias `from`.
-void applyStep(const RobotModel& model, std::span<const double> from, const MotionStep& step,
-               std::span<double> to) noexcept;
+void applyStep(const RobotModel& model, std::span<const double> from, const MotionStep& step, std::span<double> to) noexcept;
 
 // A parameter outside its limits.
 struct LimitViolation {
@@ -42,8 +41,7 @@ std::optional<LimitViolation> findLimitViolation(const RobotModel& model, std::s
 
 // The magnitude of `step` shortened so that parameter `target` lands on `goal` instead of
 // passing it; the step's own magnitude when it does not reach the goal or does not move it.
-double landingMagnitude(const RobotModel& model, std::span<const double> from, const MotionStep& step,
-                        std::size_t target, double goal);
+double landingMagnitude(const RobotModel& model, std::span<const double> from, const MotionStep& step, std::size_t target, double goal);
 
 // Seconds the step takes: the robot's time step, scaled for a shortened step.
 double stepDuration(const RobotModel& model, const MotionStep& step);

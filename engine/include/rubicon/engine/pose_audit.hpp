@@ -75,11 +75,11 @@ struct PoseAuditFinding {
 
 struct PoseAuditReport {
     std::vector<PoseAuditFinding> findings;  // by time
-    std::size_t intervals = 0;   // spans between two moments at which something moved
-    std::size_t samples = 0;     // moments checked
-    std::size_t pairTests = 0;   // GJK/EPA tests run
-    double deepest = 0.0;        // deepest overlap seen, even within the tolerance, metres
-    std::size_t coarse = 0;      // intervals that would have needed more than kMaxSamplesPerInterval
+    std::size_t intervals = 0;               // spans between two moments at which something moved
+    std::size_t samples = 0;                 // moments checked
+    std::size_t pairTests = 0;               // GJK/EPA tests run
+    double deepest = 0.0;                    // deepest overlap seen, even within the tolerance, metres
+    std::size_t coarse = 0;                  // intervals that would have needed more than kMaxSamplesPerInterval
     bool clean() const { return findings.empty(); }
 };
 
@@ -94,8 +94,7 @@ inline constexpr std::size_t kMaxSamplesPerInterval = 100000;
 // against each other, nor site bodies against each other. Only what moved (or appeared, or was
 // taken up or set down) at a sample is tested there; at the first moment, everything.
 // `progress(done, total)` is called now and then with times (seconds); it may throw to stop.
-PoseAuditReport auditPoses(const PoseAuditInput& input, const AuditSettings& settings = {},
-                           const std::function<void(double, double)>& progress = {});
+PoseAuditReport auditPoses(const PoseAuditInput& input, const AuditSettings& settings = {}, const std::function<void(double, double)>& progress = {});
 
 // Screw motion from `from` to `to` (both site-frame poses) at fraction f: T(f) = exp(f log(to
 // from^-1)) from, a turn about one fixed axis with a slide along it.

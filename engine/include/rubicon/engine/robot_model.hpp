@@ -87,7 +87,7 @@ struct PartSpec {
     std::string name;
     std::size_t frame = 0;
     Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // pose of the part in its frame
-    std::vector<ShapePiece> pieces;                              // in the part's pose; empty for a rope
+    std::vector<ShapePiece> pieces;                            // in the part's pose; empty for a rope
     std::optional<RopeSpan> rope;
     std::optional<TriangleMesh> renderMesh;  // original mesh when the part came from a file
     Colour colour;
@@ -103,8 +103,8 @@ struct LoadChartPoint {
 
 // Where and how much the robot can carry.
 struct LoadSpec {
-    std::size_t frame = 1;     // the frame the load hangs from or sits on (normally the tool)
-    double maximumMass = 0.0;  // kg
+    std::size_t frame = 1;              // the frame the load hangs from or sits on (normally the tool)
+    double maximumMass = 0.0;           // kg
     std::vector<LoadChartPoint> chart;  // sorted by radius; empty: maximumMass everywhere
     SourceLocation where;
 
@@ -118,7 +118,7 @@ struct LoadSpec {
 // plan set it or at its default: docs/robot-files.md, "Dimensions".
 struct DimensionValue {
     std::string name;
-    double value = 0.0;  // SI
+    double value = 0.0;                   // SI
     double minimum = 0.0, maximum = 0.0;  // the range the file allows
     units::Dimension dimension = units::length;
     bool setByPlan = false;

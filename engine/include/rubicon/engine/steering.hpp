@@ -62,8 +62,7 @@ private:
     std::optional<double> alignment(std::size_t i, std::span<const double> cur, const std::vector<double>& delta) const;
     // Appends steps taking the direct parameters in `which` from `cur` to their values in `to`,
     // interleaved in proportion; `cur` is updated.
-    void staircase(std::vector<double>& cur, std::span<const double> to, const std::vector<std::size_t>& which,
-                   std::vector<MotionStep>& steps) const;
+    void staircase(std::vector<double>& cur, std::span<const double> to, const std::vector<std::size_t>& which, std::vector<MotionStep>& steps) const;
     // The displacement of the driven parameters per unit of driver d's step variable, at `q`.
     void driveDirection(std::size_t driver, std::span<const double> q, std::vector<double>& out) const;
 
@@ -71,7 +70,7 @@ private:
     std::vector<Kind> kind_;
     std::vector<double> scale_;
     std::vector<std::size_t> searched_, direct_, drivers_;
-    std::vector<std::vector<std::size_t>> moves_;       // per driver: the parameters its step changes
+    std::vector<std::vector<std::size_t>> moves_;      // per driver: the parameters its step changes
     std::vector<std::optional<std::size_t>> orients_;  // per driver: the direct parameter its direction depends on
 };
 

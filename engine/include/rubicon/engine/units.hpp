@@ -34,12 +34,12 @@ struct Dimension {
 
     friend constexpr bool operator==(const Dimension&, const Dimension&) = default;
     constexpr Dimension operator*(const Dimension& o) const {
-        return {static_cast<std::int8_t>(length + o.length), static_cast<std::int8_t>(angle + o.angle),
-                static_cast<std::int8_t>(time + o.time), static_cast<std::int8_t>(mass + o.mass)};
+        return {static_cast<std::int8_t>(length + o.length), static_cast<std::int8_t>(angle + o.angle), static_cast<std::int8_t>(time + o.time),
+                static_cast<std::int8_t>(mass + o.mass)};
     }
     constexpr Dimension operator/(const Dimension& o) const {
-        return {static_cast<std::int8_t>(length - o.length), static_cast<std::int8_t>(angle - o.angle),
-                static_cast<std::int8_t>(time - o.time), static_cast<std::int8_t>(mass - o.mass)};
+        return {static_cast<std::int8_t>(length - o.length), static_cast<std::int8_t>(angle - o.angle), static_cast<std::int8_t>(time - o.time),
+                static_cast<std::int8_t>(mass - o.mass)};
     }
     constexpr bool dimensionless() const { return *this == Dimension{}; }
 };

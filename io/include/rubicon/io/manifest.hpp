@@ -24,8 +24,8 @@ struct ManifestFile {
 };
 
 struct Manifest {
-    std::string kind;   // "run", "viewer", "stills", "steps"
-    std::string runId;  // the run the files come from ("" for a folder of no run)
+    std::string kind;                 // "run", "viewer", "stills", "steps"
+    std::string runId;                // the run the files come from ("" for a folder of no run)
     std::vector<ManifestFile> files;  // what the command that wrote the folder put there
     // Outputs other commands wrote into the folder later (a viewer, a video), by name: rubicon's
     // own, so a later run may remove them.

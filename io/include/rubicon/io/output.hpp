@@ -54,9 +54,9 @@ using Recogniser = std::function<bool(std::string_view firstBytes)>;
 
 struct FileTarget {
     std::filesystem::path path;
-    std::string what;       // for messages: "the video (--video)"
-    Recogniser recognise;   // an existing file it may replace without --force (none: only new files)
-    bool stream = false;    // text that may go straight to a character device or a FIFO
+    std::string what;      // for messages: "the video (--video)"
+    Recogniser recognise;  // an existing file it may replace without --force (none: only new files)
+    bool stream = false;   // text that may go straight to a character device or a FIFO
 };
 
 struct FolderTarget {
@@ -137,8 +137,8 @@ private:
     std::vector<std::unique_ptr<StagedFolder>> folders_;
     std::vector<StagedFile> files_;
     std::vector<std::filesystem::path> createdFolders_;  // in the order made
-    std::vector<std::filesystem::path> targets_;          // absolute, normalised
-    std::vector<std::filesystem::path> backups_;          // removed once everything is in place
+    std::vector<std::filesystem::path> targets_;         // absolute, normalised
+    std::vector<std::filesystem::path> backups_;         // removed once everything is in place
 };
 
 // A name unique to this process and call, for staged files and folders: ".NAME.rubicon-PID-N".

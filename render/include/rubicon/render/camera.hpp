@@ -14,7 +14,7 @@ struct Camera {
     Eigen::Vector3d eye{60, -60, 40};
     Eigen::Vector3d target{0, 0, 0};
     Eigen::Vector3d up{0, 0, 1};
-    double fovDegrees = 45.0;  // vertical
+    double fovDegrees = 45.0;         // vertical
     double near = 0.1, far = 2000.0;  // metres
 };
 

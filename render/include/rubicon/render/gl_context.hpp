@@ -32,8 +32,8 @@ public:
     GlContext& operator=(const GlContext&) = delete;
 
     virtual std::string_view backend() const = 0;  // "osmesa" or "egl"
-    std::string renderer() const;                   // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-    std::string version() const;                    // GL_VERSION
+    std::string renderer() const;                  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    std::string version() const;                   // GL_VERSION
     int width() const { return width_; }
     int height() const { return height_; }
     const GlFunctions& gl() const { return *gl_; }

@@ -9,10 +9,10 @@
 namespace rubicon::render {
 
 struct GltfOptions {
-    double speed = 3600.0;              // simulated seconds per second of animation
-    double positionTolerance = 0.01;    // metres: keyframes are dropped where straight-line
-    double angleTolerance = 0.5;        // degrees  interpolation stays this close to the replay
-    bool robots = true;                 // false: only the site and the components
+    double speed = 3600.0;            // simulated seconds per second of animation
+    double positionTolerance = 0.01;  // metres: keyframes are dropped where straight-line
+    double angleTolerance = 0.5;      // degrees  interpolation stays this close to the replay
+    bool robots = true;               // false: only the site and the components
 };
 
 struct GltfSummary {

@@ -15,9 +15,9 @@
 namespace rubicon::render {
 
 struct RenderOptions {
-    bool robots = true;          // false: the paper's fast play, without the robots (and their ropes)
-    bool grid = true;            // lines on the ground
-    double gridSpacing = 5.0;    // metres
+    bool robots = true;        // false: the paper's fast play, without the robots (and their ropes)
+    bool grid = true;          // lines on the ground
+    double gridSpacing = 5.0;  // metres
     Eigen::Vector3f sky{0.78f, 0.85f, 0.93f};
     std::vector<std::string> overlay;  // lines of text, drawn at the top left (empty: none)
 };

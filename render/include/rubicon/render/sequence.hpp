@@ -34,7 +34,7 @@ public:
     // Applies every frame up to and including `time` (never backwards).
     void advanceTo(double time);
     const scenes::ReplayState& state() const;
-    double time() const;  // of the last frame applied
+    double time() const;                                          // of the last frame applied
     const std::vector<std::uint32_t>& runningTasks() const;       // by start
     const std::vector<std::uint32_t>& carriedComponents() const;  // attached to a robot now
 
@@ -48,7 +48,7 @@ enum class CameraPreset : unsigned char { overview, crane_operator, follow_load 
 struct PictureOptions {
     int width = 1280, height = 720;
     CameraPreset camera = CameraPreset::overview;
-    bool fast = false;        // without the robots: the paper's fast play
+    bool fast = false;  // without the robots: the paper's fast play
     bool grid = true;
     double gridSpacing = 5.0;  // metres
     bool overlay = true;       // process time, tasks and agents
@@ -64,9 +64,9 @@ struct VideoJob {
     std::filesystem::path video;  // the MP4 to write, as it is (the caller stages it)
     PictureOptions picture;
     int fps = 30;
-    double speed = 3600.0;  // simulated seconds per second of video
+    double speed = 3600.0;                        // simulated seconds per second of video
     std::optional<std::string> fromTask, toTask;  // play from the first's start to the second's end
-    VideoOptions encoder;  // width, height and fps are taken from above
+    VideoOptions encoder;                         // width, height and fps are taken from above
     std::function<void(std::int64_t done, std::int64_t total)> progress;
 };
 struct VideoResult {

@@ -52,8 +52,8 @@ private:
 
 // What a video file holds, by decoding it.
 struct VideoInfo {
-    std::string codec;       // "h264"
-    std::string pixelFormat; // "yuv420p"
+    std::string codec;        // "h264"
+    std::string pixelFormat;  // "yuv420p"
     int width = 0, height = 0;
     std::int64_t frames = 0;  // decoded
     double duration = 0.0;    // seconds, from the container

@@ -19,14 +19,13 @@ struct MeshImportOptions {
 };
 
 // Reads every triangle of the file (node transforms applied) into metres, Z up.
-std::optional<engine::TriangleMesh> importMesh(const std::filesystem::path& path, const MeshImportOptions& options,
-                                               const SourceLocation& where, Diagnostics& diagnostics);
+std::optional<engine::TriangleMesh> importMesh(const std::filesystem::path& path, const MeshImportOptions& options, const SourceLocation& where,
+                                               Diagnostics& diagnostics);
 
 // Splits a mesh into convex pieces: each connected component that is convex becomes one hull;
 // a non-convex component is decomposed with HACD (Bullet's extras). A component too large to
 // decompose is replaced by its hull, which covers it (a warning says so).
-std::vector<engine::ShapePiece> convexPieces(const engine::TriangleMesh& mesh, const SourceLocation& where,
-                                             Diagnostics& diagnostics);
+std::vector<engine::ShapePiece> convexPieces(const engine::TriangleMesh& mesh, const SourceLocation& where, Diagnostics& diagnostics);
 
 // A shape read from `mesh: {file, units, scale, up}` in a YAML file (the path relative to that
 // file): its convex pieces for collision, and its triangles for pictures.

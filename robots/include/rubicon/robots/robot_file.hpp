@@ -19,7 +19,7 @@ inline constexpr double kMaxTimeStep = 3600.0;
 // dimension's kind.
 struct DimensionSetting {
     std::string name;
-    double value = 0.0;                   // SI where `unit` is given, else as written
+    double value = 0.0;                    // SI where `unit` is given, else as written
     std::optional<units::Dimension> unit;  // the kind of the unit it was written with
     units::DefaultUnits defaults;          // of the file it was written in
     SourceLocation nameWhere, where;       // its name, and its value

@@ -21,32 +21,32 @@ struct BuildingParameters {
 
     // The building: a row of units along x, a corridor along one long side (y = 0) and balconies
     // along the other (y = unitDepth).
-    int stories = 5;            // 1..30
-    int unitsPerFloor = 8;      // 1..40
-    double unitWidth = 6.0;     // along the corridor, party wall centre to party wall centre
-    double unitDepth = 10.5;    // corridor face to balcony face
-    double storyHeight = 2.9;   // floor to floor; the walls are this minus the slab
-    double foundationThickness = 0.2;    // the cast-in-place slab the ground floor stands on
-    double slabThickness = 0.2;          // precast floor and roof slabs
-    double exteriorWallThickness = 0.18; // corridor-side and balcony-side walls
-    double partyWallThickness = 0.18;    // walls between units, and the two end walls
-    double interiorWallThickness = 0.15; // bearing walls inside a unit
-    double balconyDepth = 1.8;           // how far a balcony slab reaches out of the balcony wall
-    double balconyThickness = 0.15;      // its top is level with the floor slabs' top
-    double jointWidth = 0.01;            // the gap between panels that meet, grouted later
-    double density = 2400.0;             // reinforced concrete, kg/m3
-    double palletMass = 1000.0;          // a pallet of interior materials, all in (at most the tow-motor's load)
+    int stories = 5;                      // 1..30
+    int unitsPerFloor = 8;                // 1..40
+    double unitWidth = 6.0;               // along the corridor, party wall centre to party wall centre
+    double unitDepth = 10.5;              // corridor face to balcony face
+    double storyHeight = 2.9;             // floor to floor; the walls are this minus the slab
+    double foundationThickness = 0.2;     // the cast-in-place slab the ground floor stands on
+    double slabThickness = 0.2;           // precast floor and roof slabs
+    double exteriorWallThickness = 0.18;  // corridor-side and balcony-side walls
+    double partyWallThickness = 0.18;     // walls between units, and the two end walls
+    double interiorWallThickness = 0.15;  // bearing walls inside a unit
+    double balconyDepth = 1.8;            // how far a balcony slab reaches out of the balcony wall
+    double balconyThickness = 0.15;       // its top is level with the floor slabs' top
+    double jointWidth = 0.01;             // the gap between panels that meet, grouted later
+    double density = 2400.0;              // reinforced concrete, kg/m3
+    double palletMass = 1000.0;           // a pallet of interior materials, all in (at most the tow-motor's load)
 
     // The site. Crane 1 stands in front of the corridor side; its truck beyond it.
-    int cranes = 1;                // 1, or 2: the second behind the balcony side, its base raised
-    double craneSetback = 8.0;     // crane masts from the corridor face (crane 1) and the balconies' edge (crane 2)
-    double truckDistance = 12.0;   // from a crane's mast to the centre of the bed it picks from
-    double craneSeparation = 54.0; // between the two masts: beyond the lower jib's tip and the higher mast
-    double crane2Raise = 6.0;      // crane 2's mast is this much taller than crane 1's, so its jib passes above
-    double stagingOffset = 9.0;    // the first pallet staging spot, along crane 1's line away from the building's middle
-    double stagingSpacing = 3.5;   // between staging spots (and between the yard's columns)
-    double yardOffset = 5.0;       // the yard's first row, beyond the staging line from the building
-    double yardRowSpacing = 3.0;   // between the yard's rows (one row per floor's pallets)
+    int cranes = 1;                 // 1, or 2: the second behind the balcony side, its base raised
+    double craneSetback = 8.0;      // crane masts from the corridor face (crane 1) and the balconies' edge (crane 2)
+    double truckDistance = 12.0;    // from a crane's mast to the centre of the bed it picks from
+    double craneSeparation = 54.0;  // between the two masts: beyond the lower jib's tip and the higher mast
+    double crane2Raise = 6.0;       // crane 2's mast is this much taller than crane 1's, so its jib passes above
+    double stagingOffset = 9.0;     // the first pallet staging spot, along crane 1's line away from the building's middle
+    double stagingSpacing = 3.5;    // between staging spots (and between the yard's columns)
+    double yardOffset = 5.0;        // the yard's first row, beyond the staging line from the building
+    double yardRowSpacing = 3.0;    // between the yard's rows (one row per floor's pallets)
 
     // Agents: sizes and costs (docs/demo-building.md says where they come from).
     double craneHourlyCost = 25000.0;    // a tower crane with its operator
@@ -64,12 +64,12 @@ struct BuildingParameters {
     // Crew step times, for an erection crew of referenceCrewSize people; a crew of n people takes
     // referenceCrewSize / n times as long (rounded to the second).
     int referenceCrewSize = 4;
-    CrewSteps wallSteps{180.0, 120.0, 240.0};    // walls need bracing before they are unslung
+    CrewSteps wallSteps{180.0, 120.0, 240.0};  // walls need bracing before they are unslung
     CrewSteps slabSteps{120.0, 60.0, 180.0};
     CrewSteps balconySteps{180.0, 60.0, 240.0};
-    CrewSteps palletSteps{60.0, 0.0, 60.0};      // crane: slings on and off
-    CrewSteps stagingSteps{30.0, 0.0, 30.0};     // tow-motor: a banksman checks the load
-    double groutingDuration = 5400.0;            // grouting one floor's wall joints
+    CrewSteps palletSteps{60.0, 0.0, 60.0};   // crane: slings on and off
+    CrewSteps stagingSteps{30.0, 0.0, 30.0};  // tow-motor: a banksman checks the load
+    double groutingDuration = 5400.0;         // grouting one floor's wall joints
 
     // Where the shipped files are, relative to the folder the plan is written to.
     std::string robotsFolder = "../../robots";

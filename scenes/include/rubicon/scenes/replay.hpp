@@ -25,8 +25,8 @@ struct ReplayBody {
     enum class Kind : std::uint8_t { robot_part, rope, component, site };
     std::string name;  // "crane-1 jib", "W-1-01-A"
     Kind kind = Kind::robot_part;
-    std::string owner;          // the robot's id for robot parts and ropes; the component's id for components
-    std::string componentKind;  // components: wall_panel, floor_slab, ...
+    std::string owner;                       // the robot's id for robot parts and ropes; the component's id for components
+    std::string componentKind;               // components: wall_panel, floor_slab, ...
     std::vector<engine::ShapePiece> pieces;  // its shape in its own frame (ropes: none)
     double ropeRadius = 0.0;                 // ropes, metres
     engine::Colour colour;

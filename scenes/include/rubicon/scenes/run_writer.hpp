@@ -24,7 +24,7 @@ struct RunWriterOptions {
     // Also the behaviour trace (trace.jsonl). It names the run but takes no part in its id: a
     // traced run has the run id, and every other output, of the same run untraced.
     bool trace = false;
-    std::string program = "rubicon";  // its name and version, for the run id
+    std::string program = "rubicon";                            // its name and version, for the run id
     std::vector<std::pair<std::string, std::string>> settings;  // what else decided the outputs
 };
 

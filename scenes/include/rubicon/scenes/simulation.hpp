@@ -32,7 +32,7 @@ std::string_view code(Rejection rejection);
 // proposed steps the zone refused (the behaviour went another way, or failed).
 struct KeepOutEncounter {
     std::string zone;
-    double waited = 0.0;          // seconds
+    double waited = 0.0;  // seconds
     std::size_t refusedSteps = 0;
 };
 
@@ -43,11 +43,11 @@ struct TaskOutcome {
     std::vector<std::string> agents;  // the robot and the crew, or the crew
     double start = std::numeric_limits<double>::quiet_NaN();
     double end = std::numeric_limits<double>::quiet_NaN();
-    std::size_t steps = 0;   // committed motion steps
-    double distance = 0.0;   // metres the tool travelled
-    double waited = 0.0;     // seconds waiting for other robots and closing keep-out zones
+    std::size_t steps = 0;                  // committed motion steps
+    double distance = 0.0;                  // metres the tool travelled
+    double waited = 0.0;                    // seconds waiting for other robots and closing keep-out zones
     std::vector<KeepOutEncounter> keepOut;  // by zone name
-    double cost = 0.0;       // in the plan's currency
+    double cost = 0.0;                      // in the plan's currency
     bool feasible = true;
     Rejection rejection = Rejection::none;
     std::string reason;
@@ -77,7 +77,7 @@ struct SimulationResult {
     std::size_t rejected = 0;
     std::vector<TimelineRow> timeline;  // by start time
     ReplayHeader replayHeader;
-    std::vector<ReplayFrame> replay;    // by time (empty when a ReplaySink took them)
+    std::vector<ReplayFrame> replay;               // by time (empty when a ReplaySink took them)
     engine::CollisionWorld::Statistics collision;  // sweeps done and their like
 };
 
@@ -93,8 +93,8 @@ class TraceWriter;
 struct SimulationOptions {
     bool recordReplay = true;
     ReplaySink* replaySink = nullptr;  // with recordReplay: frames go here instead of into SimulationResult::replay
-    bool keepTrajectories = false;  // for the audit: every committed step of every task
-    TraceWriter* trace = nullptr;   // hears every decision of every behaviour (rubicon/scenes/trace.hpp)
+    bool keepTrajectories = false;     // for the audit: every committed step of every task
+    TraceWriter* trace = nullptr;      // hears every decision of every behaviour (rubicon/scenes/trace.hpp)
     behaviours::Budget budget;
     double waitQuantum = 1.0;  // seconds between tries of a step waiting for another robot or a zone
     // Called after each task ends: tasks ended so far, all tasks, and the process time.

@@ -24,7 +24,7 @@ struct ScriptStep {
     std::size_t robot = 0;  // index into robots
     std::size_t parameter = 0;
     int direction = 1;
-    int count = 1;       // how many times to take the step (stops early when blocked)
+    int count = 1;         // how many times to take the step (stops early when blocked)
     bool resting = false;  // touching within the resting tolerance is allowed
     SourceLocation where;
 };

@@ -19,16 +19,16 @@ namespace rubicon::scenes {
 
 // Bounds on what a plan can make large, so that every time and cost of a run is a number the
 // outputs can hold (docs/reliability.md, "Bounds").
-inline constexpr double kMaxDuration = 365.0 * 86400.0;  // seconds: a crew step, a crew task, the wait limit
-inline constexpr double kMaxHourlyCost = 1e9;            // per robot, per person of a crew
-inline constexpr std::size_t kMaxPlanPieces = 1'000'000; // convex pieces of all components together
+inline constexpr double kMaxDuration = 365.0 * 86400.0;          // seconds: a crew step, a crew task, the wait limit
+inline constexpr double kMaxHourlyCost = 1e9;                    // per robot, per person of a crew
+inline constexpr std::size_t kMaxPlanPieces = 1'000'000;         // convex pieces of all components together
 inline constexpr std::uint64_t kMaxPlannerBudget = 100'000'000;  // step checks of one search
 
 struct ComponentSpec {
     std::string id;
-    std::string kind;  // wall_panel, floor_slab, balcony_slab, pallet, or another word the plan uses
-    std::vector<engine::ShapePiece> pieces;  // its shape in its own frame
-    double mass = 0.0;                       // kg
+    std::string kind;                                   // wall_panel, floor_slab, balcony_slab, pallet, or another word the plan uses
+    std::vector<engine::ShapePiece> pieces;             // its shape in its own frame
+    double mass = 0.0;                                  // kg
     engine::Pose delivery = engine::Pose::Identity();   // where it is picked up: on the truck
     engine::Pose placement = engine::Pose::Identity();  // where it goes in the building
     engine::Pose hold = engine::Pose::Identity();       // where the tool takes hold of it, in its frame
@@ -56,7 +56,7 @@ struct RobotAgent {
 
 struct CrewAgent {
     std::string id;
-    int size = 1;                  // people
+    int size = 1;  // people
     double hourlyCostPerPerson = 0.0;
     SourceLocation where;
     double hourlyCost() const { return size * hourlyCostPerPerson; }
@@ -80,10 +80,10 @@ struct TaskSpec {
     std::size_t component = 0;
     std::size_t robot = 0;
     std::optional<std::size_t> crew;
-    std::optional<engine::Pose> pick;   // instead of the component's delivery pose
-    std::optional<engine::Pose> place;  // instead of its placement pose
-    std::optional<engine::Pose> hold;   // instead of the component's hold point (a crane slinging a pallet)
-    bool final = true;                  // false: the component is set down on the way (a staging area)
+    std::optional<engine::Pose> pick;                                 // instead of the component's delivery pose
+    std::optional<engine::Pose> place;                                // instead of its placement pose
+    std::optional<engine::Pose> hold;                                 // instead of the component's hold point (a crane slinging a pallet)
+    bool final = true;                                                // false: the component is set down on the way (a staging area)
     double connectTime = 0.0, alignTime = 0.0, disconnectTime = 0.0;  // crew steps, seconds
     // A crew task: work of a fixed duration (grouting, welding, inspection).
     double duration = 0.0;
@@ -104,7 +104,7 @@ struct TaskPlan {
     // Right of way between robots that wait for each other (docs/task-plans.md, "priority"): per
     // robot, its place in the plan's `priority` list, the unlisted after all the listed.
     std::vector<std::size_t> robotPriority;
-    double waitLimit = 600.0;  // seconds a step may wait for another robot or a zone
+    double waitLimit = 600.0;       // seconds a step may wait for another robot or a zone
     std::uint64_t plannerSeed = 1;  // the searches' seed (each task and phase mixes in its own)
     // What loading found that is not an error (a mesh replaced by a shape that covers it), with
     // its place; for the caller to show.

@@ -27,7 +27,7 @@ struct TraceRobot {
 struct TraceRefusal {
     std::string what;  // "14:9 move_to (θ, goal(θ))", or "the planner's way"
     std::size_t count = 0;
-    std::string why;   // the first one's sentence
+    std::string why;  // the first one's sentence
 };
 
 struct TraceRow {
@@ -38,17 +38,17 @@ struct TraceRow {
         note,       // something else that happened: `text`
     };
     Kind kind = Kind::note;
-    std::string phase;        // "" for the crew's work between phases
-    double start = 0.0, end = 0.0;  // seconds
-    std::string by;           // steps: "script", "planner", "giving_way"
+    std::string phase;                   // "" for the crew's work between phases
+    double start = 0.0, end = 0.0;       // seconds
+    std::string by;                      // steps: "script", "planner", "giving_way"
     std::uint32_t line = 0, column = 0;  // the command's place in the script (0: no command)
-    std::string command;      // its text
-    std::string chain;        // its chain's "file:line:column"
-    std::vector<double> from; // where the robot was (SI units)
+    std::string command;                 // its text
+    std::string chain;                   // its chain's "file:line:column"
+    std::vector<double> from;            // where the robot was (SI units)
     std::size_t steps = 0;
-    double turn = 0.0;        // crew_turn: radians in all
+    double turn = 0.0;  // crew_turn: radians in all
     std::vector<TraceRefusal> refused;
-    std::string text;         // note: the sentence
+    std::string text;  // note: the sentence
 };
 
 struct TaskTrace {
@@ -61,7 +61,7 @@ struct TaskTrace {
 
 struct RunTrace {
     std::vector<TraceRobot> robots;
-    std::vector<TaskTrace> tasks;     // in the order they started (or ended, for those never started)
+    std::vector<TaskTrace> tasks;  // in the order they started (or ended, for those never started)
     const TraceRobot* robot(std::string_view id) const;
 };
 

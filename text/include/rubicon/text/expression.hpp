@@ -89,14 +89,11 @@ struct CompiledExpression {
 
 // Compiles with dimension checking; functions: sin cos tan atan2 sqrt abs min max. With
 // `expected`, the result must have that dimension (a bare number adopts it).
-std::optional<CompiledExpression> compileExpression(const ExprNode& node, const NameResolver& resolve,
-                                                    const units::DefaultUnits& defaults,
-                                                    std::optional<units::Dimension> expected,
-                                                    Diagnostics& diagnostics);
-std::optional<CompiledExpression> compileExpression(const ExprNode& node, const NameResolver& resolve,
-                                                    const units::DefaultUnits& defaults,
-                                                    std::optional<units::Dimension> expected,
-                                                    Diagnostics& diagnostics, const CompileOptions& options);
+std::optional<CompiledExpression> compileExpression(const ExprNode& node, const NameResolver& resolve, const units::DefaultUnits& defaults,
+                                                    std::optional<units::Dimension> expected, Diagnostics& diagnostics);
+std::optional<CompiledExpression> compileExpression(const ExprNode& node, const NameResolver& resolve, const units::DefaultUnits& defaults,
+                                                    std::optional<units::Dimension> expected, Diagnostics& diagnostics,
+                                                    const CompileOptions& options);
 
 // The closest of `candidates` to `word` by edit distance, if it is close enough to suggest.
 std::optional<std::string> closestMatch(std::string_view word, const std::vector<std::string>& candidates);

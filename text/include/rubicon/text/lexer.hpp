@@ -18,9 +18,17 @@ enum class TokenKind : std::uint8_t {
     end,
     number,      // 30, 0.25, 1e-3, optionally followed by a unit: 30 cm, 90°
     identifier,  // x, tool.theta, x_step, θ (Greek letters read as theta, psi, phi)
-    plus, minus, star, slash,
-    left_paren, right_paren, left_brace, right_brace,
-    comma, semicolon, colon,
+    plus,
+    minus,
+    star,
+    slash,
+    left_paren,
+    right_paren,
+    left_brace,
+    right_brace,
+    comma,
+    semicolon,
+    colon,
     arrow,   // <- or ←
     equals,  // =
     invalid,
@@ -30,9 +38,9 @@ std::string_view describe(TokenKind kind);
 
 struct Token {
     TokenKind kind = TokenKind::end;
-    std::string_view raw;            // the token's text as written
-    std::string name;                // identifiers: with Greek letters spelled in ASCII
-    double value = 0.0;              // numbers: in SI when a unit is given, else as written
+    std::string_view raw;             // the token's text as written
+    std::string name;                 // identifiers: with Greek letters spelled in ASCII
+    double value = 0.0;               // numbers: in SI when a unit is given, else as written
     std::optional<units::Unit> unit;  // numbers: the unit written after them
     SourceLocation where;
 };

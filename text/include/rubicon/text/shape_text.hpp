@@ -10,10 +10,9 @@
 namespace rubicon::text {
 
 // With `constants`, a side or radius may be an expression of them (docs/robot-files.md, "Dimensions").
-std::optional<engine::BoxShape> readBox(const YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults,
-                                        Diagnostics& diagnostics, const Constants* constants = nullptr);
-std::optional<engine::CylinderShape> readCylinder(const YamlFile& file, const YAML::Node& node,
-                                                  const units::DefaultUnits& defaults, Diagnostics& diagnostics,
-                                                  const Constants* constants = nullptr);
+std::optional<engine::BoxShape> readBox(const YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults, Diagnostics& diagnostics,
+                                        const Constants* constants = nullptr);
+std::optional<engine::CylinderShape> readCylinder(const YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults,
+                                                  Diagnostics& diagnostics, const Constants* constants = nullptr);
 
 }  // namespace rubicon::text

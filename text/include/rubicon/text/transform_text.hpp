@@ -22,15 +22,13 @@ struct TransformText {
 
 // Parses and compiles a transform. `allowParent` permits a leading frame name; names inside the
 // arguments resolve through `resolve` (pass a resolver that refuses every name for constants).
-std::optional<TransformText> readTransform(const YamlFile& file, const YAML::Node& node, bool allowParent,
-                                           const NameResolver& resolve, const units::DefaultUnits& defaults,
-                                           Diagnostics& diagnostics);
+std::optional<TransformText> readTransform(const YamlFile& file, const YAML::Node& node, bool allowParent, const NameResolver& resolve,
+                                           const units::DefaultUnits& defaults, Diagnostics& diagnostics);
 
 // A constant transform (no names) as a pose, e.g. a part's pose in its frame or an obstacle's pose.
 // With `constants`, its arguments may use them (a robot file's dimensions).
-std::optional<engine::Pose> readConstantPose(const YamlFile& file, const YAML::Node& node,
-                                             const units::DefaultUnits& defaults, Diagnostics& diagnostics,
-                                             const Constants* constants = nullptr);
+std::optional<engine::Pose> readConstantPose(const YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults,
+                                             Diagnostics& diagnostics, const Constants* constants = nullptr);
 
 // A resolver that accepts no names: "'x' cannot be used here; this transform must be constant".
 NameResolver constantsOnly();

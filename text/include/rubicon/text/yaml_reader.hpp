@@ -77,24 +77,20 @@ private:
 };
 
 // The string value of a scalar node ("expected a string" otherwise).
-std::optional<std::string> readString(const YamlFile& file, const YAML::Node& node, std::string_view what,
-                                      Diagnostics& diagnostics);
-std::optional<bool> readBool(const YamlFile& file, const YAML::Node& node, std::string_view what,
-                             Diagnostics& diagnostics);
+std::optional<std::string> readString(const YamlFile& file, const YAML::Node& node, std::string_view what, Diagnostics& diagnostics);
+std::optional<bool> readBool(const YamlFile& file, const YAML::Node& node, std::string_view what, Diagnostics& diagnostics);
 
 // A number with an optional unit ("0.25 m", "-360", "1 deg", "16 t"), converted to SI. A bare
 // number takes the default unit of `expected`; a unit of another dimension is an error. NaN and
 // infinities are refused. Where the file declares `constants` (a robot file's dimensions), the
 // quantity may also be an expression of them: "height + 0.5 m", "jib / 2".
-std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node, units::Dimension expected,
-                                   const units::DefaultUnits& defaults, std::string_view what,
-                                   Diagnostics& diagnostics, const Constants* constants = nullptr);
+std::optional<double> readQuantity(const YamlFile& file, const YAML::Node& node, units::Dimension expected, const units::DefaultUnits& defaults,
+                                   std::string_view what, Diagnostics& diagnostics, const Constants* constants = nullptr);
 
 // The tokens of an expression written in a scalar, located in the file.
 std::vector<Token> scalarTokens(const YamlFile& file, const YAML::Node& node, Diagnostics& diagnostics);
 
 // Reads `units: {length: cm, angle: rad}` into defaults (metres and degrees when absent).
-units::DefaultUnits readDefaultUnits(const YamlFile& file, const std::optional<YAML::Node>& node,
-                                     Diagnostics& diagnostics);
+units::DefaultUnits readDefaultUnits(const YamlFile& file, const std::optional<YAML::Node>& node, Diagnostics& diagnostics);
 
 }  // namespace rubicon::text
