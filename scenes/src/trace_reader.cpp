@@ -255,7 +255,8 @@ RunTrace readTrace(const RunFolder& run, std::optional<std::string_view> only) {
     RunTrace out;
     std::map<std::size_t, Command> commands;
     std::map<std::string, std::size_t> taskIndex;
-    std::vector<std::vector<json>> events;
+    // Each task's rows are built as its lines come: a building's trace is not held in memory.
+    std::vector<std::unique_ptr<Rows>> rows;
     bool ended = false;
     std::string line;
     while (trace.next(line)) {
@@ -291,7 +292,7 @@ RunTrace readTrace(const RunFolder& run, std::optional<std::string_view> only) {
         auto [it, added] = taskIndex.emplace(id, out.tasks.size());
         if (added) {
             out.tasks.push_back(TaskTrace{id, {}, {}, {}, e.value("time", 0.0), e.value("time", 0.0), false, true, {}, {}, {}});
-            events.emplace_back();
+            rows.push_back(std::make_unique<Rows>(commands));
         }
         TaskTrace& task = out.tasks[it->second];
         const std::string kind = e.value("event", "");
@@ -309,15 +310,11 @@ RunTrace readTrace(const RunFolder& run, std::optional<std::string_view> only) {
                 task.reason = e["reason"].is_string() ? e["reason"].get<std::string>() : "";
             }
         } else {
-            events[it->second].push_back(std::move(e));
+            rows[it->second]->event(e);
         }
     }
     if (!ended) trace.fail(trace.number(), "cut short: the trace has no end line");
-    for (std::size_t t = 0; t < out.tasks.size(); ++t) {
-        Rows rows(commands);
-        for (const json& e : events[t]) rows.event(e);
-        out.tasks[t].rows = rows.finish();
-    }
+    for (std::size_t t = 0; t < out.tasks.size(); ++t) out.tasks[t].rows = rows[t]->finish();
     return out;
 }
 
