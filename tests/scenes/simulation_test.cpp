@@ -205,6 +205,22 @@ TEST(Simulation, EveryReasonForRejectingATask) {
     }
 }
 
+// never_started cannot come from a plan file (loading refuses a cycle among predecessors): it is
+// the simulation's last word on a plan whose tasks wait on each other. Made in memory here.
+TEST(Simulation, TasksThatWaitOnEachOtherAreRejectedAsNeverStarted) {
+    auto plan = shippedPlan("scenes/paper-panel/panel.plan.yaml");
+    ASSERT_EQ(plan.tasks.size(), 2u);
+    plan.tasks[0].predecessors = {1};  // T-standing after T-panel, which comes after T-standing
+    const auto r = scenes::simulate(plan);
+    EXPECT_EQ(r.rejected, 2u);
+    for (const auto& t : r.tasks) {
+        EXPECT_EQ(t.rejection, Rejection::never_started) << t.id << ": " << t.reason;
+        EXPECT_NE(t.reason.find("never became free"), std::string::npos) << t.reason;
+    }
+    const auto report = nlohmann::json::parse(scenes::reportJson(plan, r));
+    EXPECT_EQ(report["tasks"][0]["reason_code"], "never_started");
+}
+
 TEST(Simulation, TheBlockedBehaviourSaysWhereAndWhy) {
     const auto r = scenes::simulate(shippedPlan("scenes/infeasible/no-collision-free-motion.plan.yaml"));
     const std::string& reason = outcome(r, "T-covered").reason;
