@@ -19,17 +19,8 @@ using scenes::csvField;
 
 namespace {
 
-const char* outcomeName(engine::StepOutcome o) {
-    switch (o) {
-        case engine::StepOutcome::valid: return "committed";
-        case engine::StepOutcome::outside_limits: return "outside_limits";
-        case engine::StepOutcome::contact: return "contact";
-        case engine::StepOutcome::penetration: return "penetration";
-        case engine::StepOutcome::too_coarse: return "too_coarse";
-        case engine::StepOutcome::over_capacity: return "over_capacity";
-    }
-    return "?";
-}
+// A valid step is committed in the table.
+std::string_view outcomeName(engine::StepOutcome o) { return o == engine::StepOutcome::valid ? "committed" : engine::name(o); }
 
 }  // namespace
 

@@ -99,6 +99,30 @@ Pose ropeSweepPose(const RopeSpan& rope, std::span<const Pose> frames, double le
 
 }  // namespace
 
+std::string_view name(StepOutcome outcome) {
+    switch (outcome) {
+        case StepOutcome::valid: return "valid";
+        case StepOutcome::outside_limits: return "outside_limits";
+        case StepOutcome::contact: return "contact";
+        case StepOutcome::penetration: return "penetration";
+        case StepOutcome::too_coarse: return "too_coarse";
+        case StepOutcome::over_capacity: return "over_capacity";
+    }
+    return "?";
+}
+
+std::string_view name(HitKind kind) {
+    switch (kind) {
+        case HitKind::none: return "none";
+        case HitKind::ground: return "ground";
+        case HitKind::site: return "site";
+        case HitKind::component: return "component";
+        case HitKind::keep_out: return "keep_out";
+        case HitKind::robot: return "robot";
+    }
+    return "?";
+}
+
 std::string describe(const RobotModel& model, const MotionStep& step, const StepVerdict& verdict) {
     const std::string what = describe(model, step);
     switch (verdict.outcome) {

@@ -113,30 +113,6 @@ private:
     std::string text_;
 };
 
-std::string_view outcomeName(engine::StepOutcome outcome) {
-    switch (outcome) {
-        case engine::StepOutcome::valid: return "valid";
-        case engine::StepOutcome::outside_limits: return "outside_limits";
-        case engine::StepOutcome::contact: return "contact";
-        case engine::StepOutcome::penetration: return "penetration";
-        case engine::StepOutcome::too_coarse: return "too_coarse";
-        case engine::StepOutcome::over_capacity: return "over_capacity";
-    }
-    return "?";
-}
-
-std::string_view hitKindName(engine::HitKind kind) {
-    switch (kind) {
-        case engine::HitKind::none: return "none";
-        case engine::HitKind::ground: return "ground";
-        case engine::HitKind::site: return "site";
-        case engine::HitKind::component: return "component";
-        case engine::HitKind::keep_out: return "keep_out";
-        case engine::HitKind::robot: return "robot";
-    }
-    return "?";
-}
-
 std::string located(const SourceLocation& where) { return fmt::format("{}:{}:{}", where.path(), where.line, where.column); }
 
 // The chain a command belongs to, found in the program's statements.
@@ -208,9 +184,9 @@ public:
         if (d.decision == Decision::committed) l.num("duration", d.duration).numbers("configuration", d.configuration);
         if (d.decision == Decision::waiting) l.str("for", d.waitingFor);
         if (const engine::StepVerdict* v = d.verdict) {
-            l.str("outcome", outcomeName(v->outcome));
+            l.str("outcome", engine::name(v->outcome));
             if (!v->movingBody.empty()) l.str("body", v->movingBody);
-            if (!v->obstacle.empty()) l.str("hit", v->obstacle).str("hit_kind", hitKindName(v->hitKind));
+            if (!v->obstacle.empty()) l.str("hit", v->obstacle).str("hit_kind", engine::name(v->hitKind));
             if (v->outcome == engine::StepOutcome::contact || v->outcome == engine::StepOutcome::penetration) l.num("fraction", v->fraction);
             if (v->outcome == engine::StepOutcome::over_capacity) l.num("capacity_kg", v->capacity).num("radius_m", v->radius);
             if (d.step) l.str("why", engine::describe(*robot_.model, *d.step, *v));

@@ -106,6 +106,9 @@ struct StepVerdict {
 
 // A sentence for a verdict, e.g. "load 'W1' would hit 'wall' 42% into +tool.theta 1 deg".
 std::string describe(const RobotModel& model, const MotionStep& step, const StepVerdict& verdict);
+// "valid", "outside_limits", "contact", ... and "none", "ground", "site", ... as the outputs name them.
+std::string_view name(StepOutcome outcome);
+std::string_view name(HitKind kind);
 
 // A contact between a robot's body and something else at one configuration.
 struct BodyContact {
