@@ -322,19 +322,18 @@ TEST(SafetyOfResults, TheDemoBuildingPassesTheAuditStaysWithinItsLimitsAndEndsWh
 
 // `rubicon audit`'s audit (the replay as it is drawn, screw motion between frames: docs/audit.md)
 // of the demo building's run finds nothing: no body, carried or standing, in another. At 40 mm
-// between samples (a penetration deeper than the 5 mm tolerance plus half that is found by
-// sampling this fine only where bodies move slowly; the kinematic audit above samples at 10 mm):
-// the whole building in about 20 s of one core (its simulation included); under AddressSanitizer,
-// which looks for memory errors rather than collisions, at 200 mm.
+// between samples (the kinematic audit above samples at 10 mm): the whole building in about 20 s
+// of one core, its simulation included. Under AddressSanitizer (CI's second run, which looks for
+// memory errors, not collisions) it is skipped: reading the 288,000 frames alone takes minutes
+// there, and the replay audit's code runs under it in tests/scenes/replay_audit_test.cpp.
 TEST(SafetyOfResults, TheDemoBuildingsRunAuditsCleanAsItsReplayShowsIt) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "the whole building's replay audit runs in the first pass, without AddressSanitizer";
+#endif
     const Building& b = building();
     const std::filesystem::path run = test::writeRunFolder(b.plan, test::temporaryFolder() / "demo-run");
     engine::AuditSettings settings;
-#if defined(__SANITIZE_ADDRESS__)
-    settings.resolution = 0.200;
-#else
     settings.resolution = 0.040;
-#endif
     const scenes::RunAudit audit = scenes::auditRun(run, settings);
     EXPECT_GT(audit.frames, 280000u);
     EXPECT_GT(audit.report.samples, audit.frames) << "every step sampled at least once";
