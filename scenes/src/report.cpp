@@ -82,6 +82,8 @@ ordered_json stoppedBy(const behaviours::Reason& why) {
 
 }  // namespace
 
+std::string stoppedByJson(const behaviours::Reason& why) { return stoppedBy(why).dump(); }
+
 std::string reportJson(const TaskPlan& plan, const SimulationResult& result, const std::string& runId) {
     ordered_json report;
     report["format"] = "rubicon report 1";

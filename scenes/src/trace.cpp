@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/simulation.hpp"
 
 namespace rubicon::scenes {
@@ -127,33 +128,6 @@ const behaviours::BoundStatement* chainOf(const std::vector<behaviours::BoundSta
     return nullptr;
 }
 
-// What stopped a failed script, command by command, as report.json's "stopped_by" has it.
-void appendStoppedBy(std::string& out, const behaviours::Reason& why, bool& first) {
-    if (!why.parts.empty()) {
-        for (const behaviours::Reason& part : why.parts) appendStoppedBy(out, part, first);
-        return;
-    }
-    out += first ? "{" : ",{";
-    first = false;
-    out += "\"what\":";
-    appendString(out, behaviours::name(why.what));
-    out += ",\"at\":";
-    appendString(out, why.where.known() ? located(why.where) : std::string());
-    if (!why.command.empty()) {
-        out += ",\"command\":";
-        appendString(out, why.command);
-    }
-    if (!why.parameter.empty()) {
-        out += ",\"parameter\":";
-        appendString(out, why.parameter);
-    }
-    if (!why.blocker.empty()) {
-        out += ",\"hit\":";
-        appendString(out, why.blocker);
-    }
-    out += '}';
-}
-
 }  // namespace
 
 // One robot task's decisions. The interpreter's structural decisions come without a time: they
@@ -216,10 +190,7 @@ public:
         Line l = start("script_ended");
         l.num("time", time_).flag("success", f.success).str("cause", behaviours::name(f.cause));
         if (!f.success) {
-            std::string stopped = "[";
-            bool first = true;
-            appendStoppedBy(stopped, f.why, first);
-            l.str("reason", f.reason).raw("stopped_by", stopped + "]");
+            l.str("reason", f.reason).raw("stopped_by", stoppedByJson(f.why));
         }
         writer_.line(l.done());
     }
@@ -348,8 +319,6 @@ void TraceWriter::finish(const io::Digest& runId) {
     flush();
     out_.flush();
 }
-
-bool TraceWriter::failed() const { return !out_; }
 
 void TraceWriter::line(const std::string& text) {
     buffer_ += text;

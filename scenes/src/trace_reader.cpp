@@ -18,10 +18,6 @@ namespace {
 
 using nlohmann::json;
 
-// What the first line of a trace must say (the writer's kTraceFormat: the runs library does not
-// link the writer).
-constexpr const char* kFormat = "rubicon trace 1";
-
 class TraceFile {
 public:
     explicit TraceFile(const std::filesystem::path& path) : source_(std::make_shared<SourceText>(SourceText{path.string(), ""})) {
@@ -232,10 +228,10 @@ std::string quoted(std::string_view text) { return json(std::string(text)).dump(
 
 void checkHeader(TraceFile& trace) {
     std::string line;
-    if (!trace.next(line)) trace.fail(1, fmt::format("empty: a trace starts with {{\"format\":\"{}\", ...}} (docs/trace-format.md)", kFormat));
+    if (!trace.next(line)) trace.fail(1, fmt::format("empty: a trace starts with {{\"format\":\"{}\", ...}} (docs/trace-format.md)", kTraceFormat));
     const json header = trace.parse(line);
-    if (header.value("format", "") != kFormat)
-        trace.fail(1, fmt::format("not a rubicon trace of this version: expected \"format\": \"{}\" (docs/trace-format.md)", kFormat));
+    if (header.value("format", "") != kTraceFormat)
+        trace.fail(1, fmt::format("not a rubicon trace of this version: expected \"format\": \"{}\" (docs/trace-format.md)", kTraceFormat));
 }
 
 }  // namespace

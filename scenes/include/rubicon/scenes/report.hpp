@@ -13,6 +13,10 @@ namespace rubicon::scenes {
 // Every task (id, component, agents, start, end, duration, steps, distance, waiting, keep-out
 // zones met, cost, feasible, reason) and the totals (makespan, cost by agent and crew, rejected).
 // `runId` (32 hex digits) goes second, after "format", where readers look for it; "" leaves it out.
+// What stopped a failed script, as report.json's "stopped_by" (and the trace's) has it: a JSON
+// array, one object per command of the failed chain (an each's members' chains one after another).
+std::string stoppedByJson(const behaviours::Reason& why);
+
 std::string reportJson(const TaskPlan& plan, const SimulationResult& result, const std::string& runId = "");
 
 // One row per activity of an agent: task,agent,activity,start_s,end_s,duration_s.

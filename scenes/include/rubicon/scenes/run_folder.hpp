@@ -21,6 +21,8 @@ inline constexpr const char* kTimelineFile = "timeline.csv";
 inline constexpr const char* kSummaryFile = "summary.txt";
 inline constexpr const char* kReplayFile = "replay.rbr";
 inline constexpr const char* kTraceFile = "trace.jsonl";  // with --trace (docs/trace-format.md)
+// What the first line of a trace says it is.
+inline constexpr const char* kTraceFormat = "rubicon trace 1";
 // What a run folder's manifest calls it.
 inline constexpr const char* kRunFolderKind = "run";
 

@@ -20,9 +20,6 @@ namespace rubicon::scenes {
 
 struct TaskOutcome;
 
-// What the first line of a trace says it is.
-inline constexpr const char* kTraceFormat = "rubicon trace 1";
-
 class TraceWriter {
 public:
     // Writes the header and one line per robot (its parameters and where it starts).
@@ -38,7 +35,6 @@ public:
     void taskEnded(const TaskOutcome& outcome);
     // Writes the end line, which names the run; a trace without it reads back as truncated.
     void finish(const io::Digest& runId);
-    bool failed() const;  // the stream has failed
     std::uint64_t bytesWritten() const { return written_ + buffer_.size(); }
 
 private:
