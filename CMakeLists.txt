@@ -103,6 +103,7 @@ add_subdirectory(behaviours)
 add_subdirectory(scenes)
 add_subdirectory(render)
 add_subdirectory(cli)
+include(cmake/install.cmake)
 
 if(RUBICON_BUILD_TESTS)
   enable_testing()

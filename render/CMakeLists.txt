@@ -34,7 +34,8 @@ target_link_libraries(rubicon_render
 
 # The viewer and the HTML report (docs/viewer.md): render/viewer/src is bundled with three.js by
 # esbuild, both from the npm packages render/viewer/package-lock.json pins (installed by `npm ci`
-# into a copy under the build folder; the source tree is left alone), and the bundle's bytes are
+# into a copy under the build folder, from npm's cache where it has them: cmake/npm_ci.cmake; the
+# source tree is left alone), and the bundle's bytes are
 # built into this library (viewer_assets.cpp), so that `rubicon view` only writes files.
 find_program(RUBICON_NPM npm)
 find_program(RUBICON_NODE NAMES node nodejs)
@@ -48,12 +49,16 @@ set(RUBICON_VIEWER_NODE_MODULES ${viewer_npm}/node_modules CACHE INTERNAL "the v
 file(MAKE_DIRECTORY ${viewer_npm})
 add_custom_command(OUTPUT ${viewer_npm}/npm-ci.stamp
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/viewer/package.json ${CMAKE_CURRENT_SOURCE_DIR}/viewer/package-lock.json ${viewer_npm}
-  COMMAND ${RUBICON_NPM} ci --no-audit --no-fund --loglevel=error
+  COMMAND ${CMAKE_COMMAND} -DNPM=${RUBICON_NPM} -DBUILD_DIR=${CMAKE_BINARY_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/npm_ci.cmake
   COMMAND ${CMAKE_COMMAND} -E touch ${viewer_npm}/npm-ci.stamp
   WORKING_DIRECTORY ${viewer_npm}
   DEPENDS viewer/package.json viewer/package-lock.json
   COMMENT "npm ci: three.js, esbuild and the browser tests' packages (render/viewer/package-lock.json)"
   VERBATIM)
+# Fetching them alone, to fill npm's cache for offline builds (docs/building.md).
+# The library waits for it, so that the two never run the same npm ci at once.
+add_custom_target(viewer_npm_packages DEPENDS ${viewer_npm}/npm-ci.stamp)
+add_dependencies(rubicon_render viewer_npm_packages)
 set(viewer_bundle_sources viewer/bundle.js viewer/src/main.js viewer/src/scene.js viewer/src/tracks.js viewer/src/viewer.css)
 add_custom_command(OUTPUT ${viewer_npm}/dist/viewer.js ${viewer_npm}/dist/viewer.css
   COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/bundle.js ${viewer_npm}/node_modules ${viewer_npm}/dist

@@ -91,6 +91,12 @@ add_dependencies(reliability_tests rubicon)
 add_test(NAME code_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 add_test(NAME render_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
+# `cmake --install` into a fresh prefix: the installed program on an installed plan, and a project
+# of its own built against the CMake package (docs/building.md).
+if(NOT RUBICON_SANITIZE AND NOT RUBICON_FUZZ)
+  add_test(NAME install_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_tests PROPERTIES TIMEOUT 300)
+endif()
 
 # The viewer and the HTML report (docs/viewer.md): the data writer and the report (GoogleTest);
 # the page in headless Chromium and the glTF export against the Khronos validator (node scripts,

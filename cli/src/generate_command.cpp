@@ -9,6 +9,7 @@
 #include "outputs.hpp"
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/io/output.hpp"
+#include "shipped_data.hpp"
 
 namespace rubicon::cli {
 
@@ -25,7 +26,7 @@ std::string relativeTo(const fs::path& plan, const fs::path& folder) {
 }  // namespace
 
 int runGenerateBuilding(GenerateOptions options) {
-    const fs::path root = RUBICON_SOURCE_ROOT;
+    const fs::path root = shippedDataFolder();
     options.building.robotsFolder = relativeTo(options.output, root / "robots");
     options.building.behavioursFolder = relativeTo(options.output, root / "behaviours");
     // A crane or tow-motor of the user's own: the plan names it from its folder, and the generator
