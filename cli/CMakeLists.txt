@@ -16,5 +16,8 @@ add_executable(rubicon
 )
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::text rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 nlohmann_json::nlohmann_json rubicon_warnings)
-# generate-building names the shipped robots and behaviours relative to the plan it writes.
-target_compile_definitions(rubicon PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}" RUBICON_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(rubicon PRIVATE RUBICON_VERSION="${PROJECT_VERSION}")
+# generate-building names the shipped robots and behaviours relative to the plan it writes; only the
+# file that finds them knows the source tree, so that a clone elsewhere compiles the rest to the
+# same objects (the compiler cache, docs/building.md).
+set_property(SOURCE src/shipped_data.cpp APPEND PROPERTY COMPILE_DEFINITIONS RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")

@@ -18,7 +18,8 @@ else()
   set(data_folder ${CMAKE_INSTALL_PREFIX}/${RUBICON_INSTALL_DATADIR})
 endif()
 file(RELATIVE_PATH data_from_program ${CMAKE_INSTALL_FULL_BINDIR} ${data_folder})
-target_compile_definitions(rubicon PRIVATE RUBICON_INSTALLED_DATA_FROM_PROGRAM="${data_from_program}")
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/cli/src/shipped_data.cpp TARGET_DIRECTORY rubicon APPEND PROPERTY
+  COMPILE_DEFINITIONS RUBICON_INSTALLED_DATA_FROM_PROGRAM="${data_from_program}")
 install(TARGETS rubicon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The shipped data, each file where the plans expect it relative to the others.

@@ -97,6 +97,9 @@ if(NOT RUBICON_SANITIZE AND NOT RUBICON_FUZZ)
   add_test(NAME install_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(install_tests PROPERTIES TIMEOUT 300)
 endif()
+# The viewer's npm packages from npm's cache without the registry, and the message without either.
+add_test(NAME offline_npm_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/offline_npm_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(offline_npm_tests PROPERTIES TIMEOUT 120)
 
 # The viewer and the HTML report (docs/viewer.md): the data writer and the report (GoogleTest);
 # the page in headless Chromium and the glTF export against the Khronos validator (node scripts,
