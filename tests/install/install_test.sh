@@ -28,7 +28,7 @@ cd "$work/elsewhere"
 "$prefix/bin/rubicon" simulate "$data/scenes/paper-panel/panel.plan.yaml" -o run >"$work/simulate.log" 2>&1 ||
   { cat "$work/simulate.log" >&2; fail "the installed rubicon did not simulate the installed plan to the end"; }
 # (exit 0: every task feasible)
-[ -s run/report.json ] && [ -s run/replay.rbr ] || fail "the installed rubicon wrote no report or replay"
+{ [ -s run/report.json ] && [ -s run/replay.rbr ]; } || fail "the installed rubicon wrote no report or replay"
 
 # A plan written by the installed program names the installed robot files, not the source tree's.
 "$prefix/bin/rubicon" generate-building -o plan.plan.yaml --stories 1 --units 2 >/dev/null
