@@ -7,8 +7,9 @@ source=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "offline npm test: $*" >&2; exit 1; }
-# Nothing listens on port 9 (discard) here: every request to the registry is refused at once.
-export npm_config_registry=http://127.0.0.1:9/ npm_config_fetch_retries=0
+# The registry out of reach: every request goes through a proxy on port 9 (discard), where nothing
+# listens, so it is refused at once. (The registry's address stays the same: npm's cache is keyed by it.)
+export npm_config_proxy=http://127.0.0.1:9/ npm_config_https_proxy=http://127.0.0.1:9/ npm_config_fetch_retries=0
 
 install_packages() {  # FOLDER [npm cache]: cmake/npm_ci.cmake in a folder with the viewer's package files
   mkdir -p "$1"
