@@ -1,7 +1,9 @@
 # rubicon's tests: GoogleTest suites run by ctest, command-line tests, and the benchmarks.
 add_library(rubicon_test_support STATIC support/test_support.cpp support/scenes.cpp support/run_folders.cpp)
 target_include_directories(rubicon_test_support PUBLIC support)
-target_compile_definitions(rubicon_test_support PUBLIC RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+# Paths of this tree and build folder are given only to the sources that use them, so that a clone
+# elsewhere compiles every other test source to the same object (the compiler cache, docs/building.md).
+target_compile_definitions(rubicon_test_support PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 target_link_libraries(rubicon_test_support PUBLIC rubicon::engine rubicon::robots rubicon::behaviours rubicon::scenes GTest::gtest PRIVATE rubicon_warnings)
 
 include(GoogleTest)
@@ -55,7 +57,7 @@ rubicon_test(scenes_tests
   scenes/replay_audit_test.cpp
 )
 # The audit's tests run the rubicon command on a doctored run folder too.
-target_compile_definitions(scenes_tests PRIVATE RUBICON_PROGRAM="$<TARGET_FILE:rubicon>")
+set_property(SOURCE scenes/replay_audit_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS RUBICON_PROGRAM="$<TARGET_FILE:rubicon>")
 add_dependencies(scenes_tests rubicon)
 
 rubicon_test(render_tests
@@ -83,7 +85,9 @@ rubicon_test(reliability_tests
   reliability/bounds_test.cpp
   reliability/rubicon_process.cpp
 )
-target_compile_definitions(reliability_tests PRIVATE RUBICON_PROGRAM="$<TARGET_FILE:rubicon>"
+set_property(SOURCE reliability/rubicon_process.cpp APPEND PROPERTY COMPILE_DEFINITIONS RUBICON_PROGRAM="$<TARGET_FILE:rubicon>"
+  RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+set_property(SOURCE reliability/bad_input_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   RUBICON_RELIABILITY_CACHE="${CMAKE_CURRENT_BINARY_DIR}/reliability-cache")
 add_dependencies(reliability_tests rubicon)
 
