@@ -34,12 +34,19 @@ install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES README.md third_party_notes.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} OPTIONAL)
 
-# Bash completion, where bash-completion looks for it. The command-line part ships the file
-# (cli/completion/rubicon.bash); until it exists there is nothing to install.
-set(rubicon_bash_completion ${PROJECT_SOURCE_DIR}/cli/completion/rubicon.bash)
-if(EXISTS ${rubicon_bash_completion})
-  install(FILES ${rubicon_bash_completion} RENAME rubicon DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
-endif()
+# Bash completion, where bash-completion looks for it: the script `rubicon completion bash` prints
+# (docs/cli.md, "Shell completion"), made at install time by the program being installed, so it
+# completes what that program accepts. A rubicon without the command installs no completion.
+set(completion_script ${CMAKE_CURRENT_BINARY_DIR}/rubicon.bash-completion)
+install(CODE "
+  execute_process(COMMAND \"$<TARGET_FILE:rubicon>\" completion bash OUTPUT_FILE \"${completion_script}\"
+    RESULT_VARIABLE completion_status ERROR_QUIET)
+  if(completion_status EQUAL 0)
+    file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/bash-completion/completions\"
+      TYPE FILE RENAME rubicon FILES \"${completion_script}\")
+  else()
+    message(STATUS \"No bash completion: this rubicon has no 'completion bash' command\")
+  endif()")
 
 # The instrumented builds (.ci/sanitize, .ci/fuzz) link a source of the tree into every program
 # and are not for installing: they export no package.

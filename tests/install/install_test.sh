@@ -22,6 +22,14 @@ for f in bin/rubicon share/rubicon/robots/tower-crane.robot.yaml share/rubicon/b
 done
 if find "$prefix" -name '*.cpp' -o -name 'CMakeLists.txt' | grep -q .; then fail "sources were installed"; fi
 
+# Bash completion: the installed script is what the installed program prints, where it prints one.
+completion=$prefix/share/bash-completion/completions/rubicon
+if "$prefix/bin/rubicon" completion bash >"$work/completion" 2>/dev/null; then
+  cmp -s "$completion" "$work/completion" || fail "share/bash-completion/completions/rubicon is not what 'rubicon completion bash' prints"
+elif [ -e "$completion" ]; then
+  fail "a bash completion was installed by a rubicon without the completion command"
+fi
+
 # The program from the prefix, run from elsewhere: the plan finds its robots and behaviours beside it.
 mkdir "$work/elsewhere"
 cd "$work/elsewhere"
