@@ -12,6 +12,9 @@ add_executable(rubicon
   src/view_command.cpp
   src/explain_command.cpp
   src/audit_command.cpp
+  src/choice_option.cpp
+  src/usage_errors.cpp
+  src/completion.cpp
 )
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::text rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 nlohmann_json::nlohmann_json rubicon_warnings)

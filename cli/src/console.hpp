@@ -22,6 +22,12 @@ void complain(fmt::format_string<Args...> format, Args&&... args) {
     err(fmt::format(format, std::forward<Args>(args)...));
 }
 
+// A progress bar's line on standard error (a terminal), left open to be redrawn ("\r..."). What
+// is printed next with out() or err() starts on a new line, so that it never shares the bar's.
+void drawBar(std::string_view text);
+// Ends the bar's line if it is still open.
+void endBar();
+
 // Whether a write to standard output failed (it is flushed first).
 bool outputFailed();
 // Throws io::OutputError if standard output could not take what was written to it: a command

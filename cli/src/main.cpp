@@ -2,11 +2,14 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <map>
 
 #include "audit_command.hpp"
+#include "choice_option.hpp"
+#include "completion.hpp"
 #include "console.hpp"
 #include "exit_codes.hpp"
 #include "explain_command.hpp"
@@ -18,12 +21,15 @@
 #include "rubicon/io/output.hpp"
 #include "rubicon/render/render_error.hpp"
 #include "steps_command.hpp"
+#include "usage_errors.hpp"
 #include "validate_command.hpp"
 #include "view_command.hpp"
 
 int main(int argc, char** argv) {
     using namespace rubicon::cli;
-    CLI::App app{"rubicon: turns construction task plans into collision-free robot motion, with time and cost"};
+    // Named, so that usage says "rubicon", not the path it was started by.
+    CLI::App app{"rubicon: turns construction task plans into collision-free robot motion, with time and cost", "rubicon"};
+    ChoiceOptions choices;
     app.require_subcommand(1);
     app.fallthrough();  // global flags such as --quiet may follow the subcommand
     bool quiet = false;
@@ -80,12 +86,10 @@ int main(int argc, char** argv) {
     generate->add_flag("--crew-per-crane", building.crewPerCrane, "with 2 cranes: a second erection crew for crane 2");
     generate->add_option("--crane", generateOptions.crane, "the cranes' robot file (default: the shipped tower crane)");
     generate->add_option("--tow-motor", generateOptions.towMotor, "the tow-motor's robot file (default: the shipped one)");
-    const std::map<std::string, rubicon::scenes::BuildingParameters::Order> orders{
-        {"farthest-first", rubicon::scenes::BuildingParameters::Order::farthest_first},
-        {"along-the-building", rubicon::scenes::BuildingParameters::Order::along_the_building}};
-    generate->add_option("--order", building.order, "the order each floor's pieces go up in")
-        ->transform(CLI::CheckedTransformer(orders, CLI::ignore_case))
-        ->default_str("farthest-first");
+    using Order = rubicon::scenes::BuildingParameters::Order;
+    choices.add<Order>(generate, "--order", building.order,
+                       {{"farthest-first", Order::farthest_first}, {"along-the-building", Order::along_the_building}},
+                       "the order each floor's pieces go up in", "farthest-first");
 
     RenderCommandOptions renderOptions;
     CLI::App* renderCommand = app.add_subcommand("render", "pictures of a simulated run: MP4 video, stills of a task's phases, an overview");
@@ -95,25 +99,22 @@ int main(int argc, char** argv) {
     renderCommand->add_option("--video", renderOptions.video, "write the construction sequence as MP4 (H.264) to this file");
     renderCommand->add_option("--stills", renderOptions.stillsTask, "write a PNG at the start and at each phase's end of this task into RUN/stills/");
     renderCommand->add_flag("--overview", renderOptions.overview, "write RUN/stills/overview.png: the finished building");
-    auto addPictureOptions = [](CLI::App* command, rubicon::render::PictureOptions& picture) {
+    auto addPictureOptions = [&choices](CLI::App* command, rubicon::render::PictureOptions& picture) {
         command->add_option("--width", picture.width, "picture width, pixels (even)")->capture_default_str();
         command->add_option("--height", picture.height, "picture height, pixels (even)")->capture_default_str();
-        const std::map<std::string, rubicon::render::CameraPreset> cameras{{"overview", rubicon::render::CameraPreset::overview},
-                                                                           {"operator", rubicon::render::CameraPreset::crane_operator},
-                                                                           {"follow", rubicon::render::CameraPreset::follow_load}};
-        command->add_option("--camera", picture.camera, "overview, operator (from the crane's cab) or follow (the load)")
-            ->transform(CLI::CheckedTransformer(cameras, CLI::ignore_case))
-            ->default_str("overview");
+        using rubicon::render::CameraPreset;
+        choices.add<CameraPreset>(
+            command, "--camera", picture.camera,
+            {{"overview", CameraPreset::overview}, {"operator", CameraPreset::crane_operator}, {"follow", CameraPreset::follow_load}},
+            "overview, operator (from the crane's cab) or follow (the load)", "overview");
         command->add_flag("--fast", picture.fast, "without the robots: the paper's fast play");
-        command->add_flag("!--no-grid", picture.grid, "no grid on the ground");
+        addOffFlag(command, "--no-grid", picture.grid, "no grid on the ground");
         command->add_option("--grid-spacing", picture.gridSpacing, "metres between grid lines")->capture_default_str();
-        command->add_flag("!--no-overlay", picture.overlay, "no process time and tasks in the picture");
-        const std::map<std::string, rubicon::render::GlBackend> backends{{"auto", rubicon::render::GlBackend::automatic},
-                                                                         {"osmesa", rubicon::render::GlBackend::osmesa},
-                                                                         {"egl", rubicon::render::GlBackend::egl}};
-        command->add_option("--gl", picture.backend, "the offscreen GL: auto, osmesa or egl")
-            ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
-            ->default_str("auto");
+        addOffFlag(command, "--no-overlay", picture.overlay, "no process time and tasks in the picture");
+        using rubicon::render::GlBackend;
+        choices.add<GlBackend>(command, "--gl", picture.backend,
+                               {{"auto", GlBackend::automatic}, {"osmesa", GlBackend::osmesa}, {"egl", GlBackend::egl}},
+                               "the offscreen GL: auto, osmesa or egl", "auto");
     };
     addPictureOptions(renderCommand, renderOptions.settings.picture);
     renderCommand->add_option("--fps", renderOptions.settings.fps, "video frames a second")->capture_default_str();
@@ -164,12 +165,36 @@ int main(int argc, char** argv) {
     bool simulateReport = false;
     simulate->add_flag("--report", simulateReport, "also write OUTDIR/report.html (as `rubicon report OUTDIR`)");
 
+    std::string helpTopic;
+    CLI::App* helpCommand = app.add_subcommand("help", "list the commands, or print one command's options: rubicon help simulate");
+    helpCommand->add_option("command", helpTopic, "the command");
+    std::string completionShell;
+    CLI::App* completionCommand =
+        app.add_subcommand("completion", "print a shell completion script: source <(rubicon completion bash) (docs/cli.md)");
+    choices.add<std::string>(completionCommand, "shell", completionShell, {{"bash", "bash"}}, "the shell", "")->required();
+
     rubicon::io::installInterruptHandlers();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int status = app.exit(e);
-        return status == 0 ? kExitOk : kExitBadInput;
+        return reportUsageError(app, e, std::vector<std::string>(argv + std::min(argc, 1), argv + argc));
+    }
+    if (*helpCommand) {
+        if (helpTopic.empty()) {
+            out(app.help());
+        } else {
+            const std::vector<std::string> commands = commandNames(app);
+            if (std::find(commands.begin(), commands.end(), helpTopic) == commands.end()) {
+                complain("rubicon help: {}\n", unknownCommandMessage(app, helpTopic));
+                return kExitBadInput;
+            }
+            out(app.get_subcommand(helpTopic)->help());
+        }
+        return outputFailed() ? kExitBadInput : kExitOk;
+    }
+    if (*completionCommand) {
+        out(bashCompletion(app, choices, {{"help", commandNames(app)}, {"completion", {"bash"}}}));
+        return outputFailed() ? kExitBadInput : kExitOk;
     }
     const int status = [&]() -> int {
         try {
