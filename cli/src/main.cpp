@@ -181,14 +181,15 @@ int main(int argc, char** argv) {
     }
     if (*helpCommand) {
         if (helpTopic.empty()) {
-            out(app.help());
+            // Not app.help(): that would describe the parsed command, `help` itself.
+            out(app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal));
         } else {
             const std::vector<std::string> commands = commandNames(app);
             if (std::find(commands.begin(), commands.end(), helpTopic) == commands.end()) {
                 complain("rubicon help: {}\n", unknownCommandMessage(app, helpTopic));
                 return kExitBadInput;
             }
-            out(app.get_subcommand(helpTopic)->help());
+            out(app.get_subcommand(helpTopic)->help(app.get_name()));
         }
         return outputFailed() ? kExitBadInput : kExitOk;
     }

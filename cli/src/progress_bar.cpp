@@ -63,28 +63,36 @@ ProgressBar::~ProgressBar() {
                         durationText(std::chrono::duration<double>(Clock::now() - start_).count())));
 }
 
-std::string ProgressBar::text(Clock::time_point now, bool line) const {
+std::string ProgressBar::text(Clock::time_point now, bool line, bool withNote) const {
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     std::string clock = durationText(elapsed);
     if (line) clock += " elapsed";
     if (done_ > 0 && done_ < total_)
         clock += fmt::format(", about {} left", durationText(elapsed * static_cast<double>(total_ - done_) / static_cast<double>(done_)));
-    return fmt::format("{}/{} {}{}{}  {}", done_, total_, what_, note_.empty() ? "" : "  ", note_, clock);
+    const bool note = withNote && !note_.empty();
+    return fmt::format("{}/{} {}{}{}  {}", done_, total_, what_, note ? "  " : "", note ? note_ : "", clock);
 }
 
 void ProgressBar::draw(Clock::time_point now) {
     last_ = now;
     drawn_ = true;
     if (style_ == Style::lines) {
-        err("progress: " + text(now, true) + "\n");
+        err("progress: " + text(now, true, true) + "\n");
         return;
     }
     constexpr std::size_t width = 30;
     const std::size_t filled = total_ == 0 ? width : std::min(width, done_ * width / total_);
-    std::string bar = fmt::format("[{}{}] {}", std::string(filled, '#'), std::string(width - filled, '.'), text(now, false));
-    // A line longer than the terminal wraps, and "\r" would redraw only its last row.
+    const std::string graphic = fmt::format("[{}{}] ", std::string(filled, '#'), std::string(width - filled, '.'));
+    // A line as wide as the terminal wraps, and "\r" would redraw only its last row: on a narrow
+    // one the bar's graphic goes first, then the note, then what does not fit.
+    std::string bar = graphic + text(now, false, true);
     winsize size{};
-    if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 1 && bar.size() >= size.ws_col) bar.resize(size.ws_col - 1u);
+    if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 1) {
+        const std::size_t columns = size.ws_col - 1u;
+        if (bar.size() > columns) bar = text(now, false, true);
+        if (bar.size() > columns) bar = text(now, false, false);
+        if (bar.size() > columns) bar.resize(columns);
+    }
     drawBar("\r" + bar + "\x1b[K");
     // Done: the line is ended at once, so that nothing printed after the work shares it.
     if (done_ >= total_) endBar();

@@ -32,8 +32,8 @@ public:
 private:
     enum class Style { none, bar, lines };
     using Clock = std::chrono::steady_clock;
-    std::string text(Clock::time_point now, bool line) const;  // with mutex_ held
-    void draw(Clock::time_point now);                          // with mutex_ held
+    std::string text(Clock::time_point now, bool line, bool withNote) const;  // with mutex_ held
+    void draw(Clock::time_point now);                                         // with mutex_ held
     void tick();
 
     std::string what_;

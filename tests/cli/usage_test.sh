@@ -93,8 +93,9 @@ small=(--width 64 --height 36)
 "$rubicon" -q render "$work/run" --overview "${small[@]}" >/dev/null 2>&1 && cp "$work/run/stills/overview.png" "$work/grid.png"
 "$rubicon" -q render "$work/run" --overview "${small[@]}" --no-grid >/dev/null 2>&1 || fail "render --no-grid"
 ! cmp -s "$work/run/stills/overview.png" "$work/grid.png" || fail "--no-grid drew the grid"
-"$rubicon" -q render "$work/run" --overview "${small[@]}" --camera OPERATOR >/dev/null 2>&1 || fail "render --camera OPERATOR"
-! cmp -s "$work/run/stills/overview.png" "$work/grid.png" || fail "--camera operator drew the overview camera"
+"$rubicon" -q render "$work/run" --stills T-panel "${small[@]}" >/dev/null 2>&1 && cp "$work/run/stills/T-panel-0-start.png" "$work/start.png"
+"$rubicon" -q render "$work/run" --stills T-panel "${small[@]}" --camera OPERATOR >/dev/null 2>&1 || fail "render --camera OPERATOR"
+! cmp -s "$work/run/stills/T-panel-0-start.png" "$work/start.png" || fail "--camera operator drew the overview camera"
 
 # Progress when standard error is not a terminal: a line every interval, with elapsed time and
 # an estimate, and a last one; on standard error only.
@@ -121,6 +122,12 @@ if command -v script >/dev/null; then
   grep -aq $'\r\[##############################\] \([0-9]*\)/\\1 frames  [0-9]*:[0-9][0-9]' "$work/tty" || fail "no whole bar with its time: $(cat -A "$work/tty" | tail -c 300)"
   grep -a "wrote " "$work/tty" | tr -d '\r' | grep -qv "^wrote " && fail "the bar and the next line share a line: $(cat -A "$work/tty" | tail -c 300)"
   grep -a "wrote " "$work/tty" | tr -d '\r' | grep -q "^wrote $work/c.mp4" || fail "render says: $(cat -A "$work/tty" | tail -c 300)"
+  # ... on a terminal narrower than the bar, every redraw fits in one row (a wrapped line would
+  # be redrawn from its last row on, leaving the rest on the screen), the count kept.
+  TERM=dumb script -qec "stty cols 40; \"$rubicon\" render \"$work/run\" --video \"$work/e.mp4\" --width 320 --height 180 --speed 30" /dev/null >"$work/narrow" 2>&1
+  widest=$(grep -av "wrote " "$work/narrow" | tr '\r' '\n' | sed 's/\x1b\[K//g' | awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }')
+  [ "$widest" -le 39 ] || fail "a bar $widest characters wide on a terminal of 40 columns: $(cat -A "$work/narrow" | tail -c 300)"
+  grep -aq $'\r\([0-9]*\)/\\1 frames  [0-9]*:[0-9][0-9]' "$work/narrow" || fail "the narrow bar lost its count: $(cat -A "$work/narrow" | tail -c 300)"
 else
   fail "script (bsdutils) is not installed"
 fi
