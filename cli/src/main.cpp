@@ -121,7 +121,10 @@ int main(int argc, char** argv) {
     renderCommand->add_option("--speed", renderOptions.settings.speed, "simulated seconds a second of video")->capture_default_str();
     renderCommand->add_option("--from-task", renderOptions.settings.fromTask, "start the video where this task starts");
     renderCommand->add_option("--to-task", renderOptions.settings.toTask, "end the video where this task ends");
-    renderCommand->add_option("--preset", renderOptions.settings.preset, "libx264 speed preset")->capture_default_str();
+    std::vector<std::pair<std::string, std::string>> presets;
+    for (const std::string& preset : kX264Presets) presets.emplace_back(preset, preset);
+    choices.add<std::string>(renderCommand, "--preset", renderOptions.settings.preset, presets, "libx264 speed preset (faster: bigger)",
+                             renderOptions.settings.preset);
     renderCommand->add_option("--crf", renderOptions.settings.crf, "libx264 quality (lower: better, bigger)")->capture_default_str();
 
     ExportCommandOptions exportOptions;

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <array>
 #include <cmath>
 
 #include "console.hpp"
@@ -27,10 +26,8 @@ void checkVideoSettings(const VideoSettings& s) {
         throw ArgumentError(fmt::format("--speed must be above 0 and at most 1e9 simulated seconds a second of video; got {:g}", s.speed));
     if (!(p.gridSpacing > 0.0) || !std::isfinite(p.gridSpacing) || p.gridSpacing > 10000.0)
         throw ArgumentError(fmt::format("--grid-spacing must be above 0 and at most 10 km; got {:g}", p.gridSpacing));
-    static constexpr std::array<std::string_view, 10> presets{"ultrafast", "superfast", "veryfast", "faster",   "fast",
-                                                              "medium",    "slow",      "slower",   "veryslow", "placebo"};
     bool known = false;
-    for (std::string_view name : presets) known = known || name == s.preset;
+    for (const std::string& name : kX264Presets) known = known || name == s.preset;
     if (!known)
         throw ArgumentError(
             fmt::format("--preset '{}' is not a libx264 preset: ultrafast, superfast, veryfast, faster, fast, medium, slow, "

@@ -3,6 +3,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "rubicon/render/gltf_export.hpp"
 #include "rubicon/render/sequence.hpp"
@@ -22,6 +23,10 @@ struct VideoSettings {
     std::string preset = "veryfast";
     int crf = 23;
 };
+// libx264's speed presets, fastest first: what --preset takes.
+inline const std::vector<std::string> kX264Presets{"ultrafast", "superfast", "veryfast", "faster",   "fast",
+                                                   "medium",    "slow",      "slower",   "veryslow", "placebo"};
+
 // Throws ArgumentError for a size, rate, speed, preset or quality rubicon will not make a video of.
 void checkVideoSettings(const VideoSettings& settings);
 

@@ -81,6 +81,8 @@ done
 grep -q -- "--camera {overview,operator,follow}=overview" "$work/out" || fail "render --camera help: $(grep -- --camera "$work/out")"
 grep -q -- "--gl {auto,osmesa,egl}=auto" "$work/out" || fail "render --gl help: $(grep -- --gl "$work/out")"
 grep -q -- "--no-grid  *no grid on the ground" "$work/out" || fail "render --no-grid help: $(grep -- --no-grid "$work/out")"
+grep -q -- "--preset {ultrafast,superfast,veryfast,faster,fast,medium,slow,slower,veryslow,placebo}=veryfast" "$work/out" ||
+  fail "render --preset help: $(grep -- --preset "$work/out")"
 "$rubicon" generate-building --help >"$work/out" 2>&1
 grep -q -- "--order {farthest-first,along-the-building}=farthest-first" "$work/out" || fail "--order help: $(grep -- --order "$work/out")"
 # ... and the choices still work, in any case; --no-grid still switches the grid off.
@@ -143,6 +145,8 @@ complete_words() {
 [ "$(complete_words rubicon render run --camera '' | tr '\n' ' ')" = "overview operator follow " ] ||
   fail "completion of --camera's values: $(complete_words rubicon render run --camera '')"
 [ "$(complete_words rubicon generate-building --order a)" = "along-the-building" ] || fail "completion of --order: $(complete_words rubicon generate-building --order a)"
+[ "$(complete_words rubicon render run --preset very | tr '\n' ' ')" = "veryfast veryslow " ] ||
+  fail "completion of --preset: $(complete_words rubicon render run --preset very)"
 [ "$(complete_words rubicon help sim)" = "simulate" ] || fail "completion after help: $(complete_words rubicon help sim)"
 [ "$(complete_words rubicon completion '')" = "bash" ] || fail "completion of completion: $(complete_words rubicon completion '')"
 complete_words rubicon simulate --j | grep -qx -- "--json" || fail "completion of simulate --j: $(complete_words rubicon simulate --j)"
