@@ -65,11 +65,6 @@ int reportUsageError(CLI::App& app, const CLI::ParseError& error, const std::vec
         return kExitOk;
     }
     const std::string word = commandWord(arguments);
-    if (word.empty() && dynamic_cast<const CLI::ExtrasError*>(&error) == nullptr) {
-        complain("rubicon: no command given; the commands are {}\nrun 'rubicon help' for what each does, 'rubicon help COMMAND' for its options\n",
-                 listed(commandNames(app)));
-        return kExitBadInput;
-    }
     CLI::App* command = nullptr;
     if (!word.empty()) {
         try {
@@ -82,26 +77,33 @@ int reportUsageError(CLI::App& app, const CLI::ParseError& error, const std::vec
     const std::string who = command ? "rubicon " + command->get_name() : std::string("rubicon");
     const std::string seeAlso = command ? fmt::format("run 'rubicon help {}' for its options", command->get_name()) : "run 'rubicon help'";
 
+    // What CLI11 left over, from the program and from the command: an unknown option there is
+    // the mistake to report, whatever CLI11 found wrong first (without a command, that one is
+    // missing).
+    std::vector<std::string> left = app.remaining(true);
+    if (command)
+        for (const std::string& extra : command->remaining()) left.push_back(extra);
+    std::vector<std::string> known = optionNames(app);
+    if (command)
+        for (const std::string& name : optionNames(*command)) known.push_back(name);
+    for (const std::string& extra : left) {
+        if (!looksLikeOption(extra)) continue;
+        const std::string name = extra.substr(0, extra.find('='));
+        if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+        std::vector<std::string> candidates = command ? optionNames(*command) : std::vector<std::string>{};
+        for (const std::string& global : optionNames(app))
+            if (std::find(candidates.begin(), candidates.end(), global) == candidates.end()) candidates.push_back(global);
+        if (const auto nearest = text::closestMatch(name, candidates))
+            complain("{}: unknown option '{}'; did you mean '{}'?\n{}\n", who, printable(name), *nearest, seeAlso);
+        else complain("{}: unknown option '{}'\n{}\n", who, printable(name), seeAlso);
+        return kExitBadInput;
+    }
+    if (!command) {
+        complain("rubicon: no command given; the commands are {}\nrun 'rubicon help' for what each does, 'rubicon help COMMAND' for its options\n",
+                 listed(commandNames(app)));
+        return kExitBadInput;
+    }
     if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr) {
-        // What CLI11 left over, from the program and from the command.
-        std::vector<std::string> left = app.remaining(true);
-        if (command)
-            for (const std::string& extra : command->remaining()) left.push_back(extra);
-        std::vector<std::string> known = optionNames(app);
-        if (command)
-            for (const std::string& name : optionNames(*command)) known.push_back(name);
-        for (const std::string& extra : left) {
-            if (!looksLikeOption(extra)) continue;
-            const std::string name = extra.substr(0, extra.find('='));
-            if (std::find(known.begin(), known.end(), name) != known.end()) continue;
-            std::vector<std::string> candidates = command ? optionNames(*command) : optionNames(app);
-            for (const std::string& global : optionNames(app))
-                if (std::find(candidates.begin(), candidates.end(), global) == candidates.end()) candidates.push_back(global);
-            if (const auto nearest = text::closestMatch(name, candidates))
-                complain("{}: unknown option '{}'; did you mean '{}'?\n{}\n", who, printable(name), *nearest, seeAlso);
-            else complain("{}: unknown option '{}'\n{}\n", who, printable(name), seeAlso);
-            return kExitBadInput;
-        }
         std::string words;
         for (const std::string& extra : left) words += (words.empty() ? "'" : ", '") + printable(extra) + "'";
         complain("{}: unexpected argument{} {}\n{}\n", who, left.size() == 1 ? "" : "s", words, seeAlso);

@@ -39,6 +39,9 @@ run render "$work" --camera=follow --gird-spacing=2
 grep -qx "rubicon render: unknown option '--gird-spacing'; did you mean '--grid-spacing'?" "$work/out" || fail "option=value typo says: $(cat "$work/out")"
 run check "$root/scenes/paper-panel/panel.plan.yaml" --quite
 grep -qx "rubicon check: unknown option '--quite'; did you mean '--quiet'?" "$work/out" || fail "global option typo says: $(cat "$work/out")"
+run --quite
+[ "$status" -eq 2 ] || fail "a typo'd global option without a command exits $status, expected 2"
+grep -qx "rubicon: unknown option '--quite'; did you mean '--quiet'?" "$work/out" || fail "global option typo without a command says: $(cat "$work/out")"
 run audit "$work" --zzzzzzzzz
 [ "$status" -eq 2 ] || fail "an unknown option exits $status, expected 2"
 grep -qx "rubicon audit: unknown option '--zzzzzzzzz'" "$work/out" || fail "unknown option says: $(cat "$work/out")"
