@@ -69,6 +69,7 @@ int runSimulate(const SimulateOptions& options) {
     scenes::SimulationResult result;
     {
         ProgressBar bar("tasks", !options.quiet && !options.json);
+        bar.update(0, plan.tasks.size());  // so that a log hears of it before the first task ends
         scenes::SimulationOptions simulation;
         simulation.recordReplay = options.replay;
         simulation.replaySink = writer.replaySink();
@@ -149,6 +150,7 @@ int runCompare(const CompareOptions& options) {
     std::vector<std::exception_ptr> failures(plans.size());
     {
         ProgressBar bar(fmt::format("tasks of {} plans", plans.size()), !options.quiet);
+        bar.update(0, totalTasks);
         std::atomic<std::size_t> done{0}, next{0};
         const unsigned jobs =
             std::max(1u, std::min<unsigned>(options.jobs ? options.jobs : std::thread::hardware_concurrency(), static_cast<unsigned>(plans.size())));

@@ -111,6 +111,15 @@ grep -Eq "^progress: [0-9]+/[0-9]+ frames  [0-9]+:[0-9]{2} elapsed, about [0-9]+
 grep -Eq "^progress: ([0-9]+)/\1 frames  done in [0-9]+:[0-9]{2}$" "$work/stderr" || fail "no last progress line: $(cat "$work/stderr")"
 ! grep -Ev "^progress: " "$work/stderr" | grep -q . || fail "standard error has other lines: $(cat "$work/stderr")"
 ! grep -q "progress" "$work/stdout" || fail "progress on standard output: $(cat "$work/stdout")"
+# ... simulate's tasks likewise, and its outputs are the same bytes as a run without progress.
+"$rubicon" -q generate-building -o "$work/small.plan.yaml" --stories 1 --units 2 >/dev/null 2>&1 || fail "generate a small building"
+RUBICON_PROGRESS_SECONDS=0.1 "$rubicon" simulate "$work/small.plan.yaml" -o "$work/small" >"$work/stdout" 2>"$work/stderr" ||
+  fail "simulate the small building: $(cat "$work/stderr")"
+grep -Eq "^progress: [0-9]+/[0-9]+ tasks  process time [0-9.]+ h  [0-9]+:[0-9]{2} elapsed" "$work/stderr" || fail "simulate prints no progress line: $(cat "$work/stderr")"
+grep -Eq "^progress: ([0-9]+)/\1 tasks  process time [0-9.]+ h  done in [0-9]+:[0-9]{2}$" "$work/stderr" || fail "simulate's last progress line: $(cat "$work/stderr")"
+! grep -q "progress" "$work/stdout" || fail "simulate's progress on standard output: $(cat "$work/stdout")"
+"$rubicon" -q simulate "$work/small.plan.yaml" -o "$work/small-quiet" >/dev/null 2>&1
+for f in report.json timeline.csv summary.txt replay.rbr; do cmp -s "$work/small/$f" "$work/small-quiet/$f" || fail "progress changed $f"; done
 # ... never with --quiet, and the default interval (5 s) prints nothing for a short run.
 RUBICON_PROGRESS_SECONDS=0.2 "$rubicon" -q render "$work/run" --video "$work/b.mp4" --width 320 --height 180 --speed 30 >/dev/null 2>"$work/stderr"
 [ ! -s "$work/stderr" ] || fail "--quiet still prints progress: $(cat "$work/stderr")"
