@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -52,7 +53,9 @@ int runAudit(const AuditOptions& options) {
     {
         ProgressBar bar("h of process time audited", !options.quiet && !options.json);
         audit = scenes::auditRun(options.run, settings, [&](double done, double total) {
-            bar.update(static_cast<std::size_t>(done / 3600.0), static_cast<std::size_t>(std::ceil(total / 3600.0)));
+            // Whole hours, and the last at the end: the bar is full (and its log line says done) when the audit is.
+            const auto hours = static_cast<std::size_t>(std::ceil(total / 3600.0));
+            bar.update(done >= total ? hours : std::min(hours, static_cast<std::size_t>(done / 3600.0)), hours);
         });
     }
     const engine::PoseAuditReport& r = audit.report;

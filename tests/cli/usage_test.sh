@@ -120,6 +120,10 @@ grep -Eq "^progress: ([0-9]+)/\1 tasks  process time [0-9.]+ h  done in [0-9]+:[
 ! grep -q "progress" "$work/stdout" || fail "simulate's progress on standard output: $(cat "$work/stdout")"
 "$rubicon" -q simulate "$work/small.plan.yaml" -o "$work/small-quiet" >/dev/null 2>&1
 for f in report.json timeline.csv summary.txt replay.rbr; do cmp -s "$work/small/$f" "$work/small-quiet/$f" || fail "progress changed $f"; done
+# ... the audit's hours, the last line when all are audited.
+RUBICON_PROGRESS_SECONDS=0.1 "$rubicon" audit "$work/small" --resolution 25 >"$work/stdout" 2>"$work/stderr" || fail "audit the small building: $(cat "$work/stderr")"
+grep -Eq "^progress: [0-9]+/[0-9]+ h of process time audited  [0-9]+:[0-9]{2} elapsed" "$work/stderr" || fail "audit prints no progress line: $(cat "$work/stderr")"
+grep -Eq "^progress: ([0-9]+)/\1 h of process time audited  done in [0-9]+:[0-9]{2}$" "$work/stderr" || fail "audit's last progress line: $(cat "$work/stderr")"
 # ... never with --quiet, and the default interval (5 s) prints nothing for a short run.
 RUBICON_PROGRESS_SECONDS=0.2 "$rubicon" -q render "$work/run" --video "$work/b.mp4" --width 320 --height 180 --speed 30 >/dev/null 2>"$work/stderr"
 [ ! -s "$work/stderr" ] || fail "--quiet still prints progress: $(cat "$work/stderr")"
