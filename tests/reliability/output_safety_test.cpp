@@ -213,7 +213,7 @@ std::vector<Output> table() {
 }
 
 // The commands that write nothing.
-const std::set<std::string> kReadOnlyCommands{"validate", "check", "explain", "audit"};
+const std::set<std::string> kReadOnlyCommands{"validate", "check", "explain", "audit", "help", "completion"};
 
 std::string caseName(const ::testing::TestParamInfo<Output>& info) {
     std::string name = info.param.name;
