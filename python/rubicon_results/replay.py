@@ -7,7 +7,7 @@ replay too large to hold; `ReplayState` keeps where everything is as frames are 
 import json
 import math
 import struct
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Dict, Iterator, List, Optional, Tuple
 
 from .errors import FormatError
