@@ -65,7 +65,7 @@ rubicon_test(render_tests
   render/gltf_test.cpp
   render/run_fixture.cpp
 )
-target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp)
+target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp nlohmann_json::nlohmann_json)
 
 rubicon_test(building_tests
   scenes/building_test.cpp
@@ -103,6 +103,16 @@ add_test(NAME viewer_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURC
 add_test(NAME viewer_gltf_validator_tests
   COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/gltf_validator_test.js ${viewer_test_arguments} --building yes)
 set_tests_properties(viewer_browser_tests viewer_gltf_validator_tests PROPERTIES TIMEOUT 600)
+
+# The machine interfaces (docs/schemas/, docs/python.md): the JSON Schemas against the loaders and
+# the reports of every shipped scene, and the Python package's own tests (python/tests), run by
+# Debian's python3 with its python3-jsonschema and python3-yaml (.ci/packages.txt).
+find_program(RUBICON_PYTHON NAMES python3 HINTS /usr/bin REQUIRED)
+add_test(NAME schema_tests COMMAND ${RUBICON_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/schema_test.py --rubicon $<TARGET_FILE:rubicon>
+  --root ${PROJECT_SOURCE_DIR} --reports-under ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME python_results_tests COMMAND ${RUBICON_PYTHON} -m unittest discover -s tests -t . WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/python)
+set_tests_properties(schema_tests python_results_tests PROPERTIES TIMEOUT 600
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;RUBICON_PROGRAM=$<TARGET_FILE:rubicon>;RUBICON_SOURCE_ROOT=${PROJECT_SOURCE_DIR}")
 
 if(RUBICON_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -41,9 +41,11 @@ def tearDownModule():
 def viewer_data():
     with open(os.path.join(VIEW, "data.js"), encoding="utf-8") as f:
         text = f.read()
-    prefix = "window.RUBICON_VIEWER_DATA = "
-    assert text.startswith(prefix), text[:80]
-    return json.loads(text[len(prefix):].rstrip().rstrip(";"))
+    assignment = "window.RUBICON_VIEWER_DATA = "
+    start = text.index(assignment) + len(assignment)
+    data = json.loads(text[start:].rstrip().rstrip(";"))
+    assert data["format"] == "rubicon viewer 1", data["format"]
+    return data
 
 
 def undelta(values, columns):
