@@ -13,6 +13,7 @@ add_library(rubicon_render
   src/video_writer.cpp
   src/sequence.cpp
   src/gltf_export.cpp
+  src/glb_json.cpp
   src/viewer_run.cpp
   src/viewer_charts.cpp
   src/viewer_data.cpp
@@ -21,6 +22,8 @@ add_library(rubicon_render
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
 )
 add_library(rubicon::render ALIAS rubicon_render)
+# The glTF export names rubicon and its version as the file's generator.
+set_property(SOURCE src/gltf_export.cpp APPEND PROPERTY COMPILE_DEFINITIONS RUBICON_VERSION="${PROJECT_VERSION}")
 target_include_directories(rubicon_render PUBLIC include PRIVATE src)
 # OSMesa's and FFmpeg's headers only: the libraries are opened at run time, when the first GL
 # context is made or the first video or PNG written (src/gl_context_osmesa.cpp, src/libav.hpp).

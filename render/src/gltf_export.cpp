@@ -1,4 +1,6 @@
-// glTF 2.0 export through assimp: the replay's bodies as nodes, their moves as one animation.
+// glTF 2.0 export through assimp: the replay's bodies as nodes, their moves as one animation;
+// then each node's extras (what it is, its task, floor and times) and rubicon as the generator,
+// written into the file's JSON, which assimp cannot do.
 #include "rubicon/render/gltf_export.hpp"
 
 #include <assimp/scene.h>
@@ -8,17 +10,21 @@
 #include <assimp/Exporter.hpp>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 #include <system_error>
 
+#include "glb_json.hpp"
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/tolerances.hpp"
 #include "rubicon/engine/units.hpp"
 #include "rubicon/io/interrupt.hpp"
 #include "rubicon/render/render_error.hpp"
 #include "rubicon/scenes/replay.hpp"
+#include "rubicon/scenes/run_report.hpp"
 #include "run_input.hpp"
 #include "scene_meshes.hpp"
 
@@ -84,6 +90,8 @@ struct ReadReplay {
     scenes::ReplayHeader header;
     std::vector<Track> tracks;  // by body
     double end = 0.0;
+    std::vector<engine::Pose> finalPose;  // by body: where it is at the end
+    std::vector<bool> visibleAtEnd;
 };
 
 Key keyOf(double time, const engine::Pose& pose) {
@@ -180,6 +188,8 @@ ReadReplay readReplay(const scenes::RunFolder& run) {
         r.end = frame->time;
     }
     for (std::uint32_t b = 0; b < n; ++b) {
+        r.finalPose.push_back(state.pose(b));
+        r.visibleAtEnd.push_back(state.visible(b));
         Track& track = r.tracks[b];
         if (track.keys.empty()) track.keys.push_back(keyOf(0.0, state.pose(b)));
         if (!changes[b].empty() || !visibleAtStart[b]) {
@@ -230,13 +240,95 @@ aiMesh* meshOf(const MeshGeometry& geometry, const engine::Pose& offset, unsigne
     return mesh;
 }
 
+// Floors as the viewer finds them (render/viewer/src/tracks.js, levelsOf): the components standing
+// at the end, by their lowest points; a new floor starts more than this above the one below.
+constexpr double kFloorGap = 1.5;
+
+std::vector<std::optional<int>> floorsOf(const ReadReplay& replay) {
+    const auto& bodies = replay.header.bodies;
+    std::vector<std::pair<double, std::uint32_t>> bottoms;
+    for (std::uint32_t b = 0; b < bodies.size(); ++b) {
+        if (bodies[b].kind != scenes::ReplayBody::Kind::component || !replay.visibleAtEnd[b]) continue;
+        double lowest = std::numeric_limits<double>::infinity();
+        for (const engine::ShapePiece& piece : bodies[b].pieces) {
+            const engine::Pose pose = replay.finalPose[b] * piece.offset;
+            for (const MeshVertex& v : shapeMesh(piece.shape).triangles)
+                lowest = std::min(lowest, (pose * Eigen::Vector3d(v.position[0], v.position[1], v.position[2])).z());
+        }
+        if (std::isfinite(lowest)) bottoms.emplace_back(lowest, b);
+    }
+    std::sort(bottoms.begin(), bottoms.end());
+    std::vector<std::optional<int>> floors(bodies.size());
+    int floor = -1;
+    double last = -std::numeric_limits<double>::infinity();
+    for (const auto& [z, b] : bottoms) {
+        if (z - last > kFloorGap) ++floor;
+        last = z;
+        floors[b] = floor;
+    }
+    return floors;
+}
+
+nlohmann::ordered_json textOrNull(const std::string& text) { return text.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(text); }
+
+std::string_view bodyName(scenes::ReplayBody::Kind kind) {
+    switch (kind) {
+        case scenes::ReplayBody::Kind::robot_part: return "robot_part";
+        case scenes::ReplayBody::Kind::rope: return "rope";
+        case scenes::ReplayBody::Kind::component: return "component";
+        case scenes::ReplayBody::Kind::site: return "site";
+    }
+    return "?";
+}
+
+// A node's extras (docs/rendering.md, "glTF"): what the body is, and for a component the task that
+// put it where it ends (of its tasks done, the one that ended last; else the last listed), its floor and the
+// task's times; for a robot's parts the span of the robot's tasks. Times are seconds of process
+// time, as in report.json.
+nlohmann::ordered_json extrasOf(const scenes::ReplayBody& body, std::optional<int> floor, const scenes::RunReport& report) {
+    using nlohmann::ordered_json;
+    const bool component = body.kind == scenes::ReplayBody::Kind::component;
+    const bool robot = body.kind == scenes::ReplayBody::Kind::robot_part || body.kind == scenes::ReplayBody::Kind::rope;
+    const scenes::RunTask *lastDone = nullptr, *last = nullptr;
+    double start = std::numeric_limits<double>::infinity(), end = -std::numeric_limits<double>::infinity();
+    std::vector<std::string> robotTasks;
+    for (const scenes::RunTask& t : report.tasks) {
+        if (component && t.component == body.owner) {
+            last = &t;
+            if (t.feasible && (!lastDone || t.end >= lastDone->end)) lastDone = &t;
+        }
+        if (robot && t.agent == body.owner && t.kind == "robot") {
+            robotTasks.push_back(t.id);
+            start = std::min(start, t.start);
+            end = std::max(end, t.end);
+        }
+    }
+    const scenes::RunTask* task = lastDone ? lastDone : last;
+    ordered_json extras;
+    extras["body"] = std::string(bodyName(body.kind));
+    extras["kind"] = component ? textOrNull(body.componentKind) : ordered_json(nullptr);
+    extras["component"] = component ? textOrNull(body.owner) : ordered_json(nullptr);
+    extras["robot"] = robot ? textOrNull(body.owner) : task ? textOrNull(task->agent) : ordered_json(nullptr);
+    extras["task"] = task ? ordered_json(task->id) : ordered_json(nullptr);
+    extras["tasks"] = task ? ordered_json::array({task->id}) : ordered_json(robotTasks);
+    extras["floor"] = floor ? ordered_json(*floor) : ordered_json(nullptr);
+    extras["start_s"] = task ? ordered_json(task->start) : !robotTasks.empty() ? ordered_json(start) : ordered_json(nullptr);
+    extras["end_s"] = task ? ordered_json(task->end) : !robotTasks.empty() ? ordered_json(end) : ordered_json(nullptr);
+    extras["feasible"] = task ? ordered_json(task->feasible) : ordered_json(nullptr);
+    return extras;
+}
+
 }  // namespace
 
 GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOptions& options) {
     if (!(options.speed > 0.0) || !std::isfinite(options.speed))
         throw std::invalid_argument(fmt::format("a glTF animation needs a speed above zero (got {})", options.speed));
-    const ReadReplay replay = readReplay(scenes::RunFolder::open(run));
+    const scenes::RunFolder folder = scenes::RunFolder::open(run);
+    const ReadReplay replay = readReplay(folder);
+    const scenes::RunReport report = scenes::readRunReport(folder.report());
     const auto& bodies = replay.header.bodies;
+    const std::vector<std::optional<int>> floors = floorsOf(replay);
+    std::map<std::string, nlohmann::ordered_json> extrasByNode;
     auto exported = [&](const scenes::ReplayBody& b) {
         return options.robots || (b.kind != scenes::ReplayBody::Kind::robot_part && b.kind != scenes::ReplayBody::Kind::rope);
     };
@@ -285,6 +377,7 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
         std::string name = body.name;
         for (int i = 2; names.count(name); ++i) name = fmt::format("{} ({})", body.name, i);
         names.insert(name);
+        extrasByNode[name] = extrasOf(body, floors[b], report);
         auto* node = new aiNode(name);
         node->mNumMeshes = static_cast<unsigned>(used.size());
         node->mMeshes = new unsigned[used.size()];
@@ -363,8 +456,27 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
     }
 
     Assimp::Exporter exporter;
-    if (exporter.Export(scene.get(), "glb2", file.string()) != aiReturn_SUCCESS)
-        throw RenderError(fmt::format("cannot write '{}': {}", file.string(), exporter.GetErrorString()));
+    const aiExportDataBlob* blob = exporter.ExportToBlob(scene.get(), "glb2");
+    if (!blob || blob->next)
+        throw RenderError(fmt::format("cannot write '{}': {}", file.string(), blob ? "assimp made more than one file" : exporter.GetErrorString()));
+    std::string glb;
+    try {
+        glb = editGlbJson(std::string_view(static_cast<const char*>(blob->data), blob->size), [&](nlohmann::ordered_json& gltf) {
+            gltf["asset"]["generator"] = "rubicon " RUBICON_VERSION;
+            for (nlohmann::ordered_json& node : gltf["nodes"]) {
+                const std::string name = node.value("name", "");
+                if (name == scene->mRootNode->mName.C_Str())
+                    node["extras"] = {{"plan", report.plan}, {"run_id", folder.runId().hex()}, {"speed", options.speed}};
+                else if (auto it = extrasByNode.find(name); it != extrasByNode.end()) node["extras"] = it->second;
+            }
+        });
+    } catch (const std::runtime_error& e) {
+        throw RenderError(fmt::format("cannot write '{}': assimp's glTF: {}", file.string(), e.what()));
+    }
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(glb.data(), static_cast<std::streamsize>(glb.size()));
+    out.close();
+    if (!out) throw RenderError(fmt::format("cannot write '{}'", file.string()));
     return summary;
 }
 
