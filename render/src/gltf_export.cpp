@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <system_error>
@@ -281,10 +282,10 @@ std::string_view bodyName(scenes::ReplayBody::Kind kind) {
     return "?";
 }
 
-// A node's extras (docs/rendering.md, "glTF"): what the body is, and for a component the task that
-// put it where it ends (of its tasks done, the one that ended last; else the last listed), its floor and the
-// task's times; for a robot's parts the span of the robot's tasks. Times are seconds of process
-// time, as in report.json.
+// A node's extras (docs/rendering.md, "glTF"): what the body is; for a component the task that put
+// it where it ends (of its tasks done, the one that ended last; else the last listed), its floor
+// and the task's times; for a robot's parts the span of the robot's tasks. Times are seconds of
+// process time, as in report.json.
 nlohmann::ordered_json extrasOf(const scenes::ReplayBody& body, std::optional<int> floor, const scenes::RunReport& report) {
     using nlohmann::ordered_json;
     const bool component = body.kind == scenes::ReplayBody::Kind::component;
@@ -463,14 +464,15 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
     try {
         glb = editGlbJson(std::string_view(static_cast<const char*>(blob->data), blob->size), [&](nlohmann::ordered_json& gltf) {
             gltf["asset"]["generator"] = "rubicon " RUBICON_VERSION;
-            for (nlohmann::ordered_json& node : gltf["nodes"]) {
-                const std::string name = node.value("name", "");
-                if (name == scene->mRootNode->mName.C_Str())
-                    node["extras"] = {{"plan", report.plan}, {"run_id", folder.runId().hex()}, {"speed", options.speed}};
-                else if (auto it = extrasByNode.find(name); it != extrasByNode.end()) node["extras"] = it->second;
+            // The root by its place (the scene's top node), not by its name, which a body may share.
+            const std::size_t root = gltf.at("scenes").at(gltf.value("scene", 0)).at("nodes").at(0).get<std::size_t>();
+            nlohmann::ordered_json& nodes = gltf.at("nodes");
+            for (std::size_t i = 0; i < nodes.size(); ++i) {
+                if (i == root) nodes[i]["extras"] = {{"plan", report.plan}, {"run_id", folder.runId().hex()}, {"speed", options.speed}};
+                else if (auto it = extrasByNode.find(nodes[i].value("name", "")); it != extrasByNode.end()) nodes[i]["extras"] = it->second;
             }
         });
-    } catch (const std::runtime_error& e) {
+    } catch (const std::exception& e) {  // the glTF's JSON not as assimp writes it: a rubicon bug
         throw RenderError(fmt::format("cannot write '{}': assimp's glTF: {}", file.string(), e.what()));
     }
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
