@@ -466,10 +466,10 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
             gltf["asset"]["generator"] = "rubicon " RUBICON_VERSION;
             // The root by its place (the scene's top node), not by its name, which a body may share.
             const std::size_t root = gltf.at("scenes").at(gltf.value("scene", 0)).at("nodes").at(0).get<std::size_t>();
-            nlohmann::ordered_json& nodes = gltf.at("nodes");
-            for (std::size_t i = 0; i < nodes.size(); ++i) {
-                if (i == root) nodes[i]["extras"] = {{"plan", report.plan}, {"run_id", folder.runId().hex()}, {"speed", options.speed}};
-                else if (auto it = extrasByNode.find(nodes[i].value("name", "")); it != extrasByNode.end()) nodes[i]["extras"] = it->second;
+            nlohmann::ordered_json& written = gltf.at("nodes");
+            for (std::size_t i = 0; i < written.size(); ++i) {
+                if (i == root) written[i]["extras"] = {{"plan", report.plan}, {"run_id", folder.runId().hex()}, {"speed", options.speed}};
+                else if (auto it = extrasByNode.find(written[i].value("name", "")); it != extrasByNode.end()) written[i]["extras"] = it->second;
             }
         });
     } catch (const std::exception& e) {  // the glTF's JSON not as assimp writes it: a rubicon bug
