@@ -1,8 +1,8 @@
 // The viewer page: plays a run (data.js) in the 3D view with its controls, the task list, the
 // Gantt chart and the running cost, all kept at one process time. docs/viewer.md describes the
 // controls and `window.rubiconViewer`, the small API the browser tests drive it with.
-import { SiteScene } from './scene.js';
-import { clock, costAt, decode, grouped } from './tracks.js';
+import { SiteScene, stateColours } from './scene.js';
+import { clock, costAt, decode, grouped, statusAt } from './tracks.js';
 
 const speeds = [1, 2, 5, 10, 20, 30, 60, 120, 300, 600, 1200, 1800, 3600, 7200];
 const fastFactor = 10;  // fast play: ten times the chosen speed, without the robots
@@ -30,11 +30,17 @@ class Viewer {
     this.frames = 0;
     this.selected = -1;
     this.robotsWanted = true;
+    this.measuring = false;
+    this.measurePoints = [];
+    this.followedTask = -1;
 
     this.scene = new SiteScene($('canvas-host'), data);
     this.buildBehaviour();
     this.buildControls();
     this.buildTaskList();
+    this.buildFilters();
+    this.buildLegend();
+    this.buildPicking();
     this.buildCharts();
     window.addEventListener('resize', () => this.scene.resize());
     this.scene.resize();
@@ -75,6 +81,11 @@ class Viewer {
     this.playing = on;
     this.mode = mode;
     this.scene.setRobots(this.robotsWanted && this.mode !== 'fast');
+    // The box says what is drawn: fast play hides the robots whatever it says.
+    const robots = $('robots');
+    robots.checked = this.scene.showRobots;
+    robots.disabled = this.mode === 'fast';
+    robots.parentElement.title = this.mode === 'fast' ? 'fast play hides the robots' : '';
     document.body.dataset.state = on ? mode : 'paused';
     $('status').textContent = on ? (mode === 'fast' ? `fast play ×${this.speed()}` : `playing ×${this.speed()}`) : 'paused';
     for (const id of ['play', 'fast']) $(id).classList.toggle('active', on && mode === id);
@@ -88,6 +99,7 @@ class Viewer {
 
   stop() {
     this.setPlaying(false, 'play');
+    this.deselect();
     this.seek(0);
   }
 
@@ -206,9 +218,13 @@ class Viewer {
 
   showRunning() {
     const running = [];
+    let first = -1;
     this.data.tasks.forEach((t, i) => {
       const on = t.feasible && t.start <= this.time && this.time < t.end;
-      if (on) running.push(t);
+      if (on) {
+        running.push(t);
+        if (first < 0 && !this.items[i].li.classList.contains('filtered')) first = i;
+      }
       const item = this.items[i];
       if (item.running !== on) {
         item.running = on;
@@ -221,6 +237,16 @@ class Viewer {
         (running.length > 4 ? `\n… and ${running.length - 4} more` : '')
       : this.time >= this.end ? 'done' : 'no task running';
     if (overlay.textContent !== text) overlay.textContent = text;
+    // The list follows playback: the first task running now is kept in view.
+    if (this.playing && first >= 0 && first !== this.followedTask) this.scrollToTask(first);
+    this.followedTask = first;
+  }
+
+  scrollToTask(index) {
+    const li = this.items[index].li, list = $('task-list');
+    const top = li.offsetTop - list.offsetTop, bottom = top + li.offsetHeight;
+    if (top < list.scrollTop) list.scrollTop = top;
+    else if (bottom > list.scrollTop + list.clientHeight) list.scrollTop = bottom - list.clientHeight;
   }
 
   // ---- controls ----------------------------------------------------------------------------
@@ -244,7 +270,11 @@ class Viewer {
       this.robotsWanted = e.target.checked;
       this.scene.setRobots(this.robotsWanted && this.mode !== 'fast');
     });
-    $('reset-view').addEventListener('click', () => this.scene.resetView());
+    $('reset-view').addEventListener('click', () => this.setCamera('overview'));
+    $('camera').addEventListener('change', (e) => this.setCamera(e.target.value));
+    $('planned').addEventListener('change', (e) => this.scene.setPlanned(e.target.checked));
+    $('measure').addEventListener('click', () => this.setMeasuring(!this.measuring));
+    this.scene.controls.addEventListener('start', () => { if (this.scene.cameraMode === 'free') $('camera').value = 'free'; });
 
     const scrubber = $('scrubber');
     scrubber.max = String(this.end);
@@ -284,18 +314,165 @@ class Viewer {
     $('task-count').textContent = `${this.data.tasks.length} tasks${rejected ? `, ${rejected} rejected` : ''}`;
   }
 
+  setCamera(mode) {
+    $('camera').value = mode;
+    this.scene.setCameraMode(mode);
+  }
+
+  setMeasuring(on) {
+    this.measuring = on;
+    this.measurePoints = [];
+    this.scene.setMeasure([]);
+    $('measure').classList.toggle('active', on);
+    const readout = $('measure-readout');
+    readout.hidden = !on;
+    readout.textContent = on ? 'measure: click the first point' : '';
+  }
+
+  measureAt(x, y) {
+    const hit = this.scene.pick(x, y, 'surfaces');
+    if (!hit) return;
+    if (this.measurePoints.length >= 2) this.measurePoints = [];
+    this.measurePoints.push(hit.point);
+    this.scene.setMeasure(this.measurePoints);
+    const [a, b] = this.measurePoints;
+    $('measure-readout').textContent = b
+      ? `${Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]).toFixed(2)} m (horizontal ${Math.hypot(b[0] - a[0], b[1] - a[1]).toFixed(2)} m, vertical ${(b[2] - a[2]).toFixed(2)} m)`
+      : 'measure: click the second point';
+  }
+
+  // A click on the 3D view (not a drag): measures, or picks the component under it and shows the
+  // task that places it (a robot part: the robot's task running now).
+  buildPicking() {
+    const canvas = this.scene.renderer.domElement;
+    let down = null;
+    canvas.addEventListener('pointerdown', (e) => { down = e.button === 0 ? [e.clientX, e.clientY] : null; });
+    canvas.addEventListener('pointerup', (e) => {
+      if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
+      down = null;
+      const box = canvas.getBoundingClientRect();
+      const x = e.clientX - box.left, y = e.clientY - box.top;
+      if (this.measuring) { this.measureAt(x, y); return; }
+      const hit = this.scene.pick(x, y);
+      const body = hit ? this.data.bodies[hit.body] : null;
+      const task = !body ? -1
+        : body.kind === 'component' ? this.data.tasks.findIndex((t) => t.body === body.index)
+          : this.data.tasks.findIndex((t) => t.agent === body.owner && t.start <= this.time && this.time < t.end);
+      if (task >= 0) this.select(task, false);
+      else this.deselect();
+    });
+  }
+
+  deselect() {
+    if (this.selected >= 0) this.items[this.selected].li.classList.remove('selected');
+    this.selected = -1;
+    this.scene.setHighlight(-1);
+    const detail = $('task-detail');
+    detail.replaceChildren();
+    detail.hidden = true;
+    this.showBehaviour();
+  }
+
+  // ---- search, filters and the legend ------------------------------------------------------
+
+  buildFilters() {
+    const tasks = this.data.tasks, bodies = this.data.bodies;
+    const ids = $('ids');
+    for (const t of tasks) {
+      ids.append(element('option', { value: t.id }));
+      if (t.component) ids.append(element('option', { value: t.component }));
+    }
+    const search = $('search');
+    search.addEventListener('keydown', (e) => { if (e.key === 'Enter') this.search(search.value); });
+    search.addEventListener('change', () => this.search(search.value));
+    for (let f = 0; f < this.scene.floors; ++f) $('floor').append(element('option', { value: String(f), textContent: `floor ${f + 1}` }));
+    const kinds = [...new Set(bodies.filter((b) => b.kind === 'component' && b.componentKind !== 'ground').map((b) => b.componentKind))].sort();
+    for (const k of kinds) $('kind').append(element('option', { value: k, textContent: k.replace(/_/g, ' ') }));
+    for (const a of this.data.agents) $('agent').append(element('option', { value: a.id, textContent: a.id }));
+    for (const id of ['floor', 'isolate', 'kind', 'agent']) $(id).addEventListener('change', () => this.applyFilters());
+  }
+
+  // Finds a task by its id or its component's (exact, any case; else the first containing the
+  // text), selects it and goes to its start.
+  search(text) {
+    const q = text.trim().toLowerCase();
+    const input = $('search'), result = $('search-result');
+    if (!q) { input.classList.remove('notfound'); result.hidden = true; return; }
+    const tasks = this.data.tasks;
+    const exact = (s) => s && s.toLowerCase() === q;
+    const contains = (s) => s && s.toLowerCase().includes(q);
+    let i = tasks.findIndex((t) => exact(t.id) || exact(t.component));
+    if (i < 0) i = tasks.findIndex((t) => contains(t.id) || contains(t.component));
+    input.classList.toggle('notfound', i < 0);
+    result.hidden = i >= 0;
+    result.textContent = i < 0 ? `no task or component '${text.trim()}'` : '';
+    if (i >= 0) this.select(i, true);
+  }
+
+  // What the filters keep: a component by its floor (up to the chosen one, or only it with
+  // isolate), its kind and the agent of the task that places it; a task by its component (a task
+  // without one by its agent alone).
+  filters() {
+    const floor = $('floor').value === '' ? null : Number($('floor').value);
+    return { floor, isolate: $('isolate').checked, kind: $('kind').value || null, agent: $('agent').value || null };
+  }
+
+  keepsBody(body, f = this.filters()) {
+    if (f.floor !== null && (f.isolate ? body.floor !== f.floor : body.floor > f.floor || body.floor < 0)) return false;
+    if (f.kind !== null && body.componentKind !== f.kind) return false;
+    if (f.agent !== null) {
+      const task = this.data.tasks.find((t) => t.body === body.index);
+      if (!task || (task.agent !== f.agent && task.crew !== f.agent)) return false;
+    }
+    return true;
+  }
+
+  keepsTask(t, f = this.filters()) {
+    if (t.body >= 0) return this.keepsBody(this.data.bodies[t.body], f);
+    if (f.floor !== null || f.kind !== null) return false;
+    return f.agent === null || t.agent === f.agent || t.crew === f.agent;
+  }
+
+  applyFilters() {
+    const f = this.filters();
+    this.scene.setFilter((body) => this.keepsBody(body, f));
+    let shown = 0;
+    this.data.tasks.forEach((t, i) => {
+      const keep = this.keepsTask(t, f);
+      if (keep) ++shown;
+      this.items[i].li.classList.toggle('filtered', !keep);
+    });
+    const rejected = this.data.tasks.filter((t) => !t.feasible).length;
+    $('task-count').textContent = `${shown === this.data.tasks.length ? '' : `${shown} of `}${this.data.tasks.length} tasks${rejected ? `, ${rejected} rejected` : ''}`;
+    this.followedTask = -1;
+    this.showRunning();
+  }
+
+  buildLegend() {
+    const legend = $('legend');
+    const entry = (colour, label, ghost = false) =>
+      legend.append(element('div', { class: 'entry' }, element('span', { class: ghost ? 'swatch ghost' : 'swatch', style: `background:${colour}` }), label));
+    legend.append(element('h3', { textContent: 'components' }));
+    entry(stateColours.planned, 'planned', true);
+    entry(stateColours.progress, 'in progress');
+    entry(stateColours.selected, 'selected');
+    const seen = new Map();
+    for (const b of this.data.bodies)
+      if (b.kind === 'component' && b.componentKind !== 'ground' && !seen.has(b.componentKind)) seen.set(b.componentKind, b.colour);
+    const hex = (c) => `#${c.map((v) => Math.round(Math.min(Math.max(v, 0), 1) * 255).toString(16).padStart(2, '0')).join('')}`;
+    for (const [kind, colour] of [...seen].sort((a, b) => a[0].localeCompare(b[0]))) entry(hex(colour), `placed: ${kind.replace(/_/g, ' ')}`);
+  }
+
   // Selects a task: shows what it is (and why it was rejected), highlights its component and,
-  // with `jump`, goes to its start.
+  // with `jump`, goes to its start. The list scrolls to it.
   select(index, jump) {
     const t = this.data.tasks[index];
     if (!t) return;
     if (this.selected >= 0) this.items[this.selected].li.classList.remove('selected');
     this.selected = index;
     this.items[index].li.classList.add('selected');
-    if (jump) {
-      this.items[index].li.scrollIntoView({ block: 'nearest' });
-      this.seek(t.start);
-    }
+    this.scrollToTask(index);
+    if (jump) this.seek(t.start);
     this.scene.setHighlight(t.body);
     const detail = $('task-detail');
     detail.replaceChildren();
@@ -303,8 +480,12 @@ class Viewer {
     const row = (k, v) => detail.append(element('div', { class: 'row' }, element('span', { class: 'k', textContent: k }), element('span', { class: 'v', textContent: v })));
     detail.append(element('div', { class: 'title', textContent: `${t.id}${t.component ? ` · ${t.component}` : ''}` }));
     row('agent', [t.agent, t.crew].filter(Boolean).join(', ') || '—');
+    const body = t.body >= 0 ? this.data.bodies[t.body] : null;
+    if (body) row('component', `${body.componentKind.replace(/_/g, ' ')}${body.floor >= 0 ? ` · floor ${body.floor + 1}` : ''}`);
     if (t.feasible) {
       row('time', `${clock(t.start)} – ${clock(t.end)} (${clock(t.end - t.start)})`);
+      if (body && body.placedTime !== undefined) row('placed', clock(body.placedTime));
+      for (const [name, start, end] of t.phases) if (end > start) row(name.replace(/_/g, ' '), `${clock(start)} – ${clock(end)}`);
       row('cost', `${grouped(t.cost)} ${this.data.currency}`);
       if (t.steps) row('steps', String(t.steps));
       if (t.movedBy) row('moved by', t.movedBy);
@@ -314,6 +495,7 @@ class Viewer {
       detail.append(element('div', { class: 'reason', id: 'reason', textContent: t.reason }));
     }
     detail.hidden = false;
+    this.showBehaviour();
   }
 
   buildCharts() {
@@ -375,6 +557,27 @@ function start() {
       return Boolean(b.drawnVisible) && groupShown;
     },
     robotsShown: () => viewer.scene.showRobots,
+    // The 4D tools: a component's state and floor, the camera preset, the measure, the filters.
+    status: (name) => (bodyOf(name).drawnState === 'selected' ? 'selected' : statusAt(bodyOf(name), viewer.time)),
+    floorOf: (name) => bodyOf(name).floor,
+    floors: () => viewer.scene.floors,
+    cameraMode: () => viewer.scene.cameraMode,
+    setCamera: (mode) => viewer.setCamera(mode),
+    // Where a point of the site (or a body's origin, by name) is on the page, in CSS pixels.
+    screenPoint: (point) => {
+      const p = typeof point === 'string' ? Array.from(bodyOf(point).p) : point;
+      const [x, y] = viewer.scene.screenPoint(p);
+      const box = viewer.scene.renderer.domElement.getBoundingClientRect();
+      return [box.left + x, box.top + y];
+    },
+    pick: (x, y) => {
+      const box = viewer.scene.renderer.domElement.getBoundingClientRect();
+      const hit = viewer.scene.pick(x - box.left, y - box.top, 'surfaces');
+      return hit && { body: hit.body >= 0 ? viewer.data.bodies[hit.body].name : null, point: hit.point };
+    },
+    measure: () => ({ on: viewer.measuring, points: viewer.measurePoints.map((p) => [...p]), text: document.getElementById('measure-readout').textContent }),
+    shownTasks: () => viewer.data.tasks.filter((t, i) => !viewer.items[i].li.classList.contains('filtered')).map((t) => t.id),
+    componentShown: (name) => Boolean(bodyOf(name).drawnVisible) || Boolean(bodyOf(name).drawnGhost),
     camera: () => ({ position: viewer.scene.camera.position.toArray(), target: viewer.scene.controls.target.toArray() }),
     gridShown: () => viewer.scene.grid.visible,
     selectedTask: () => (viewer.selected >= 0 ? viewer.data.tasks[viewer.selected].id : null),

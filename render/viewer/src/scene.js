@@ -1,14 +1,24 @@
 // The 3D view: every body of the run drawn with few draw calls. Pieces that share a mesh share an
 // InstancedMesh (robots apart from the rest, so that fast play hides them by switching a few
 // meshes off); a hidden body's instances are scaled to nothing; only the bodies whose pose or
-// visibility changed since the last frame are written again.
+// visibility changed since the last frame are written again. Components are coloured by their
+// state at the time shown (planned: a ghost where it will stand; in progress: from its delivery
+// to its placement; placed: its own colour), and can be filtered out.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { visibleAt } from './tracks.js';
+import { levelsOf, statusAt, visibleAt } from './tracks.js';
 
 const sky = new THREE.Color(0.78, 0.85, 0.93);
 const terrainColour = new THREE.Color(0.37, 0.47, 0.3);
-const highlight = new THREE.Color(1.0, 0.78, 0.1);
+// The state colours (docs/viewer.md, "Colours"); the legend shows the same (main.js).
+export const stateColours = {
+  selected: '#ffc71a',
+  progress: '#f2661a',
+  planned: '#7fb2e5',
+};
+const highlight = new THREE.Color(stateColours.selected);
+const inProgress = new THREE.Color(stateColours.progress);
+const plannedColour = new THREE.Color(stateColours.planned);
 // Sunlight from the south-south-east, high (as the renderer of `rubicon render` has it).
 const toSun = new THREE.Vector3(-0.3, -0.6, 0.75).normalize();
 const hidden = new THREE.Matrix4().makeScale(0, 0, 0);
@@ -43,13 +53,19 @@ export class SiteScene {
     this.bounds = new THREE.Box3(min, max);
     const radius = Math.max(this.bounds.getSize(new THREE.Vector3()).length() / 2, 5);
     this.radius = radius;
+    // The fog and the clipping planes follow the camera's distance (fitDepth): fixed ones hid
+    // the ground and the grid when zoomed far out (all fog, or past the far plane) or lost the
+    // depth precision that keeps the grid above the ground.
     this.scene.fog = new THREE.Fog(sky, radius * 12, radius * 60);
-
-    this.camera = new THREE.PerspectiveCamera(45, 1, Math.max(radius / 500, 0.05), radius * 200);
+    this.camera = new THREE.PerspectiveCamera(45, 1, 0.1, radius * 200);
     this.camera.up.set(0, 0, 1);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    this.controls.addEventListener('change', () => { this.dirty = true; });
+    this.controls.addEventListener('change', () => { this.fitDepth(); this.dirty = true; });
+    this.controls.addEventListener('start', () => { if (this.cameraMode === 'operator') this.cameraMode = 'free'; });
     this.controls.maxPolarAngle = Math.PI * 0.495;  // not below the ground
+    this.controls.minDistance = 0.5;
+    this.controls.maxDistance = radius * 20;
+    this.cameraMode = 'overview';
     this.resetView();
 
     this.scene.add(new THREE.HemisphereLight(0xe8f0ff, 0x6b6450, 1.7));
@@ -57,17 +73,34 @@ export class SiteScene {
     sun.position.copy(toSun);
     this.scene.add(sun);
 
+    // The terrain reaches past the fog's end from the farthest the camera may go.
     const terrain = new THREE.Mesh(new THREE.PlaneGeometry(1, 1), new THREE.MeshLambertMaterial({ color: terrainColour }));
     terrain.scale.set(radius * 400, radius * 400, 1);
+    this.terrain = terrain;
     terrain.position.set(this.bounds.getCenter(new THREE.Vector3()).x, this.bounds.getCenter(new THREE.Vector3()).y, -0.03);
     this.scene.add(terrain);
 
     this.buildBodies();
+    this.findFloors();
     this.buildGrid();
+    this.buildMeasure();
     this.dirty = true;
     this.time = NaN;
     this.showRobots = true;
+    this.showPlanned = true;
     this.drawCalls = 0;
+    this.raycaster = new THREE.Raycaster();
+  }
+
+  // Near and far planes and the fog for the camera's distance to its target: the near plane as
+  // far out as the closest thing seen allows (depth precision), the far one past the fog's end.
+  fitDepth() {
+    const d = this.camera.position.distanceTo(this.controls.target);
+    this.camera.near = Math.min(Math.max(d / 200, 0.02), 5);
+    this.scene.fog.near = d + this.radius * 8;
+    this.scene.fog.far = d + this.radius * 40;
+    this.camera.far = this.scene.fog.far * 1.5;
+    this.camera.updateProjectionMatrix();
   }
 
   buildBodies() {
@@ -98,13 +131,41 @@ export class SiteScene {
       body.drawnVisible = undefined;
       body.drawnSegment = undefined;
     }
+    // Ghosts: each placed component drawn faint where it will stand, until it is delivered.
+    const ghostGroups = new Map();
+    this.placedAt = new Map(data.placements.map((p) => [p.body, p.time]));
+    for (const body of data.bodies) {
+      body.ghostSlots = [];
+      body.placedTime = this.placedAt.get(body.index);
+      if (body.kind !== 'component' || body.placedTime === undefined || !body.motion) continue;
+      for (const slot of body.slots) {
+        const mesh = slot.group.mesh;
+        if (!ghostGroups.has(mesh)) ghostGroups.set(mesh, { mesh, robot: false, ghost: true, count: 0, slots: [] });
+        const g = ghostGroups.get(mesh);
+        body.ghostSlots.push({ group: g, index: g.count++, offset: slot.offset });
+      }
+    }
+    const ghostMaterial = new THREE.MeshLambertMaterial({ color: plannedColour, transparent: true, opacity: 0.28, depthWrite: false });
     this.groups = [];
-    for (const g of groups.values()) {
-      g.instanced = new THREE.InstancedMesh(geometries[g.mesh], material, g.count);
+    this.ghostGroups = [...ghostGroups.values()];
+    for (const g of [...groups.values(), ...this.ghostGroups]) {
+      g.instanced = new THREE.InstancedMesh(geometries[g.mesh], g.ghost ? ghostMaterial : material, g.count);
       g.instanced.frustumCulled = false;  // the instances move: the mesh's own bounds would be stale
       g.instanced.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+      g.bodies = new Int32Array(g.count);
+      g.instanced.userData.group = g;
       this.scene.add(g.instanced);
-      this.groups.push(g);
+      if (!g.ghost) this.groups.push(g);
+    }
+    for (const body of data.bodies) {
+      for (const slot of body.slots) slot.group.bodies[slot.index] = body.index;
+      for (const slot of body.ghostSlots) {
+        slot.group.bodies[slot.index] = body.index;
+        slot.group.instanced.setMatrixAt(slot.index, hidden);
+      }
+      body.filtered = false;
+      body.drawnGhost = undefined;
+      body.drawnState = undefined;
     }
     const colour = new THREE.Color();
     for (const body of data.bodies) {
@@ -117,6 +178,34 @@ export class SiteScene {
       }
     }
     for (const g of this.groups) if (g.instanced.instanceColor) g.instanced.instanceColor.needsUpdate = true;
+  }
+
+  // Each component's floor (body.floor, 0 the lowest; -1 for what does not stand at the end and
+  // for the ground): the levels of their lowest points where they stand at the end (levelsOf).
+  findFloors() {
+    const data = this.data, end = Math.max(data.end, data.makespan);
+    const components = data.bodies.filter((b) => b.kind === 'component');
+    const bottoms = components.map((body) => {
+      if (body.componentKind === 'ground' || !body.motion || !visibleAt(body, end)) return NaN;
+      const k = body.motion.count - 1, p = body.motion.p, q = body.motion.q;
+      const pose = new THREE.Matrix4().compose(new THREE.Vector3(p[3 * k], p[3 * k + 1], p[3 * k + 2]),
+        new THREE.Quaternion(q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]), new THREE.Vector3(1, 1, 1));
+      let low = Infinity;
+      const v = new THREE.Vector3(), m = new THREE.Matrix4();
+      for (const slot of body.slots) {
+        m.multiplyMatrices(pose, slot.offset);
+        const positions = data.meshes[slot.group.mesh].positions;
+        for (let i = 0; i < positions.length; i += 3) {
+          v.set(positions[i] / 1000, positions[i + 1] / 1000, positions[i + 2] / 1000).applyMatrix4(m);
+          if (v.z < low) low = v.z;
+        }
+      }
+      return low;
+    });
+    const levels = levelsOf(bottoms);
+    for (const b of data.bodies) b.floor = -1;
+    components.forEach((b, i) => { b.floor = levels[i]; });
+    this.floors = Math.max(-1, ...levels) + 1;
   }
 
   buildGrid() {
@@ -154,10 +243,32 @@ export class SiteScene {
     this.camera.position.copy(c).addScaledVector(from, distance);
     this.controls.target.copy(c);
     this.controls.update();
+    this.fitDepth();
     this.dirty = true;
   }
 
   setGrid(on) { this.grid.visible = on; this.dirty = true; }
+
+  setPlanned(on) {
+    this.showPlanned = on;
+    this.redrawAll();
+  }
+
+  // Which components pass the filters (main.js): the others are drawn nowhere, ghosts included.
+  setFilter(keep) {
+    for (const body of this.data.bodies) body.filtered = body.kind === 'component' && body.componentKind !== 'ground' && !keep(body);
+    this.redrawAll();
+  }
+
+  redrawAll() {
+    for (const body of this.data.bodies) {
+      body.drawnVisible = undefined;
+      body.drawnGhost = undefined;
+    }
+    const t = this.time;
+    this.time = NaN;
+    this.update(t);
+  }
 
   setRobots(on) {
     if (on === this.showRobots) return;
@@ -168,16 +279,133 @@ export class SiteScene {
 
   setHighlight(bodyIndex) {
     if (this.highlighted === bodyIndex) return;
-    const paint = (i, colour) => {
-      if (i === undefined || i < 0) return;
-      for (const slot of this.data.bodies[i].slots) {
-        slot.group.instanced.setColorAt(slot.index, colour);
-        slot.group.instanced.instanceColor.needsUpdate = true;
-      }
-    };
-    if (this.highlighted !== undefined && this.highlighted >= 0) paint(this.highlighted, this.data.bodies[this.highlighted].baseColour);
+    const before = this.highlighted;
     this.highlighted = bodyIndex;
-    paint(bodyIndex, highlight);
+    for (const i of [before, bodyIndex]) if (i !== undefined && i >= 0) this.paint(this.data.bodies[i]);
+    this.dirty = true;
+  }
+
+  // A component's colour: selected, in progress, or its own.
+  paint(body) {
+    const state = body.index === this.highlighted ? 'selected' : body.kind === 'component' ? statusAt(body, this.time) : 'site';
+    if (state === body.drawnState) return;
+    body.drawnState = state;
+    const colour = state === 'selected' ? highlight : state === 'progress' ? inProgress : body.baseColour;
+    for (const slot of body.slots) {
+      slot.group.instanced.setColorAt(slot.index, colour);
+      slot.group.instanced.instanceColor.needsUpdate = true;
+    }
+  }
+
+  // The body under a point of the canvas (pixels from its top left), and where the ray met it:
+  // {body, point} or null. `what`: 'bodies' (components and robots), or 'surfaces' (the terrain too).
+  pick(x, y, what = 'bodies') {
+    const w = this.renderer.domElement.clientWidth, h = this.renderer.domElement.clientHeight;
+    this.raycaster.setFromCamera(new THREE.Vector2((x / w) * 2 - 1, 1 - (y / h) * 2), this.camera);
+    const targets = this.groups.filter((g) => g.instanced.visible);
+    for (const g of targets) g.instanced.boundingSphere = null;  // the instances moved since
+    if (what === 'surfaces') targets.push(this.terrain);
+    const hits = this.raycaster.intersectObjects(targets, false);
+    for (const hit of hits) {
+      if (hit.object === this.terrain) return { body: -1, point: hit.point.toArray() };
+      const body = this.data.bodies[hit.object.userData.group.bodies[hit.instanceId]];
+      if (body && body.drawnVisible) return { body: body.index, point: hit.point.toArray() };
+    }
+    return null;
+  }
+
+  // Where a point of the site (m) is on the canvas, in pixels from its top left.
+  screenPoint(p) {
+    const v = new THREE.Vector3(...p).project(this.camera);
+    const w = this.renderer.domElement.clientWidth, h = this.renderer.domElement.clientHeight;
+    return [((v.x + 1) / 2) * w, ((1 - v.y) / 2) * h];
+  }
+
+  // ---- the distance measure: two points and the line between -------------------------------
+
+  buildMeasure() {
+    const dot = new THREE.SphereGeometry(1, 12, 8);
+    const material = new THREE.MeshBasicMaterial({ color: 0xd0119a, depthTest: false });
+    this.measureDots = [new THREE.Mesh(dot, material), new THREE.Mesh(dot, material)];
+    this.measureLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
+      new THREE.LineBasicMaterial({ color: 0xd0119a, depthTest: false }));
+    for (const o of [...this.measureDots, this.measureLine]) {
+      o.visible = false;
+      o.renderOrder = 10;
+      this.scene.add(o);
+    }
+  }
+
+  setMeasure(points) {
+    const size = Math.max(this.radius / 150, 0.05);
+    this.measureDots.forEach((d, i) => {
+      d.visible = i < points.length;
+      if (d.visible) { d.position.set(...points[i]); d.scale.setScalar(size); }
+    });
+    this.measureLine.visible = points.length === 2;
+    if (points.length === 2) {
+      this.measureLine.geometry.setFromPoints(points.map((p) => new THREE.Vector3(...p)));
+      this.measureLine.geometry.computeBoundingSphere();
+    }
+    this.dirty = true;
+  }
+
+  // ---- camera presets ----------------------------------------------------------------------
+
+  // 'overview', 'operator' (from the top of the active robot, looking at its load or hook),
+  // 'follow' (the camera keeps its offset from the load in progress), 'free' (the user's).
+  setCameraMode(mode) {
+    this.cameraMode = mode;
+    if (mode === 'overview') this.resetView();
+    this.followed = undefined;
+    this.aimCamera();
+  }
+
+  // The robot whose task runs now (the first), or the first robot; its load (the component in
+  // progress that its task carries) or, with none, its rope's lower end.
+  activeRobot() {
+    const tasks = this.data.tasks;
+    const running = tasks.find((t) => t.kind === 'robot' && t.feasible && t.start <= this.time && this.time < t.end);
+    const robot = running ? running.agent : (this.data.bodies.find((b) => b.kind === 'robot_part') || {}).owner;
+    const load = running && running.body >= 0 && statusAt(this.data.bodies[running.body], this.time) === 'progress' ? this.data.bodies[running.body] : null;
+    return { robot, load };
+  }
+
+  loadInProgress() {
+    const { load } = this.activeRobot();
+    if (load) return load;
+    return this.data.bodies.find((b) => b.kind === 'component' && statusAt(b, this.time) === 'progress') || null;
+  }
+
+  aimCamera() {
+    const target = this.controls.target;
+    if (this.cameraMode === 'follow') {
+      const load = this.loadInProgress();
+      if (!load) { this.followed = undefined; return; }
+      const at = new THREE.Vector3(...load.p);
+      if (this.followed !== load.index) {  // a new load: look at it from the overview's side
+        this.followed = load.index;
+        const from = new THREE.Vector3(-0.62, -0.72, 0.52).normalize();
+        this.camera.position.copy(at).addScaledVector(from, Math.max(this.radius * 0.6, 8));
+      } else {
+        this.camera.position.add(at.clone().sub(target));
+      }
+      target.copy(at);
+    } else if (this.cameraMode === 'operator') {
+      const { robot, load } = this.activeRobot();
+      const parts = this.data.bodies.filter((b) => b.owner === robot && b.kind === 'robot_part');
+      if (!parts.length) return;
+      const top = parts.reduce((a, b) => (b.p[2] > a.p[2] ? b : a));
+      const rope = this.data.bodies.find((b) => b.owner === robot && b.kind === 'rope');
+      const look = load ? new THREE.Vector3(...load.p) : rope ? new THREE.Vector3(...rope.e) : this.bounds.getCenter(new THREE.Vector3());
+      this.camera.position.set(top.p[0], top.p[1], top.p[2] - 1.5);
+      if (look.distanceTo(this.camera.position) < 1) look.z -= 5;
+      target.copy(look);
+    } else {
+      return;
+    }
+    this.controls.update();
+    this.fitDepth();
     this.dirty = true;
   }
 
@@ -189,7 +417,21 @@ export class SiteScene {
     const position = new THREE.Vector3(), rotation = new THREE.Quaternion(), scale = new THREE.Vector3(1, 1, 1);
     const along = new THREE.Vector3(), unitZ = new THREE.Vector3(0, 0, 1);
     for (const body of this.data.bodies) {
-      const visible = body.rope && !body.motion ? false : visibleAt(body, time);
+      if (body.kind === 'component') this.paint(body);
+      if (body.ghostSlots.length) {
+        const ghost = this.showPlanned && !body.filtered && time < body.placedTime && !visibleAt(body, time);
+        if (ghost !== body.drawnGhost) {
+          body.drawnGhost = ghost;
+          // Where it stands at the end: its last key.
+          const k = body.motion.count - 1, p = body.motion.p, q = body.motion.q;
+          m.compose(position.set(p[3 * k], p[3 * k + 1], p[3 * k + 2]), rotation.set(q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]), scale);
+          for (const slot of body.ghostSlots) {
+            slot.group.instanced.setMatrixAt(slot.index, ghost ? piece.multiplyMatrices(m, slot.offset) : hidden);
+            slot.group.changed = true;
+          }
+        }
+      }
+      const visible = body.filtered ? false : body.rope && !body.motion ? false : visibleAt(body, time);
       const motion = body.motion;
       const segment = motion ? motion.segment(time) : -1;
       const moving = motion && segment >= 0 && segment < motion.count - 1;
@@ -216,11 +458,12 @@ export class SiteScene {
       }
       for (const slot of body.slots) slot.group.changed = true;
     }
-    for (const g of this.groups)
+    for (const g of [...this.groups, ...this.ghostGroups])
       if (g.changed) {
         g.instanced.instanceMatrix.needsUpdate = true;
         g.changed = false;
       }
+    this.aimCamera();
     this.dirty = true;
   }
 
