@@ -102,7 +102,8 @@ set(viewer_test_arguments --rubicon $<TARGET_FILE:rubicon> --root ${PROJECT_SOUR
 add_test(NAME viewer_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.js ${viewer_test_arguments})
 add_test(NAME viewer_gltf_validator_tests
   COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/gltf_validator_test.js ${viewer_test_arguments} --building yes)
-set_tests_properties(viewer_browser_tests viewer_gltf_validator_tests PROPERTIES TIMEOUT 600)
+add_test(NAME viewer_tools_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/tools_test.js ${viewer_test_arguments})
+set_tests_properties(viewer_browser_tests viewer_gltf_validator_tests viewer_tools_browser_tests PROPERTIES TIMEOUT 600)
 
 if(RUBICON_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

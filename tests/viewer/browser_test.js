@@ -18,7 +18,7 @@ const need = h.packages(options['node-modules']);
 const root = path.resolve(options.root);
 const work = h.temporaryFolder('viewer-test');
 const golden = path.join(root, 'tests/data/viewer/panel-640x400.png');
-const timeout = 60000;  // generous: a 2-core CI machine drawing in software
+const timeout = h.timeout;
 const checks = new h.Checks();
 
 function clockText(seconds) {
@@ -26,59 +26,8 @@ function clockText(seconds) {
   return `${Math.floor(s / 3600)}:${String(Math.floor(s / 60) % 60).padStart(2, '0')}:${String(s % 60).padStart(2, '0')}`;
 }
 
-async function openViewer(browser, folder) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-  page.setDefaultTimeout(timeout);
-  page.errors = [];
-  page.on('pageerror', (e) => page.errors.push(String(e)));
-  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
-  await page.goto(`file://${path.join(folder, 'viewer', 'index.html')}`);
-  await page.waitForFunction(() => window.rubiconViewer && (window.rubiconViewer.ready || window.rubiconViewer.error), null, { timeout });
-  const error = await page.evaluate(() => window.rubiconViewer.error);
-  if (error) throw new Error(`the viewer did not start: ${error}`);
-  return page;
-}
-
+const { openViewer, animationFrames, comparePictures } = h;
 const api = (page, expression, arg) => page.evaluate(expression, arg);
-// Waits until the page has drawn `count` more frames (the page draws only when something changed,
-// so this waits on animation frames instead).
-const animationFrames = (page, count = 3) =>
-  page.evaluate((n) => new Promise((resolve) => {
-    const step = (k) => (k === 0 ? resolve() : requestAnimationFrame(() => step(k - 1)));
-    step(n);
-  }), count);
-
-// Compares two PNGs (base64) in the page: the share of pixels that differ by more than
-// `threshold` in a channel, and the mean difference.
-function comparePictures(page, actual, expected, threshold = 48) {
-  return page.evaluate(async ({ actual, expected, threshold }) => {
-    const pixels = async (b64) => {
-      const img = new Image();
-      img.src = `data:image/png;base64,${b64}`;
-      await img.decode();
-      const c = document.createElement('canvas');
-      c.width = img.width;
-      c.height = img.height;
-      const g = c.getContext('2d');
-      g.drawImage(img, 0, 0);
-      return g.getImageData(0, 0, img.width, img.height);
-    };
-    const a = await pixels(actual), e = await pixels(expected);
-    if (a.width !== e.width || a.height !== e.height) return { size: `${a.width}x${a.height} against ${e.width}x${e.height}` };
-    let differing = 0, sum = 0;
-    for (let i = 0; i < a.data.length; i += 4) {
-      let most = 0;
-      for (let c = 0; c < 3; ++c) {
-        const d = Math.abs(a.data[i + c] - e.data[i + c]);
-        sum += d;
-        most = Math.max(most, d);
-      }
-      if (most > threshold) ++differing;
-    }
-    const n = a.width * a.height;
-    return { differing: differing / n, mean: sum / (3 * n) };
-  }, { actual: actual.toString('base64'), expected: expected.toString('base64'), threshold });
-}
 
 async function main() {
   const rubicon = path.resolve(options.rubicon);

@@ -130,4 +130,80 @@ function posesOf(replay, name) {
   return out;
 }
 
-module.exports = { parseArguments, packages, temporaryFolder, rubicon, launchChromium, Checks, assert, near, readReplay, posesOf, execFileSync };
+// ---- the viewer page -------------------------------------------------------------------------
+
+const timeout = 60000;  // generous: a 2-core CI machine drawing in software
+
+async function openViewer(browser, folder) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  page.setDefaultTimeout(timeout);
+  page.errors = [];
+  page.on('pageerror', (e) => page.errors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
+  await page.goto(`file://${path.join(folder, 'viewer', 'index.html')}`);
+  await page.waitForFunction(() => window.rubiconViewer && (window.rubiconViewer.ready || window.rubiconViewer.error), null, { timeout });
+  const error = await page.evaluate(() => window.rubiconViewer.error);
+  if (error) throw new Error(`the viewer did not start: ${error}`);
+  return page;
+}
+
+// Waits until the page has drawn `count` more frames (the page draws only when something changed,
+// so this waits on animation frames instead).
+const animationFrames = (page, count = 3) =>
+  page.evaluate((n) => new Promise((resolve) => {
+    const step = (k) => (k === 0 ? resolve() : requestAnimationFrame(() => step(k - 1)));
+    step(n);
+  }), count);
+
+// Compares two PNGs (base64) in the page: the share of pixels that differ by more than
+// `threshold` in a channel, and the mean difference.
+function comparePictures(page, actual, expected, threshold = 48) {
+  return page.evaluate(async ({ actual, expected, threshold }) => {
+    const pixels = async (b64) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      return g.getImageData(0, 0, img.width, img.height);
+    };
+    const a = await pixels(actual), e = await pixels(expected);
+    if (a.width !== e.width || a.height !== e.height) return { size: `${a.width}x${a.height} against ${e.width}x${e.height}` };
+    let differing = 0, sum = 0;
+    for (let i = 0; i < a.data.length; i += 4) {
+      let most = 0;
+      for (let c = 0; c < 3; ++c) {
+        const d = Math.abs(a.data[i + c] - e.data[i + c]);
+        sum += d;
+        most = Math.max(most, d);
+      }
+      if (most > threshold) ++differing;
+    }
+    const n = a.width * a.height;
+    return { differing: differing / n, mean: sum / (3 * n) };
+  }, { actual: actual.toString('base64'), expected: expected.toString('base64'), threshold });
+}
+
+// The RGB of a PNG (a Buffer) at points ([x, y], clamped into the picture), decoded in the page.
+function pixelsAt(page, png, points) {
+  return page.evaluate(async ({ b64, points }) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, img.width, img.height);
+    return points.map(([x, y]) => {
+      const i = 4 * (Math.min(Math.max(Math.round(y), 0), d.height - 1) * d.width + Math.min(Math.max(Math.round(x), 0), d.width - 1));
+      return [d.data[i], d.data[i + 1], d.data[i + 2]];
+    });
+  }, { b64: png.toString('base64'), points });
+}
+
+module.exports = { timeout, openViewer, animationFrames, comparePictures, pixelsAt, parseArguments, packages, temporaryFolder, rubicon, launchChromium, Checks, assert, near, readReplay, posesOf, execFileSync };

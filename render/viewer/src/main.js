@@ -356,11 +356,18 @@ class Viewer {
       const hit = this.scene.pick(x, y);
       const body = hit ? this.data.bodies[hit.body] : null;
       const task = !body ? -1
-        : body.kind === 'component' ? this.data.tasks.findIndex((t) => t.body === body.index)
+        : body.kind === 'component' ? this.taskOfComponent(body.index)
           : this.data.tasks.findIndex((t) => t.agent === body.owner && t.start <= this.time && this.time < t.end);
       if (task >= 0) this.select(task, false);
       else this.deselect();
     });
+  }
+
+  // The task that placed a component last (a pallet is staged, then lifted), else the first on it.
+  taskOfComponent(bodyIndex) {
+    const placed = this.data.placements.filter((p) => p.body === bodyIndex);
+    if (placed.length) return placed[placed.length - 1].task;
+    return this.data.tasks.findIndex((t) => t.body === bodyIndex);
   }
 
   deselect() {
@@ -410,8 +417,8 @@ class Viewer {
   }
 
   // What the filters keep: a component by its floor (up to the chosen one, or only it with
-  // isolate), its kind and the agent of the task that places it; a task by its component (a task
-  // without one by its agent alone).
+  // isolate), its kind and the agents of the tasks that move it; a task by its component's floor
+  // and kind, and by its own agent and crew.
   filters() {
     const floor = $('floor').value === '' ? null : Number($('floor').value);
     return { floor, isolate: $('isolate').checked, kind: $('kind').value || null, agent: $('agent').value || null };
@@ -420,17 +427,14 @@ class Viewer {
   keepsBody(body, f = this.filters()) {
     if (f.floor !== null && (f.isolate ? body.floor !== f.floor : body.floor > f.floor || body.floor < 0)) return false;
     if (f.kind !== null && body.componentKind !== f.kind) return false;
-    if (f.agent !== null) {
-      const task = this.data.tasks.find((t) => t.body === body.index);
-      if (!task || (task.agent !== f.agent && task.crew !== f.agent)) return false;
-    }
+    if (f.agent !== null && !this.data.tasks.some((t) => t.body === body.index && (t.agent === f.agent || t.crew === f.agent))) return false;
     return true;
   }
 
   keepsTask(t, f = this.filters()) {
-    if (t.body >= 0) return this.keepsBody(this.data.bodies[t.body], f);
-    if (f.floor !== null || f.kind !== null) return false;
-    return f.agent === null || t.agent === f.agent || t.crew === f.agent;
+    if (f.agent !== null && t.agent !== f.agent && t.crew !== f.agent) return false;
+    if (t.body >= 0) return this.keepsBody(this.data.bodies[t.body], { ...f, agent: null });
+    return f.floor === null && f.kind === null;
   }
 
   applyFilters() {
@@ -562,6 +566,7 @@ function start() {
     floorOf: (name) => bodyOf(name).floor,
     floors: () => viewer.scene.floors,
     cameraMode: () => viewer.scene.cameraMode,
+    background: () => `#${viewer.scene.scene.background.getHexString()}`,
     setCamera: (mode) => viewer.setCamera(mode),
     // Where a point of the site (or a body's origin, by name) is on the page, in CSS pixels.
     screenPoint: (point) => {

@@ -302,8 +302,8 @@ export class SiteScene {
   pick(x, y, what = 'bodies') {
     const w = this.renderer.domElement.clientWidth, h = this.renderer.domElement.clientHeight;
     this.raycaster.setFromCamera(new THREE.Vector2((x / w) * 2 - 1, 1 - (y / h) * 2), this.camera);
-    const targets = this.groups.filter((g) => g.instanced.visible);
-    for (const g of targets) g.instanced.boundingSphere = null;  // the instances moved since
+    const targets = this.groups.filter((g) => g.instanced.visible).map((g) => g.instanced);
+    for (const mesh of targets) mesh.boundingSphere = null;  // the instances moved since
     if (what === 'surfaces') targets.push(this.terrain);
     const hits = this.raycaster.intersectObjects(targets, false);
     for (const hit of hits) {
