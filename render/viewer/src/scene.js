@@ -140,7 +140,7 @@ export class SiteScene {
       if (body.kind !== 'component' || body.placedTime === undefined || !body.motion) continue;
       for (const slot of body.slots) {
         const mesh = slot.group.mesh;
-        if (!ghostGroups.has(mesh)) ghostGroups.set(mesh, { mesh, robot: false, ghost: true, count: 0, slots: [] });
+        if (!ghostGroups.has(mesh)) ghostGroups.set(mesh, { mesh, robot: false, ghost: true, count: 0, shown: 0, slots: [] });
         const g = ghostGroups.get(mesh);
         body.ghostSlots.push({ group: g, index: g.count++, offset: slot.offset });
       }
@@ -154,6 +154,7 @@ export class SiteScene {
       g.instanced.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
       g.bodies = new Int32Array(g.count);
       g.instanced.userData.group = g;
+      if (g.ghost) g.instanced.visible = false;  // drawn only while one of its ghosts is shown
       this.scene.add(g.instanced);
       if (!g.ghost) this.groups.push(g);
     }
@@ -260,11 +261,9 @@ export class SiteScene {
     this.redrawAll();
   }
 
+  // Every body written again (a ghost's state is compared with what the filters say now anyway).
   redrawAll() {
-    for (const body of this.data.bodies) {
-      body.drawnVisible = undefined;
-      body.drawnGhost = undefined;
-    }
+    for (const body of this.data.bodies) body.drawnVisible = undefined;
     const t = this.time;
     this.time = NaN;
     this.update(t);
@@ -421,6 +420,7 @@ export class SiteScene {
       if (body.ghostSlots.length) {
         const ghost = this.showPlanned && !body.filtered && time < body.placedTime && !visibleAt(body, time);
         if (ghost !== body.drawnGhost) {
+          const before = body.drawnGhost === true;
           body.drawnGhost = ghost;
           // Where it stands at the end: its last key.
           const k = body.motion.count - 1, p = body.motion.p, q = body.motion.q;
@@ -428,6 +428,7 @@ export class SiteScene {
           for (const slot of body.ghostSlots) {
             slot.group.instanced.setMatrixAt(slot.index, ghost ? piece.multiplyMatrices(m, slot.offset) : hidden);
             slot.group.changed = true;
+            if (ghost !== before) slot.group.shown += ghost ? 1 : -1;
           }
         }
       }
@@ -462,6 +463,7 @@ export class SiteScene {
       if (g.changed) {
         g.instanced.instanceMatrix.needsUpdate = true;
         g.changed = false;
+        if (g.ghost) g.instanced.visible = g.shown > 0;
       }
     this.aimCamera();
     this.dirty = true;
