@@ -104,17 +104,19 @@ async function main() {
       const hex = await api(page, () => window.rubiconViewer.background());
       const sky = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
       await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-      const seen = [];
       for (const [wheel, times] of [[-600, 12], [1500, 16]]) {
         for (let i = 0; i < times; ++i) {
           await page.mouse.wheel(0, wheel);
           await h.animationFrames(page, 2);
         }
         const c = await api(page, () => window.rubiconViewer.camera());
-        // The ground under the camera's target, where it is on the screen: not the sky.
-        const [x, y] = await api(page, (p) => window.rubiconViewer.screenPoint(p), [c.target[0], c.target[1], 0]);
+        // Where the camera's line of sight meets the ground (the middle of the view, below the
+        // horizon): not the sky's colour.
+        const f = c.position[2] / (c.position[2] - c.target[2]);
+        const ground = c.position.map((v, i) => (i === 2 ? 0 : v + f * (c.target[i] - v)));
+        const [x, y] = await api(page, (p) => window.rubiconViewer.screenPoint(p), ground);
+        h.assert(x > box.x && x < box.x + box.width && y > box.y && y < box.y + box.height, `the ground's point ${ground} is off the view`);
         const [at] = await coloursAt(page, [[x - box.x, y - box.y]]);
-        seen.push(`${distance(c).toFixed(1)} m: ${at}`);
         h.assert(far(at, sky, 24), `at ${distance(c).toFixed(1)} m the ground's place is sky-coloured (${at}, the sky ${sky})`);
         h.assert(await api(page, () => window.rubiconViewer.gridShown()), 'the grid is off');
       }
