@@ -272,8 +272,9 @@ async function main() {
       const load0 = await api(page, (n) => window.rubiconViewer.bodyPosition(n), middle.component);
       await page.selectOption('#camera', 'operator');
       const op = await api(page, () => window.rubiconViewer.camera());
-      const jib = await api(page, () => window.rubiconViewer.bodyPosition('crane-1 jib'));
-      h.assert(op.position[2] > 15 && Math.hypot(op.position[0] - jib[0], op.position[1] - jib[1]) < 15, `the operator's eye ${op.position}, the jib at ${jib}`);
+      const cab = await api(page, () => window.rubiconViewer.bodyPosition('crane-1 cab'));
+      h.near(op.position, cab, 0.01, "the operator's eye, in the crane's cab");
+      h.assert(cab[2] > 15, `the cab at ${cab}`);
       h.near(op.target, load0, 0.01, "the operator's view of the load");
       await page.selectOption('#camera', 'follow');
       const f0 = await api(page, () => window.rubiconViewer.camera());
@@ -348,6 +349,17 @@ async function main() {
       const [x, y] = await api(p, () => window.rubiconViewer.screenPoint('W-standing'));
       await p.mouse.click(x, y);
       h.assert((await api(p, () => window.rubiconViewer.selectedTask())) === 'T-standing', 'not selected');
+      // The reach shown (event 7: component_placed): from the crane's first part (its foundation, on the slew axis) to the
+      // wall where the replay set it down, horizontally.
+      const replay = h.readReplay(path.join(panel, 'replay.rbr'));
+      const placedAt = replay.frames.find((f) => f.events.some((e) => e.kind === 7 && replay.header.bodies[e.body].name === 'W-standing'));
+      h.assert(placedAt, 'no placement of W-standing in the replay');
+      const last = (name) => h.posesOf(replay, name).filter((q) => q.time <= placedAt.time).pop();
+      const base = replay.header.bodies.find((b) => b.owner === 'crane' && b.kind === 'robot_part');
+      const wall = last('W-standing').p, foot = last(base.name).p;
+      const reach = Math.hypot(wall[0] - foot[0], wall[1] - foot[1]);
+      h.near(await api(p, () => window.rubiconViewer.reach('T-standing')), reach, 0.01, 'the reach');
+      h.assert((await p.textContent('#task-detail')).includes(`${reach.toFixed(2)} m from crane's base`), await p.textContent('#task-detail'));
       h.assert(p.errors.length === 0, p.errors.join('\n'));
       await p.close();
     });

@@ -363,6 +363,21 @@ class Viewer {
     });
   }
 
+  // How far from its robot's base (the robot's first part, where a tower crane slews) the task
+  // set its component down, horizontally, in metres: a lift figure the replay gives (the load's
+  // mass and the load chart are not in the run folder). Null for a task that placed nothing.
+  reachOf(task) {
+    const body = task.body >= 0 ? this.data.bodies[task.body] : null;
+    if (!body || body.placedTime === undefined || !body.motion || task.kind !== 'robot') return null;
+    const base = this.data.bodies.find((b) => b.owner === task.agent && b.kind === 'robot_part');
+    if (!base || !base.motion) return null;
+    const at = { p: new Float64Array(3), q: new Float64Array(4), e: new Float64Array(3) };
+    const placed = { p: new Float64Array(3), q: new Float64Array(4), e: new Float64Array(3) };
+    base.motion.sample(body.placedTime, at);
+    body.motion.sample(body.placedTime, placed);
+    return Math.hypot(placed.p[0] - at.p[0], placed.p[1] - at.p[1]);
+  }
+
   // The task that placed a component last (a pallet is staged, then lifted), else the first on it.
   taskOfComponent(bodyIndex) {
     const placed = this.data.placements.filter((p) => p.body === bodyIndex);
@@ -489,6 +504,8 @@ class Viewer {
     if (t.feasible) {
       row('time', `${clock(t.start)} – ${clock(t.end)} (${clock(t.end - t.start)})`);
       if (body && body.placedTime !== undefined) row('placed', clock(body.placedTime));
+      const reach = this.reachOf(t);
+      if (reach !== null) row('reach', `${reach.toFixed(2)} m from ${t.agent}'s base`);
       for (const [name, start, end] of t.phases) if (end > start) row(name.replace(/_/g, ' '), `${clock(start)} – ${clock(end)}`);
       row('cost', `${grouped(t.cost)} ${this.data.currency}`);
       if (t.steps) row('steps', String(t.steps));
@@ -564,6 +581,7 @@ function start() {
     // The 4D tools: a component's state and floor, the camera preset, the measure, the filters.
     status: (name) => (bodyOf(name).drawnState === 'selected' ? 'selected' : statusAt(bodyOf(name), viewer.time)),
     floorOf: (name) => bodyOf(name).floor,
+    reach: (taskId) => viewer.reachOf(viewer.data.tasks.find((t) => t.id === taskId)),
     floors: () => viewer.scene.floors,
     cameraMode: () => viewer.scene.cameraMode,
     background: () => `#${viewer.scene.scene.background.getHexString()}`,

@@ -351,7 +351,7 @@ export class SiteScene {
 
   // ---- camera presets ----------------------------------------------------------------------
 
-  // 'overview', 'operator' (from the top of the active robot, looking at its load or hook),
+  // 'overview', 'operator' (from the active robot's cab, or its top, looking at its load or hook),
   // 'follow' (the camera keeps its offset from the load in progress), 'free' (the user's).
   setCameraMode(mode) {
     this.cameraMode = mode;
@@ -394,10 +394,12 @@ export class SiteScene {
       const { robot, load } = this.activeRobot();
       const parts = this.data.bodies.filter((b) => b.owner === robot && b.kind === 'robot_part');
       if (!parts.length) return;
-      const top = parts.reduce((a, b) => (b.p[2] > a.p[2] ? b : a));
+      // The operator sits in the part named cab, where the robot has one; else at its top.
+      const cab = parts.find((b) => b.name.endsWith(' cab'));
+      const top = cab || parts.reduce((a, b) => (b.p[2] > a.p[2] ? b : a));
       const rope = this.data.bodies.find((b) => b.owner === robot && b.kind === 'rope');
       const look = load ? new THREE.Vector3(...load.p) : rope ? new THREE.Vector3(...rope.e) : this.bounds.getCenter(new THREE.Vector3());
-      this.camera.position.set(top.p[0], top.p[1], top.p[2] - 1.5);
+      this.camera.position.set(top.p[0], top.p[1], top.p[2] - (cab ? 0 : 1.5));
       if (look.distanceTo(this.camera.position) < 1) look.z -= 5;
       target.copy(look);
     } else {
