@@ -54,7 +54,8 @@ add_custom_command(OUTPUT ${viewer_npm}/npm-ci.stamp
   DEPENDS viewer/package.json viewer/package-lock.json
   COMMENT "npm ci: three.js, esbuild and the browser tests' packages (render/viewer/package-lock.json)"
   VERBATIM)
-set(viewer_bundle_sources viewer/bundle.js viewer/src/main.js viewer/src/scene.js viewer/src/tracks.js viewer/src/viewer.css)
+set(viewer_bundle_sources viewer/bundle.js viewer/src/main.js viewer/src/scene.js viewer/src/camera_presets.js viewer/src/measure.js viewer/src/tracks.js
+  viewer/src/viewer.css)
 add_custom_command(OUTPUT ${viewer_npm}/dist/viewer.js ${viewer_npm}/dist/viewer.css
   COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/bundle.js ${viewer_npm}/node_modules ${viewer_npm}/dist
   DEPENDS ${viewer_npm}/npm-ci.stamp ${viewer_bundle_sources}

@@ -6,6 +6,8 @@
 // to its placement; placed: its own colour), and can be filtered out.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { CameraPresets } from './camera_presets.js';
+import { MeasureMarks } from './measure.js';
 import { levelsOf, statusAt, visibleAt } from './tracks.js';
 
 const sky = new THREE.Color(0.78, 0.85, 0.93);
@@ -65,7 +67,7 @@ export class SiteScene {
     this.controls.maxPolarAngle = Math.PI * 0.495;  // not below the ground
     this.controls.minDistance = 0.5;
     this.controls.maxDistance = radius * 20;
-    this.cameraMode = 'overview';
+    this.presets = new CameraPresets(this);
     this.resetView();
 
     this.scene.add(new THREE.HemisphereLight(0xe8f0ff, 0x6b6450, 1.7));
@@ -83,7 +85,7 @@ export class SiteScene {
     this.buildBodies();
     this.findFloors();
     this.buildGrid();
-    this.buildMeasure();
+    this.measureMarks = new MeasureMarks(this.scene, radius);
     this.dirty = true;
     this.time = NaN;
     this.showRobots = true;
@@ -320,91 +322,22 @@ export class SiteScene {
     return [((v.x + 1) / 2) * w, ((1 - v.y) / 2) * h];
   }
 
-  // ---- the distance measure: two points and the line between -------------------------------
-
-  buildMeasure() {
-    const dot = new THREE.SphereGeometry(1, 12, 8);
-    const material = new THREE.MeshBasicMaterial({ color: 0xd0119a, depthTest: false });
-    this.measureDots = [new THREE.Mesh(dot, material), new THREE.Mesh(dot, material)];
-    this.measureLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
-      new THREE.LineBasicMaterial({ color: 0xd0119a, depthTest: false }));
-    for (const o of [...this.measureDots, this.measureLine]) {
-      o.visible = false;
-      o.renderOrder = 10;
-      this.scene.add(o);
-    }
-  }
-
   setMeasure(points) {
-    const size = Math.max(this.radius / 150, 0.05);
-    this.measureDots.forEach((d, i) => {
-      d.visible = i < points.length;
-      if (d.visible) { d.position.set(...points[i]); d.scale.setScalar(size); }
-    });
-    this.measureLine.visible = points.length === 2;
-    if (points.length === 2) {
-      this.measureLine.geometry.setFromPoints(points.map((p) => new THREE.Vector3(...p)));
-      this.measureLine.geometry.computeBoundingSphere();
-    }
+    this.measureMarks.set(points);
     this.dirty = true;
   }
 
-  // ---- camera presets ----------------------------------------------------------------------
+  get cameraMode() { return this.presets.mode; }
+  set cameraMode(mode) { this.presets.mode = mode; }
 
-  // 'overview', 'operator' (from the active robot's cab, or its top, looking at its load or hook),
-  // 'follow' (the camera keeps its offset from the load in progress), 'free' (the user's).
+  // A camera preset (camera_presets.js): 'overview', 'operator', 'follow', or 'free'.
   setCameraMode(mode) {
-    this.cameraMode = mode;
     if (mode === 'overview') this.resetView();
-    this.followed = undefined;
-    this.aimCamera();
-  }
-
-  // The robot whose task runs now (the first), or the first robot; its load (the component in
-  // progress that its task carries) or, with none, its rope's lower end.
-  activeRobot() {
-    const tasks = this.data.tasks;
-    const running = tasks.find((t) => t.kind === 'robot' && t.feasible && t.start <= this.time && this.time < t.end);
-    const robot = running ? running.agent : (this.data.bodies.find((b) => b.kind === 'robot_part') || {}).owner;
-    const load = running && running.body >= 0 && statusAt(this.data.bodies[running.body], this.time) === 'progress' ? this.data.bodies[running.body] : null;
-    return { robot, load };
-  }
-
-  loadInProgress() {
-    const { load } = this.activeRobot();
-    if (load) return load;
-    return this.data.bodies.find((b) => b.kind === 'component' && statusAt(b, this.time) === 'progress') || null;
+    this.presets.choose(mode);
   }
 
   aimCamera() {
-    const target = this.controls.target;
-    if (this.cameraMode === 'follow') {
-      const load = this.loadInProgress();
-      if (!load) { this.followed = undefined; return; }
-      const at = new THREE.Vector3(...load.p);
-      if (this.followed !== load.index) {  // a new load: look at it from the overview's side
-        this.followed = load.index;
-        const from = new THREE.Vector3(-0.62, -0.72, 0.52).normalize();
-        this.camera.position.copy(at).addScaledVector(from, Math.max(this.radius * 0.6, 8));
-      } else {
-        this.camera.position.add(at.clone().sub(target));
-      }
-      target.copy(at);
-    } else if (this.cameraMode === 'operator') {
-      const { robot, load } = this.activeRobot();
-      const parts = this.data.bodies.filter((b) => b.owner === robot && b.kind === 'robot_part');
-      if (!parts.length) return;
-      // The operator sits in the part named cab, where the robot has one; else at its top.
-      const cab = parts.find((b) => b.name.endsWith(' cab'));
-      const top = cab || parts.reduce((a, b) => (b.p[2] > a.p[2] ? b : a));
-      const rope = this.data.bodies.find((b) => b.owner === robot && b.kind === 'rope');
-      const look = load ? new THREE.Vector3(...load.p) : rope ? new THREE.Vector3(...rope.e) : this.bounds.getCenter(new THREE.Vector3());
-      this.camera.position.set(top.p[0], top.p[1], top.p[2] - (cab ? 0 : 1.5));
-      if (look.distanceTo(this.camera.position) < 1) look.z -= 5;
-      target.copy(look);
-    } else {
-      return;
-    }
+    if (!this.presets.aim()) return;
     this.controls.update();
     this.fitDepth();
     this.dirty = true;
