@@ -62,7 +62,8 @@ add_custom_command(OUTPUT ${viewer_npm}/npm-ci.stamp
 # The library waits for it, so that the two never run the same npm ci at once.
 add_custom_target(viewer_npm_packages DEPENDS ${viewer_npm}/npm-ci.stamp)
 add_dependencies(rubicon_render viewer_npm_packages)
-set(viewer_bundle_sources viewer/bundle.js viewer/src/main.js viewer/src/scene.js viewer/src/tracks.js viewer/src/viewer.css)
+set(viewer_bundle_sources viewer/bundle.js viewer/src/main.js viewer/src/scene.js viewer/src/camera_presets.js viewer/src/measure.js viewer/src/tracks.js
+  viewer/src/viewer.css)
 add_custom_command(OUTPUT ${viewer_npm}/dist/viewer.js ${viewer_npm}/dist/viewer.css
   COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/bundle.js ${viewer_npm}/node_modules ${viewer_npm}/dist
   DEPENDS ${viewer_npm}/npm-ci.stamp ${viewer_bundle_sources}
