@@ -129,10 +129,10 @@ Camera operatorCamera(const engine::Pose& cab) {
     return camera;
 }
 
-Camera followCamera(const Eigen::Vector3d& load, double distance) {
+Camera followCamera(const Eigen::Vector3d& load, double distance, const Eigen::Vector2d& from) {
     Camera camera;
     camera.target = load;
-    camera.eye = load + distance * fromSide(Eigen::Vector2d(-1, -1), 35.0);
+    camera.eye = load + distance * fromSide(from, 35.0);
     camera.near = std::clamp(0.01 * distance, 0.05, 1.0);
     return camera;
 }

@@ -13,6 +13,7 @@ namespace rubicon::render {
     X(PFNGLGETERRORPROC, GetError)                                             \
     X(PFNGLGETINTEGERVPROC, GetIntegerv)                                       \
     X(PFNGLVIEWPORTPROC, Viewport)                                             \
+    X(PFNGLSCISSORPROC, Scissor)                                               \
     X(PFNGLCLEARCOLORPROC, ClearColor)                                         \
     X(PFNGLCLEARPROC, Clear)                                                   \
     X(PFNGLENABLEPROC, Enable)                                                 \

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <variant>
 
 #include "gl_functions.hpp"
 #include "rubicon/engine/tolerances.hpp"
@@ -131,6 +132,17 @@ Eigen::Vector3f colourOf(const scenes::ReplayBody& body) {
     if (body.kind == Kind::rope) return vector(ropeColour);
     const engine::Colour c = kindColour(body.componentKind);
     return {c.r, c.g, c.b};
+}
+
+// A light line around a rectangle of the picture (the inset), two pixels wide, inside it.
+void drawFrame(Image& image, int x, int y, int width, int height) {
+    constexpr std::uint8_t light[3] = {245, 245, 240};
+    const int right = std::min(image.width, x + width), bottom = std::min(image.height, y + height);
+    for (int row = std::max(0, y); row < bottom; ++row)
+        for (int column = std::max(0, x); column < right; ++column) {
+            const bool edge = row < y + 2 || row >= y + height - 2 || column < x + 2 || column >= x + width - 2;
+            if (edge) std::copy(light, light + 3, image.pixel(column, row));
+        }
 }
 
 Instance instanceOf(const Eigen::Matrix4f& model, const Eigen::Vector3f& colour) {
@@ -270,8 +282,13 @@ struct Renderer::Impl {
             body.ropeRadius = b.ropeRadius;
             body.colour = colourOf(b);
             for (const engine::ShapePiece& piece : b.pieces) {
-                auto [found, isNew] = byShape.try_emplace(shapeKey(piece.shape), 0);
-                if (isNew) found->second = add(shapeMesh(piece.shape));
+                // A robot's slender boxes are trusses (a crane's mast and jib): drawn as lattices.
+                const auto* box = std::get_if<engine::BoxShape>(&piece.shape);
+                const bool lattice = b.kind == Kind::robot_part && box != nullptr && isLatticeMember(box->halfExtents);
+                std::vector<double> key = shapeKey(piece.shape);
+                if (lattice) key.front() = -1.0;
+                auto [found, isNew] = byShape.try_emplace(std::move(key), 0);
+                if (isNew) found->second = add(lattice ? latticeMesh(box->halfExtents) : shapeMesh(piece.shape));
                 body.pieces.push_back({found->second, piece.offset, shapeBox(piece.shape)});
             }
             bodies.push_back(std::move(body));
@@ -316,8 +333,10 @@ struct Renderer::Impl {
                 continue;
             }
             const engine::Pose& pose = state.pose(b);
+            const bool highlighted = std::find(options.highlighted.begin(), options.highlighted.end(), b) != options.highlighted.end();
+            const Eigen::Vector3f colour = highlighted ? Eigen::Vector3f(highlightColour.r, highlightColour.g, highlightColour.b) : body.colour;
             for (const BodyPiece& piece : body.pieces)
-                meshes[piece.mesh].instances.push_back(instanceOf((pose * piece.offset).matrix().cast<float>(), body.colour));
+                meshes[piece.mesh].instances.push_back(instanceOf((pose * piece.offset).matrix().cast<float>(), colour));
         }
         const Eigen::Vector4d terrainScale(terrainHalfSize, terrainHalfSize, 1.0, 1.0);
         Eigen::Matrix4d terrain = terrainScale.asDiagonal();
@@ -426,9 +445,25 @@ struct Renderer::Impl {
         gl.Viewport(0, 0, width, height);
         gl.ClearColor(options.sky.x(), options.sky.y(), options.sky.z(), 1.0f);
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        drawScene(camera, static_cast<double>(width) / height, options);
+        if (const auto& inset = options.inset; inset && inset->width > 0 && inset->height > 0) {
+            // GL counts rows from the bottom; the inset's rectangle is given from the top.
+            const GLint x = inset->x, y = height - inset->y - inset->height;
+            gl.Viewport(x, y, inset->width, inset->height);
+            gl.Enable(GL_SCISSOR_TEST);
+            gl.Scissor(x, y, inset->width, inset->height);
+            gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            // The same instances: the terrain lies under the main eye, but it reaches far past both.
+            drawScene(inset->camera, static_cast<double>(inset->width) / inset->height, options);
+            gl.Disable(GL_SCISSOR_TEST);
+        }
+        gl.BindVertexArray(0);
+    }
 
+    // The staged instances seen from `camera` into the current viewport.
+    void drawScene(const Camera& camera, double aspect, const RenderOptions& options) {
         gl.UseProgram(program);
-        const Eigen::Matrix4f viewProjection = (projectionMatrix(camera, static_cast<double>(width) / height) * viewMatrix(camera)).cast<float>();
+        const Eigen::Matrix4f viewProjection = (projectionMatrix(camera, aspect) * viewMatrix(camera)).cast<float>();
         gl.UniformMatrix4fv(viewProjectionAt, 1, GL_FALSE, viewProjection.data());
         const Eigen::Vector3f eye = camera.eye.cast<float>();
         gl.Uniform3fv(eyeAt, 1, eye.data());
@@ -471,7 +506,6 @@ struct Renderer::Impl {
             pointInstances(staged.size() - 1);
             gl.DrawArraysInstanced(GL_LINES, 0, gridVertexCount, 1);
         }
-        gl.BindVertexArray(0);
     }
 
     void drawMesh(const Mesh& mesh, GLenum mode) {
@@ -491,6 +525,7 @@ void Renderer::render(const scenes::ReplayState& state, const Camera& camera, co
     r.context.makeCurrent();
     r.draw(state, camera, options);
     r.context.readPixels(out);
+    if (const auto& inset = options.inset; inset && inset->width > 0 && inset->height > 0) drawFrame(out, inset->x, inset->y, inset->width, inset->height);
     if (!options.overlay.empty()) {
         if (!r.overlay) r.overlay = std::make_unique<TextOverlay>(r.context.height());
         r.overlay->draw(options.overlay, out);

@@ -67,6 +67,75 @@ MeshGeometry boxMesh(const Eigen::Vector3d& halfExtents) {
     return mesh;
 }
 
+bool isLatticeMember(const Eigen::Vector3d& halfExtents) {
+    Eigen::Vector3d sides = halfExtents;
+    std::sort(sides.data(), sides.data() + 3);
+    return sides[1] >= kLatticeMinimumWidth / 2.0 && sides[2] >= kLatticeSlenderness * sides[1];
+}
+
+namespace {
+
+// A square bar of side `thickness` from `from` to `to`, its faces square to `across` (a unit
+// vector at right angles to the bar): six flat faces.
+void addBar(MeshGeometry& mesh, const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& across, double thickness) {
+    const Eigen::Vector3d along = (to - from).normalized();
+    const Eigen::Vector3d side = across - across.dot(along) * along;
+    const Eigen::Vector3d u = side.normalized(), v = along.cross(u);
+    const double half = thickness / 2.0;
+    const Eigen::Vector3d corner[4] = {half * (-u - v), half * (u - v), half * (u + v), half * (-u + v)};
+    for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector3d& a = corner[k];
+        const Eigen::Vector3d& b = corner[(k + 1) % 4];
+        const Eigen::Vector3d normal = (a + b).normalized();
+        addPolygon(mesh, {from + a, from + b, to + b, to + a}, normal);
+    }
+    addPolygon(mesh, {to + corner[0], to + corner[1], to + corner[2], to + corner[3]}, along);
+    addPolygon(mesh, {from + corner[3], from + corner[2], from + corner[1], from + corner[0]}, -along);
+}
+
+}  // namespace
+
+MeshGeometry latticeMesh(const Eigen::Vector3d& halfExtents) {
+    MeshGeometry mesh;
+    int a = 0;
+    for (int i = 1; i < 3; ++i)
+        if (halfExtents[i] > halfExtents[a]) a = i;
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    const double width = 2.0 * std::min(halfExtents[u], halfExtents[v]);
+    // Bars a tenth of the section thick (real chords are angles of 0.1 to 0.2 m on a 1.6 m mast).
+    const double bar = std::clamp(0.09 * width, 0.04, 0.3);
+    const double length = 2.0 * halfExtents[a];
+    const int bays = std::max(1, static_cast<int>(std::lround(length / (2.0 * std::max(halfExtents[u], halfExtents[v])))));
+    // The bars' centres lie inside the box by half a bar, so that the truss fills the box exactly.
+    Eigen::Vector3d inner = halfExtents - Eigen::Vector3d::Constant(bar / 2.0);
+    inner[a] = halfExtents[a];
+    const auto at = [&](double along, double i, double j) {
+        Eigen::Vector3d p;
+        p[a] = along;
+        p[u] = i * inner[u];
+        p[v] = j * inner[v];
+        return p;
+    };
+    const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (const auto& c : corners) addBar(mesh, at(-halfExtents[a], c[0], c[1]), at(halfExtents[a], c[0], c[1]), Eigen::Vector3d::Unit(u), bar);
+    for (int k = 0; k <= bays; ++k) {
+        const double x = -halfExtents[a] + length * k / bays;
+        for (int f = 0; f < 4; ++f) {
+            const auto& p = corners[f];
+            const auto& q = corners[(f + 1) % 4];
+            // Each face's outward direction: the two corners' shared coordinate.
+            const Eigen::Vector3d out = p[0] == q[0] ? Eigen::Vector3d::Unit(u) : Eigen::Vector3d::Unit(v);
+            addBar(mesh, at(x, p[0], p[1]), at(x, q[0], q[1]), out, bar);
+            if (k == bays) continue;
+            // Diagonals zigzag: each bay's leans the other way from the last.
+            const double next = -halfExtents[a] + length * (k + 1) / bays;
+            if (k % 2 == 0) addBar(mesh, at(x, p[0], p[1]), at(next, q[0], q[1]), out, bar);
+            else addBar(mesh, at(x, q[0], q[1]), at(next, p[0], p[1]), out, bar);
+        }
+    }
+    return mesh;
+}
+
 MeshGeometry cylinderMesh(double radius, double halfLength, int segments) {
     MeshGeometry mesh;
     const auto rim = [&](int k, double z) {

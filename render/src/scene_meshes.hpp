@@ -21,6 +21,15 @@ struct MeshGeometry {
 
 // Flat faces, 12 triangles and 12 edges.
 MeshGeometry boxMesh(const Eigen::Vector3d& halfExtents);
+// A robot's box this slender (its longest side at least kLatticeSlenderness times its middle
+// one, and that at least kLatticeMinimumWidth) is a truss: a mast, a jib, a boom.
+inline constexpr double kLatticeSlenderness = 5.0;
+inline constexpr double kLatticeMinimumWidth = 0.8;  // metres
+bool isLatticeMember(const Eigen::Vector3d& halfExtents);
+// The box as a truss of thin square bars, no faces between them: a chord along each long edge,
+// and on each long face a strut at every bay's end and a diagonal across it, the bays about as
+// long as the box is wide. No outline edges (the bars are thin; outlines would make them black).
+MeshGeometry latticeMesh(const Eigen::Vector3d& halfExtents);
 // Sides shaded smooth over `segments` facets, flat caps; the caps' rims as edges.
 MeshGeometry cylinderMesh(double radius, double halfLength, int segments);
 // The hull's faces (polygons of coplanar points) flat-shaded, and its edges. A hull of points in

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <system_error>
 #include <variant>
@@ -16,6 +19,7 @@
 #include "rubicon/engine/tolerances.hpp"
 #include "rubicon/io/interrupt.hpp"
 #include "run_input.hpp"
+#include "text_overlay.hpp"
 
 namespace rubicon::render {
 
@@ -29,23 +33,43 @@ struct ReplayPlayer::Impl {
     std::optional<scenes::ReplayFrame> next;  // read but not applied: it is later than asked
     bool ended = false;
     double time = 0.0;
-    std::vector<std::uint32_t> running, carried;
+    std::vector<std::uint32_t> running, carried, carrying;
+    std::vector<bool> placed;
+    std::size_t placedCount = 0;
 
-    explicit Impl(const scenes::RunFolder& run) : replay(run), state(replay.reader.header()) {}
+    explicit Impl(const scenes::RunFolder& run)
+        : replay(run), state(replay.reader.header()), placed(replay.reader.header().bodies.size(), false) {}
+
+    void drop(std::uint32_t body) {
+        for (std::size_t i = carried.size(); i-- > 0;)
+            if (carried[i] == body) {
+                carried.erase(carried.begin() + static_cast<std::ptrdiff_t>(i));
+                carrying.erase(carrying.begin() + static_cast<std::ptrdiff_t>(i));
+            }
+    }
 
     void apply(const scenes::ReplayFrame& frame) {
         state.apply(frame);
         time = frame.time;
         for (const scenes::ReplayEvent& e : frame.events) {
             using K = scenes::ReplayEventKind;
-            auto drop = [](std::vector<std::uint32_t>& v, std::uint32_t x) { v.erase(std::remove(v.begin(), v.end(), x), v.end()); };
+            auto forget = [](std::vector<std::uint32_t>& v, std::uint32_t x) { v.erase(std::remove(v.begin(), v.end(), x), v.end()); };
             switch (e.kind) {
                 case K::task_started: running.push_back(e.task); break;
                 case K::task_ended:
-                case K::task_rejected: drop(running, e.task); break;
-                case K::component_attached: carried.push_back(e.body); break;
-                case K::component_released:
-                case K::component_placed: drop(carried, e.body); break;
+                case K::task_rejected: forget(running, e.task); break;
+                case K::component_attached:
+                    carried.push_back(e.body);
+                    carrying.push_back(e.task);
+                    break;
+                case K::component_released: drop(e.body); break;
+                case K::component_placed:
+                    drop(e.body);
+                    if (e.body < placed.size() && !placed[e.body]) {
+                        placed[e.body] = true;
+                        ++placedCount;
+                    }
+                    break;
                 case K::component_appeared: break;
             }
         }
@@ -59,6 +83,8 @@ const scenes::ReplayState& ReplayPlayer::state() const { return impl_->state; }
 double ReplayPlayer::time() const { return impl_->time; }
 const std::vector<std::uint32_t>& ReplayPlayer::runningTasks() const { return impl_->running; }
 const std::vector<std::uint32_t>& ReplayPlayer::carriedComponents() const { return impl_->carried; }
+const std::vector<std::uint32_t>& ReplayPlayer::carryingTasks() const { return impl_->carrying; }
+std::size_t ReplayPlayer::placedCount() const { return impl_->placedCount; }
 
 void ReplayPlayer::advanceTo(double time) {
     Impl& p = *impl_;
@@ -161,23 +187,68 @@ Eigen::Vector2d sideAwayFromRobots(const scenes::RunFolder& replay, double end, 
     return Eigen::Vector2d(away.x() < 0 ? -1 : 1, away.y() < 0 ? -1 : 1);
 }
 
+// Where a body's pieces are in the site frame now.
+Eigen::AlignedBox3d worldBox(const scenes::ReplayBody& body, const engine::Pose& pose) {
+    Eigen::AlignedBox3d box;
+    for (const engine::ShapePiece& piece : body.pieces)
+        for (const Eigen::Vector3d& corner : pieceCorners(piece)) box.extend(pose * corner);
+    return box;
+}
+
+// "placed 12 of 40 components (30%)".
+std::string progressText(std::size_t placed, std::size_t total) {
+    const long long percent = total == 0 ? 100 : static_cast<long long>(100 * placed / total);
+    return fmt::format("placed {} of {} component{} ({}%)", placed, total, total == 1 ? "" : "s", percent);
+}
+
 class Pictures {
 public:
     Pictures(const PictureOptions& options, const scenes::ReplayHeader& header, const scenes::RunReport& report, Eigen::AlignedBox3d bounds,
-             Eigen::Vector2d overviewSide = Eigen::Vector2d(-1, -1))
-        : options_(options), report_(report), bounds_(bounds), overviewSide_(overviewSide),
+             Eigen::Vector2d overviewSide, std::vector<int> floors)
+        : options_(options), header_(header), report_(report), bounds_(bounds), overviewSide_(overviewSide), floors_(std::move(floors)),
           context_(GlContext::create(options.backend, options.width, options.height)), renderer_(*context_, header) {
-        for (std::uint32_t b = 0; b < header.bodies.size(); ++b)
-            if (header.bodies[b].kind == scenes::ReplayBody::Kind::robot_part && header.bodies[b].name.ends_with(" cab") && !cab_) cab_ = b;
+        for (std::uint32_t b = 0; b < header.bodies.size(); ++b) {
+            const scenes::ReplayBody& body = header.bodies[b];
+            if (body.kind == scenes::ReplayBody::Kind::robot_part && body.name.ends_with(" cab") && !cab_) cab_ = b;
+            if (body.kind == scenes::ReplayBody::Kind::component) {
+                ++components_;
+                componentBody_.emplace(body.owner, b);
+            }
+        }
     }
 
-    void draw(const ReplayPlayer& player, double time, Image& out) {
+    // `title`: the share of the title card's darkening to draw over this frame, nothing for none.
+    void draw(const ReplayPlayer& player, double time, Image& out, std::optional<double> title = std::nullopt) {
         RenderOptions render;
         render.robots = !options_.fast;
         render.grid = options_.grid;
         render.gridSpacing = options_.gridSpacing;
-        if (options_.overlay) render.overlay = overlay(player, time);
+        render.highlighted = player.carriedComponents();
+        if (options_.overlay && !title) {
+            render.overlay = overlay(player, time);
+            render.inset = inset(player);
+        }
         renderer_.render(player.state(), camera(player), render, out);
+        if (title) {
+            if (!titleText_) titleText_ = std::make_unique<TextOverlay>(options_.height, 1.6);
+            titleText_->drawCentred(titleLines(), *title, out);
+        }
+    }
+
+    std::vector<std::string> titleLines() const {
+        std::vector<std::string> robots;
+        for (const scenes::RunTask& t : report_.tasks)
+            if (t.kind == "robot" && !t.agent.empty() && std::find(robots.begin(), robots.end(), t.agent) == robots.end()) robots.push_back(t.agent);
+        std::string agents;
+        for (const std::string& r : robots) agents += (agents.empty() ? "" : ", ") + r;
+        std::vector<std::string> lines{report_.plan, "",
+                                       fmt::format("{} component{}, {} task{}", components_, components_ == 1 ? "" : "s", report_.tasks.size(),
+                                                   report_.tasks.size() == 1 ? "" : "s")};
+        if (!agents.empty()) lines.push_back(fmt::format("placed by {}", agents));
+        lines.push_back(fmt::format("process time {} to {}", clockText(0.0), clockText(report_.makespan)));
+        lines.push_back("");
+        lines.push_back("simulated by rubicon");
+        return lines;
     }
 
 private:
@@ -196,9 +267,28 @@ private:
         return overviewCamera(bounds_, aspect, overviewSide_);
     }
 
+    // A close-up of the first carried load at the bottom right, a third of the picture wide, seen
+    // from the overview's side; none while nothing is carried or when the camera follows the load.
+    std::optional<RenderOptions::Inset> inset(const ReplayPlayer& player) const {
+        if (player.carriedComponents().empty() || options_.camera == CameraPreset::follow_load) return std::nullopt;
+        const std::uint32_t load = player.carriedComponents().front();
+        const Eigen::AlignedBox3d box = worldBox(header_.bodies[load], player.state().pose(load));
+        if (box.isEmpty()) return std::nullopt;
+        RenderOptions::Inset inset;
+        inset.width = 2 * static_cast<int>(std::lround(options_.width / 6.0));
+        inset.height = 2 * static_cast<int>(std::lround(inset.width * static_cast<double>(options_.height) / options_.width / 2.0));
+        const int margin = std::max(4, options_.height / 40);
+        inset.x = options_.width - inset.width - margin;
+        inset.y = options_.height - inset.height - margin;
+        // Near enough that the load fills about half the inset, never closer than 6 m.
+        inset.camera = followCamera(box.center(), std::max(6.0, 2.2 * box.diagonal().norm()), overviewSide_);
+        return inset;
+    }
+
     std::vector<std::string> overlay(const ReplayPlayer& player, double time) const {
         std::vector<std::string> lines;
         lines.push_back(fmt::format("{}   process time {}", report_.plan, clockText(time)));
+        lines.push_back(progressText(player.placedCount(), components_));
         std::size_t shown = 0;
         for (std::uint32_t t : player.runningTasks()) {
             if (t >= report_.tasks.size()) continue;
@@ -209,20 +299,37 @@ private:
             const scenes::RunTask& task = report_.tasks[t];
             std::string agents = task.agent;
             if (!task.crew.empty() && task.crew != task.agent) agents += ", " + task.crew;
-            lines.push_back(fmt::format("{}  ({})", task.id, agents));
+            std::string what;
+            if (auto body = componentBody_.find(task.component); body != componentBody_.end()) {
+                what = "  " + task.component;
+                if (body->second < floors_.size() && floors_[body->second] > 0) what += fmt::format(", floor {}", floors_[body->second]);
+            }
+            lines.push_back(fmt::format("{}{}  ({})", task.id, what, agents));
         }
         return lines;
     }
 
     PictureOptions options_;
+    const scenes::ReplayHeader& header_;
     const scenes::RunReport& report_;
     Eigen::AlignedBox3d bounds_;
     Eigen::Vector2d overviewSide_;
+    std::vector<int> floors_;
     std::unique_ptr<GlContext> context_;
     Renderer renderer_;
+    std::unique_ptr<TextOverlay> titleText_;
     std::optional<std::uint32_t> cab_;
     std::optional<Eigen::Vector3d> lastLoad_;
+    std::size_t components_ = 0;
+    std::map<std::string, std::uint32_t> componentBody_;
 };
+
+// Every body's floor as the run ends.
+std::vector<int> finalFloors(const scenes::RunFolder& replay, double end) {
+    ReplayPlayer player(replay);
+    player.advanceTo(end);
+    return componentFloors(player.header(), player.state());
+}
 
 }  // namespace
 
@@ -235,6 +342,73 @@ std::int64_t videoFrames(double from, double to, double speed, int fps) {
                         "videos of at most {} frames: raise --speed, or narrow it with --from-task and --to-task",
                         frames, clockText(from), clockText(to), speed, fps, kMaxVideoFrames));
     return static_cast<std::int64_t>(frames);
+}
+
+std::vector<int> componentFloors(const scenes::ReplayHeader& header, const scenes::ReplayState& finished) {
+    constexpr double sameLevel = 0.3;  // metres
+    std::vector<Eigen::AlignedBox3d> boxes(header.bodies.size());
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::uint32_t b = 0; b < header.bodies.size(); ++b) {
+        if (header.bodies[b].kind != scenes::ReplayBody::Kind::component || !finished.visible(b)) continue;
+        boxes[b] = worldBox(header.bodies[b], finished.pose(b));
+        if (!boxes[b].isEmpty()) lowest = std::min(lowest, boxes[b].min().z());
+    }
+    std::vector<double> levels;
+    for (const Eigen::AlignedBox3d& box : boxes) {
+        if (box.isEmpty()) continue;
+        const Eigen::Vector3d size = box.sizes();
+        // A slab on the lowest level is the ground floor's own, not a level above it.
+        const bool slab = size.x() >= 4.0 * size.z() && size.y() >= 4.0 * size.z() && box.min().z() > lowest + sameLevel;
+        if (slab) levels.push_back(box.max().z());
+    }
+    std::sort(levels.begin(), levels.end());
+    std::vector<double> merged;
+    for (const double level : levels)
+        if (merged.empty() || level > merged.back() + sameLevel) merged.push_back(level);
+    std::vector<int> floors(header.bodies.size(), 0);
+    for (std::uint32_t b = 0; b < boxes.size(); ++b) {
+        if (boxes[b].isEmpty()) continue;
+        // The levels at or a little above its base, not a slab's own top.
+        const double reach = std::min(boxes[b].min().z() + sameLevel, boxes[b].max().z() - sameLevel / 10.0);
+        floors[b] = 1 + static_cast<int>(std::upper_bound(merged.begin(), merged.end(), reach) - merged.begin());
+    }
+    return floors;
+}
+
+VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport& report) {
+    std::set<std::string> placers;
+    for (const scenes::RunTask& t : report.tasks)
+        if (t.kind == "robot" && t.feasible && !t.component.empty() && !t.agent.empty()) placers.insert(t.agent);
+    ReplayPlayer player(run);
+    player.advanceTo(report.makespan);
+    VideoFraming framing;
+    // The lowest part's origin of each placing robot: its foot on the ground.
+    std::map<std::string, Eigen::Vector3d> feet;
+    for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b) {
+        const scenes::ReplayBody& body = player.header().bodies[b];
+        if (!player.state().visible(b)) continue;
+        if (body.kind == scenes::ReplayBody::Kind::component) framing.bounds.extend(worldBox(body, player.state().pose(b)));
+        if (body.kind != scenes::ReplayBody::Kind::robot_part || !placers.contains(body.owner)) continue;
+        const Eigen::Vector3d origin = player.state().pose(b).translation();
+        auto [foot, isNew] = feet.try_emplace(body.owner, origin);
+        if (!isNew && origin.z() < foot->second.z()) foot->second = origin;
+    }
+    if (framing.bounds.isEmpty()) framing.bounds = finalBounds(run, report.makespan, Framing::site);
+    if (feet.empty()) return framing;
+    Eigen::Vector2d robots = Eigen::Vector2d::Zero();
+    for (const auto& [robot, foot] : feet) {
+        framing.bounds.extend(foot);
+        robots += foot.head<2>();
+    }
+    const Eigen::Vector2d away = framing.bounds.center().head<2>() - robots / static_cast<double>(feet.size());
+    framing.side = Eigen::Vector2d(away.x() < 0 ? -1 : 1, away.y() < 0 ? -1 : 1);
+    // Headroom over the roof, for the hook and the jib above the work.
+    framing.bounds.max().z() += 0.15 * framing.bounds.sizes().z();
+    return framing;
+}
+
+std::int64_t titleFrames(std::int64_t total, int fps) {
+    return std::min(static_cast<std::int64_t>(std::lround(kTitleSeconds * fps)), total / 3);
 }
 
 VideoResult renderVideo(const VideoJob& job) {
@@ -254,7 +428,9 @@ VideoResult renderVideo(const VideoJob& job) {
     const std::int64_t total = videoFrames(result.from, result.to, job.speed, job.fps);
 
     ReplayPlayer player(run.replay);
-    Pictures pictures(job.picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan, Framing::site));
+    const VideoFraming framing = videoFraming(run.replay, run.report);
+    Pictures pictures(job.picture, player.header(), run.report, framing.bounds, framing.side, finalFloors(run.replay, run.report.makespan));
+    const std::int64_t title = job.picture.overlay ? titleFrames(total, job.fps) : 0;
     VideoOptions encoder = job.encoder;
     encoder.width = job.picture.width;
     encoder.height = job.picture.height;
@@ -265,7 +441,10 @@ VideoResult renderVideo(const VideoJob& job) {
         io::checkInterrupted();
         const double time = k + 1 == total ? result.to : result.from + static_cast<double>(k) * step;
         player.advanceTo(time);
-        pictures.draw(player, time, image);
+        std::optional<double> shade;
+        // Dark under the title, then lighter over its last half second.
+        if (k < title) shade = 0.72 * std::min(1.0, static_cast<double>(title - k) / (0.5 * job.fps));
+        pictures.draw(player, time, image, shade);
         writer.write(image);
         if (job.progress) job.progress(k + 1, total);
     }
@@ -292,7 +471,10 @@ std::vector<std::string> renderStills(const StillsJob& job) {
 
     ReplayPlayer player(run.replay);
     PictureOptions picture = job.picture;
-    Pictures pictures(picture, player.header(), run.report, finalBounds(run.replay, run.report.makespan, Framing::site));
+    const std::vector<int> floors = finalFloors(run.replay, run.report.makespan);
+    // The task's stills framed as the video is.
+    const VideoFraming framing = videoFraming(run.replay, run.report);
+    Pictures pictures(picture, player.header(), run.report, framing.bounds, framing.side, floors);
     // The finished building fills its picture, whatever the camera of the task's stills.
     PictureOptions overviewPicture = picture;
     overviewPicture.camera = CameraPreset::overview;
@@ -305,7 +487,7 @@ std::vector<std::string> renderStills(const StillsJob& job) {
             if (!overviewPictures) {
                 const Eigen::AlignedBox3d building = finalBounds(run.replay, run.report.makespan, Framing::building);
                 overviewPictures.emplace(overviewPicture, player.header(), run.report, building,
-                                         sideAwayFromRobots(run.replay, run.report.makespan, building));
+                                         sideAwayFromRobots(run.replay, run.report.makespan, building), floors);
             }
             overviewPictures->draw(player, shot.time, image);
         } else {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <unordered_map>
@@ -63,6 +64,8 @@ void blend(std::uint8_t* pixel, const std::uint8_t (&colour)[3], unsigned weight
     for (int c = 0; c < 3; ++c) pixel[c] = static_cast<std::uint8_t>((pixel[c] * (255u - weight) + colour[c] * weight + 127u) / 255u);
 }
 
+constexpr std::uint8_t dark[3] = {14, 18, 26}, white[3] = {255, 255, 255};
+
 }  // namespace
 
 struct TextOverlay::Impl {
@@ -93,9 +96,34 @@ struct TextOverlay::Impl {
         }
         return glyphs.emplace(code, std::move(g)).first->second;
     }
+
+    int width(const std::string& line) {
+        int pixels = 0;
+        for (std::size_t at = 0; at < line.size();) pixels += glyph(nextCodePoint(line, at)).advance;
+        return pixels;
+    }
+
+    // One line in white with its top at `top`, cut off at `right` and `bottom`.
+    void write(const std::string& line, int left, int top, int right, int bottom, Image& image) {
+        const int baseline = top + static_cast<int>(face->size->metrics.ascender >> 6);
+        int pen = left;
+        for (std::size_t at = 0; at < line.size();) {
+            const Glyph& g = glyph(nextCodePoint(line, at));
+            for (int row = 0; row < g.rows; ++row) {
+                const int y = baseline - g.top + row;
+                if (y < 0 || y >= bottom) continue;
+                for (int column = 0; column < g.width; ++column) {
+                    const int x = pen + g.left + column;
+                    if (x < 0 || x >= right) continue;
+                    if (const unsigned c = g.coverage[static_cast<std::size_t>(row * g.width + column)]; c != 0) blend(image.pixel(x, y), white, c);
+                }
+            }
+            pen += g.advance;
+        }
+    }
 };
 
-TextOverlay::TextOverlay(int pictureHeight) : impl_(std::make_unique<Impl>()) {
+TextOverlay::TextOverlay(int pictureHeight, double scale) : impl_(std::make_unique<Impl>()) {
     Impl& t = *impl_;
     if (FT_Init_FreeType(&t.library) != 0) throw RenderError("FreeType could not start, so the overlay's text cannot be drawn");
     if (!std::filesystem::exists(overlayFontFile) || FT_New_Face(t.library, overlayFontFile, 0, &t.face) != 0)
@@ -103,7 +131,7 @@ TextOverlay::TextOverlay(int pictureHeight) : impl_(std::make_unique<Impl>()) {
             fmt::format("the overlay's font {} is missing or unreadable: install the package fonts-dejavu-core "
                         "(or draw without the overlay)",
                         overlayFontFile));
-    t.pixelSize = std::max(11, (pictureHeight + 20) / 40);
+    t.pixelSize = std::max(11, static_cast<int>(std::lround(scale * ((pictureHeight + 20) / 40))));
     if (FT_Set_Pixel_Sizes(t.face, 0, static_cast<FT_UInt>(t.pixelSize)) != 0)
         throw RenderError(fmt::format("the overlay's font {} has no size of {} pixels", overlayFontFile, t.pixelSize));
 }
@@ -113,41 +141,32 @@ TextOverlay::~TextOverlay() = default;
 void TextOverlay::draw(const std::vector<std::string>& lines, Image& image) {
     if (lines.empty()) return;
     Impl& t = *impl_;
-    const FT_Size_Metrics& metrics = t.face->size->metrics;
-    const int ascender = static_cast<int>(metrics.ascender >> 6);
-    const int lineHeight = static_cast<int>(metrics.height >> 6);
+    const int lineHeight = static_cast<int>(t.face->size->metrics.height >> 6);
     const int padding = t.pixelSize / 2, margin = t.pixelSize / 2;
-
     int widest = 0;
-    for (const std::string& line : lines) {
-        int width = 0;
-        for (std::size_t at = 0; at < line.size();) width += t.glyph(nextCodePoint(line, at)).advance;
-        widest = std::max(widest, width);
-    }
+    for (const std::string& line : lines) widest = std::max(widest, t.width(line));
     const int boxRight = std::min(image.width, margin + widest + 2 * padding);
     const int boxBottom = std::min(image.height, margin + static_cast<int>(lines.size()) * lineHeight + 2 * padding);
-    static constexpr std::uint8_t dark[3] = {14, 18, 26}, white[3] = {255, 255, 255};
     // 60% dark: the scene shows through, and white text reads on sky or ground alike.
     for (int y = margin; y < boxBottom; ++y)
         for (int x = margin; x < boxRight; ++x) blend(image.pixel(x, y), dark, 153);
-
-    int baseline = margin + padding + ascender;
+    int top = margin + padding;
     for (const std::string& line : lines) {
-        int pen = margin + padding;
-        for (std::size_t at = 0; at < line.size();) {
-            const Glyph& g = t.glyph(nextCodePoint(line, at));
-            for (int row = 0; row < g.rows; ++row) {
-                const int y = baseline - g.top + row;
-                if (y < 0 || y >= boxBottom) continue;
-                for (int column = 0; column < g.width; ++column) {
-                    const int x = pen + g.left + column;
-                    if (x < 0 || x >= boxRight) continue;
-                    if (const unsigned c = g.coverage[static_cast<std::size_t>(row * g.width + column)]; c != 0) blend(image.pixel(x, y), white, c);
-                }
-            }
-            pen += g.advance;
-        }
-        baseline += lineHeight;
+        t.write(line, margin + padding, top, boxRight, boxBottom, image);
+        top += lineHeight;
+    }
+}
+
+void TextOverlay::drawCentred(const std::vector<std::string>& lines, double shade, Image& image) {
+    Impl& t = *impl_;
+    const auto weight = static_cast<unsigned>(std::lround(255.0 * std::clamp(shade, 0.0, 1.0)));
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) blend(image.pixel(x, y), dark, weight);
+    const int lineHeight = static_cast<int>(t.face->size->metrics.height >> 6);
+    int top = (image.height - static_cast<int>(lines.size()) * lineHeight) / 2;
+    for (const std::string& line : lines) {
+        t.write(line, (image.width - t.width(line)) / 2, top, image.width, image.height, image);
+        top += lineHeight;
     }
 }
 

@@ -14,15 +14,18 @@ inline constexpr const char* overlayFontFile = "/usr/share/fonts/truetype/dejavu
 
 class TextOverlay {
 public:
-    // Loads the font at a size readable in pictures `pictureHeight` pixels high (18 pixels at 720).
-    // Throws RenderError naming the font file and its package when it is missing.
-    explicit TextOverlay(int pictureHeight);
+    // Loads the font at a size readable in pictures `pictureHeight` pixels high (18 pixels at 720),
+    // times `scale` (a title's larger letters). Throws RenderError naming the font file and its
+    // package when it is missing.
+    explicit TextOverlay(int pictureHeight, double scale = 1.0);
     ~TextOverlay();
     TextOverlay(const TextOverlay&) = delete;
     TextOverlay& operator=(const TextOverlay&) = delete;
 
     // Lines are UTF-8; what does not fit the picture is cut off at its edge.
     void draw(const std::vector<std::string>& lines, Image& image);
+    // A title card: the whole picture darkened by `shade` (0 to 1) and the lines centred on it.
+    void drawCentred(const std::vector<std::string>& lines, double shade, Image& image);
 
 private:
     struct Impl;

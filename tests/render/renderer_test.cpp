@@ -366,6 +366,112 @@ TEST(Renderer, OverlayLongerThanThePictureIsCutOff) {
     EXPECT_NO_THROW(renderer.render(scene.state, sceneCamera(), options, image));
 }
 
+// ---- Highlight, inset and lattices -------------------------------------------------------------
+
+TEST(Renderer, AHighlightedBodyIsDrawnInTheHighlightColour) {
+    const auto context = GlContext::create(GlBackend::osmesa, 320, 240);
+    Scene scene;
+    Renderer renderer(*context, scene.header);
+    const Camera camera = sceneCamera();
+    RenderOptions options;
+    Image plain, highlighted;
+    renderer.render(scene.state, camera, options, plain);
+    options.highlighted = {Scene::redBox};
+    renderer.render(scene.state, camera, options, highlighted);
+    const Rgb before = pixelAt(plain, camera, Scene::redCentre);
+    const Rgb after = pixelAt(highlighted, camera, Scene::redCentre);
+    EXPECT_LT(before.g, 60);
+    // Orange, lit: strong red, green about half of it, little blue.
+    EXPECT_GT(after.r, 150);
+    EXPECT_NEAR(static_cast<double>(after.g) / after.r, highlightColour.g / highlightColour.r, 0.12) << after.r << " " << after.g << " " << after.b;
+    EXPECT_LT(after.b, after.r / 5);
+    // The other bodies keep their colours.
+    const Rgb blue = pixelAt(highlighted, camera, Scene::robotCentre);
+    EXPECT_GT(blue.b, 120);
+    EXPECT_LT(blue.r, 60);
+}
+
+TEST(Renderer, TheInsetShowsItsOwnViewInsideALightFrameAndNothingElseChanges) {
+    const auto context = GlContext::create(GlBackend::osmesa, 320, 240);
+    Scene scene;
+    Renderer renderer(*context, scene.header);
+    RenderOptions plain, withInset;
+    RenderOptions::Inset inset;
+    inset.x = 200;
+    inset.y = 150;
+    inset.width = 100;
+    inset.height = 76;
+    inset.camera = followCamera(Scene::hullCentre, 6.0);
+    withInset.inset = inset;
+    Image without, with;
+    renderer.render(scene.state, sceneCamera(), plain, without);
+    renderer.render(scene.state, sceneCamera(), withInset, with);
+    // The frame, and the green gem filling the middle of the close-up.
+    const std::uint8_t* frame = with.pixel(inset.x, inset.y + 10);
+    EXPECT_GT(frame[0] + frame[1] + frame[2], 3 * 235);
+    const std::uint8_t* middle = with.pixel(inset.x + inset.width / 2, inset.y + inset.height / 2);
+    EXPECT_GT(middle[1], 100);
+    EXPECT_LT(middle[0], 60);
+    const std::uint8_t* before = without.pixel(inset.x + inset.width / 2, inset.y + inset.height / 2);
+    EXPECT_FALSE(before[1] > 100 && before[0] < 60) << "the main view has the gem there too: move the test's inset";
+    for (int y = 0; y < 240; ++y)
+        for (int x = 0; x < 320; ++x) {
+            const bool inside = x >= inset.x && x < inset.x + inset.width && y >= inset.y && y < inset.y + inset.height;
+            if (inside) continue;
+            ASSERT_TRUE(std::equal(without.pixel(x, y), without.pixel(x, y) + 3, with.pixel(x, y))) << x << ", " << y;
+        }
+}
+
+// A slender box 12 m long and 1 m square, 6 m up against the sky, seen from the side.
+struct Slender {
+    scenes::ReplayHeader header;
+    scenes::ReplayState state;
+    explicit Slender(Kind kind) : header(makeHeader(kind)), state(header) {
+        scenes::ReplayFrame frame;
+        frame.poses.push_back({0, {0, 0, 6}, Eigen::Quaterniond::Identity()});
+        frame.events.push_back({scenes::ReplayEventKind::component_appeared, 0, 0});
+        state.apply(frame);
+    }
+    static scenes::ReplayHeader makeHeader(Kind kind) {
+        scenes::ReplayHeader h;
+        scenes::ReplayBody b = body("jib", kind, engine::BoxShape{{6, 0.5, 0.5}}, {0.95f, 0.76f, 0.0f}, kind == Kind::component ? "other" : "");
+        b.owner = "crane";
+        h.bodies.push_back(b);
+        return h;
+    }
+};
+
+// Of the pixels where the middle of the slender box projects, how many are the sky.
+double skyShareAcross(const Slender& slender) {
+    const auto context = GlContext::create(GlBackend::osmesa, 320, 240);
+    Renderer renderer(*context, slender.header);
+    Camera camera;
+    camera.eye = {0, -14, 6};
+    camera.target = {0, 0, 6};
+    RenderOptions options;
+    Image image;
+    renderer.render(slender.state, camera, options, image);
+    const auto from = project(camera, 320, 240, {-4, -0.5, 5.6});
+    const auto to = project(camera, 320, 240, {4, -0.5, 6.4});
+    EXPECT_TRUE(from && to);
+    if (!from || !to) return 0.0;
+    int sky = 0, all = 0;
+    for (int y = static_cast<int>(to->y()); y <= static_cast<int>(from->y()); ++y)
+        for (int x = static_cast<int>(from->x()); x <= static_cast<int>(to->x()); ++x) {
+            ++all;
+            if (near(Rgb{image.pixel(x, y)[0], image.pixel(x, y)[1], image.pixel(x, y)[2]}, options.sky, 6)) ++sky;
+        }
+    return static_cast<double>(sky) / all;
+}
+
+TEST(Renderer, ARobotsSlenderBoxIsALatticeTheSkyShowsThrough) {
+    const double lattice = skyShareAcross(Slender(Kind::robot_part));
+    EXPECT_GT(lattice, 0.25);  // the bays between the bars
+    EXPECT_LT(lattice, 0.85);  // the chords, struts and diagonals
+    // The same box as a component (a beam) stays solid.
+    EXPECT_LT(skyShareAcross(Slender(Kind::component)), 0.02);
+}
+
 // ---- Colours and cameras ----------------------------------------------------------------------
 
 TEST(Renderer, ComponentsOfTheDefaultColourTakeTheirKindsColour) {

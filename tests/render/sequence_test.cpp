@@ -219,3 +219,183 @@ TEST(Sequence, ThePanelIsDrawnWhereTheReplayPutsIt) {
     EXPECT_GT(p[2], p[0] + 25) << int(p[0]) << " " << int(p[1]) << " " << int(p[2]);  // blue over red
     EXPECT_GT(p[2], p[1]) << int(p[0]) << " " << int(p[1]) << " " << int(p[2]);
 }
+
+// ---- For a client: framing, highlight, close-up, title card, overlay, floors ---------------------
+
+namespace {
+
+// The camera the video's overview uses for the panel's run.
+render::Camera videoCameraOf(const std::filesystem::path& run, int width, int height) {
+    const auto report = scenes::readRunReport(run / "report.json");
+    const render::VideoFraming framing = render::videoFraming(scenes::RunFolder::open(run), report);
+    return render::overviewCamera(framing.bounds, static_cast<double>(width) / height, framing.side);
+}
+
+std::uint32_t firstComponent(const scenes::ReplayHeader& header) {
+    for (std::uint32_t b = 0; b < header.bodies.size(); ++b)
+        if (header.bodies[b].kind == scenes::ReplayBody::Kind::component) return b;
+    ADD_FAILURE() << "no component";
+    return 0;
+}
+
+}  // namespace
+
+TEST(Sequence, TheVideosFramingFillsThePictureWithTheWork) {
+    // The silhouette of what was built: where the finished run differs from the empty site, both
+    // drawn without robots or grid from the video's camera.
+    constexpr int width = 320, height = 180;
+    const render::Camera camera = videoCameraOf(paperPanelRun(), width, height);
+    const auto report = scenes::readRunReport(paperPanelRun() / "report.json");
+    render::ReplayPlayer empty(scenes::RunFolder::open(paperPanelRun())), finished(scenes::RunFolder::open(paperPanelRun()));
+    finished.advanceTo(report.makespan);
+    const auto context = render::GlContext::create(render::GlBackend::automatic, width, height);
+    render::Renderer renderer(*context, empty.header());
+    render::RenderOptions options;
+    options.robots = false;
+    options.grid = false;
+    render::Image before, after;
+    renderer.render(empty.state(), camera, options, before);
+    renderer.render(finished.state(), camera, options, after);
+    int covered = 0, left = width, right = -1, top = height, bottom = -1;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const std::uint8_t* a = before.pixel(x, y);
+            const std::uint8_t* b = after.pixel(x, y);
+            if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) <= 24) continue;
+            ++covered;
+            left = std::min(left, x);
+            right = std::max(right, x);
+            top = std::min(top, y);
+            bottom = std::max(bottom, y);
+        }
+    const double share = static_cast<double>(covered) / (width * height);
+    RecordProperty("silhouette_share", std::to_string(share));
+    // One panel, seen edge-on from a diagonal, is thin: what it covers is a tenth at least, and it
+    // spans most of the picture's width (the work fills the frame; the 5% border is kept).
+    EXPECT_GT(share, 0.10) << "covered " << covered;
+    EXPECT_GT(right - left, width / 2) << left << " to " << right;
+    EXPECT_GT(left, 0);
+    EXPECT_LT(right, width - 1);
+    EXPECT_GT(top, 0);
+    EXPECT_LT(bottom, height - 1);
+}
+
+TEST(Sequence, TheComponentBeingCarriedIsHighlightedWhereTheReplayPutsIt) {
+    const auto dir = test::temporaryFolder();
+    render::StillsJob job;
+    job.run = paperPanelRun();
+    job.task = "T-panel";
+    job.overview = false;
+    job.picture = small();
+    job.picture.overlay = false;
+    job.picture.grid = false;
+    const auto files = stillsInto(job, dir);
+    const auto report = scenes::readRunReport(paperPanelRun() / "report.json");
+    const scenes::RunTask& task = report.tasks.at(1);
+    ASSERT_EQ(task.id, "T-panel");
+    const render::Camera camera = videoCameraOf(paperPanelRun(), 320, 180);
+    std::size_t checked = 0;
+    for (std::size_t phase = 0; phase < task.phases.size(); ++phase) {
+        render::ReplayPlayer player(scenes::RunFolder::open(paperPanelRun()));
+        player.advanceTo(task.phases[phase].end);
+        const std::uint32_t panel = firstComponent(player.header());
+        const bool carried = !player.carriedComponents().empty() && player.carriedComponents().front() == panel;
+        const auto at = render::project(camera, 320, 180, player.state().pose(panel).translation());
+        if (!at) continue;
+        const render::Image image = readPng(files.at(phase + 1));
+        const std::uint8_t* p = image.pixel(static_cast<int>(at->x()), static_cast<int>(at->y()));
+        const bool orange = p[0] > 150 && p[1] > 0.3 * p[0] && p[1] < 0.7 * p[0] && p[2] < 0.25 * p[0];
+        EXPECT_EQ(orange, carried) << task.phases[phase].name << ": " << int(p[0]) << " " << int(p[1]) << " " << int(p[2]);
+        if (carried) ++checked;
+    }
+    EXPECT_GT(checked, 0u) << "no phase ends with the panel carried";
+}
+
+TEST(Sequence, AStillWhileALoadIsCarriedHasTheCloseUpAtTheBottomRight) {
+    const auto dir = test::temporaryFolder();
+    render::StillsJob job;
+    job.run = paperPanelRun();
+    job.task = "T-panel";
+    job.overview = false;
+    job.picture = small();
+    const auto withOverlay = stillsInto(job, dir / "on");
+    job.picture.overlay = false;
+    const auto without = stillsInto(job, dir / "off");
+    // The inset's light frame: pixels brighter than the sky in the bottom-right quarter.
+    const auto light = [](const render::Image& image) {
+        int n = 0;
+        for (int y = image.height / 2; y < image.height; ++y)
+            for (int x = image.width / 2; x < image.width; ++x)
+                if (image.pixel(x, y)[0] > 238 && image.pixel(x, y)[1] > 238 && image.pixel(x, y)[2] > 232) ++n;
+        return n;
+    };
+    // transport ends with the panel on the hook; returning ends with nothing carried.
+    EXPECT_GT(light(readPng(withOverlay.at(2))) - light(readPng(without.at(2))), 300);
+    EXPECT_EQ(light(readPng(withOverlay.at(4))), light(readPng(without.at(4))));
+}
+
+TEST(Sequence, TheVideoOpensWithATitleCardThenShowsTheOverlay) {
+    const auto dir = test::temporaryFolder();
+    render::VideoJob job;
+    job.run = paperPanelRun();
+    job.video = dir / "panel.mp4";
+    job.picture = small();
+    job.fps = 10;
+    job.speed = 60.0;
+    const auto result = render::renderVideo(job);
+    const std::int64_t title = render::titleFrames(result.frames, job.fps);
+    ASSERT_GT(title, 0);
+    ASSERT_LT(title, result.frames);
+    const auto whiteIn = [](const render::Image& image, int x0, int y0, int x1, int y1) {
+        int n = 0;
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x)
+                if (image.pixel(x, y)[0] > 200 && image.pixel(x, y)[1] > 200 && image.pixel(x, y)[2] > 200) ++n;
+        return n;
+    };
+    const auto mean = [](const render::Image& image) {
+        double sum = 0;
+        for (const std::uint8_t v : image.rgb) sum += v;
+        return sum / static_cast<double>(image.rgb.size());
+    };
+    const render::Image card = render::readVideoFrame(job.video, 0);
+    const render::Image after = render::readVideoFrame(job.video, title);
+    // The card: the picture darkened, white lines across its middle, no overlay box at the top left.
+    EXPECT_LT(mean(card), 0.6 * mean(after));
+    EXPECT_GT(whiteIn(card, 0, 180 / 4, 320, 3 * 180 / 4), 100);
+    EXPECT_EQ(whiteIn(card, 0, 0, 100, 20), 0);
+    // After it: the overlay's text at the top left, no title in the middle.
+    EXPECT_GT(whiteIn(after, 0, 0, 160, 40), 50);
+    // Without the overlay, no card: the first frame is the picture as it is.
+    job.picture.overlay = false;
+    job.video = dir / "plain.mp4";
+    render::renderVideo(job);
+    EXPECT_GT(mean(render::readVideoFrame(job.video, 0)), 1.5 * mean(card));
+}
+
+TEST(Sequence, FloorsCountTheSlabLevelsUnderAComponent) {
+    using Kind = scenes::ReplayBody::Kind;
+    scenes::ReplayHeader header;
+    const auto add = [&](const Eigen::Vector3d& half, Kind kind = Kind::component) {
+        scenes::ReplayBody b;
+        b.kind = kind;
+        b.pieces.push_back({engine::BoxShape{half}, engine::Pose::Identity()});
+        header.bodies.push_back(b);
+    };
+    add({3, 3, 0.1});      // 0: a ground slab, base 0
+    add({0.1, 3, 1.5});    // 1: a wall on it
+    add({3, 3, 0.1});      // 2: the slab on the walls
+    add({0.1, 3, 1.5});    // 3: a wall on that slab
+    add({3, 3, 0.1});      // 4: the next slab
+    add({0.5, 0.5, 0.5});  // 5: a box on the roof
+    add({1, 1, 1}, Kind::robot_part);
+    scenes::ReplayState state(header);
+    scenes::ReplayFrame frame;
+    const double z[] = {0.1, 1.7, 3.3, 4.9, 6.5, 7.1};
+    for (std::uint32_t b = 0; b < 6; ++b) {
+        frame.poses.push_back({b, {0, 0, z[b]}, Eigen::Quaterniond::Identity()});
+        frame.events.push_back({scenes::ReplayEventKind::component_appeared, 0, b});
+    }
+    state.apply(frame);
+    EXPECT_EQ(render::componentFloors(header, state), (std::vector<int>{1, 1, 1, 2, 2, 3, 0}));
+}

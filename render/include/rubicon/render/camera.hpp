@@ -26,8 +26,9 @@ Eigen::AlignedBox3d sceneBounds(const scenes::ReplayHeader& header, const scenes
 Camera overviewCamera(const Eigen::AlignedBox3d& bounds, double aspect, const Eigen::Vector2d& from = Eigen::Vector2d(-1, -1));
 // From a robot part's frame (a crane's cab), looking along its X axis and a little down.
 Camera operatorCamera(const engine::Pose& cab);
-// Looking at a point (the carried load) from a fixed offset beside and above it.
-Camera followCamera(const Eigen::Vector3d& load, double distance = 25.0);
+// Looking at a point (the carried load) from a fixed offset beside and above it, from the side
+// `from` points to (the south-west by default).
+Camera followCamera(const Eigen::Vector3d& load, double distance = 25.0, const Eigen::Vector2d& from = Eigen::Vector2d(-1, -1));
 
 // The site-to-eye transform (OpenGL's convention: the eye looks down its -Z) and the perspective
 // projection at this aspect (width / height): what the renderer draws with and project() uses.

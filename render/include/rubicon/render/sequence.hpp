@@ -37,6 +37,10 @@ public:
     double time() const;                                          // of the last frame applied
     const std::vector<std::uint32_t>& runningTasks() const;       // by start
     const std::vector<std::uint32_t>& carriedComponents() const;  // attached to a robot now
+    // The task that carries each of carriedComponents(), in the same order (an index into the
+    // report's tasks).
+    const std::vector<std::uint32_t>& carryingTasks() const;
+    std::size_t placedCount() const;  // components placed so far
 
 private:
     struct Impl;
@@ -51,7 +55,9 @@ struct PictureOptions {
     bool fast = false;  // without the robots: the paper's fast play
     bool grid = true;
     double gridSpacing = 5.0;  // metres
-    bool overlay = true;       // process time, tasks and agents
+    // Process time, progress, floor, tasks and agents at the top left; in a video also the title
+    // card over its first seconds and the close-up of the load at the bottom right.
+    bool overlay = true;
     GlBackend backend = GlBackend::automatic;
 };
 
@@ -92,6 +98,26 @@ struct StillsJob {
 };
 // The names of the files written, in order.
 std::vector<std::string> renderStills(const StillsJob& job);
+
+// What a video's overview camera frames, and from where: the finished building (every component
+// where the run leaves it) and the foot of each crane that places one, from the diagonal side
+// away from those cranes, so that no mast stands in front of the work.
+struct VideoFraming {
+    Eigen::AlignedBox3d bounds;
+    Eigen::Vector2d side{-1, -1};  // signs of x and y: the quadrant the eye looks from
+};
+VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport& report);
+
+// Each body's floor (1 up) where it ends, 0 for what is not a component. A component's floor is
+// one more than the levels of slabs under it: a slab is a component wider and deeper than four
+// times its height, and its level the height of its top (slabs within 0.3 m of height count as
+// one). Walls on the ground and the slab on them are floor 1; what stands on that slab, floor 2.
+std::vector<int> componentFloors(const scenes::ReplayHeader& header, const scenes::ReplayState& finished);
+
+// The title card covers a video's first seconds (its frames are the run's first frames, darkened
+// under the title): this many frames of `total` at `fps`, at most a third of them.
+std::int64_t titleFrames(std::int64_t total, int fps);
+inline constexpr double kTitleSeconds = 2.5;
 
 // "12:03:07" for 43387 s (hours may exceed 24).
 std::string clockText(double seconds);
