@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -375,7 +376,7 @@ std::vector<int> componentFloors(const scenes::ReplayHeader& header, const scene
     return floors;
 }
 
-VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport& report) {
+VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport& report, double aspect) {
     std::set<std::string> placers;
     for (const scenes::RunTask& t : report.tasks)
         if (t.kind == "robot" && t.feasible && !t.component.empty() && !t.agent.empty()) placers.insert(t.agent);
@@ -394,16 +395,24 @@ VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport&
         if (!isNew && origin.z() < foot->second.z()) foot->second = origin;
     }
     if (framing.bounds.isEmpty()) framing.bounds = finalBounds(run, report.makespan, Framing::site);
-    if (feet.empty()) return framing;
-    Eigen::Vector2d robots = Eigen::Vector2d::Zero();
-    for (const auto& [robot, foot] : feet) {
-        framing.bounds.extend(foot);
-        robots += foot.head<2>();
-    }
-    const Eigen::Vector2d away = framing.bounds.center().head<2>() - robots / static_cast<double>(feet.size());
-    framing.side = Eigen::Vector2d(away.x() < 0 ? -1 : 1, away.y() < 0 ? -1 : 1);
-    // Headroom over the roof, for the hook and the jib above the work.
+    // Headroom over the roof, for the load on its way in and the jib over the work.
     framing.bounds.max().z() += 0.15 * framing.bounds.sizes().z();
+    Eigen::Vector2d away = Eigen::Vector2d::Zero();
+    for (const auto& [robot, foot] : feet) away += (framing.bounds.center() - foot).head<2>().normalized();
+    // Of the three-quarter views (30° and 60° off the building's sides), the one that shows the
+    // work largest, among those from the side away from the cranes.
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 8; ++k) {
+        const double angle = (30.0 + 90.0 * (k / 2) + 30.0 * (k % 2)) * std::numbers::pi / 180.0;
+        const Eigen::Vector2d side(std::cos(angle), std::sin(angle));
+        if (side.dot(away) < 0.0) continue;
+        const Camera camera = overviewCamera(framing.bounds, aspect, side);
+        const double distance = (camera.eye - camera.target).norm();
+        if (distance < nearest - engine::tolerance::kSame) {
+            nearest = distance;
+            framing.side = side;
+        }
+    }
     return framing;
 }
 
@@ -428,7 +437,7 @@ VideoResult renderVideo(const VideoJob& job) {
     const std::int64_t total = videoFrames(result.from, result.to, job.speed, job.fps);
 
     ReplayPlayer player(run.replay);
-    const VideoFraming framing = videoFraming(run.replay, run.report);
+    const VideoFraming framing = videoFraming(run.replay, run.report, static_cast<double>(job.picture.width) / job.picture.height);
     Pictures pictures(job.picture, player.header(), run.report, framing.bounds, framing.side, finalFloors(run.replay, run.report.makespan));
     const std::int64_t title = job.picture.overlay ? titleFrames(total, job.fps) : 0;
     VideoOptions encoder = job.encoder;
@@ -473,7 +482,7 @@ std::vector<std::string> renderStills(const StillsJob& job) {
     PictureOptions picture = job.picture;
     const std::vector<int> floors = finalFloors(run.replay, run.report.makespan);
     // The task's stills framed as the video is.
-    const VideoFraming framing = videoFraming(run.replay, run.report);
+    const VideoFraming framing = videoFraming(run.replay, run.report, static_cast<double>(picture.width) / picture.height);
     Pictures pictures(picture, player.header(), run.report, framing.bounds, framing.side, floors);
     // The finished building fills its picture, whatever the camera of the task's stills.
     PictureOptions overviewPicture = picture;

@@ -20,4 +20,12 @@ const std::filesystem::path& paperPanelRun() {
     return folder;
 }
 
+const std::filesystem::path& demoBuildingRun() {
+    static const std::filesystem::path folder = [] {
+        const auto plan = scenes::loadTaskPlan(sourceRoot() / "scenes/demo-building/building.plan.yaml");
+        return writeRunFolder(plan, std::filesystem::temp_directory_path() / fmt::format("rubicon-render-building-{}", ::getpid()));
+    }();
+    return folder;
+}
+
 }  // namespace rubicon::test

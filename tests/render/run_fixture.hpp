@@ -6,5 +6,7 @@
 namespace rubicon::test {
 
 const std::filesystem::path& paperPanelRun();
+// The 40-unit demonstration building, simulated once per test program (a few seconds).
+const std::filesystem::path& demoBuildingRun();
 
 }  // namespace rubicon::test

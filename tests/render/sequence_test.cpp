@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <variant>
 
 #include "rubicon/render/sequence.hpp"
@@ -227,26 +228,30 @@ namespace {
 // The camera the video's overview uses for the panel's run.
 render::Camera videoCameraOf(const std::filesystem::path& run, int width, int height) {
     const auto report = scenes::readRunReport(run / "report.json");
-    const render::VideoFraming framing = render::videoFraming(scenes::RunFolder::open(run), report);
+    const render::VideoFraming framing = render::videoFraming(scenes::RunFolder::open(run), report, static_cast<double>(width) / height);
     return render::overviewCamera(framing.bounds, static_cast<double>(width) / height, framing.side);
 }
 
-std::uint32_t firstComponent(const scenes::ReplayHeader& header) {
+std::uint32_t componentBody(const scenes::ReplayHeader& header, const std::string& component) {
     for (std::uint32_t b = 0; b < header.bodies.size(); ++b)
-        if (header.bodies[b].kind == scenes::ReplayBody::Kind::component) return b;
-    ADD_FAILURE() << "no component";
+        if (header.bodies[b].kind == scenes::ReplayBody::Kind::component && header.bodies[b].owner == component) return b;
+    ADD_FAILURE() << "no component " << component;
     return 0;
 }
 
 }  // namespace
 
-TEST(Sequence, TheVideosFramingFillsThePictureWithTheWork) {
-    // The silhouette of what was built: where the finished run differs from the empty site, both
-    // drawn without robots or grid from the video's camera.
-    constexpr int width = 320, height = 180;
-    const render::Camera camera = videoCameraOf(paperPanelRun(), width, height);
-    const auto report = scenes::readRunReport(paperPanelRun() / "report.json");
-    render::ReplayPlayer empty(scenes::RunFolder::open(paperPanelRun())), finished(scenes::RunFolder::open(paperPanelRun()));
+struct Silhouette {
+    double share = 0.0;  // of the picture's pixels
+    int left = 0, right = -1, top = 0, bottom = -1;
+};
+
+// The silhouette of what was built: where the finished run differs from the empty site, both
+// drawn without robots or grid from the video's camera.
+Silhouette builtSilhouette(const std::filesystem::path& run, int width, int height) {
+    const render::Camera camera = videoCameraOf(run, width, height);
+    const auto report = scenes::readRunReport(run / "report.json");
+    render::ReplayPlayer empty(scenes::RunFolder::open(run)), finished(scenes::RunFolder::open(run));
     finished.advanceTo(report.makespan);
     const auto context = render::GlContext::create(render::GlBackend::automatic, width, height);
     render::Renderer renderer(*context, empty.header());
@@ -256,28 +261,43 @@ TEST(Sequence, TheVideosFramingFillsThePictureWithTheWork) {
     render::Image before, after;
     renderer.render(empty.state(), camera, options, before);
     renderer.render(finished.state(), camera, options, after);
-    int covered = 0, left = width, right = -1, top = height, bottom = -1;
+    Silhouette s{0.0, width, -1, height, -1};
+    int covered = 0;
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const std::uint8_t* a = before.pixel(x, y);
             const std::uint8_t* b = after.pixel(x, y);
             if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) <= 24) continue;
             ++covered;
-            left = std::min(left, x);
-            right = std::max(right, x);
-            top = std::min(top, y);
-            bottom = std::max(bottom, y);
+            s.left = std::min(s.left, x);
+            s.right = std::max(s.right, x);
+            s.top = std::min(s.top, y);
+            s.bottom = std::max(s.bottom, y);
         }
-    const double share = static_cast<double>(covered) / (width * height);
-    RecordProperty("silhouette_share", std::to_string(share));
-    // One panel, seen edge-on from a diagonal, is thin: what it covers is a tenth at least, and it
-    // spans most of the picture's width (the work fills the frame; the 5% border is kept).
-    EXPECT_GT(share, 0.10) << "covered " << covered;
-    EXPECT_GT(right - left, width / 2) << left << " to " << right;
-    EXPECT_GT(left, 0);
-    EXPECT_LT(right, width - 1);
-    EXPECT_GT(top, 0);
-    EXPECT_LT(bottom, height - 1);
+    s.share = static_cast<double>(covered) / (width * height);
+    return s;
+}
+
+TEST(Sequence, TheVideosFramingFillsThePictureWithTheWork) {
+    constexpr int width = 320, height = 180;
+    // One panel, seen from a diagonal, is thin: it covers a tenth at least, and spans most of the
+    // picture's width inside the border.
+    const Silhouette panel = builtSilhouette(paperPanelRun(), width, height);
+    RecordProperty("panel_share", std::to_string(panel.share));
+    EXPECT_GT(panel.share, 0.10);
+    EXPECT_GT(panel.right - panel.left, width / 2) << panel.left << " to " << panel.right;
+    // A building covers a third at least, and spans most of the picture across or up.
+    const Silhouette building = builtSilhouette(test::demoBuildingRun(), width, height);
+    RecordProperty("building_share", std::to_string(building.share));
+    EXPECT_GT(building.share, 0.33);
+    EXPECT_TRUE(building.right - building.left > 0.7 * width || building.bottom - building.top > 0.7 * height)
+        << building.left << " to " << building.right << ", " << building.top << " to " << building.bottom;
+    for (const Silhouette& s : {panel, building}) {
+        EXPECT_GT(s.left, 0);
+        EXPECT_LT(s.right, width - 1);
+        EXPECT_GT(s.top, 0);
+        EXPECT_LT(s.bottom, height - 1);
+    }
 }
 
 TEST(Sequence, TheComponentBeingCarriedIsHighlightedWhereTheReplayPutsIt) {
@@ -298,7 +318,7 @@ TEST(Sequence, TheComponentBeingCarriedIsHighlightedWhereTheReplayPutsIt) {
     for (std::size_t phase = 0; phase < task.phases.size(); ++phase) {
         render::ReplayPlayer player(scenes::RunFolder::open(paperPanelRun()));
         player.advanceTo(task.phases[phase].end);
-        const std::uint32_t panel = firstComponent(player.header());
+        const std::uint32_t panel = componentBody(player.header(), task.component);
         const bool carried = !player.carriedComponents().empty() && player.carriedComponents().front() == panel;
         const auto at = render::project(camera, 320, 180, player.state().pose(panel).translation());
         if (!at) continue;

@@ -99,14 +99,15 @@ struct StillsJob {
 // The names of the files written, in order.
 std::vector<std::string> renderStills(const StillsJob& job);
 
-// What a video's overview camera frames, and from where: the finished building (every component
-// where the run leaves it) and the foot of each crane that places one, from the diagonal side
-// away from those cranes, so that no mast stands in front of the work.
+// What a video's overview camera frames at this aspect (width / height), and from where: the
+// finished building (every component where the run leaves it) with headroom over its roof, from
+// the side away from the cranes that place components (no mast stands in front of the work), of
+// the three-quarter views 30° or 60° off the site's axes the one that shows the work largest.
 struct VideoFraming {
     Eigen::AlignedBox3d bounds;
-    Eigen::Vector2d side{-1, -1};  // signs of x and y: the quadrant the eye looks from
+    Eigen::Vector2d side{-1, -1};  // horizontal, towards the eye
 };
-VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport& report);
+VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport& report, double aspect);
 
 // Each body's floor (1 up) where it ends, 0 for what is not a component. A component's floor is
 // one more than the levels of slabs under it: a slab is a component wider and deeper than four
