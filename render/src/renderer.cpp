@@ -525,7 +525,8 @@ void Renderer::render(const scenes::ReplayState& state, const Camera& camera, co
     r.context.makeCurrent();
     r.draw(state, camera, options);
     r.context.readPixels(out);
-    if (const auto& inset = options.inset; inset && inset->width > 0 && inset->height > 0) drawFrame(out, inset->x, inset->y, inset->width, inset->height);
+    if (const auto& inset = options.inset; inset && inset->width > 0 && inset->height > 0)
+        drawFrame(out, inset->x, inset->y, inset->width, inset->height);
     if (!options.overlay.empty()) {
         if (!r.overlay) r.overlay = std::make_unique<TextOverlay>(r.context.height());
         r.overlay->draw(options.overlay, out);

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -38,8 +38,7 @@ struct ReplayPlayer::Impl {
     std::vector<bool> placed;
     std::size_t placedCount = 0;
 
-    explicit Impl(const scenes::RunFolder& run)
-        : replay(run), state(replay.reader.header()), placed(replay.reader.header().bodies.size(), false) {}
+    explicit Impl(const scenes::RunFolder& run) : replay(run), state(replay.reader.header()), placed(replay.reader.header().bodies.size(), false) {}
 
     void drop(std::uint32_t body) {
         for (std::size_t i = carried.size(); i-- > 0;)
@@ -416,9 +415,7 @@ VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport&
     return framing;
 }
 
-std::int64_t titleFrames(std::int64_t total, int fps) {
-    return std::min(static_cast<std::int64_t>(std::lround(kTitleSeconds * fps)), total / 3);
-}
+std::int64_t titleFrames(std::int64_t total, int fps) { return std::min(static_cast<std::int64_t>(std::lround(kTitleSeconds * fps)), total / 3); }
 
 VideoResult renderVideo(const VideoJob& job) {
     if (job.fps <= 0 || !(job.speed > 0.0) || !std::isfinite(job.speed))

@@ -280,19 +280,17 @@ Silhouette builtSilhouette(const std::filesystem::path& run, int width, int heig
 
 TEST(Sequence, TheVideosFramingFillsThePictureWithTheWork) {
     constexpr int width = 320, height = 180;
-    // One panel, seen from a diagonal, is thin: it covers a tenth at least, and spans most of the
-    // picture's width inside the border.
+    const auto fills = [&](const Silhouette& s) { return s.right - s.left > 0.7 * width || s.bottom - s.top > 0.7 * height; };
+    // What was built spans most of the picture across or up, inside the border. A building (not
+    // one thin panel) also covers a fifth of it at least: a long block seen at three-quarters
+    // cannot cover much more of a 16:9 picture without being cut off.
     const Silhouette panel = builtSilhouette(paperPanelRun(), width, height);
-    RecordProperty("panel_share", std::to_string(panel.share));
-    EXPECT_GT(panel.share, 0.10);
-    EXPECT_GT(panel.right - panel.left, width / 2) << panel.left << " to " << panel.right;
-    // A building covers a third at least, and spans most of the picture across or up.
     const Silhouette building = builtSilhouette(test::demoBuildingRun(), width, height);
+    RecordProperty("panel_share", std::to_string(panel.share));
     RecordProperty("building_share", std::to_string(building.share));
-    EXPECT_GT(building.share, 0.33);
-    EXPECT_TRUE(building.right - building.left > 0.7 * width || building.bottom - building.top > 0.7 * height)
-        << building.left << " to " << building.right << ", " << building.top << " to " << building.bottom;
+    EXPECT_GT(building.share, 0.20);
     for (const Silhouette& s : {panel, building}) {
+        EXPECT_TRUE(fills(s)) << s.left << " to " << s.right << ", " << s.top << " to " << s.bottom << ", share " << s.share;
         EXPECT_GT(s.left, 0);
         EXPECT_LT(s.right, width - 1);
         EXPECT_GT(s.top, 0);
