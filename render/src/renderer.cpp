@@ -104,6 +104,7 @@ struct Mesh {
     GLint firstEdgeVertex = 0, edgeVertices = 0;
     std::vector<Instance> instances;
     std::size_t firstInstance = 0;  // in the instance buffer, this frame
+    bool twoSided = false;
 };
 
 struct BodyPiece {
@@ -270,6 +271,7 @@ struct Renderer::Impl {
             vertices.insert(vertices.end(), geometry.triangles.begin(), geometry.triangles.end());
             mesh.firstEdgeVertex = static_cast<GLint>(vertices.size());
             mesh.edgeVertices = static_cast<GLint>(geometry.edges.size());
+            mesh.twoSided = geometry.twoSided;
             vertices.insert(vertices.end(), geometry.edges.begin(), geometry.edges.end());
             meshes.push_back(std::move(mesh));
             return meshes.size() - 1;
@@ -344,6 +346,15 @@ struct Renderer::Impl {
         meshes[terrainMesh].instances.push_back(
             instanceOf(terrain.cast<float>(), Eigen::Vector3f(terrainColour[0], terrainColour[1], terrainColour[2])));
 
+        // Nearest first: llvmpipe tests depth before shading, so what a nearer piece hides costs
+        // little. When the work fills the picture most pieces are behind others.
+        const Eigen::Vector3f eye = camera.eye.cast<float>();
+        const auto distance = [&](const Instance& i) { return (Eigen::Vector3f(i.model[12], i.model[13], i.model[14]) - eye).squaredNorm(); };
+        for (std::size_t m = 0; m < meshes.size(); ++m) {
+            if (m == terrainMesh) continue;
+            std::vector<Instance>& list = meshes[m].instances;
+            std::stable_sort(list.begin(), list.end(), [&](const Instance& a, const Instance& b) { return distance(a) < distance(b); });
+        }
         staged.clear();
         for (Mesh& mesh : meshes) {
             mesh.firstInstance = staged.size();
@@ -492,8 +503,12 @@ struct Renderer::Impl {
         // Faces a little deeper than they are, so that their edges and the grid draw on top.
         gl.Enable(GL_POLYGON_OFFSET_FILL);
         gl.PolygonOffset(1.0f, 1.0f);
-        for (std::size_t m = 0; m < meshes.size(); ++m)
-            if (m != terrainMesh) drawMesh(meshes[m], GL_TRIANGLES);
+        for (std::size_t m = 0; m < meshes.size(); ++m) {
+            if (m == terrainMesh) continue;
+            if (meshes[m].twoSided) gl.Disable(GL_CULL_FACE);
+            drawMesh(meshes[m], GL_TRIANGLES);
+            if (meshes[m].twoSided) gl.Enable(GL_CULL_FACE);
+        }
         gl.Disable(GL_POLYGON_OFFSET_FILL);
 
         gl.DepthFunc(GL_LEQUAL);

@@ -75,22 +75,11 @@ bool isLatticeMember(const Eigen::Vector3d& halfExtents) {
 
 namespace {
 
-// A square bar of side `thickness` from `from` to `to`, its faces square to `across` (a unit
-// vector at right angles to the bar): six flat faces.
-void addBar(MeshGeometry& mesh, const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& across, double thickness) {
-    const Eigen::Vector3d along = (to - from).normalized();
-    const Eigen::Vector3d side = across - across.dot(along) * along;
-    const Eigen::Vector3d u = side.normalized(), v = along.cross(u);
-    const double half = thickness / 2.0;
-    const Eigen::Vector3d corner[4] = {half * (-u - v), half * (u - v), half * (u + v), half * (-u + v)};
-    for (int k = 0; k < 4; ++k) {
-        const Eigen::Vector3d& a = corner[k];
-        const Eigen::Vector3d& b = corner[(k + 1) % 4];
-        const Eigen::Vector3d normal = (a + b).normalized();
-        addPolygon(mesh, {from + a, from + b, to + b, to + a}, normal);
-    }
-    addPolygon(mesh, {to + corner[0], to + corner[1], to + corner[2], to + corner[3]}, along);
-    addPolygon(mesh, {from + corner[3], from + corner[2], from + corner[1], from + corner[0]}, -along);
+// A flat bar `thickness` wide from `from` to `to`, lying in the plane whose normal is `normal`
+// (at right angles to the bar): one quad, drawn from both sides.
+void addStrip(MeshGeometry& mesh, const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& normal, double thickness) {
+    const Eigen::Vector3d across = normal.cross(to - from).normalized() * (thickness / 2.0);
+    addPolygon(mesh, {from - across, to - across, to + across, from + across}, normal);
 }
 
 }  // namespace
@@ -106,7 +95,7 @@ MeshGeometry latticeMesh(const Eigen::Vector3d& halfExtents) {
     const double bar = std::clamp(0.09 * width, 0.04, 0.3);
     const double length = 2.0 * halfExtents[a];
     const int bays = std::max(1, static_cast<int>(std::lround(length / (2.0 * std::max(halfExtents[u], halfExtents[v])))));
-    // The bars' centres lie inside the box by half a bar, so that the truss fills the box exactly.
+    // The strips' middles lie inside the box by half a bar, so that the truss fills the box.
     Eigen::Vector3d inner = halfExtents - Eigen::Vector3d::Constant(bar / 2.0);
     inner[a] = halfExtents[a];
     const auto at = [&](double along, double i, double j) {
@@ -117,20 +106,25 @@ MeshGeometry latticeMesh(const Eigen::Vector3d& halfExtents) {
         return p;
     };
     const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    for (const auto& c : corners) addBar(mesh, at(-halfExtents[a], c[0], c[1]), at(halfExtents[a], c[0], c[1]), Eigen::Vector3d::Unit(u), bar);
+    mesh.twoSided = true;
+    // Each chord as a strip in both faces that meet along it.
+    for (const auto& c : corners)
+        for (const int normal : {u, v})
+            addStrip(mesh, at(-halfExtents[a], c[0], c[1]), at(halfExtents[a], c[0], c[1]), c[normal == u ? 0 : 1] * Eigen::Vector3d::Unit(normal),
+                     bar);
     for (int k = 0; k <= bays; ++k) {
         const double x = -halfExtents[a] + length * k / bays;
         for (int f = 0; f < 4; ++f) {
             const auto& p = corners[f];
             const auto& q = corners[(f + 1) % 4];
-            // Each face's outward direction: the two corners' shared coordinate.
-            const Eigen::Vector3d out = p[0] == q[0] ? Eigen::Vector3d::Unit(u) : Eigen::Vector3d::Unit(v);
-            addBar(mesh, at(x, p[0], p[1]), at(x, q[0], q[1]), out, bar);
+            // Each face's outward direction: along the two corners' shared coordinate.
+            const Eigen::Vector3d out = p[0] == q[0] ? p[0] * Eigen::Vector3d::Unit(u) : p[1] * Eigen::Vector3d::Unit(v);
+            addStrip(mesh, at(x, p[0], p[1]), at(x, q[0], q[1]), out, bar);
             if (k == bays) continue;
             // Diagonals zigzag: each bay's leans the other way from the last.
             const double next = -halfExtents[a] + length * (k + 1) / bays;
-            if (k % 2 == 0) addBar(mesh, at(x, p[0], p[1]), at(next, q[0], q[1]), out, bar);
-            else addBar(mesh, at(x, q[0], q[1]), at(next, p[0], p[1]), out, bar);
+            if (k % 2 == 0) addStrip(mesh, at(x, p[0], p[1]), at(next, q[0], q[1]), out, bar);
+            else addStrip(mesh, at(x, q[0], q[1]), at(next, p[0], p[1]), out, bar);
         }
     }
     return mesh;

@@ -17,6 +17,7 @@ struct MeshVertex {
 struct MeshGeometry {
     std::vector<MeshVertex> triangles;  // three per triangle, counter-clockwise seen from outside
     std::vector<MeshVertex> edges;      // two per line: where faces meet at an angle (normals zero)
+    bool twoSided = false;              // open surfaces (a lattice's strips): seen from behind too
 };
 
 // Flat faces, 12 triangles and 12 edges.
@@ -26,9 +27,10 @@ MeshGeometry boxMesh(const Eigen::Vector3d& halfExtents);
 inline constexpr double kLatticeSlenderness = 5.0;
 inline constexpr double kLatticeMinimumWidth = 0.8;  // metres
 bool isLatticeMember(const Eigen::Vector3d& halfExtents);
-// The box as a truss of thin square bars, no faces between them: a chord along each long edge,
-// and on each long face a strut at every bay's end and a diagonal across it, the bays about as
-// long as the box is wide. No outline edges (the bars are thin; outlines would make them black).
+// The box as an open truss of flat bars in its long faces, drawn from both sides: a chord along
+// each long edge, and on each long face a strut at every bay's end and a diagonal across it, the
+// bays about as long as the box is wide. No outline edges (the bars are thin; outlines would
+// make them black). Flat bars rather than solid ones: a sixth of the triangles, the same look.
 MeshGeometry latticeMesh(const Eigen::Vector3d& halfExtents);
 // Sides shaded smooth over `segments` facets, flat caps; the caps' rims as edges.
 MeshGeometry cylinderMesh(double radius, double halfLength, int segments);

@@ -324,11 +324,54 @@ private:
     std::map<std::string, std::uint32_t> componentBody_;
 };
 
-// Every body's floor as the run ends.
-std::vector<int> finalFloors(const scenes::RunFolder& replay, double end) {
-    ReplayPlayer player(replay);
-    player.advanceTo(end);
-    return componentFloors(player.header(), player.state());
+// videoFraming, from a player at the run's end.
+VideoFraming framingOf(const ReplayPlayer& player, const scenes::RunFolder& run, const scenes::RunReport& report, double aspect) {
+    std::set<std::string> placers;
+    for (const scenes::RunTask& t : report.tasks)
+        if (t.kind == "robot" && t.feasible && !t.component.empty() && !t.agent.empty()) placers.insert(t.agent);
+    VideoFraming framing;
+    // The lowest part's origin of each placing robot: its foot on the ground.
+    std::map<std::string, Eigen::Vector3d> feet;
+    for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b) {
+        const scenes::ReplayBody& body = player.header().bodies[b];
+        if (!player.state().visible(b)) continue;
+        if (body.kind == scenes::ReplayBody::Kind::component) framing.bounds.extend(worldBox(body, player.state().pose(b)));
+        if (body.kind != scenes::ReplayBody::Kind::robot_part || !placers.contains(body.owner)) continue;
+        const Eigen::Vector3d origin = player.state().pose(b).translation();
+        auto [foot, isNew] = feet.try_emplace(body.owner, origin);
+        if (!isNew && origin.z() < foot->second.z()) foot->second = origin;
+    }
+    if (framing.bounds.isEmpty()) framing.bounds = finalBounds(run, report.makespan, Framing::site);
+    // Headroom over the roof, for the load on its way in and the jib over the work.
+    framing.bounds.max().z() += 0.15 * framing.bounds.sizes().z();
+    Eigen::Vector2d away = Eigen::Vector2d::Zero();
+    for (const auto& [robot, foot] : feet) away += (framing.bounds.center() - foot).head<2>().normalized();
+    // Of the three-quarter views (30° and 60° off the building's sides), the one that shows the
+    // work largest, among those from the side away from the cranes.
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 8; ++k) {
+        const double angle = (30.0 + 90.0 * (k / 2) + 30.0 * (k % 2)) * std::numbers::pi / 180.0;
+        const Eigen::Vector2d side(std::cos(angle), std::sin(angle));
+        if (side.dot(away) < 0.0) continue;
+        const Camera camera = overviewCamera(framing.bounds, aspect, side);
+        const double distance = (camera.eye - camera.target).norm();
+        if (distance < nearest - engine::tolerance::kSame) {
+            nearest = distance;
+            framing.side = side;
+        }
+    }
+    return framing;
+}
+
+// The framing and the floors of a run as it ends, from one reading of its replay.
+struct Ending {
+    VideoFraming framing;
+    std::vector<int> floors;
+};
+Ending endingOf(const scenes::RunFolder& run, const scenes::RunReport& report, double aspect) {
+    ReplayPlayer player(run);
+    player.advanceTo(report.makespan);
+    return Ending{framingOf(player, run, report, aspect), componentFloors(player.header(), player.state())};
 }
 
 }  // namespace
@@ -376,43 +419,9 @@ std::vector<int> componentFloors(const scenes::ReplayHeader& header, const scene
 }
 
 VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport& report, double aspect) {
-    std::set<std::string> placers;
-    for (const scenes::RunTask& t : report.tasks)
-        if (t.kind == "robot" && t.feasible && !t.component.empty() && !t.agent.empty()) placers.insert(t.agent);
     ReplayPlayer player(run);
     player.advanceTo(report.makespan);
-    VideoFraming framing;
-    // The lowest part's origin of each placing robot: its foot on the ground.
-    std::map<std::string, Eigen::Vector3d> feet;
-    for (std::uint32_t b = 0; b < player.header().bodies.size(); ++b) {
-        const scenes::ReplayBody& body = player.header().bodies[b];
-        if (!player.state().visible(b)) continue;
-        if (body.kind == scenes::ReplayBody::Kind::component) framing.bounds.extend(worldBox(body, player.state().pose(b)));
-        if (body.kind != scenes::ReplayBody::Kind::robot_part || !placers.contains(body.owner)) continue;
-        const Eigen::Vector3d origin = player.state().pose(b).translation();
-        auto [foot, isNew] = feet.try_emplace(body.owner, origin);
-        if (!isNew && origin.z() < foot->second.z()) foot->second = origin;
-    }
-    if (framing.bounds.isEmpty()) framing.bounds = finalBounds(run, report.makespan, Framing::site);
-    // Headroom over the roof, for the load on its way in and the jib over the work.
-    framing.bounds.max().z() += 0.15 * framing.bounds.sizes().z();
-    Eigen::Vector2d away = Eigen::Vector2d::Zero();
-    for (const auto& [robot, foot] : feet) away += (framing.bounds.center() - foot).head<2>().normalized();
-    // Of the three-quarter views (30° and 60° off the building's sides), the one that shows the
-    // work largest, among those from the side away from the cranes.
-    double nearest = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 8; ++k) {
-        const double angle = (30.0 + 90.0 * (k / 2) + 30.0 * (k % 2)) * std::numbers::pi / 180.0;
-        const Eigen::Vector2d side(std::cos(angle), std::sin(angle));
-        if (side.dot(away) < 0.0) continue;
-        const Camera camera = overviewCamera(framing.bounds, aspect, side);
-        const double distance = (camera.eye - camera.target).norm();
-        if (distance < nearest - engine::tolerance::kSame) {
-            nearest = distance;
-            framing.side = side;
-        }
-    }
-    return framing;
+    return framingOf(player, run, report, aspect);
 }
 
 std::int64_t titleFrames(std::int64_t total, int fps) { return std::min(static_cast<std::int64_t>(std::lround(kTitleSeconds * fps)), total / 3); }
@@ -434,8 +443,8 @@ VideoResult renderVideo(const VideoJob& job) {
     const std::int64_t total = videoFrames(result.from, result.to, job.speed, job.fps);
 
     ReplayPlayer player(run.replay);
-    const VideoFraming framing = videoFraming(run.replay, run.report, static_cast<double>(job.picture.width) / job.picture.height);
-    Pictures pictures(job.picture, player.header(), run.report, framing.bounds, framing.side, finalFloors(run.replay, run.report.makespan));
+    const Ending ending = endingOf(run.replay, run.report, static_cast<double>(job.picture.width) / job.picture.height);
+    Pictures pictures(job.picture, player.header(), run.report, ending.framing.bounds, ending.framing.side, ending.floors);
     const std::int64_t title = job.picture.overlay ? titleFrames(total, job.fps) : 0;
     VideoOptions encoder = job.encoder;
     encoder.width = job.picture.width;
@@ -477,10 +486,11 @@ std::vector<std::string> renderStills(const StillsJob& job) {
 
     ReplayPlayer player(run.replay);
     PictureOptions picture = job.picture;
-    const std::vector<int> floors = finalFloors(run.replay, run.report.makespan);
+
     // The task's stills framed as the video is.
-    const VideoFraming framing = videoFraming(run.replay, run.report, static_cast<double>(picture.width) / picture.height);
-    Pictures pictures(picture, player.header(), run.report, framing.bounds, framing.side, floors);
+    const Ending ending = endingOf(run.replay, run.report, static_cast<double>(picture.width) / picture.height);
+    const std::vector<int>& floors = ending.floors;
+    Pictures pictures(picture, player.header(), run.report, ending.framing.bounds, ending.framing.side, floors);
     // The finished building fills its picture, whatever the camera of the task's stills.
     PictureOptions overviewPicture = picture;
     overviewPicture.camera = CameraPreset::overview;

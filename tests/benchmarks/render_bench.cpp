@@ -4,8 +4,9 @@
 //
 //   render_bench --benchmark_counters_tabular=true
 //
-// The moment is given as the share of the run's makespan (50 and 100: half built, finished), and
-// the backend as 1 (OSMesa) or 2 (EGL). fps is frames a second of wall time.
+// The moment is given as the share of the run's makespan (50 and 100: half built, finished), the
+// backend as 1 (OSMesa) or 2 (EGL), the camera as 1 (the video's framing) or 0 (the whole scene).
+// fps is frames a second of wall time.
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
@@ -43,7 +44,12 @@ void BM_RenderBuilding(benchmark::State& state) {
     player.advanceTo(share * report.makespan);
     const auto context = render::GlContext::create(backend, 1280, 720);
     render::Renderer renderer(*context, player.header());
-    const render::Camera base = render::overviewCamera(render::sceneBounds(player.header(), player.state()), 1280.0 / 720.0);
+    // 0: everything visible in view, the ground included (before issue 16); 1: the video's
+    // framing, the building filling the picture (what `rubicon render --video` draws now).
+    const bool work = state.range(3) != 0;
+    const render::VideoFraming framing = render::videoFraming(scenes::RunFolder::open(buildingRun()), report, 1280.0 / 720.0);
+    const render::Camera base = work ? render::overviewCamera(framing.bounds, 1280.0 / 720.0, framing.side)
+                                     : render::overviewCamera(render::sceneBounds(player.header(), player.state()), 1280.0 / 720.0);
     render::RenderOptions options;
     options.robots = robots;
     options.overlay = {"demo-building   process time 56:41:35", "T-W-F3-U01-U02-2  (crane-1, crew-a)"};
@@ -57,9 +63,16 @@ void BM_RenderBuilding(benchmark::State& state) {
         benchmark::DoNotOptimize(image.rgb.data());
     }
     state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-    state.SetLabel(fmt::format("{}% built, {}, {}", state.range(0), robots ? "robots" : "fast", context->backend()));
+    state.SetLabel(
+        fmt::format("{}% built, {}, {}, {}", state.range(0), robots ? "robots" : "fast", context->backend(), work ? "video framing" : "whole scene"));
 }
-BENCHMARK(BM_RenderBuilding)->ArgsProduct({{50, 100}, {1, 0}, {1}})->Args({100, 1, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_RenderBuilding)
+    ->ArgsProduct({{50, 100}, {1, 0}, {1}, {1}})
+    ->Args({100, 1, 2, 1})
+    ->Args({100, 1, 1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 }  // namespace
 
