@@ -267,12 +267,16 @@ private:
         return overviewCamera(bounds_, aspect, overviewSide_);
     }
 
-    // A close-up of the first carried load at the bottom right, a third of the picture wide, seen
-    // from the overview's side; none while nothing is carried or when the camera follows the load.
+    // A close-up of the carried load at the bottom right, a third of the picture wide, seen from
+    // the overview's side; none while nothing is carried or when the camera follows the load.
     std::optional<RenderOptions::Inset> inset(const ReplayPlayer& player) const {
         if (player.carriedComponents().empty() || options_.camera == CameraPreset::follow_load) return std::nullopt;
-        const std::uint32_t load = player.carriedComponents().front();
-        const Eigen::AlignedBox3d box = worldBox(header_.bodies[load], player.state().pose(load));
+        // Of several loads (a crane's and a tow-motor's pallets), the one highest in the air.
+        Eigen::AlignedBox3d box;
+        for (const std::uint32_t load : player.carriedComponents()) {
+            const Eigen::AlignedBox3d candidate = worldBox(header_.bodies[load], player.state().pose(load));
+            if (!candidate.isEmpty() && (box.isEmpty() || candidate.min().z() > box.min().z())) box = candidate;
+        }
         if (box.isEmpty()) return std::nullopt;
         RenderOptions::Inset inset;
         inset.width = 2 * static_cast<int>(std::lround(options_.width / 6.0));
