@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <variant>
 
 #include "gl_functions.hpp"
 #include "rubicon/engine/tolerances.hpp"
@@ -103,6 +104,7 @@ struct Mesh {
     GLint firstEdgeVertex = 0, edgeVertices = 0;
     std::vector<Instance> instances;
     std::size_t firstInstance = 0;  // in the instance buffer, this frame
+    bool twoSided = false;
 };
 
 struct BodyPiece {
@@ -131,6 +133,17 @@ Eigen::Vector3f colourOf(const scenes::ReplayBody& body) {
     if (body.kind == Kind::rope) return vector(ropeColour);
     const engine::Colour c = kindColour(body.componentKind);
     return {c.r, c.g, c.b};
+}
+
+// A light line around a rectangle of the picture (the inset), two pixels wide, inside it.
+void drawFrame(Image& image, int x, int y, int width, int height) {
+    constexpr std::uint8_t light[3] = {245, 245, 240};
+    const int right = std::min(image.width, x + width), bottom = std::min(image.height, y + height);
+    for (int row = std::max(0, y); row < bottom; ++row)
+        for (int column = std::max(0, x); column < right; ++column) {
+            const bool edge = row < y + 2 || row >= y + height - 2 || column < x + 2 || column >= x + width - 2;
+            if (edge) std::copy(light, light + 3, image.pixel(column, row));
+        }
 }
 
 Instance instanceOf(const Eigen::Matrix4f& model, const Eigen::Vector3f& colour) {
@@ -258,6 +271,7 @@ struct Renderer::Impl {
             vertices.insert(vertices.end(), geometry.triangles.begin(), geometry.triangles.end());
             mesh.firstEdgeVertex = static_cast<GLint>(vertices.size());
             mesh.edgeVertices = static_cast<GLint>(geometry.edges.size());
+            mesh.twoSided = geometry.twoSided;
             vertices.insert(vertices.end(), geometry.edges.begin(), geometry.edges.end());
             meshes.push_back(std::move(mesh));
             return meshes.size() - 1;
@@ -270,8 +284,13 @@ struct Renderer::Impl {
             body.ropeRadius = b.ropeRadius;
             body.colour = colourOf(b);
             for (const engine::ShapePiece& piece : b.pieces) {
-                auto [found, isNew] = byShape.try_emplace(shapeKey(piece.shape), 0);
-                if (isNew) found->second = add(shapeMesh(piece.shape));
+                // A robot's slender boxes are trusses (a crane's mast and jib): drawn as lattices.
+                const auto* box = std::get_if<engine::BoxShape>(&piece.shape);
+                const bool lattice = b.kind == Kind::robot_part && box != nullptr && isLatticeMember(box->halfExtents);
+                std::vector<double> key = shapeKey(piece.shape);
+                if (lattice) key.front() = -1.0;
+                auto [found, isNew] = byShape.try_emplace(std::move(key), 0);
+                if (isNew) found->second = add(lattice ? latticeMesh(box->halfExtents) : shapeMesh(piece.shape));
                 body.pieces.push_back({found->second, piece.offset, shapeBox(piece.shape)});
             }
             bodies.push_back(std::move(body));
@@ -316,8 +335,10 @@ struct Renderer::Impl {
                 continue;
             }
             const engine::Pose& pose = state.pose(b);
+            const bool highlighted = std::find(options.highlighted.begin(), options.highlighted.end(), b) != options.highlighted.end();
+            const Eigen::Vector3f colour = highlighted ? Eigen::Vector3f(highlightColour.r, highlightColour.g, highlightColour.b) : body.colour;
             for (const BodyPiece& piece : body.pieces)
-                meshes[piece.mesh].instances.push_back(instanceOf((pose * piece.offset).matrix().cast<float>(), body.colour));
+                meshes[piece.mesh].instances.push_back(instanceOf((pose * piece.offset).matrix().cast<float>(), colour));
         }
         const Eigen::Vector4d terrainScale(terrainHalfSize, terrainHalfSize, 1.0, 1.0);
         Eigen::Matrix4d terrain = terrainScale.asDiagonal();
@@ -325,6 +346,15 @@ struct Renderer::Impl {
         meshes[terrainMesh].instances.push_back(
             instanceOf(terrain.cast<float>(), Eigen::Vector3f(terrainColour[0], terrainColour[1], terrainColour[2])));
 
+        // Nearest first: llvmpipe tests depth before shading, so what a nearer piece hides costs
+        // little. When the work fills the picture most pieces are behind others.
+        const Eigen::Vector3f eye = camera.eye.cast<float>();
+        const auto distance = [&](const Instance& i) { return (Eigen::Vector3f(i.model[12], i.model[13], i.model[14]) - eye).squaredNorm(); };
+        for (std::size_t m = 0; m < meshes.size(); ++m) {
+            if (m == terrainMesh) continue;
+            std::vector<Instance>& list = meshes[m].instances;
+            std::stable_sort(list.begin(), list.end(), [&](const Instance& a, const Instance& b) { return distance(a) < distance(b); });
+        }
         staged.clear();
         for (Mesh& mesh : meshes) {
             mesh.firstInstance = staged.size();
@@ -426,9 +456,25 @@ struct Renderer::Impl {
         gl.Viewport(0, 0, width, height);
         gl.ClearColor(options.sky.x(), options.sky.y(), options.sky.z(), 1.0f);
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        drawScene(camera, static_cast<double>(width) / height, options);
+        if (const auto& inset = options.inset; inset && inset->width > 0 && inset->height > 0) {
+            // GL counts rows from the bottom; the inset's rectangle is given from the top.
+            const GLint x = inset->x, y = height - inset->y - inset->height;
+            gl.Viewport(x, y, inset->width, inset->height);
+            gl.Enable(GL_SCISSOR_TEST);
+            gl.Scissor(x, y, inset->width, inset->height);
+            gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            // The same instances: the terrain lies under the main eye, but it reaches far past both.
+            drawScene(inset->camera, static_cast<double>(inset->width) / inset->height, options);
+            gl.Disable(GL_SCISSOR_TEST);
+        }
+        gl.BindVertexArray(0);
+    }
 
+    // The staged instances seen from `camera` into the current viewport.
+    void drawScene(const Camera& camera, double aspect, const RenderOptions& options) {
         gl.UseProgram(program);
-        const Eigen::Matrix4f viewProjection = (projectionMatrix(camera, static_cast<double>(width) / height) * viewMatrix(camera)).cast<float>();
+        const Eigen::Matrix4f viewProjection = (projectionMatrix(camera, aspect) * viewMatrix(camera)).cast<float>();
         gl.UniformMatrix4fv(viewProjectionAt, 1, GL_FALSE, viewProjection.data());
         const Eigen::Vector3f eye = camera.eye.cast<float>();
         gl.Uniform3fv(eyeAt, 1, eye.data());
@@ -457,8 +503,12 @@ struct Renderer::Impl {
         // Faces a little deeper than they are, so that their edges and the grid draw on top.
         gl.Enable(GL_POLYGON_OFFSET_FILL);
         gl.PolygonOffset(1.0f, 1.0f);
-        for (std::size_t m = 0; m < meshes.size(); ++m)
-            if (m != terrainMesh) drawMesh(meshes[m], GL_TRIANGLES);
+        for (std::size_t m = 0; m < meshes.size(); ++m) {
+            if (m == terrainMesh) continue;
+            if (meshes[m].twoSided) gl.Disable(GL_CULL_FACE);
+            drawMesh(meshes[m], GL_TRIANGLES);
+            if (meshes[m].twoSided) gl.Enable(GL_CULL_FACE);
+        }
         gl.Disable(GL_POLYGON_OFFSET_FILL);
 
         gl.DepthFunc(GL_LEQUAL);
@@ -471,7 +521,6 @@ struct Renderer::Impl {
             pointInstances(staged.size() - 1);
             gl.DrawArraysInstanced(GL_LINES, 0, gridVertexCount, 1);
         }
-        gl.BindVertexArray(0);
     }
 
     void drawMesh(const Mesh& mesh, GLenum mode) {
@@ -491,6 +540,8 @@ void Renderer::render(const scenes::ReplayState& state, const Camera& camera, co
     r.context.makeCurrent();
     r.draw(state, camera, options);
     r.context.readPixels(out);
+    if (const auto& inset = options.inset; inset && inset->width > 0 && inset->height > 0)
+        drawFrame(out, inset->x, inset->y, inset->width, inset->height);
     if (!options.overlay.empty()) {
         if (!r.overlay) r.overlay = std::make_unique<TextOverlay>(r.context.height());
         r.overlay->draw(options.overlay, out);

@@ -67,6 +67,69 @@ MeshGeometry boxMesh(const Eigen::Vector3d& halfExtents) {
     return mesh;
 }
 
+bool isLatticeMember(const Eigen::Vector3d& halfExtents) {
+    Eigen::Vector3d sides = halfExtents;
+    std::sort(sides.data(), sides.data() + 3);
+    return sides[1] >= kLatticeMinimumWidth / 2.0 && sides[2] >= kLatticeSlenderness * sides[1];
+}
+
+namespace {
+
+// A flat bar `thickness` wide from `from` to `to`, lying in the plane whose normal is `normal`
+// (at right angles to the bar): one quad, drawn from both sides.
+void addStrip(MeshGeometry& mesh, const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& normal, double thickness) {
+    const Eigen::Vector3d across = normal.cross(to - from).normalized() * (thickness / 2.0);
+    addPolygon(mesh, {from - across, to - across, to + across, from + across}, normal);
+}
+
+}  // namespace
+
+MeshGeometry latticeMesh(const Eigen::Vector3d& halfExtents) {
+    MeshGeometry mesh;
+    int a = 0;
+    for (int i = 1; i < 3; ++i)
+        if (halfExtents[i] > halfExtents[a]) a = i;
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    const double width = 2.0 * std::min(halfExtents[u], halfExtents[v]);
+    // Bars a tenth of the section thick (real chords are angles of 0.1 to 0.2 m on a 1.6 m mast).
+    const double bar = std::clamp(0.09 * width, 0.04, 0.3);
+    const double length = 2.0 * halfExtents[a];
+    const int bays = std::max(1, static_cast<int>(std::lround(length / (2.0 * std::max(halfExtents[u], halfExtents[v])))));
+    // The strips' middles lie inside the box by half a bar, so that the truss fills the box.
+    Eigen::Vector3d inner = halfExtents - Eigen::Vector3d::Constant(bar / 2.0);
+    inner[a] = halfExtents[a];
+    const auto at = [&](double along, double i, double j) {
+        Eigen::Vector3d p;
+        p[a] = along;
+        p[u] = i * inner[u];
+        p[v] = j * inner[v];
+        return p;
+    };
+    const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    mesh.twoSided = true;
+    // Each chord as a strip in both faces that meet along it.
+    for (const auto& c : corners)
+        for (const int normal : {u, v})
+            addStrip(mesh, at(-halfExtents[a], c[0], c[1]), at(halfExtents[a], c[0], c[1]), c[normal == u ? 0 : 1] * Eigen::Vector3d::Unit(normal),
+                     bar);
+    for (int k = 0; k <= bays; ++k) {
+        const double x = -halfExtents[a] + length * k / bays;
+        for (int f = 0; f < 4; ++f) {
+            const auto& p = corners[f];
+            const auto& q = corners[(f + 1) % 4];
+            // Each face's outward direction: along the two corners' shared coordinate.
+            const Eigen::Vector3d out = p[0] == q[0] ? p[0] * Eigen::Vector3d::Unit(u) : p[1] * Eigen::Vector3d::Unit(v);
+            addStrip(mesh, at(x, p[0], p[1]), at(x, q[0], q[1]), out, bar);
+            if (k == bays) continue;
+            // Diagonals zigzag: each bay's leans the other way from the last.
+            const double next = -halfExtents[a] + length * (k + 1) / bays;
+            if (k % 2 == 0) addStrip(mesh, at(x, p[0], p[1]), at(next, q[0], q[1]), out, bar);
+            else addStrip(mesh, at(x, q[0], q[1]), at(next, p[0], p[1]), out, bar);
+        }
+    }
+    return mesh;
+}
+
 MeshGeometry cylinderMesh(double radius, double halfLength, int segments) {
     MeshGeometry mesh;
     const auto rim = [&](int k, double z) {

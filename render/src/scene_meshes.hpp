@@ -17,10 +17,21 @@ struct MeshVertex {
 struct MeshGeometry {
     std::vector<MeshVertex> triangles;  // three per triangle, counter-clockwise seen from outside
     std::vector<MeshVertex> edges;      // two per line: where faces meet at an angle (normals zero)
+    bool twoSided = false;              // open surfaces (a lattice's strips): seen from behind too
 };
 
 // Flat faces, 12 triangles and 12 edges.
 MeshGeometry boxMesh(const Eigen::Vector3d& halfExtents);
+// A robot's box this slender (its longest side at least kLatticeSlenderness times its middle
+// one, and that at least kLatticeMinimumWidth) is a truss: a mast, a jib, a boom.
+inline constexpr double kLatticeSlenderness = 5.0;
+inline constexpr double kLatticeMinimumWidth = 0.8;  // metres
+bool isLatticeMember(const Eigen::Vector3d& halfExtents);
+// The box as an open truss of flat bars in its long faces, drawn from both sides: a chord along
+// each long edge, and on each long face a strut at every bay's end and a diagonal across it, the
+// bays about as long as the box is wide. No outline edges (the bars are thin; outlines would
+// make them black). Flat bars rather than solid ones: a sixth of the triangles, the same look.
+MeshGeometry latticeMesh(const Eigen::Vector3d& halfExtents);
 // Sides shaded smooth over `segments` facets, flat caps; the caps' rims as edges.
 MeshGeometry cylinderMesh(double radius, double halfLength, int segments);
 // The hull's faces (polygons of coplanar points) flat-shaded, and its edges. A hull of points in
