@@ -110,7 +110,8 @@ int main(int argc, char** argv) {
         command->add_flag("--fast", picture.fast, "without the robots: the paper's fast play");
         addOffFlag(command, "--no-grid", picture.grid, "no grid on the ground");
         command->add_option("--grid-spacing", picture.gridSpacing, "metres between grid lines")->capture_default_str();
-        addOffFlag(command, "--no-overlay", picture.overlay, "no process time and tasks in the picture");
+        addOffFlag(command, "--no-overlay", picture.overlay,
+                   "no overlay (process time, progress, tasks), title card or close-up of the load: the scene alone");
         using rubicon::render::GlBackend;
         choices.add<GlBackend>(command, "--gl", picture.backend,
                                {{"auto", GlBackend::automatic}, {"osmesa", GlBackend::osmesa}, {"egl", GlBackend::egl}},
