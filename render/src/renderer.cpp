@@ -49,47 +49,48 @@ Eigen::Vector3f sunFor(const Camera& camera) {
 constexpr int ropeSegments = 8;
 constexpr double terrainHalfSize = 20000.0;  // metres: past the fog, so the horizon is haze
 
+// Lighting is worked out per vertex: faces are flat (one normal for all three corners), so that is
+// exact for them and llvmpipe, which shades every pixel on the CPU, interpolates one colour instead
+// of a normal and a colour and does no lighting per pixel. Only the fog stays per pixel: the terrain
+// is one quad reaching to the horizon.
 const char* const vertexShader = R"glsl(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in mat4 model;  // per instance, locations 2 to 5
 layout(location = 6) in vec3 colour;
 uniform mat4 viewProjection;
+uniform vec3 toSun;
+uniform float lit;   // 1 for faces; 0 for lines, drawn in their colour times `tint`
+uniform float tint;
 out vec3 worldPosition;
-out vec3 worldNormal;
-out vec3 albedo;
+out vec3 shaded;
 void main() {
     vec4 world = model * vec4(position, 1.0);
     worldPosition = world.xyz;
-    // Pieces are rigid, and ropes scale their radius evenly: the model's rotation turns normals.
-    worldNormal = mat3(model) * normal;
-    albedo = colour;
+    if (lit > 0.5) {
+        // Pieces are rigid, and ropes scale their radius evenly: the model's rotation turns normals.
+        vec3 n = normalize(mat3(model) * normal);
+        // Ambient light brighter from the sky than from the ground, and the sun's Lambert term.
+        float ambient = mix(0.30, 0.42, 0.5 + 0.5 * n.z);
+        shaded = colour * (ambient + 0.68 * max(dot(n, toSun), 0.0));
+    } else {
+        shaded = colour * tint;
+    }
     gl_Position = viewProjection * world;
 }
 )glsl";
 
 const char* const fragmentShader = R"glsl(#version 330 core
 in vec3 worldPosition;
-in vec3 worldNormal;
-in vec3 albedo;
+in vec3 shaded;
 uniform vec3 eye;
-uniform vec3 toSun;
 uniform vec3 sky;
 uniform float fogStart;
 uniform float fogEnd;
-uniform float lit;   // 1 for faces; 0 for lines, drawn in their colour times `tint`
-uniform float tint;
 out vec4 fragment;
 void main() {
-    vec3 colour = albedo * tint;
-    if (lit > 0.5) {
-        vec3 n = normalize(worldNormal);
-        // Ambient light brighter from the sky than from the ground, and the sun's Lambert term.
-        float ambient = mix(0.30, 0.42, 0.5 + 0.5 * n.z);
-        colour = albedo * (ambient + 0.68 * max(dot(n, toSun), 0.0));
-    }
     float fog = clamp((distance(worldPosition, eye) - fogStart) / (fogEnd - fogStart), 0.0, 1.0);
-    fragment = vec4(mix(colour, sky, fog), 1.0);
+    fragment = vec4(mix(shaded, sky, fog), 1.0);
 }
 )glsl";
 
