@@ -22,6 +22,7 @@ namespace rubicon::render {
     X(PFNGLFRONTFACEPROC, FrontFace)                                           \
     X(PFNGLDEPTHFUNCPROC, DepthFunc)                                           \
     X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
+    X(PFNGLDEPTHRANGEPROC, DepthRange)                                         \
     X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                   \
     X(PFNGLPIXELSTOREIPROC, PixelStorei)                                       \
     X(PFNGLREADPIXELSPROC, ReadPixels)                                         \

@@ -493,12 +493,6 @@ struct Renderer::Impl {
         gl.FrontFace(GL_CCW);
         gl.CullFace(GL_BACK);
         gl.Enable(GL_CULL_FACE);
-        // The terrain is a backdrop like the sky: under everything, not clipped by the far plane.
-        gl.Disable(GL_DEPTH_TEST);
-        gl.Enable(GL_DEPTH_CLAMP);
-        drawMesh(meshes[terrainMesh], GL_TRIANGLES);
-        gl.Disable(GL_DEPTH_CLAMP);
-
         gl.Enable(GL_DEPTH_TEST);
         gl.DepthFunc(GL_LESS);
         // Faces a little deeper than they are, so that their edges and the grid draw on top.
@@ -512,7 +506,18 @@ struct Renderer::Impl {
         }
         gl.Disable(GL_POLYGON_OFFSET_FILL);
 
+        // The terrain is a backdrop like the sky: behind everything (at the far plane's depth, and
+        // not clipped by it), drawn after the pieces so that llvmpipe shades only what they leave
+        // uncovered, and writing no depth, so that edges and the grid draw over it as before.
         gl.DepthFunc(GL_LEQUAL);
+        gl.DepthMask(GL_FALSE);
+        gl.DepthRange(1.0, 1.0);
+        gl.Enable(GL_DEPTH_CLAMP);
+        drawMesh(meshes[terrainMesh], GL_TRIANGLES);
+        gl.Disable(GL_DEPTH_CLAMP);
+        gl.DepthRange(0.0, 1.0);
+        gl.DepthMask(GL_TRUE);
+
         gl.Uniform1f(litAt, 0.0f);
         gl.Uniform1f(tintAt, edgeDarkening);
         for (const Mesh& mesh : meshes) drawMesh(mesh, GL_LINES);
