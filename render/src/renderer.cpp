@@ -51,9 +51,13 @@ constexpr double terrainHalfSize = 20000.0;  // metres: past the fog, so the hor
 
 // Lighting is worked out per vertex: faces are flat (one normal for all three corners), so that is
 // exact for them and llvmpipe, which shades every pixel on the CPU, interpolates one colour instead
-// of a normal and a colour and does no lighting per pixel. Only the fog stays per pixel: the terrain
-// is one quad reaching to the horizon.
-const char* const vertexShader = R"glsl(#version 330 core
+// of a normal and a colour and does no lighting per pixel. The fog too, for pieces and lines: they
+// are small beside the distance the fog starts at (150 m or more), so its change across one is
+// linear to within a fraction of a colour step. Only the terrain, one quad reaching to the
+// horizon, takes its fog per pixel, in a program of its own (FOG_PER_PIXEL defined).
+const char* const shaderVersion = "#version 330 core\n";
+const char* const fogPerPixel = "#define FOG_PER_PIXEL\n";
+const char* const vertexShader = R"glsl(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in mat4 model;  // per instance, locations 2 to 5
@@ -62,37 +66,60 @@ uniform mat4 viewProjection;
 uniform vec3 toSun;
 uniform float lit;   // 1 for faces; 0 for lines, drawn in their colour times `tint`
 uniform float tint;
-out vec3 worldPosition;
 out vec3 shaded;
+#ifdef FOG_PER_PIXEL
+out vec3 worldPosition;
+#else
+uniform vec3 eye;
+uniform vec3 sky;
+uniform float fogStart;
+uniform float fogEnd;
+#endif
 void main() {
     vec4 world = model * vec4(position, 1.0);
-    worldPosition = world.xyz;
+    vec3 c = colour * tint;
     if (lit > 0.5) {
         // Pieces are rigid, and ropes scale their radius evenly: the model's rotation turns normals.
         vec3 n = normalize(mat3(model) * normal);
         // Ambient light brighter from the sky than from the ground, and the sun's Lambert term.
         float ambient = mix(0.30, 0.42, 0.5 + 0.5 * n.z);
-        shaded = colour * (ambient + 0.68 * max(dot(n, toSun), 0.0));
-    } else {
-        shaded = colour * tint;
+        c = colour * (ambient + 0.68 * max(dot(n, toSun), 0.0));
     }
+#ifdef FOG_PER_PIXEL
+    worldPosition = world.xyz;
+    shaded = c;
+#else
+    shaded = mix(c, sky, clamp((distance(world.xyz, eye) - fogStart) / (fogEnd - fogStart), 0.0, 1.0));
+#endif
     gl_Position = viewProjection * world;
 }
 )glsl";
 
-const char* const fragmentShader = R"glsl(#version 330 core
-in vec3 worldPosition;
+const char* const fragmentShader = R"glsl(
 in vec3 shaded;
+#ifdef FOG_PER_PIXEL
+in vec3 worldPosition;
 uniform vec3 eye;
 uniform vec3 sky;
 uniform float fogStart;
 uniform float fogEnd;
+#endif
 out vec4 fragment;
 void main() {
+#ifdef FOG_PER_PIXEL
     float fog = clamp((distance(worldPosition, eye) - fogStart) / (fogEnd - fogStart), 0.0, 1.0);
     fragment = vec4(mix(shaded, sky, fog), 1.0);
+#else
+    fragment = vec4(shaded, 1.0);
+#endif
 }
 )glsl";
+
+// A linked program and where its uniforms are.
+struct Program {
+    GLuint id = 0;
+    GLint viewProjectionAt = -1, eyeAt = -1, toSunAt = -1, skyAt = -1, fogStartAt = -1, fogEndAt = -1, litAt = -1, tintAt = -1;
+};
 
 struct Instance {
     float model[16];  // column-major, as GL reads a mat4 attribute
@@ -163,11 +190,10 @@ struct Renderer::Impl {
     std::vector<Mesh> meshes;
     std::size_t ropeMesh = 0, terrainMesh = 0;
 
-    GLuint program = 0;
+    Program piecesProgram, terrainProgram;  // fog per vertex; fog per pixel
     GLuint meshArray = 0, gridArray = 0;
     GLuint meshBuffer = 0, gridBuffer = 0, instanceBuffer = 0;
     GLsizeiptr instanceCapacity = 0;  // bytes
-    GLint viewProjectionAt = -1, eyeAt = -1, toSunAt = -1, skyAt = -1, fogStartAt = -1, fogEndAt = -1, litAt = -1, tintAt = -1;
 
     std::vector<Instance> staged;  // this frame's instances, grouped by mesh
     std::vector<MeshVertex> gridVertices;
@@ -177,7 +203,8 @@ struct Renderer::Impl {
 
     Impl(GlContext& c, const scenes::ReplayHeader& header) : context(c), gl(c.gl()) {
         context.makeCurrent();
-        buildProgram();
+        piecesProgram = buildProgram(false);
+        terrainProgram = buildProgram(true);
         buildMeshes(header);
         gl.GenBuffers(1, &instanceBuffer);
         gl.GenBuffers(1, &gridBuffer);
@@ -194,12 +221,14 @@ struct Renderer::Impl {
         gl.DeleteBuffers(1, &meshBuffer);
         gl.DeleteBuffers(1, &gridBuffer);
         gl.DeleteBuffers(1, &instanceBuffer);
-        gl.DeleteProgram(program);
+        gl.DeleteProgram(piecesProgram.id);
+        gl.DeleteProgram(terrainProgram.id);
     }
 
-    GLuint compile(GLenum stage, const char* source) {
+    GLuint compile(GLenum stage, const char* source, bool perPixelFog) {
         const GLuint shader = gl.CreateShader(stage);
-        gl.ShaderSource(shader, 1, &source, nullptr);
+        const char* const parts[] = {shaderVersion, perPixelFog ? fogPerPixel : "", source};
+        gl.ShaderSource(shader, 3, parts, nullptr);
         gl.CompileShader(shader);
         GLint ok = GL_FALSE;
         gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -213,31 +242,33 @@ struct Renderer::Impl {
         return shader;
     }
 
-    void buildProgram() {
-        const GLuint vertex = compile(GL_VERTEX_SHADER, vertexShader);
-        const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragmentShader);
-        program = gl.CreateProgram();
-        gl.AttachShader(program, vertex);
-        gl.AttachShader(program, fragment);
-        gl.LinkProgram(program);
+    Program buildProgram(bool perPixelFog) {
+        const GLuint vertex = compile(GL_VERTEX_SHADER, vertexShader, perPixelFog);
+        const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragmentShader, perPixelFog);
+        Program program;
+        program.id = gl.CreateProgram();
+        gl.AttachShader(program.id, vertex);
+        gl.AttachShader(program.id, fragment);
+        gl.LinkProgram(program.id);
         gl.DeleteShader(vertex);
         gl.DeleteShader(fragment);
         GLint ok = GL_FALSE;
-        gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+        gl.GetProgramiv(program.id, GL_LINK_STATUS, &ok);
         if (ok != GL_TRUE) {
             char log[2048] = {};
-            gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+            gl.GetProgramInfoLog(program.id, sizeof log, nullptr, log);
             throw RenderError(fmt::format("the renderer's shaders do not link on {}: {}", context.renderer(), log));
         }
-        const auto uniform = [&](const char* name) { return gl.GetUniformLocation(program, name); };
-        viewProjectionAt = uniform("viewProjection");
-        eyeAt = uniform("eye");
-        toSunAt = uniform("toSun");
-        skyAt = uniform("sky");
-        fogStartAt = uniform("fogStart");
-        fogEndAt = uniform("fogEnd");
-        litAt = uniform("lit");
-        tintAt = uniform("tint");
+        const auto uniform = [&](const char* name) { return gl.GetUniformLocation(program.id, name); };
+        program.viewProjectionAt = uniform("viewProjection");
+        program.eyeAt = uniform("eye");
+        program.toSunAt = uniform("toSun");
+        program.skyAt = uniform("sky");
+        program.fogStartAt = uniform("fogStart");
+        program.fogEndAt = uniform("fogEnd");
+        program.litAt = uniform("lit");
+        program.tintAt = uniform("tint");
+        return program;
     }
 
     // Positions and normals of the bound vertex buffer, for locations 0 and 1.
@@ -474,20 +505,22 @@ struct Renderer::Impl {
 
     // The staged instances seen from `camera` into the current viewport.
     void drawScene(const Camera& camera, double aspect, const RenderOptions& options) {
-        gl.UseProgram(program);
         const Eigen::Matrix4f viewProjection = (projectionMatrix(camera, aspect) * viewMatrix(camera)).cast<float>();
-        gl.UniformMatrix4fv(viewProjectionAt, 1, GL_FALSE, viewProjection.data());
         const Eigen::Vector3f eye = camera.eye.cast<float>();
-        gl.Uniform3fv(eyeAt, 1, eye.data());
         const Eigen::Vector3f toSun = sunFor(camera);
-        gl.Uniform3fv(toSunAt, 1, toSun.data());
-        gl.Uniform3fv(skyAt, 1, options.sky.data());
         // Haze well beyond what the camera looks at: it hides the terrain's end in the horizon.
         const auto fogStart = static_cast<float>(std::max(150.0, 3.0 * (camera.target - camera.eye).norm()));
-        gl.Uniform1f(fogStartAt, fogStart);
-        gl.Uniform1f(fogEndAt, 6.0f * fogStart);
-        gl.Uniform1f(litAt, 1.0f);
-        gl.Uniform1f(tintAt, 1.0f);
+        for (const Program* program : {&terrainProgram, &piecesProgram}) {
+            gl.UseProgram(program->id);
+            gl.UniformMatrix4fv(program->viewProjectionAt, 1, GL_FALSE, viewProjection.data());
+            gl.Uniform3fv(program->eyeAt, 1, eye.data());
+            gl.Uniform3fv(program->toSunAt, 1, toSun.data());
+            gl.Uniform3fv(program->skyAt, 1, options.sky.data());
+            gl.Uniform1f(program->fogStartAt, fogStart);
+            gl.Uniform1f(program->fogEndAt, 6.0f * fogStart);
+            gl.Uniform1f(program->litAt, 1.0f);
+            gl.Uniform1f(program->tintAt, 1.0f);
+        }
 
         gl.BindVertexArray(meshArray);
         gl.FrontFace(GL_CCW);
@@ -513,16 +546,18 @@ struct Renderer::Impl {
         gl.DepthMask(GL_FALSE);
         gl.DepthRange(1.0, 1.0);
         gl.Enable(GL_DEPTH_CLAMP);
+        gl.UseProgram(terrainProgram.id);
         drawMesh(meshes[terrainMesh], GL_TRIANGLES);
+        gl.UseProgram(piecesProgram.id);
         gl.Disable(GL_DEPTH_CLAMP);
         gl.DepthRange(0.0, 1.0);
         gl.DepthMask(GL_TRUE);
 
-        gl.Uniform1f(litAt, 0.0f);
-        gl.Uniform1f(tintAt, edgeDarkening);
+        gl.Uniform1f(piecesProgram.litAt, 0.0f);
+        gl.Uniform1f(piecesProgram.tintAt, edgeDarkening);
         for (const Mesh& mesh : meshes) drawMesh(mesh, GL_LINES);
         if (gridVertexCount > 0) {
-            gl.Uniform1f(tintAt, 1.0f);
+            gl.Uniform1f(piecesProgram.tintAt, 1.0f);
             gl.BindVertexArray(gridArray);
             pointInstances(staged.size() - 1);
             gl.DrawArraysInstanced(GL_LINES, 0, gridVertexCount, 1);
