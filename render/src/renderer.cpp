@@ -53,7 +53,7 @@ constexpr double terrainHalfSize = 20000.0;  // metres: past the fog, so the hor
 // exact for them and llvmpipe, which shades every pixel on the CPU, interpolates one colour instead
 // of a normal and a colour and does no lighting per pixel. The fog too, for pieces and lines: they
 // are small beside the distance the fog starts at (150 m or more), so its change across one is
-// linear to within a fraction of a colour step. Only the terrain, one quad reaching to the
+// nearly linear (a few colour steps at most across the plan's ground). Only the terrain, one quad reaching to the
 // horizon, takes its fog per pixel, in a program of its own (FOG_PER_PIXEL defined).
 const char* const shaderVersion = "#version 330 core\n";
 const char* const fogPerPixel = "#define FOG_PER_PIXEL\n";
