@@ -194,6 +194,30 @@ TEST_P(Backend, DrawsTheKnownSceneWhereItsPointsProject) {
     EXPECT_FALSE(near(Rgb{image.pixel(5, 239)[0], image.pixel(5, 239)[1], image.pixel(5, 239)[2]}, options.sky, 20));
 }
 
+// The terrain's haze is worked out per pixel: its quad's corners lie far past the fog, so haze per
+// vertex would make it all sky, and no haze would make it all one colour.
+TEST_P(Backend, TheTerrainFadesIntoTheSkyWithDistance) {
+    const auto context = GlContext::create(GetParam(), 320, 240);
+    Scene scene;
+    Renderer renderer(*context, scene.header);
+    const Camera camera = sceneCamera();  // 16 m from its target: the haze goes from 150 to 900 m
+    RenderOptions options;
+    Image image;
+    renderer.render(scene.state, camera, options, image);
+    const Eigen::Vector3d ahead = Eigen::Vector3d(camera.target.x() - camera.eye.x(), camera.target.y() - camera.eye.y(), 0).normalized();
+    const auto terrainAt = [&](double metres) {
+        const Eigen::Vector3d flat = camera.eye + metres * ahead;
+        return pixelAt(image, camera, {flat.x(), flat.y(), 0.0});
+    };
+    const auto skyDistance = [&](const Rgb& c) {
+        return std::abs(c.r - std::lround(options.sky.x() * 255)) + std::abs(c.g - std::lround(options.sky.y() * 255)) +
+            std::abs(c.b - std::lround(options.sky.z() * 255));
+    };
+    const Rgb near300 = terrainAt(300.0), near700 = terrainAt(700.0);
+    EXPECT_FALSE(near(near300, options.sky, 10));
+    EXPECT_LT(skyDistance(near700) + 10, skyDistance(near300));
+}
+
 TEST_P(Backend, WithoutRobotsTheirPartsAndRopesAreGoneAndTheRestStays) {
     const auto context = GlContext::create(GetParam(), 320, 240);
     Scene scene;
