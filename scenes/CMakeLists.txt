@@ -7,6 +7,7 @@ add_library(rubicon_runs
   src/replay_audit.cpp
   src/trace_reader.cpp
   src/run_report.cpp
+  src/floors.cpp
 )
 add_library(rubicon::runs ALIAS rubicon_runs)
 target_include_directories(rubicon_runs PUBLIC include)

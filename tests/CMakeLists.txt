@@ -65,6 +65,7 @@ rubicon_test(render_tests
   render/video_test.cpp
   render/sequence_test.cpp
   render/gltf_test.cpp
+  render/floors_test.cpp
   render/run_fixture.cpp
 )
 target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp nlohmann_json::nlohmann_json)

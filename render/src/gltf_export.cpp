@@ -24,6 +24,7 @@
 #include "rubicon/engine/units.hpp"
 #include "rubicon/io/interrupt.hpp"
 #include "rubicon/render/render_error.hpp"
+#include "rubicon/scenes/floors.hpp"
 #include "rubicon/scenes/replay.hpp"
 #include "rubicon/scenes/run_report.hpp"
 #include "run_input.hpp"
@@ -91,8 +92,7 @@ struct ReadReplay {
     scenes::ReplayHeader header;
     std::vector<Track> tracks;  // by body
     double end = 0.0;
-    std::vector<engine::Pose> finalPose;  // by body: where it is at the end
-    std::vector<bool> visibleAtEnd;
+    std::vector<std::optional<int>> floors;  // by body, where the run ends (scenes::componentFloors)
 };
 
 Key keyOf(double time, const engine::Pose& pose) {
@@ -189,8 +189,6 @@ ReadReplay readReplay(const scenes::RunFolder& run) {
         r.end = frame->time;
     }
     for (std::uint32_t b = 0; b < n; ++b) {
-        r.finalPose.push_back(state.pose(b));
-        r.visibleAtEnd.push_back(state.visible(b));
         Track& track = r.tracks[b];
         if (track.keys.empty()) track.keys.push_back(keyOf(0.0, state.pose(b)));
         if (!changes[b].empty() || !visibleAtStart[b]) {
@@ -198,6 +196,7 @@ ReadReplay readReplay(const scenes::RunFolder& run) {
             track.everHidden = true;
         }
     }
+    r.floors = scenes::componentFloors(r.header, state);
     return r;
 }
 
@@ -239,35 +238,6 @@ aiMesh* meshOf(const MeshGeometry& geometry, const engine::Pose& offset, unsigne
         mesh->mFaces[f].mIndices = new unsigned[3]{3 * f, 3 * f + 1, 3 * f + 2};
     }
     return mesh;
-}
-
-// Floors as the viewer finds them (render/viewer/src/tracks.js, levelsOf): the components standing
-// at the end, by their lowest points; a new floor starts more than this above the one below.
-constexpr double kFloorGap = 1.5;
-
-std::vector<std::optional<int>> floorsOf(const ReadReplay& replay) {
-    const auto& bodies = replay.header.bodies;
-    std::vector<std::pair<double, std::uint32_t>> bottoms;
-    for (std::uint32_t b = 0; b < bodies.size(); ++b) {
-        if (bodies[b].kind != scenes::ReplayBody::Kind::component || !replay.visibleAtEnd[b]) continue;
-        double lowest = std::numeric_limits<double>::infinity();
-        for (const engine::ShapePiece& piece : bodies[b].pieces) {
-            const engine::Pose pose = replay.finalPose[b] * piece.offset;
-            for (const MeshVertex& v : shapeMesh(piece.shape).triangles)
-                lowest = std::min(lowest, (pose * Eigen::Vector3d(v.position[0], v.position[1], v.position[2])).z());
-        }
-        if (std::isfinite(lowest)) bottoms.emplace_back(lowest, b);
-    }
-    std::sort(bottoms.begin(), bottoms.end());
-    std::vector<std::optional<int>> floors(bodies.size());
-    int floor = -1;
-    double last = -std::numeric_limits<double>::infinity();
-    for (const auto& [z, b] : bottoms) {
-        if (z - last > kFloorGap) ++floor;
-        last = z;
-        floors[b] = floor;
-    }
-    return floors;
 }
 
 nlohmann::ordered_json textOrNull(const std::string& text) { return text.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(text); }
@@ -328,7 +298,7 @@ GltfSummary exportGltf(const fs::path& run, const fs::path& file, const GltfOpti
     const ReadReplay replay = readReplay(folder);
     const scenes::RunReport report = scenes::readRunReport(folder.report());
     const auto& bodies = replay.header.bodies;
-    const std::vector<std::optional<int>> floors = floorsOf(replay);
+    const std::vector<std::optional<int>>& floors = replay.floors;
     std::map<std::string, nlohmann::ordered_json> extrasByNode;
     auto exported = [&](const scenes::ReplayBody& b) {
         return options.robots || (b.kind != scenes::ReplayBody::Kind::robot_part && b.kind != scenes::ReplayBody::Kind::rope);

@@ -19,6 +19,7 @@
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/tolerances.hpp"
 #include "rubicon/io/interrupt.hpp"
+#include "rubicon/scenes/floors.hpp"
 #include "run_input.hpp"
 #include "text_overlay.hpp"
 
@@ -204,7 +205,7 @@ std::string progressText(std::size_t placed, std::size_t total) {
 class Pictures {
 public:
     Pictures(const PictureOptions& options, const scenes::ReplayHeader& header, const scenes::RunReport& report, Eigen::AlignedBox3d bounds,
-             Eigen::Vector2d overviewSide, std::vector<int> floors)
+             Eigen::Vector2d overviewSide, std::vector<std::optional<int>> floors)
         : options_(options), header_(header), report_(report), bounds_(bounds), overviewSide_(overviewSide), floors_(std::move(floors)),
           context_(GlContext::create(options.backend, options.width, options.height)), renderer_(*context_, header) {
         for (std::uint32_t b = 0; b < header.bodies.size(); ++b) {
@@ -306,7 +307,7 @@ private:
             std::string what;
             if (auto body = componentBody_.find(task.component); body != componentBody_.end()) {
                 what = "  " + task.component;
-                if (body->second < floors_.size() && floors_[body->second] > 0) what += fmt::format(", floor {}", floors_[body->second]);
+                if (body->second < floors_.size() && floors_[body->second]) what += fmt::format(", floor {}", *floors_[body->second] + 1);
             }
             lines.push_back(fmt::format("{}{}  ({})", task.id, what, agents));
         }
@@ -318,7 +319,7 @@ private:
     const scenes::RunReport& report_;
     Eigen::AlignedBox3d bounds_;
     Eigen::Vector2d overviewSide_;
-    std::vector<int> floors_;
+    std::vector<std::optional<int>> floors_;
     std::unique_ptr<GlContext> context_;
     Renderer renderer_;
     std::unique_ptr<TextOverlay> titleText_;
@@ -370,12 +371,12 @@ VideoFraming framingOf(const ReplayPlayer& player, const scenes::RunFolder& run,
 // The framing and the floors of a run as it ends, from one reading of its replay.
 struct Ending {
     VideoFraming framing;
-    std::vector<int> floors;
+    std::vector<std::optional<int>> floors;
 };
 Ending endingOf(const scenes::RunFolder& run, const scenes::RunReport& report, double aspect) {
     ReplayPlayer player(run);
     player.advanceTo(report.makespan);
-    return Ending{framingOf(player, run, report, aspect), componentFloors(player.header(), player.state())};
+    return Ending{framingOf(player, run, report, aspect), scenes::componentFloors(run)};
 }
 
 }  // namespace
@@ -389,37 +390,6 @@ std::int64_t videoFrames(double from, double to, double speed, int fps) {
                         "videos of at most {} frames: raise --speed, or narrow it with --from-task and --to-task",
                         frames, clockText(from), clockText(to), speed, fps, kMaxVideoFrames));
     return static_cast<std::int64_t>(frames);
-}
-
-std::vector<int> componentFloors(const scenes::ReplayHeader& header, const scenes::ReplayState& finished) {
-    constexpr double sameLevel = 0.3;  // metres
-    std::vector<Eigen::AlignedBox3d> boxes(header.bodies.size());
-    double lowest = std::numeric_limits<double>::infinity();
-    for (std::uint32_t b = 0; b < header.bodies.size(); ++b) {
-        if (header.bodies[b].kind != scenes::ReplayBody::Kind::component || !finished.visible(b)) continue;
-        boxes[b] = worldBox(header.bodies[b], finished.pose(b));
-        if (!boxes[b].isEmpty()) lowest = std::min(lowest, boxes[b].min().z());
-    }
-    std::vector<double> levels;
-    for (const Eigen::AlignedBox3d& box : boxes) {
-        if (box.isEmpty()) continue;
-        const Eigen::Vector3d size = box.sizes();
-        // A slab on the lowest level is the ground floor's own, not a level above it.
-        const bool slab = size.x() >= 4.0 * size.z() && size.y() >= 4.0 * size.z() && box.min().z() > lowest + sameLevel;
-        if (slab) levels.push_back(box.max().z());
-    }
-    std::sort(levels.begin(), levels.end());
-    std::vector<double> merged;
-    for (const double level : levels)
-        if (merged.empty() || level > merged.back() + sameLevel) merged.push_back(level);
-    std::vector<int> floors(header.bodies.size(), 0);
-    for (std::uint32_t b = 0; b < boxes.size(); ++b) {
-        if (boxes[b].isEmpty()) continue;
-        // The levels at or a little above its base, not a slab's own top.
-        const double reach = std::min(boxes[b].min().z() + sameLevel, boxes[b].max().z() - sameLevel / 10.0);
-        floors[b] = 1 + static_cast<int>(std::upper_bound(merged.begin(), merged.end(), reach) - merged.begin());
-    }
-    return floors;
 }
 
 VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport& report, double aspect) {
@@ -493,7 +463,7 @@ std::vector<std::string> renderStills(const StillsJob& job) {
 
     // The task's stills framed as the video is.
     const Ending ending = endingOf(run.replay, run.report, static_cast<double>(picture.width) / picture.height);
-    const std::vector<int>& floors = ending.floors;
+    const std::vector<std::optional<int>>& floors = ending.floors;
     Pictures pictures(picture, player.header(), run.report, ending.framing.bounds, ending.framing.side, floors);
     // The finished building fills its picture, whatever the camera of the task's stills.
     PictureOptions overviewPicture = picture;

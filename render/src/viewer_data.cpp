@@ -17,6 +17,7 @@
 #include "rubicon/io/interrupt.hpp"
 #include "rubicon/render/renderer.hpp"
 #include "rubicon/render/viewer.hpp"
+#include "rubicon/scenes/floors.hpp"
 #include "rubicon/scenes/replay.hpp"
 #include "rubicon/scenes/trace_reader.hpp"
 #include "run_input.hpp"
@@ -263,6 +264,7 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
     const scenes::RunFolder folder = scenes::RunFolder::open(run);
     const viewer::RunReport report = viewer::readRunReport(folder.report());
     ReadReplay replay = readReplay(folder, toMs(options.holdAfter));
+    const std::vector<std::optional<int>> floors = scenes::componentFloors(folder);
     const auto& bodies = replay.header.bodies;
     ViewerSummary s;
     s.bodies = bodies.size();
@@ -306,6 +308,7 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
         j["kind"] = scenes::replayBodyKindName(body.kind);
         j["owner"] = body.owner;
         j["componentKind"] = body.componentKind;
+        j["floor"] = floors[b] ? ordered_json(*floors[b]) : ordered_json(nullptr);
         const engine::Colour colour = colourOf(body);
         j["colour"] = {threeDecimals(colour.r), threeDecimals(colour.g), threeDecimals(colour.b)};
         ordered_json pieces = ordered_json::array();

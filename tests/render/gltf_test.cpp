@@ -192,9 +192,9 @@ TEST(Gltf, EachNodeSaysWhatItIsItsTaskFloorAndTimesAndRubiconMadeTheFile) {
     EXPECT_EQ(root.at("run_id").get<std::string>().size(), 32u);
 }
 
-// Floors are found from where the components stand at the end: a panel set on top of another is
-// on the floor above it, whatever the plan calls them.
-TEST(Gltf, AComponentStandingOnAnotherIsOnTheFloorAbove) {
+// Floors come from the one rule (scenes::componentFloors): slabs make the levels, so a panel set
+// on top of another with no slab between is on the same floor.
+TEST(Gltf, FloorsAreTheRunsOneRule) {
     const auto root = test::sourceRoot();
     const auto folder = test::temporaryFolder();
     const auto planFile = folder / "stacked.plan.yaml";
@@ -234,6 +234,6 @@ tasks:
     render::exportGltf(run, file);
     const nlohmann::json gltf = glbJson(file);
     EXPECT_EQ(nodeNamed(gltf, "lower").at("extras").at("floor"), 0);
-    EXPECT_EQ(nodeNamed(gltf, "upper").at("extras").at("floor"), 1);
+    EXPECT_EQ(nodeNamed(gltf, "upper").at("extras").at("floor"), 0);
     EXPECT_EQ(nodeNamed(gltf, "upper").at("extras").at("task"), "T-upper");
 }

@@ -390,30 +390,3 @@ TEST(Sequence, TheVideoOpensWithATitleCardThenShowsTheOverlay) {
     render::renderVideo(job);
     EXPECT_GT(mean(render::readVideoFrame(job.video, 0)), 1.5 * mean(card));
 }
-
-TEST(Sequence, FloorsCountTheSlabLevelsUnderAComponent) {
-    using Kind = scenes::ReplayBody::Kind;
-    scenes::ReplayHeader header;
-    const auto add = [&](const Eigen::Vector3d& half, Kind kind = Kind::component) {
-        scenes::ReplayBody b;
-        b.kind = kind;
-        b.pieces.push_back({engine::BoxShape{half}, engine::Pose::Identity()});
-        header.bodies.push_back(b);
-    };
-    add({3, 3, 0.1});      // 0: a ground slab, base 0
-    add({0.1, 3, 1.5});    // 1: a wall on it
-    add({3, 3, 0.1});      // 2: the slab on the walls
-    add({0.1, 3, 1.5});    // 3: a wall on that slab
-    add({3, 3, 0.1});      // 4: the next slab
-    add({0.5, 0.5, 0.5});  // 5: a box on the roof
-    add({1, 1, 1}, Kind::robot_part);
-    scenes::ReplayState state(header);
-    scenes::ReplayFrame frame;
-    const double z[] = {0.1, 1.7, 3.3, 4.9, 6.5, 7.1};
-    for (std::uint32_t b = 0; b < 6; ++b) {
-        frame.poses.push_back({b, {0, 0, z[b]}, Eigen::Quaterniond::Identity()});
-        frame.events.push_back({scenes::ReplayEventKind::component_appeared, 0, b});
-    }
-    state.apply(frame);
-    EXPECT_EQ(render::componentFloors(header, state), (std::vector<int>{1, 1, 1, 2, 2, 3, 0}));
-}

@@ -12,6 +12,7 @@
 
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/render/viewer.hpp"
+#include "rubicon/scenes/floors.hpp"
 #include "rubicon/scenes/replay.hpp"
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/run_folder.hpp"
@@ -172,6 +173,21 @@ TEST(ViewerData, ThePanelAppearsAtItsDeliveryAndIsPlacedByItsTask) {
         }
         for (const json& piece : b.at("pieces")) EXPECT_LT(piece[0].get<std::size_t>(), data.at("meshes").size());
     }
+}
+
+// The page shows the floors rubicon found (scenes::componentFloors), not its own.
+TEST(ViewerData, EachBodyCarriesTheRunsFloor) {
+    const json data = parseData(render::viewerData(test::demoBuildingRun()));
+    const std::vector<std::optional<int>> floors = scenes::componentFloors(scenes::RunFolder::open(test::demoBuildingRun()));
+    const json& bodies = data.at("bodies");
+    ASSERT_EQ(bodies.size(), floors.size());
+    int highest = -1;
+    for (std::size_t b = 0; b < floors.size(); ++b) {
+        if (floors[b]) EXPECT_EQ(bodies[b].at("floor"), *floors[b]) << bodies[b].at("name");
+        else EXPECT_TRUE(bodies[b].at("floor").is_null()) << bodies[b].at("name");
+        highest = std::max(highest, floors[b].value_or(-1));
+    }
+    EXPECT_EQ(highest, 5);  // five stories: the ground floor and five slab layers
 }
 
 TEST(ViewerData, TheSameRunGivesTheSameBytes) {

@@ -8,7 +8,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CameraPresets } from './camera_presets.js';
 import { MeasureMarks } from './measure.js';
-import { levelsOf, statusAt, visibleAt } from './tracks.js';
+import { statusAt, visibleAt } from './tracks.js';
 
 const sky = new THREE.Color(0.78, 0.85, 0.93);
 const terrainColour = new THREE.Color(0.37, 0.47, 0.3);
@@ -183,32 +183,15 @@ export class SiteScene {
     for (const g of this.groups) if (g.instanced.instanceColor) g.instanced.instanceColor.needsUpdate = true;
   }
 
-  // Each component's floor (body.floor, 0 the lowest; -1 for what does not stand at the end and
-  // for the ground): the levels of their lowest points where they stand at the end (levelsOf).
+  // Each component's floor as rubicon found it (data.js, docs/rendering.md "Floors": 0 the ground
+  // floor; null, here -1, for what does not stand at the end and for bodies that are not components).
   findFloors() {
-    const data = this.data, end = Math.max(data.end, data.makespan);
-    const components = data.bodies.filter((b) => b.kind === 'component');
-    const bottoms = components.map((body) => {
-      if (body.componentKind === 'ground' || !body.motion || !visibleAt(body, end)) return NaN;
-      const k = body.motion.count - 1, p = body.motion.p, q = body.motion.q;
-      const pose = new THREE.Matrix4().compose(new THREE.Vector3(p[3 * k], p[3 * k + 1], p[3 * k + 2]),
-        new THREE.Quaternion(q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]), new THREE.Vector3(1, 1, 1));
-      let low = Infinity;
-      const v = new THREE.Vector3(), m = new THREE.Matrix4();
-      for (const slot of body.slots) {
-        m.multiplyMatrices(pose, slot.offset);
-        const positions = data.meshes[slot.group.mesh].positions;
-        for (let i = 0; i < positions.length; i += 3) {
-          v.set(positions[i] / 1000, positions[i + 1] / 1000, positions[i + 2] / 1000).applyMatrix4(m);
-          if (v.z < low) low = v.z;
-        }
-      }
-      return low;
-    });
-    const levels = levelsOf(bottoms);
-    for (const b of data.bodies) b.floor = -1;
-    components.forEach((b, i) => { b.floor = levels[i]; });
-    this.floors = Math.max(-1, ...levels) + 1;
+    let top = -1;
+    for (const b of this.data.bodies) {
+      b.floor = b.kind === 'component' && Number.isInteger(b.floor) ? b.floor : -1;
+      top = Math.max(top, b.floor);
+    }
+    this.floors = top + 1;
   }
 
   buildGrid() {

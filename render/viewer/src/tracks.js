@@ -109,21 +109,6 @@ export function statusAt(body, time) {
   return visible ? 'progress' : 'planned';
 }
 
-// Levels (floors) from the lowest points of the components where they stand at the end: sorted,
-// a new level starts where one is more than `gap` metres above the one before. Returns, for
-// each input, its level (0 the lowest); NaN inputs (nothing standing) get -1.
-export function levelsOf(bottoms, gap = 1.5) {
-  const order = bottoms.map((z, i) => [z, i]).filter(([z]) => Number.isFinite(z)).sort((a, b) => a[0] - b[0] || a[1] - b[1]);
-  const out = bottoms.map(() => -1);
-  let level = -1, last = -Infinity;
-  for (const [z, i] of order) {
-    if (z - last > gap) ++level;
-    last = z;
-    out[i] = level;
-  }
-  return out;
-}
-
 // The data with its tracks decoded (in place: bodies gain `motion`, toggles in seconds).
 export function decode(data) {
   if (!data || data.format !== 'rubicon viewer 1') throw new Error('data.js is not a rubicon viewer 1 file');

@@ -109,12 +109,6 @@ struct VideoFraming {
 };
 VideoFraming videoFraming(const scenes::RunFolder& run, const scenes::RunReport& report, double aspect);
 
-// Each body's floor (1 up) where it ends, 0 for what is not a component. A component's floor is
-// one more than the levels of slabs under it: a slab is a component wider and deeper than four
-// times its height, and its level the height of its top (slabs within 0.3 m of height count as
-// one). Walls on the ground and the slab on them are floor 1; what stands on that slab, floor 2.
-std::vector<int> componentFloors(const scenes::ReplayHeader& header, const scenes::ReplayState& finished);
-
 // The title card covers a video's first seconds (its frames are the run's first frames, darkened
 // under the title): this many frames of `total` at `fps`, at most a third of them.
 std::int64_t titleFrames(std::int64_t total, int fps);
