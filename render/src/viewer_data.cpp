@@ -407,6 +407,14 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
         task["steps"] = t.steps;
         task["waited"] = t.waited;
         task["movedBy"] = viewer::movedBy(t);
+        if (t.lift)
+            task["lift"] = {{"mass_kg", t.lift->mass},
+                            {"pick_up_radius_m", t.lift->pickUpRadius},
+                            {"pick_up_capacity_kg", t.lift->pickUpCapacity},
+                            {"set_down_radius_m", t.lift->setDownRadius},
+                            {"set_down_capacity_kg", t.lift->setDownCapacity},
+                            {"chart_share", t.lift->chartShare ? ordered_json(*t.lift->chartShare) : ordered_json(nullptr)}};
+        else task["lift"] = nullptr;
         ordered_json phases = ordered_json::array();
         for (const viewer::RunPhase& p : t.phases) phases.push_back({p.name, p.start, p.end, p.movedBy, p.plannedSteps});
         task["phases"] = std::move(phases);

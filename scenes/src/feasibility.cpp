@@ -3,6 +3,7 @@
 
 #include "plan_world.hpp"
 #include "rubicon/engine/inverse_kinematics.hpp"
+#include "rubicon/engine/kinematics.hpp"
 #include "rubicon/engine/tolerances.hpp"
 
 namespace rubicon::scenes {
@@ -32,6 +33,26 @@ PlanWorld::PlanWorld(const TaskPlan& plan) {
 TaskPoses posesOf(const TaskPlan& plan, const TaskSpec& task) {
     const ComponentSpec& c = plan.components[task.component];
     return TaskPoses{task.pick.value_or(c.delivery), task.place.value_or(c.placement), task.hold.value_or(c.hold)};
+}
+
+std::optional<LiftFigures> liftFigures(const TaskPlan& plan, const TaskSpec& task) {
+    if (task.kind != TaskSpec::Kind::robot) return std::nullopt;
+    const RobotAgent& agent = plan.robots[task.robot];
+    const engine::RobotModel& model = *agent.model;
+    if (!model.load() || model.load()->chart.empty()) return std::nullopt;
+    const TaskPoses poses = posesOf(plan, task);
+    std::vector<engine::Pose> frames(model.frames().size());
+    // The radius as the engine's capacity check finds it: the tool's, at its goal.
+    auto radiusAt = [&](const engine::Pose& pose) -> std::optional<double> {
+        const engine::GoalSolution goal = engine::solveGoal(model, agent.placement, agent.initial, pose * poses.hold);
+        if (!goal.reachable()) return std::nullopt;
+        engine::computeFramePoses(model, agent.placement, goal.values, frames);
+        return engine::toolRadius(frames);
+    };
+    const std::optional<double> pickUp = radiusAt(poses.pick), setDown = radiusAt(poses.place);
+    if (!pickUp || !setDown) return std::nullopt;
+    const engine::LoadSpec& load = *model.load();
+    return LiftFigures{plan.components[task.component].mass, *pickUp, load.capacityAt(*pickUp), *setDown, load.capacityAt(*setDown)};
 }
 
 TaskOutcome blankOutcome(const TaskPlan& plan, std::size_t t) {

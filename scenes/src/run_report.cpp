@@ -96,6 +96,16 @@ RunReport readRunReport(const fs::path& reportJson) {
                 task.phases.push_back({p.at("phase").get<std::string>(), p.at("start_s").get<double>(), p.at("end_s").get<double>(),
                                        p.contains("moved_by") ? textOr(p, "moved_by") : std::string(),
                                        p.contains("planned_steps") ? p.at("planned_steps").get<long long>() : 0});
+            if (t.contains("lift") && !t.at("lift").is_null()) {
+                const ordered_json& l = t.at("lift");
+                const ordered_json& share = l.at("chart_share");
+                task.lift = RunLift{l.at("mass_kg").get<double>(),
+                                    l.at("pick_up_radius_m").get<double>(),
+                                    l.at("pick_up_capacity_kg").get<double>(),
+                                    l.at("set_down_radius_m").get<double>(),
+                                    l.at("set_down_capacity_kg").get<double>(),
+                                    share.is_null() ? std::nullopt : std::optional<double>(share.get<double>())};
+            }
             run.tasks.push_back(std::move(task));
         }
         const ordered_json& totals = j.at("totals");

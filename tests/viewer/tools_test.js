@@ -360,6 +360,14 @@ async function main() {
       const reach = Math.hypot(wall[0] - foot[0], wall[1] - foot[1]);
       h.near(await api(p, () => window.rubiconViewer.reach('T-standing')), reach, 0.01, 'the reach');
       h.assert((await p.textContent('#task-detail')).includes(`${reach.toFixed(2)} m from crane's base`), await p.textContent('#task-detail'));
+      // Its lift figures, as report.json gives them (tests/scenes/lift_test.cpp checks them by hand
+      // against the chart): a 6 x 0.18 x 2.7 m wall of 2400 kg/m3 is 7.00 t; both ends within
+      // the chart's 16 t, 20 m flat part, so 44% of it is used.
+      const lift = panelReport.tasks.find((t) => t.id === 'T-standing').lift;
+      const detail = await p.textContent('#task-detail');
+      for (const text of ['load7.00 t', `pick-up${lift.pick_up_radius_m.toFixed(2)} m radius, chart 16.00 t`,
+        `set-down${lift.set_down_radius_m.toFixed(2)} m radius, chart 16.00 t`, 'chart used44%'])
+        h.assert(detail.includes(text), `no "${text}" in: ${detail}`);
       h.assert(p.errors.length === 0, p.errors.join('\n'));
       await p.close();
     });

@@ -501,11 +501,22 @@ class Viewer {
     row('agent', [t.agent, t.crew].filter(Boolean).join(', ') || '—');
     const body = t.body >= 0 ? this.data.bodies[t.body] : null;
     if (body) row('component', `${body.componentKind.replace(/_/g, ' ')}${body.floor >= 0 ? ` · floor ${body.floor + 1}` : ''}`);
+    // The lift against the robot's load chart (report.json's "lift"), rejected or not: an
+    // over-capacity task shows how far over it is.
+    const liftRows = () => {
+      if (!t.lift) return;
+      const tonnes = (kg) => `${(kg / 1000).toFixed(2)} t`;
+      row('load', tonnes(t.lift.mass_kg));
+      row('pick-up', `${t.lift.pick_up_radius_m.toFixed(2)} m radius, chart ${tonnes(t.lift.pick_up_capacity_kg)}`);
+      row('set-down', `${t.lift.set_down_radius_m.toFixed(2)} m radius, chart ${tonnes(t.lift.set_down_capacity_kg)}`);
+      row('chart used', t.lift.chart_share === null ? 'beyond the chart' : `${(100 * t.lift.chart_share).toFixed(0)}%`);
+    };
     if (t.feasible) {
       row('time', `${clock(t.start)} – ${clock(t.end)} (${clock(t.end - t.start)})`);
       if (body && body.placedTime !== undefined) row('placed', clock(body.placedTime));
       const reach = this.reachOf(t);
       if (reach !== null) row('reach', `${reach.toFixed(2)} m from ${t.agent}'s base`);
+      liftRows();
       for (const [name, start, end] of t.phases) if (end > start) row(name.replace(/_/g, ' '), `${clock(start)} – ${clock(end)}`);
       row('cost', `${grouped(t.cost)} ${this.data.currency}`);
       if (t.steps) row('steps', String(t.steps));
@@ -513,6 +524,7 @@ class Viewer {
       if (t.waited > 0) row('waited', `${t.waited.toFixed(0)} s`);
     } else {
       row('rejected', `at ${clock(t.start)}: ${t.reasonCode}`);
+      liftRows();
       detail.append(element('div', { class: 'reason', id: 'reason', textContent: t.reason }));
     }
     detail.hidden = false;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +20,14 @@ struct RunPhase {
     long long plannedSteps = 0;
 };
 
+// A robot task's lift against its robot's load chart (docs/cli.md, "lift"): kg and metres.
+struct RunLift {
+    double mass = 0.0;
+    double pickUpRadius = 0.0, pickUpCapacity = 0.0;
+    double setDownRadius = 0.0, setDownCapacity = 0.0;
+    std::optional<double> chartShare;  // of the worse of the two; none where the chart gives nothing
+};
+
 struct RunTask {
     std::string id, kind;                // kind: "robot" or "crew"
     std::string agent, crew, component;  // "" where report.json has null
@@ -28,6 +37,7 @@ struct RunTask {
     double cost = 0.0, distance = 0.0, waited = 0.0;
     long long steps = 0;
     std::vector<RunPhase> phases;
+    std::optional<RunLift> lift;  // robots with a load chart; none in reports that predate it
 };
 
 struct RunReport {
