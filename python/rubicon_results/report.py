@@ -69,6 +69,17 @@ class Phase:
 
 
 @dataclass
+class Lift:
+    """A crane lift against the robot's load chart (docs/cli.md, report.json's `lift`)."""
+    mass_kg: float
+    pick_up_radius_m: float
+    pick_up_capacity_kg: float
+    set_down_radius_m: float
+    set_down_capacity_kg: float
+    chart_share: Optional[float]  # the mass over the smaller capacity; None where that is 0
+
+
+@dataclass
 class Task:
     id: str
     kind: str  # robot or crew
@@ -90,6 +101,7 @@ class Task:
     stopped_by: List[StoppedBy] = field(default_factory=list)
     placement_error_mm: Optional[float] = None
     placement_error_deg: Optional[float] = None
+    lift: Optional[Lift] = None  # None for crews, robots without a load chart, unreachable targets
 
 
 @dataclass
@@ -155,7 +167,15 @@ def _task(t):
                 keep_out=[KeepOutEncounter(k["zone"], k["waited_s"], k["refused_steps"]) for k in t["keep_out"]], cost=t["cost"],
                 feasible=t["feasible"], reason_code=t["reason_code"], reason=t["reason"], phases=[_phase(p) for p in t["phases"]],
                 stopped_by=[StoppedBy(s["what"], s["at"], s.get("command"), s.get("parameter"), s.get("hit")) for s in t.get("stopped_by", [])],
-                placement_error_mm=t.get("placement_error_mm"), placement_error_deg=t.get("placement_error_deg"))
+                placement_error_mm=t.get("placement_error_mm"), placement_error_deg=t.get("placement_error_deg"),
+                lift=_lift(t.get("lift")))
+
+
+def _lift(l):
+    if l is None:
+        return None
+    return Lift(l["mass_kg"], l["pick_up_radius_m"], l["pick_up_capacity_kg"], l["set_down_radius_m"], l["set_down_capacity_kg"],
+                l["chart_share"])
 
 
 def report_from_json(document, name="report.json"):

@@ -84,6 +84,11 @@ class RunTest(unittest.TestCase):
         self.assertEqual(report.totals.cost_by_agent, document["totals"]["cost_by_agent"])
         self.assertEqual(report.collision.steps_valid, document["collision"]["steps_valid"])
         self.assertEqual(report.rejections, [])
+        lift = document["tasks"][1]["lift"]
+        self.assertIsNotNone(panel.lift)
+        self.assertEqual(panel.lift.mass_kg, lift["mass_kg"])
+        self.assertEqual(panel.lift.set_down_radius_m, lift["set_down_radius_m"])
+        self.assertEqual(panel.lift.chart_share, lift["chart_share"])
 
     def test_a_report_of_another_format_is_refused_saying_which(self):
         path = self.copy("report.json", lambda t: t.replace('"rubicon report 1"', '"rubicon report 2"'))
