@@ -37,12 +37,6 @@ if(RUBICON_SANITIZE)
     # __has_feature); tests that scale their time and memory bounds under ASan look for it.
     # libstdc++ takes the same branch either way, Eigen the one it takes under gcc's ASan.
     add_compile_definitions(__SANITIZE_ADDRESS__=1)
-    # Coverage for libFuzzer too, so that this one instrumented build also links the fuzz targets
-    # as libFuzzer programs (<target>_libfuzzer, run by .ci/fuzz with RUBICON_FUZZ_BUILD=build-asan):
-    # CI compiles the libraries under clang once, not twice. The programs without libFuzzer's
-    # runtime take the sanitizer runtime's empty coverage callbacks.
-    add_compile_options(-fsanitize=fuzzer-no-link)
-    set(RUBICON_LIBFUZZER_BESIDE ON)
   endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC's -Wmaybe-uninitialized is unreliable with -fsanitize (its manual says so): false

@@ -21,12 +21,6 @@ function(rubicon_fuzzer name format)
     add_test(NAME fuzz_regressions_${format}
       COMMAND ${name} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${format} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${format} ${arg_SEEDS})
     set_tests_properties(fuzz_regressions_${format} PROPERTIES TIMEOUT 300)
-    if(RUBICON_LIBFUZZER_BESIDE)
-      add_executable(${name}_libfuzzer ${name}.cpp)
-      target_compile_definitions(${name}_libfuzzer PRIVATE RUBICON_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
-      target_link_libraries(${name}_libfuzzer PRIVATE ${arg_LIBRARIES} rubicon_warnings)
-      target_link_options(${name}_libfuzzer PRIVATE -fsanitize=fuzzer)
-    endif()
   endif()
 endfunction()
 
