@@ -352,8 +352,9 @@ void addWalls(const BuildingParameters& p, int floor, std::vector<Component>& ou
     const double from = te + j, panel = (D - 2 * te - 4 * j) / 3;
     for (int line = 0; line <= p.unitsPerFloor; ++line) {
         const auto [left, right] = crossWallFaces(p, line);
+        // A building of one unit has both end walls on that unit: the far one is told apart.
         const std::string name = line == 0 ? fmt::format("{}-end", unitName(0))
-            : line == p.unitsPerFloor      ? fmt::format("{}-end", unitName(line - 1))
+            : line == p.unitsPerFloor      ? fmt::format("{}-{}", unitName(line - 1), p.unitsPerFloor == 1 ? "far-end" : "end")
                                            : fmt::format("{}-{}", unitName(line - 1), unitName(line));
         for (int k = 0; k < 3; ++k)
             wall(fmt::format("W-{}-{}-{}", level, name, k + 1), panel, right - left, (left + right) / 2, from + k * (panel + j) + panel / 2, 90.0);

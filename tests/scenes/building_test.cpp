@@ -442,6 +442,15 @@ TEST(BuildingPlan, IdsAreUniqueAndReadable) {
     for (const char* id : {"T-W-F1-U03-front-a", "T-P-F2-U03-stage", "T-P-F2-U03", "G-F1", "G-F5"}) EXPECT_TRUE(taskIds.count(id)) << id;
 }
 
+TEST(BuildingPlan, ABuildingOfOneUnitHasEveryIdOnce) {
+    BuildingParameters one;
+    one.unitsPerFloor = 1;
+    one.stories = 2;
+    const Plan plan = readPlan(one);
+    EXPECT_TRUE(plan.duplicateIds.empty()) << plan.duplicateIds.front();
+    for (const char* id : {"W-F1-U01-end-1", "W-F1-U01-far-end-1", "W-F2-U01-far-end-3"}) EXPECT_TRUE(plan.componentIndex.count(id)) << id;
+}
+
 TEST(BuildingPlan, NothingPlacedOverlapsAndTheYardAndStagingSpotsAreClear) { expectNothingOverlaps(defaultPlan()); }
 
 TEST(BuildingPlan, EveryCraneLiftIsWithinTheLoadChart) { expectLiftsWithinTheChart(defaultPlan()); }
