@@ -299,13 +299,4 @@ async function main() {
   }
 }
 
-main()
-  .catch((error) => {
-    console.log(`not ok - the browser tests could not run\n  ${String(error.stack || error)}`);
-    ++checks.failed;
-  })
-  .finally(() => {
-    checks.finish();
-    if (!checks.failed) fs.rmSync(work, { recursive: true, force: true });
-    else console.log(`(the runs and pictures are kept in ${work})`);
-  });
+h.runChecks(main, checks, work);

@@ -206,4 +206,19 @@ function pixelsAt(page, png, points) {
   }, { b64: png.toString('base64'), points });
 }
 
-module.exports = { timeout, openViewer, animationFrames, comparePictures, pixelsAt, parseArguments, packages, temporaryFolder, rubicon, launchChromium, Checks, assert, near, readReplay, posesOf, execFileSync };
+// Runs a test script's main, counts an error it throws as a failed check, prints the summary, and
+// keeps the work folder only when something failed (to look at its runs and pictures).
+function runChecks(main, checks, work) {
+  return main()
+    .catch((error) => {
+      console.log(`not ok - the browser tests could not run\n  ${String(error.stack || error)}`);
+      ++checks.failed;
+    })
+    .finally(() => {
+      checks.finish();
+      if (!checks.failed) fs.rmSync(work, { recursive: true, force: true });
+      else console.log(`(the runs and pictures are kept in ${work})`);
+    });
+}
+
+module.exports = { runChecks, timeout, openViewer, animationFrames, comparePictures, pixelsAt, parseArguments, packages, temporaryFolder, rubicon, launchChromium, Checks, assert, near, readReplay, posesOf, execFileSync };
