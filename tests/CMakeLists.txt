@@ -1,5 +1,5 @@
 # rubicon's tests: GoogleTest suites run by ctest, command-line tests, and the benchmarks.
-add_library(rubicon_test_support STATIC support/test_support.cpp support/scenes.cpp support/run_folders.cpp)
+add_library(rubicon_test_support STATIC support/test_support.cpp support/scenes.cpp support/run_folders.cpp support/report_collector.cpp)
 target_include_directories(rubicon_test_support PUBLIC support)
 # Paths of this tree and build folder are given only to the sources that use them, so that a clone
 # elsewhere compiles every other test source to the same object (the compiler cache, docs/building.md).
@@ -7,10 +7,17 @@ target_compile_definitions(rubicon_test_support PRIVATE RUBICON_SOURCE_ROOT="${P
 target_link_libraries(rubicon_test_support PUBLIC rubicon::engine rubicon::robots rubicon::behaviours rubicon::scenes GTest::gtest PRIVATE rubicon_warnings)
 
 include(GoogleTest)
+# Every test that may run rubicon keeps the report.json files it leaves in one folder, and
+# schema_test_outputs checks them against docs/schemas/report.schema.json after the others
+# (tests/schemas/test_outputs_test.py); the folder is emptied first.
+set(RUBICON_TEST_REPORTS ${CMAKE_CURRENT_BINARY_DIR}/test-reports)
+set(rubicon_test_reports_kept FIXTURES_REQUIRED test_reports ENVIRONMENT RUBICON_TEST_REPORTS=${RUBICON_TEST_REPORTS})
+add_test(NAME test_reports_emptied COMMAND ${CMAKE_COMMAND} -E rm -rf ${RUBICON_TEST_REPORTS})
+set_tests_properties(test_reports_emptied PROPERTIES FIXTURES_SETUP test_reports)
 function(rubicon_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rubicon_test_support GTest::gtest_main rubicon_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${rubicon_test_reports_kept})
 endfunction()
 
 rubicon_test(io_tests
@@ -107,6 +114,7 @@ endif()
 add_test(NAME offline_npm_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/offline_npm_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(offline_npm_tests PROPERTIES TIMEOUT 120)
 add_test(NAME cli_usage_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_tests render_cli_tests cli_usage_tests PROPERTIES ${rubicon_test_reports_kept})
 
 # The viewer and the HTML report (docs/viewer.md): the data writer and the report (GoogleTest);
 # the page in headless Chromium and the glTF export against the Khronos validator (node scripts,
@@ -126,7 +134,10 @@ set_tests_properties(viewer_browser_tests viewer_gltf_validator_tests viewer_too
 # Debian's python3 with its python3-jsonschema and python3-yaml (.ci/packages.txt).
 find_program(RUBICON_PYTHON NAMES python3 HINTS /usr/bin REQUIRED)
 add_test(NAME schema_tests COMMAND ${RUBICON_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/schema_test.py --rubicon $<TARGET_FILE:rubicon>
-  --root ${PROJECT_SOURCE_DIR} --reports-under ${CMAKE_CURRENT_BINARY_DIR})
+  --root ${PROJECT_SOURCE_DIR})
+add_test(NAME schema_test_outputs COMMAND ${RUBICON_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/test_outputs_test.py
+  --root ${PROJECT_SOURCE_DIR} --kept ${RUBICON_TEST_REPORTS})
+set_tests_properties(schema_test_outputs PROPERTIES FIXTURES_CLEANUP test_reports ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 add_test(NAME python_results_tests COMMAND ${RUBICON_PYTHON} -m unittest discover -s tests -t . WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/python)
 set_tests_properties(schema_tests python_results_tests PROPERTIES TIMEOUT 600
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;RUBICON_PROGRAM=$<TARGET_FILE:rubicon>;RUBICON_SOURCE_ROOT=${PROJECT_SOURCE_DIR}")

@@ -1,12 +1,7 @@
 #!/usr/bin/env bash
 # Runs the rubicon command as a user would and checks exit statuses, messages and outputs.
-set -u
-rubicon=$1
-root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# shellcheck source=tests/cli/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # --version names the program and its version (the project's, from CMakeLists.txt) and exits 0.
 "$rubicon" --version >"$work/out" 2>&1 || fail "--version exits non-zero: $(cat "$work/out")"

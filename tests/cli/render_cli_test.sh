@@ -1,13 +1,8 @@
 #!/usr/bin/env bash
 # Runs `rubicon render`, `rubicon export` and `simulate --video` as a user would: what they write,
 # what they print, and that a failure exits 2 and leaves no file behind or changed.
-set -u
-rubicon=$1
-root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# shellcheck source=tests/cli/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 small=(--width 320 --height 180)
 
 "$rubicon" -q simulate "$root/scenes/paper-panel/panel.plan.yaml" -o "$work/run" >/dev/null 2>&1 || fail "simulate the panel"

@@ -1,13 +1,8 @@
 #!/usr/bin/env bash
 # The command line as a new user meets it: help, mistakes and their suggestions, progress on
 # long work (on a terminal and in a log), and the bash completion (docs/cli.md).
-set -u
-rubicon=$1
-root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# shellcheck source=tests/cli/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 # Runs rubicon with the arguments given; its status in $status, what it printed in $work/out.
 run() {
   "$rubicon" "$@" >"$work/out" 2>&1

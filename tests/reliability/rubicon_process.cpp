@@ -14,6 +14,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "report_collector.hpp"
+
 namespace rubicon::test {
 
 namespace fs = std::filesystem;
@@ -59,6 +61,8 @@ ProcessResult runRubicon(const std::vector<std::string>& args, std::chrono::seco
     std::error_code ec;
     fs::remove(out, ec);
     fs::remove(err, ec);
+    for (std::size_t i = 0; i + 1 < args.size(); ++i)
+        if (args[i] == "-o" || args[i] == "--output") keepReports(args[i + 1]);
     return r;
 }
 

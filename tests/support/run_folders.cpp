@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "report_collector.hpp"
 #include "rubicon/io/output.hpp"
 #include "rubicon/scenes/run_writer.hpp"
 
@@ -21,6 +22,7 @@ std::filesystem::path writeRunFolder(const scenes::TaskPlan& plan, const std::fi
     simulation.trace = writer.traceWriter();
     writer.finish(scenes::simulate(plan, simulation));
     outputs.commit();
+    keepReports(folder);
     return folder;
 }
 
