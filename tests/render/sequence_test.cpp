@@ -27,6 +27,16 @@ render::PictureOptions small() {
     return p;
 }
 
+// Stills of each phase of the paper panel's task, small, from the video's camera.
+render::StillsJob panelTaskStills() {
+    render::StillsJob job;
+    job.run = paperPanelRun();
+    job.task = "T-panel";
+    job.overview = false;
+    job.picture = small();
+    return job;
+}
+
 // Pixels close to the crane's yellow (#f2c100) under any light: strong red and green, little blue.
 std::size_t yellowPixels(const render::Image& image) {
     std::size_t n = 0;
@@ -300,11 +310,7 @@ TEST(Sequence, TheVideosFramingFillsThePictureWithTheWork) {
 
 TEST(Sequence, TheComponentBeingCarriedIsHighlightedWhereTheReplayPutsIt) {
     const auto dir = test::temporaryFolder();
-    render::StillsJob job;
-    job.run = paperPanelRun();
-    job.task = "T-panel";
-    job.overview = false;
-    job.picture = small();
+    render::StillsJob job = panelTaskStills();
     job.picture.overlay = false;
     job.picture.grid = false;
     const auto files = stillsInto(job, dir);
@@ -331,11 +337,7 @@ TEST(Sequence, TheComponentBeingCarriedIsHighlightedWhereTheReplayPutsIt) {
 
 TEST(Sequence, AStillWhileALoadIsCarriedHasTheCloseUpAtTheBottomRight) {
     const auto dir = test::temporaryFolder();
-    render::StillsJob job;
-    job.run = paperPanelRun();
-    job.task = "T-panel";
-    job.overview = false;
-    job.picture = small();
+    render::StillsJob job = panelTaskStills();
     const auto withOverlay = stillsInto(job, dir / "on");
     job.picture.overlay = false;
     const auto without = stillsInto(job, dir / "off");
