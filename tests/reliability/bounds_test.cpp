@@ -85,7 +85,7 @@ TEST(Bounds, ADeviceOrAFifoIsReadToTheSameLimitAndNeverWaitedOnForever) {
     EXPECT_EQ(zero.status, 2) << zero.err;
     EXPECT_NE(zero.err.find("/dev/zero: error: more than 64 MiB came from it; rubicon reads inputs of at most 64 MiB"), std::string::npos)
         << zero.err;
-    EXPECT_LT(zero.seconds, 30.0);
+    EXPECT_LT(zero.cpuSeconds, 30.0) << "wall " << zero.seconds << " s";
     // A FIFO nothing writes to: given up on.
     const fs::path fifo = test::temporaryFolder() / "plan.fifo";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
@@ -280,7 +280,7 @@ TEST(Bounds, AVideoOfMoreThanAMillionFramesIsRefusedBeforeAnyIsDrawn) {
     const auto r = test::runRubicon({"render", (work / "run").string(), "--video", (work / "new" / "far.mp4").string(), "--speed", "1e-6"});
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("this video would have 36369540001 frames"), std::string::npos) << r.err;
-    EXPECT_LT(r.seconds, 10.0);
+    EXPECT_LT(r.cpuSeconds, 10.0) << "wall " << r.seconds << " s";
     EXPECT_EQ(test::differences(before, test::snapshot(work)), "") << "a refused video made its folder or file";
     // An unknown task found after the video's folder was made: it goes again.
     const auto task = test::runRubicon({"render", (work / "run").string(), "--video", (work / "new" / "x.mp4").string(), "--from-task", "T-none"});

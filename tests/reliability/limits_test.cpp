@@ -22,7 +22,10 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bounds asserted here are a few times what this machine takes (docs/reliability.md has the
-// figures); an instrumented build (AddressSanitizer) gets more.
+// figures); an instrumented build (AddressSanitizer) gets more. Time is the processor time of the
+// run (ProcessResult::cpuSeconds), not the wall's: the bounds are there to catch work that grows
+// out of proportion (a quadratic search), and must not fail because other work shares the
+// machine; how fast rubicon is, the benchmarks measure (docs/performance.md).
 // Under AddressSanitizer (CI's second run, for memory errors, not for sizes) the inputs are a
 // fifth as big.
 #if defined(__SANITIZE_ADDRESS__)
@@ -58,7 +61,7 @@ TEST(Limits, ABehaviourThatComesBackToWhereItWasIsStoppedAtOnceWithItsPlace) {
     const auto r = test::runRubicon({"simulate", (work / "swing.plan.yaml").string(), "-o", (work / "out").string()});
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(summaryReason(r).find("tower-crane.swing.motion:1: livelock: the behaviour came back to a configuration"), std::string::npos) << r.out;
-    EXPECT_LT(r.seconds, 20 * kSlower);
+    EXPECT_LT(r.cpuSeconds, 20 * kSlower) << "wall " << r.seconds << " s";
     // With the planner behind it, the livelock is where the search starts, and the panel is placed.
     test::writeBytes(work / "planned.plan.yaml", plan);
     const auto planned = test::runRubicon({"simulate", (work / "planned.plan.yaml").string(), "-o", (work / "planned").string(), "-q"});
@@ -81,7 +84,7 @@ TEST(Limits, ABehaviourThatWouldTakeMillionsOfStepsIsStoppedByTheStepBudget) {
     EXPECT_NE(summaryReason(r).find("tower-crane.paper.motion:14: step budget exhausted: 100000 steps committed without finishing"),
               std::string::npos)
         << r.out;
-    EXPECT_LT(r.seconds, 30 * kSlower);
+    EXPECT_LT(r.cpuSeconds, 30 * kSlower) << "wall " << r.seconds << " s";
     // The replay holds what was done: about 200 bytes a committed step.
     EXPECT_LT(fs::file_size(work / "out/replay.rbr"), 60u * kMiB);
 }
@@ -111,7 +114,7 @@ TEST(Limits, APlanOf100000ComponentsIsCheckedWithinBoundedTimeAndMemory) {
     // that its own earlier blocks cover are rejected): exit 0 or 1, never bad input.
     EXPECT_LE(r.status, 1) << r.err.substr(0, 2000);
     EXPECT_NE(r.out.find(fmt::format("of {} tasks", n)), std::string::npos) << r.out.substr(0, 2000);
-    EXPECT_LT(r.seconds, 60 * kSlower);
+    EXPECT_LT(r.cpuSeconds, 60 * kSlower) << "wall " << r.seconds << " s";
     EXPECT_LT(test::peakChildMemory(), static_cast<long>(2500 * kSlower) * kMiB);
     fs::remove(plan);
 }
@@ -150,7 +153,7 @@ TEST(Limits, ALongChainOfPredecessorsNeitherOverflowsTheStackNorSlowsTheSimulati
         test::runRubicon({"simulate", (work / "chain.plan.yaml").string(), "-o", (work / "out").string(), "-q"}, std::chrono::seconds(300));
     EXPECT_EQ(r.status, 0) << r.err.substr(0, 2000);
     EXPECT_NE(r.out.find(fmt::format("makespan: {:.2f} h ({} s)", n / 3600.0, n)), std::string::npos) << r.out.substr(0, 2000);
-    EXPECT_LT(r.seconds, 30 * kSlower);
+    EXPECT_LT(r.cpuSeconds, 30 * kSlower) << "wall " << r.seconds << " s";
 }
 
 // A sphere of about `triangles` triangles (rings and segments), radius `r` metres, as OBJ.
@@ -217,7 +220,7 @@ TEST(Limits, AMeshOfAMillionTrianglesIsSimulatedWithinBoundedTimeAndMemory) {
     const auto r =
         test::runRubicon({"simulate", (work / "sphere.plan.yaml").string(), "-o", (work / "out").string(), "-q"}, std::chrono::seconds(600));
     EXPECT_EQ(r.status, 0) << r.err.substr(0, 2000) << r.out;
-    EXPECT_LT(r.seconds, 60 * kSlower);
+    EXPECT_LT(r.cpuSeconds, 60 * kSlower) << "wall " << r.seconds << " s";
     EXPECT_LT(test::peakChildMemory(), static_cast<long>(2500 * kSlower) * kMiB);
     fs::remove(work / "sphere.obj");
 }

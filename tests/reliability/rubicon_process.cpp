@@ -38,6 +38,15 @@ fs::path captureFolder() {
     return folder;
 }
 
+// User and system time of every child process waited for so far (system() waits for its shell,
+// which waits for rubicon).
+double childrenCpuSeconds() {
+    struct rusage usage {};
+    ::getrusage(RUSAGE_CHILDREN, &usage);
+    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 }  // namespace
 
 fs::path rubiconProgram() { return fs::path(RUBICON_PROGRAM); }
@@ -53,7 +62,9 @@ ProcessResult runRubicon(const std::vector<std::string>& args, std::chrono::seco
     const std::string shell =
         fmt::format("{} timeout -k 5 {} {} </dev/null >{} 2>{}", shellPrefix, limit.count(), r.command, quoted(out.string()), quoted(err.string()));
     const auto start = std::chrono::steady_clock::now();
+    const double cpuBefore = childrenCpuSeconds();
     const int raw = std::system(shell.c_str());
+    r.cpuSeconds = childrenCpuSeconds() - cpuBefore;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + (WIFSIGNALED(raw) ? WTERMSIG(raw) : 0);
     r.out = readBytes(out);

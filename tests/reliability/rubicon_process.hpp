@@ -14,8 +14,9 @@ namespace rubicon::test {
 struct ProcessResult {
     int status = -1;  // the exit status; 124 when it was stopped for running too long
     std::string out, err;
-    double seconds = 0.0;  // wall time
-    std::string command;   // as run, for messages
+    double seconds = 0.0;     // wall time
+    double cpuSeconds = 0.0;  // processor time, user and system, of the run and what it started
+    std::string command;      // as run, for messages
 };
 
 // The rubicon program this build made.
