@@ -102,6 +102,7 @@ add_subdirectory(robots)
 add_subdirectory(behaviours)
 add_subdirectory(scenes)
 add_subdirectory(render)
+add_subdirectory(interchange)
 add_subdirectory(cli)
 include(cmake/install.cmake)
 

@@ -14,6 +14,7 @@
 #include "exit_codes.hpp"
 #include "explain_command.hpp"
 #include "generate_command.hpp"
+#include "import_command.hpp"
 #include "plan_commands.hpp"
 #include "render_command.hpp"
 #include "rubicon/engine/diagnostics.hpp"
@@ -169,6 +170,9 @@ int main(int argc, char** argv) {
     bool simulateReport = false;
     simulate->add_flag("--report", simulateReport, "also write OUTDIR/report.html (as `rubicon report OUTDIR`)");
 
+    ImportOptions importOptions;
+    CLI::App* importCommand = addImportCommand(app, choices, importOptions);
+
     std::string helpTopic;
     CLI::App* helpCommand = app.add_subcommand("help", "list the commands, or print one command's options: rubicon help simulate");
     helpCommand->add_option("command", helpTopic, "the command");
@@ -198,7 +202,7 @@ int main(int argc, char** argv) {
         return outputFailed() ? kExitBadInput : kExitOk;
     }
     if (*completionCommand) {
-        out(bashCompletion(app, choices, {{"help", commandNames(app)}, {"completion", {"bash"}}}));
+        out(bashCompletion(app, choices, {{"help", commandNames(app)}, {"completion", {"bash"}}, {"import", {"csv"}}}));
         return outputFailed() ? kExitBadInput : kExitOk;
     }
     const int status = [&]() -> int {
@@ -247,6 +251,11 @@ int main(int argc, char** argv) {
                 generateOptions.quiet = quiet;
                 generateOptions.force = force;
                 return runGenerateBuilding(generateOptions);
+            }
+            if (*importCommand) {
+                importOptions.quiet = quiet;
+                importOptions.force = force;
+                return runImport(importOptions);
             }
             if (*check) {
                 checkOptions.quiet = quiet;

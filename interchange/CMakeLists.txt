@@ -1,0 +1,16 @@
+# rubicon_interchange: other programs' files in and out. `rubicon import csv`: a table of
+# components (RFC 4180 CSV, every cell located) as the components and tasks of a task plan, whose
+# site and agents come from a base plan (docs/import.md). The reading of CSV, the mapping of rows
+# and the writing of the plan are apart; the plan written is checked by the plan loader.
+add_library(rubicon_interchange
+  src/csv_reader.cpp
+  src/csv_columns.cpp
+  src/component_rows.cpp
+  src/plan_writer.cpp
+  src/csv_import.cpp
+)
+add_library(rubicon::interchange ALIAS rubicon_interchange)
+target_include_directories(rubicon_interchange PUBLIC include)
+target_link_libraries(rubicon_interchange
+  PUBLIC rubicon::engine rubicon::text
+  PRIVATE rubicon::scenes fmt::fmt yaml-cpp rubicon_warnings)

@@ -1,0 +1,132 @@
+#include "rubicon/interchange/plan_writer.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+namespace rubicon::interchange {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string number(double value, int decimals) {
+    std::string s = fmt::format("{:.{}f}", value, decimals);
+    if (s.find('.') != std::string::npos) {
+        while (s.back() == '0') s.pop_back();
+        if (s.back() == '.') s.pop_back();
+    }
+    if (s == "-0") s = "0";
+    return s;
+}
+
+// A YAML double-quoted scalar: whatever the cell held, it stays one string.
+std::string yamlQuoted(std::string_view s) {
+    std::string out = "\"";
+    for (const char c : s) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') out += fmt::format("\\{}", c);
+        else if (u < 0x20 || u == 0x7f) out += fmt::format("\\x{:02x}", u);
+        else out += c;
+    }
+    return out + "\"";
+}
+
+// A relative path of `from`'s folder as the plan's folder sees it; absolute paths stay.
+std::string rebased(const std::string& path, const fs::path& from, const fs::path& planFolder) {
+    const fs::path p(path);
+    if (p.is_absolute()) return path;
+    return fs::relative(fs::weakly_canonical(from / p), fs::weakly_canonical(planFolder)).generic_string();
+}
+
+class Writer {
+public:
+    explicit Writer(WrittenPlan& plan) : plan_(plan) {}
+    // Appends text (whole lines), each line coming from `origin`.
+    void lines(std::string_view text, const SourceLocation& origin = {}) {
+        plan_.text += text;
+        for (const char c : text)
+            if (c == '\n') plan_.origins.push_back(origin);
+    }
+    // A base plan's node under `key`, as YAML the emitter writes, each line from the base's key.
+    void node(std::string_view key, const YAML::Node& value, const SourceLocation& origin) {
+        YAML::Emitter e;
+        e.SetIndent(2);
+        e << YAML::BeginMap << YAML::Key << std::string(key) << YAML::Value << value << YAML::EndMap;
+        lines(std::string(e.c_str()) + "\n", origin);
+    }
+
+private:
+    WrittenPlan& plan_;
+};
+
+}  // namespace
+
+std::string durationText(double seconds) {
+    const double rounded = std::round(seconds * 1000.0) / 1000.0;
+    if (rounded != 0.0 && std::fmod(rounded, 60.0) == 0.0) return fmt::format("{} min", number(rounded / 60.0, 0));
+    return fmt::format("{} s", number(rounded, 3));
+}
+
+std::string massText(double kilograms) { return fmt::format("{} t", number(kilograms / 1000.0, 4)); }
+
+WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
+    WrittenPlan plan;
+    Writer w(plan);
+    const text::YamlFile& base = *sources.base;
+    const YAML::Node& root = base.root();
+    w.lines(fmt::format("{} from {} and {} (docs/import.md)\n", kImportedPlanHeading, sources.tableName, sources.baseName));
+    // The base plan's own keys, in the order of the format's documentation; its components and
+    // tasks are the table's.
+    for (const char* key : {"plan", "description", "currency", "planner_seed", "wait_limit", "site"}) {
+        if (const YAML::Node value = root[key]) w.node(key, value, base.locate(value));
+    }
+    w.lines("components:\n");
+    for (const ImportedRow& row : rows.rows) {
+        const SourceLocation& at = row.origins[static_cast<int>(RowPart::row)];
+        w.lines(fmt::format("  {}:\n    kind: {}\n", row.id, isPlanId(row.kind) ? row.kind : yamlQuoted(row.kind)), at);
+        if (row.box)
+            w.lines(fmt::format("    box: [{}, {}, {}]\n", number((*row.box)[0], 4), number((*row.box)[1], 4), number((*row.box)[2], 4)),
+                    row.origins[static_cast<int>(RowPart::shape)]);
+        else
+            w.lines(fmt::format("    mesh: {{file: {}}}\n", yamlQuoted(rebased(*row.mesh, sources.tableFolder, sources.planFolder))),
+                    row.origins[static_cast<int>(RowPart::shape)]);
+        if (row.mass) w.lines(fmt::format("    mass: {}\n", massText(*row.mass)), at);
+        else w.lines(fmt::format("    density: {} kg/m3\n", number(*row.density, 3)), at);
+        w.lines(fmt::format("    delivery: {}\n", yamlQuoted(row.delivery)), row.origins[static_cast<int>(RowPart::delivery)]);
+        w.lines(fmt::format("    placement: {}\n", yamlQuoted(row.placement)), row.origins[static_cast<int>(RowPart::placement)]);
+        if (row.hold) w.lines(fmt::format("    hold: {}\n", yamlQuoted(*row.hold)), row.origins[static_cast<int>(RowPart::hold)]);
+        if (row.colour) w.lines(fmt::format("    colour: {}\n", yamlQuoted(*row.colour)), at);
+    }
+    if (const YAML::Node agents = root["agents"]) {
+        // Robot files and scripts are named relative to the plan: from the base's folder to the new plan's.
+        YAML::Node copy = YAML::Clone(agents);
+        for (auto entry : copy) {
+            YAML::Node agent = entry.second;
+            for (const char* key : {"robot", "behaviour"})
+                if (agent[key] && agent[key].IsScalar()) agent[key] = rebased(agent[key].Scalar(), sources.baseFolder, sources.planFolder);
+        }
+        w.node("agents", copy, base.locate(agents));
+    }
+    for (const char* key : {"keep_out", "priority"}) {
+        if (const YAML::Node value = root[key]) w.node(key, value, base.locate(value));
+    }
+    w.lines("tasks:\n");
+    for (const ImportedRow& row : rows.rows) {
+        const SourceLocation& at = row.origins[static_cast<int>(RowPart::row)];
+        w.lines(fmt::format("  - id: {}\n    component: {}\n    robot: {}\n", row.task, row.id, row.robot), at);
+        if (row.crew) w.lines(fmt::format("    crew: {}\n", *row.crew), at);
+        if (row.connect > 0.0) w.lines(fmt::format("    connect: {}\n", durationText(row.connect)), at);
+        if (row.align > 0.0) w.lines(fmt::format("    align: {}\n", durationText(row.align)), at);
+        if (row.disconnect > 0.0) w.lines(fmt::format("    disconnect: {}\n", durationText(row.disconnect)), at);
+        if (!row.after.empty()) {
+            std::string after;
+            for (const std::size_t p : row.after) after += (after.empty() ? "" : ", ") + rows.rows[p].task;
+            w.lines(fmt::format("    after: [{}]\n", after), row.origins[static_cast<int>(RowPart::after)]);
+        }
+    }
+    return plan;
+}
+
+}  // namespace rubicon::interchange
