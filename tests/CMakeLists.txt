@@ -71,6 +71,12 @@ rubicon_test(render_tests
 )
 target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp nlohmann_json::nlohmann_json)
 
+rubicon_test(interchange_tests
+  interchange/csv_reader_test.cpp
+  interchange/csv_import_test.cpp
+)
+target_link_libraries(interchange_tests PRIVATE rubicon::interchange)
+
 rubicon_test(building_tests
   scenes/building_test.cpp
 )
@@ -95,6 +101,7 @@ add_dependencies(reliability_tests rubicon)
 
 # The command-line program, run as a user would.
 add_test(NAME code_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_import_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 add_test(NAME render_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 # `cmake --install` into a fresh prefix: the installed program on an installed plan, and a project

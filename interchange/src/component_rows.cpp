@@ -63,13 +63,15 @@ public:
             return result;
         }
         const Columns columns(table_.records.front(), componentColumns(), context_.units, d_);
+        if (d_.hasErrors()) return result;
         for (const std::string_view required : {"id", "kind", "floor", "delivery"})
-            if (columns.find(required) == nullptr) missingColumn(required);
+            if (columns.find(required) == nullptr) missingColumn(fmt::format("'{}'", required));
         if (columns.find("placement") == nullptr && (columns.find("x") == nullptr || columns.find("y") == nullptr || columns.find("z") == nullptr))
-            missingColumn("x, y and z (or placement)");
-        if (columns.find("mass") == nullptr && columns.find("density") == nullptr) missingColumn("mass (or density)");
+            missingColumn("the placement: 'x', 'y' and 'z' (and 'yaw'), or 'placement'");
+        if (columns.find("mass") == nullptr && columns.find("density") == nullptr)
+            missingColumn("the mass: 'mass' or 'density' (mass_t, density_kg_m3)");
         const bool boxColumns = columns.find("size_x") != nullptr && columns.find("size_y") != nullptr && columns.find("size_z") != nullptr;
-        if (!boxColumns && columns.find("mesh") == nullptr) missingColumn("size_x, size_y and size_z (or mesh)");
+        if (!boxColumns && columns.find("mesh") == nullptr) missingColumn("the shape: 'size_x', 'size_y' and 'size_z', or 'mesh'");
         if (d_.hasErrors()) return result;
 
         std::vector<std::string> afterTexts;
@@ -95,8 +97,8 @@ public:
     }
 
 private:
-    void missingColumn(std::string_view name) {
-        d_.error(table_.records.front().where, fmt::format("the header has no column '{}', which the table needs (docs/import.md)", name));
+    void missingColumn(const std::string& what) {
+        d_.error(table_.records.front().where, fmt::format("a column is missing: the header names none for {} (docs/import.md)", what));
     }
 
     ImportedRow readRow(const RowReader& row) {
@@ -117,7 +119,8 @@ private:
         readDelivery(row, item);
         if (auto hold = row.text("hold")) {
             item.hold = *hold;
-            item.origins[static_cast<int>(RowPart::hold)] = row.where("hold");
+            item.origins[static_cast<int>(RowPart::hold)] = row.textStart("hold");
+            item.verbatim[static_cast<int>(RowPart::hold)] = true;
         } else if (item.box) {
             // Precast pieces are lifted by anchors cast into their top face.
             item.hold = fmt::format("translate(0, 0, {})", number((*item.box)[2] / 2.0));
@@ -182,7 +185,8 @@ private:
             if (row.text("x") || row.text("y") || row.text("z") || row.text("yaw"))
                 row.error("placement", "both a placement and x, y, z or yaw are given; give one of them");
             item.placement = *text;
-            item.origins[static_cast<int>(RowPart::placement)] = row.where("placement");
+            item.origins[static_cast<int>(RowPart::placement)] = row.textStart("placement");
+            item.verbatim[static_cast<int>(RowPart::placement)] = true;
             placedAt_.reset();
             return;
         }
@@ -210,7 +214,7 @@ private:
     }
 
     void readDelivery(const RowReader& row, ImportedRow& item) {
-        item.origins[static_cast<int>(RowPart::delivery)] = row.where("delivery");
+        item.origins[static_cast<int>(RowPart::delivery)] = row.textStart("delivery");
         const std::optional<std::string> text = row.text("delivery");
         if (!text) {
             row.error("delivery", "the delivery is empty: give a pose, or the name of a delivery area");
@@ -219,6 +223,7 @@ private:
         // A word alone is the name of an area; a pose is a transform (`translate(...)`).
         if (!isPlanId(*text)) {
             item.delivery = *text;
+            item.verbatim[static_cast<int>(RowPart::delivery)] = true;
             return;
         }
         const auto area = std::find_if(context_.areas.begin(), context_.areas.end(), [&](const DeliveryArea& a) { return a.name == *text; });
@@ -354,8 +359,9 @@ private:
     void reportCycle(const ImportedRows& rows, const std::vector<std::size_t>& path, std::size_t back) {
         const auto from = std::find(path.begin(), path.end(), back);
         std::string chain;
-        for (auto it = from; it != path.end(); ++it) chain += fmt::format("'{}' (row {}) comes after ", rows.rows[*it].id, rows.rows[*it].row);
-        chain += fmt::format("'{}'", rows.rows[back].id);
+        for (auto it = from; it != path.end(); ++it)
+            chain += fmt::format("{}'{}' (row {})", it == from ? "" : ", which comes after ", rows.rows[*it].id, rows.rows[*it].row);
+        chain += fmt::format(", which comes after '{}'", rows.rows[back].id);
         const ImportedRow& at = rows.rows[path.back()];
         d_.error(at.origins[static_cast<int>(RowPart::after)],
                  fmt::format("row {}, column 'after': a cycle of predecessors: {}; none of them could start", at.row, chain));

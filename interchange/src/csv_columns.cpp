@@ -175,6 +175,12 @@ SourceLocation RowReader::where(std::string_view column) const {
     return c != nullptr ? c->where : record_.where;
 }
 
+SourceLocation RowReader::textStart(std::string_view column) const {
+    const CsvCell* c = cell(column);
+    if (c == nullptr) return record_.where;
+    return c->quoted ? c->where.shifted(1) : c->where;
+}
+
 void RowReader::error(std::string_view column, const std::string& message) const {
     d_.error(where(column), fmt::format("row {}, column '{}': {}", record_.number, column, message));
 }

@@ -34,6 +34,14 @@ Diagnostics relocated(const Diagnostics& found, const WrittenPlan& plan, const s
         const bool inPlan = diagnostic.where.source != nullptr && diagnostic.where.source->path == planPath;
         if (inPlan && diagnostic.where.line >= 1 && diagnostic.where.line <= plan.origins.size() && plan.origins[diagnostic.where.line - 1].known()) {
             moved.where = plan.origins[diagnostic.where.line - 1];
+            // Inside a quoted pose that came from one cell: the same place in the cell.
+            const std::string_view line = diagnostic.where.source->lineText(diagnostic.where.line);
+            const std::size_t quote = line.find(": \"");
+            if (plan.verbatim[diagnostic.where.line - 1] && quote != std::string_view::npos && line.find('\\') == std::string_view::npos) {
+                const std::uint32_t textColumn = codePointCount(line.substr(0, quote + 3)) + 1;
+                if (diagnostic.where.column >= textColumn)
+                    moved.where = moved.where.shifted(diagnostic.where.column - textColumn, diagnostic.where.length);
+            }
             moved.message = fmt::format("{} (in the plan it makes, line {}: {})", diagnostic.message, diagnostic.where.line,
                                         diagnostic.where.source->lineText(diagnostic.where.line));
         }

@@ -44,10 +44,13 @@ class Writer {
 public:
     explicit Writer(WrittenPlan& plan) : plan_(plan) {}
     // Appends text (whole lines), each line coming from `origin`.
-    void lines(std::string_view text, const SourceLocation& origin = {}) {
+    void lines(std::string_view text, const SourceLocation& origin = {}, bool verbatim = false) {
         plan_.text += text;
-        for (const char c : text)
-            if (c == '\n') plan_.origins.push_back(origin);
+        for (const char c : text) {
+            if (c != '\n') continue;
+            plan_.origins.push_back(origin);
+            plan_.verbatim.push_back(verbatim);
+        }
     }
     // A base plan's node under `key`, as YAML the emitter writes, each line from the base's key.
     void node(std::string_view key, const YAML::Node& value, const SourceLocation& origin) {
@@ -94,9 +97,13 @@ WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
                     row.origins[static_cast<int>(RowPart::shape)]);
         if (row.mass) w.lines(fmt::format("    mass: {}\n", massText(*row.mass)), at);
         else w.lines(fmt::format("    density: {} kg/m3\n", number(*row.density, 3)), at);
-        w.lines(fmt::format("    delivery: {}\n", yamlQuoted(row.delivery)), row.origins[static_cast<int>(RowPart::delivery)]);
-        w.lines(fmt::format("    placement: {}\n", yamlQuoted(row.placement)), row.origins[static_cast<int>(RowPart::placement)]);
-        if (row.hold) w.lines(fmt::format("    hold: {}\n", yamlQuoted(*row.hold)), row.origins[static_cast<int>(RowPart::hold)]);
+        w.lines(fmt::format("    delivery: {}\n", yamlQuoted(row.delivery)), row.origins[static_cast<int>(RowPart::delivery)],
+                row.verbatim[static_cast<int>(RowPart::delivery)]);
+        w.lines(fmt::format("    placement: {}\n", yamlQuoted(row.placement)), row.origins[static_cast<int>(RowPart::placement)],
+                row.verbatim[static_cast<int>(RowPart::placement)]);
+        if (row.hold)
+            w.lines(fmt::format("    hold: {}\n", yamlQuoted(*row.hold)), row.origins[static_cast<int>(RowPart::hold)],
+                    row.verbatim[static_cast<int>(RowPart::hold)]);
         if (row.colour) w.lines(fmt::format("    colour: {}\n", yamlQuoted(*row.colour)), at);
     }
     if (const YAML::Node agents = root["agents"]) {

@@ -53,6 +53,7 @@ struct ImportedRow {
     double connect = 0.0, align = 0.0, disconnect = 0.0;  // seconds
     std::vector<std::size_t> after;                       // rows (indices into ImportedRows::rows) whose tasks come first
     std::array<SourceLocation, 6> origins;                // where each part came from, for messages about the written plan
+    std::array<bool, 6> verbatim{};                       // the part is its cell's text as written (a pose)
 };
 
 // Which part of a row an origin is for.

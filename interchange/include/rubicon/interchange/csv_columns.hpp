@@ -63,6 +63,8 @@ public:
     std::optional<std::string> text(std::string_view column) const;
     // The cell's place (the record's start where the header lacks the column).
     SourceLocation where(std::string_view column) const;
+    // Where the cell's text starts (after an opening quote).
+    SourceLocation textStart(std::string_view column) const;
     const CsvCell* cell(std::string_view column) const;
     // A number in the column's unit, as SI; an empty cell gives nothing, a bad number an error.
     std::optional<double> number(std::string_view column) const;

@@ -27,6 +27,8 @@ struct WrittenPlan {
     // Per line of the text (index 0 is line 1): where what it says came from, for messages about
     // the plan to point at the table or the base plan instead (an unknown place where neither).
     std::vector<SourceLocation> origins;
+    // Per line: its quoted value is a cell's text as written, so a place in it is the same place in the cell.
+    std::vector<bool> verbatim;
 };
 
 WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows);
