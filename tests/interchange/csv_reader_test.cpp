@@ -41,6 +41,15 @@ TEST(CsvReader, CrLfAndAByteOrderMarkAndAMissingLastLineBreak) {
     EXPECT_EQ(table.records[2].cells[1].where.column, 3u);
 }
 
+TEST(CsvReader, OldMacLineEndsEndRecordsToo) {
+    Diagnostics d;
+    const auto table = readCsv(source("a,b\r1,2\r"), d);
+    ASSERT_FALSE(d.hasErrors()) << d.formatAll();
+    EXPECT_EQ(texts(table), (std::vector<std::vector<std::string>>{{"a", "b"}, {"1", "2"}}));
+    EXPECT_EQ(table.records[1].cells[1].where.line, 2u);
+    EXPECT_EQ(table.records[1].cells[1].where.column, 3u);
+}
+
 TEST(CsvReader, AnEmptyLastFieldAndEmptyQuotedFieldsAreFields) {
     Diagnostics d;
     const auto table = readCsv(source("a,b,c\n1,,\n\"\",\"\",x\n"), d);

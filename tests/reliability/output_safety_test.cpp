@@ -35,6 +35,7 @@ struct Workspace {
     fs::path steps;     // a step script, its paths absolute
     fs::path run;       // a run folder of the plan
     fs::path building;  // the demonstration building (slow: for signals mid-run)
+    fs::path table;     // the import example's components table, its base plan (paths absolute) and areas beside it
     fs::path fresh(const std::string& name) const { return root / "made" / name; }
 };
 
@@ -151,6 +152,28 @@ std::vector<Output> table() {
          {},
          {},
          {}},
+        {"import csv -o",
+         "import",
+         Shape::file,
+         true,
+         "",
+         false,
+         [](const Workspace& w, const fs::path& at) {
+             const fs::path folder = w.table.parent_path();
+             return Args{"import",
+                         "csv",
+                         w.table.string(),
+                         "--base",
+                         (folder / "import-base.plan.yaml").string(),
+                         "--delivery-areas",
+                         (folder / "delivery-areas.csv").string(),
+                         "-o",
+                         at.string(),
+                         "-q"};
+         },
+         [](const Workspace& w) { return w.table; },
+         {},
+         {}},
         {"render --video",
          "render",
          Shape::file,
@@ -247,6 +270,13 @@ protected:
         const auto sim = test::runRubicon({"simulate", w_.plan.string(), "-o", w_.run.string(), "-q"});
         ASSERT_EQ(sim.status, 0) << sim.err;
         w_.building = test::sourceRoot() / "scenes/demo-building/building.plan.yaml";
+        const fs::path example = test::sourceRoot() / "scenes/import-example";
+        w_.table = w_.root / "inputs" / "components.csv";
+        test::writeBytes(w_.table, test::readBytes(example / "components.csv"));
+        test::writeBytes(w_.root / "inputs" / "delivery-areas.csv", test::readBytes(example / "delivery-areas.csv"));
+        std::string base = test::readBytes(example / "base.plan.yaml");
+        for (std::size_t at; (at = base.find("../../")) != std::string::npos;) base.replace(at, 6, test::sourceRoot().string() + "/");
+        test::writeBytes(w_.root / "inputs" / "import-base.plan.yaml", base);
         // Where outputs go; anyone may make folders in it (as in /tmp), for the runs as nobody.
         fs::create_directories(w_.root / "made");
         ::chmod((w_.root / "made").c_str(), 01777);
