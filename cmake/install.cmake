@@ -27,7 +27,7 @@ install(DIRECTORY robots/ DESTINATION ${RUBICON_INSTALL_DATADIR}/robots FILES_MA
   PATTERN include EXCLUDE PATTERN src EXCLUDE)
 install(DIRECTORY behaviours/ DESTINATION ${RUBICON_INSTALL_DATADIR}/behaviours FILES_MATCHING PATTERN "*.motion"
   PATTERN include EXCLUDE PATTERN src EXCLUDE)
-install(DIRECTORY scenes/ DESTINATION ${RUBICON_INSTALL_DATADIR}/scenes FILES_MATCHING PATTERN "*.yaml"
+install(DIRECTORY scenes/ DESTINATION ${RUBICON_INSTALL_DATADIR}/scenes FILES_MATCHING PATTERN "*.yaml" PATTERN "*.csv"
   PATTERN include EXCLUDE PATTERN src EXCLUDE)
 
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
@@ -55,7 +55,7 @@ if(RUBICON_SANITIZE OR RUBICON_FUZZ)
 endif()
 
 set(rubicon_libraries rubicon_io rubicon_engine rubicon_text rubicon_robots rubicon_behaviours rubicon_runs
-  rubicon_scenes rubicon_render)
+  rubicon_scenes rubicon_render rubicon_interchange)
 
 # The libraries name their headers by their source folder; an installed library must name the
 # installed copy instead, or the export refuses a path inside the source tree.

@@ -11,7 +11,7 @@ fi
 if [ -d .git ] || git rev-parse --git-dir >/dev/null 2>&1; then
   mapfile -t files < <(git ls-files '*.cpp' '*.hpp')
 else
-  mapfile -t files < <(find engine text robots behaviours scenes render io cli tests -name '*.cpp' -o -name '*.hpp' | sort)
+  mapfile -t files < <(find engine text robots behaviours scenes render io interchange cli tests -name '*.cpp' -o -name '*.hpp' | sort)
 fi
 [ "${#files[@]}" -gt 100 ] || { echo "FAIL: found only ${#files[@]} sources"; exit 1; }
 if ! clang-format --dry-run --Werror "${files[@]}" 2>"${TMPDIR:-/tmp}/rubicon-format.$$"; then

@@ -155,13 +155,30 @@ TEST(CsvImport, TheShippedExampleRoundTripsToAPlanThatIsBuilt) {
     EXPECT_EQ(result.rejected, 0u);
 }
 
-// A problem only the plan loader finds (a bad transform in a cell) is told at the table's cell.
-TEST(CsvImport, AProblemInTheWrittenPlanIsToldAtItsCell) {
-    const fs::path folder = test::temporaryFolder();
+// The example's base plan in `folder`, naming the shipped robot files by absolute paths.
+fs::path baseIn(const fs::path& folder) {
     const fs::path base = folder / "base.plan.yaml";
     std::string baseText = fileText(test::sourceRoot() / "scenes" / "import-example" / "base.plan.yaml");
     for (std::size_t at; (at = baseText.find("../../")) != std::string::npos;) baseText.replace(at, 6, test::sourceRoot().string() + "/");
     std::ofstream(base) << baseText;
+    return base;
+}
+
+// A mesh is named from the table's folder; the plan names it from its own.
+TEST(CsvImport, AMeshIsNamedRelativeToThePlan) {
+    const fs::path folder = test::temporaryFolder();
+    fs::create_directories(folder / "meshes");
+    fs::copy_file(test::sourceRoot() / "tests" / "data" / "meshes" / "l-shape.obj", folder / "meshes" / "l-shape.obj");
+    std::ofstream(folder / "c.csv") << "id,kind,floor,mesh,density_t_m3,x,y,z,delivery\nL,bracket,1,meshes/l-shape.obj,7.85,10,0,1,\"translate(3, -20, 2)\"\n";
+    const CsvImport imported = importCsv({folder / "c.csv", baseIn(folder), {}, folder / "plans" / "out.plan.yaml", ""});
+    EXPECT_NE(imported.plan.find("    mesh: {file: \"../meshes/l-shape.obj\"}\n    density: 7850 kg/m3\n"), std::string::npos) << imported.plan;
+    EXPECT_EQ(imported.plan.find("hold:"), std::string::npos) << "a mesh is held at its frame";
+}
+
+// A problem only the plan loader finds (a bad transform in a cell) is told at the table's cell.
+TEST(CsvImport, AProblemInTheWrittenPlanIsToldAtItsCell) {
+    const fs::path folder = test::temporaryFolder();
+    const fs::path base = baseIn(folder);
     std::ofstream(folder / "c.csv")
         << "id,kind,floor,size_x,size_y,size_z,mass,x,y,z,delivery\nA,w,1,1,1,1,100,10,0,0.7,\"translate(3, -20, 1.7) * rotat_z(3)\"\n";
     try {
