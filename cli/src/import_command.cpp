@@ -1,5 +1,7 @@
 #include "import_command.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 
 #include "console.hpp"
@@ -25,18 +27,27 @@ CLI::App* addImportCommand(CLI::App& app, ChoiceOptions& choices, ImportOptions&
 }
 
 int runImport(const ImportOptions& options) {
+    // The output is checked, and its folders made, before any work: the plan is checked where it
+    // will be, so that what it names relative to its folder is found.
+    io::InputSet given;
+    for (const fs::path& input : {options.csv.table, options.csv.base, options.csv.deliveryAreas})
+        if (!input.empty()) given.add(input);
+    io::OutputTransaction outputs(std::move(given), options.force);
+    const fs::path staged =
+        outputs.file({options.csv.output, "the plan (-o)", [](std::string_view b) { return b.starts_with(interchange::kImportedPlanHeading); },
+                      /*stream=*/true});
     interchange::CsvImport imported;
-    io::InputLog read;  // the table, the base plan, the areas, and the robot files and scripts the plan names
+    io::InputLog read;  // the robot files, scripts and meshes the plan names, read while it is checked
     try {
         imported = interchange::importCsv(options.csv);
     } catch (const std::invalid_argument& e) {
         complain("rubicon import: --units: {}\n", printable(e.what()));
         return kExitBadInput;
     }
-    io::OutputTransaction outputs(inputSet(read.paths()), options.force);
-    const fs::path staged =
-        outputs.file({options.csv.output, "the plan (-o)", [](std::string_view b) { return b.starts_with(interchange::kImportedPlanHeading); },
-                      /*stream=*/true});
+    if (const auto input = inputSet(read.paths()).sameFileAs(options.csv.output))
+        throw io::OutputError(
+            fmt::format("the plan (-o) '{}' is an input of this command (the same file as '{}'); rubicon never writes over its inputs",
+                        options.csv.output.string(), input->string()));
     outputs.write(staged, imported.plan);
     outputs.commit();
     if (!options.quiet)

@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path folderOf(const fs::path& file) { return fs::weakly_canonical(fs::absolute(file)).parent_path(); }
+// The folder a file is in (its own name not followed: `-o /dev/stdout` is in /dev).
+fs::path folderOf(const fs::path& file) { return fs::weakly_canonical(fs::absolute(file).parent_path()); }
 
 CsvTable readTable(const fs::path& path, Diagnostics& d) {
     std::shared_ptr<const SourceText> source = text::readSourceFile(path, d);

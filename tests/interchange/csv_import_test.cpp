@@ -168,8 +168,10 @@ fs::path baseIn(const fs::path& folder) {
 TEST(CsvImport, AMeshIsNamedRelativeToThePlan) {
     const fs::path folder = test::temporaryFolder();
     fs::create_directories(folder / "meshes");
+    fs::create_directories(folder / "plans");  // as the command makes it before the import
     fs::copy_file(test::sourceRoot() / "tests" / "data" / "meshes" / "l-shape.obj", folder / "meshes" / "l-shape.obj");
-    std::ofstream(folder / "c.csv") << "id,kind,floor,mesh,density_t_m3,x,y,z,delivery\nL,bracket,1,meshes/l-shape.obj,7.85,10,0,1,\"translate(3, -20, 2)\"\n";
+    std::ofstream(folder / "c.csv")
+        << "id,kind,floor,mesh,density_t_m3,x,y,z,delivery\nL,bracket,1,meshes/l-shape.obj,7.85,10,0,1,\"translate(3, -20, 2)\"\n";
     const CsvImport imported = importCsv({folder / "c.csv", baseIn(folder), {}, folder / "plans" / "out.plan.yaml", ""});
     EXPECT_NE(imported.plan.find("    mesh: {file: \"../meshes/l-shape.obj\"}\n    density: 7850 kg/m3\n"), std::string::npos) << imported.plan;
     EXPECT_EQ(imported.plan.find("hold:"), std::string::npos) << "a mesh is held at its frame";

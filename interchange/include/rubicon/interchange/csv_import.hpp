@@ -13,7 +13,7 @@ struct CsvImportOptions {
     std::filesystem::path table;          // COMPONENTS.csv
     std::filesystem::path base;           // --base PLAN.yaml
     std::filesystem::path deliveryAreas;  // --delivery-areas AREAS.csv (may be empty)
-    std::filesystem::path output;         // where the plan will be written: paths in it are relative to its folder
+    std::filesystem::path output;         // where the plan will be written: paths in it are relative to its folder, which must exist
     std::string units;                    // --units: bare columns' units ("mm,t"); empty: m, deg, s, kg, kg/m3
 };
 
