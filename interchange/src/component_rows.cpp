@@ -240,9 +240,9 @@ private:
         item.delivery = poseText(area->x, area->y, area->z + lift, area->yaw ? *area->yaw : yawForTheSlew(item, *area));
     }
 
-    // The yaw on the area that the slew from the area to the place turns into the placement's yaw
-    // (a placement given as a transform text counts as yaw 0 at its... unknown centre: the area's
-    // heading is kept then).
+    // The yaw on the area that the slew from the area to the place turns into the placement's
+    // yaw. A placement given as a transform text has no centre and yaw known here: the area's
+    // heading, 0, is kept.
     double yawForTheSlew(const ImportedRow& item, const DeliveryArea& area) const {
         const auto robot = std::find_if(context_.robots.begin(), context_.robots.end(), [&](const RobotBase& r) { return r.id == item.robot; });
         if (!placedAt_ || robot == context_.robots.end()) return 0.0;
@@ -367,18 +367,27 @@ private:
                  fmt::format("row {}, column 'after': a cycle of predecessors: {}; none of them could start", at.row, chain));
     }
 
-    // Floors go up one after another: a row that names no predecessors comes after every row of
-    // the floor below it (the nearest lower floor the table has); within a floor the table's own
-    // order stands. Explicit predecessors replace the rule for their row.
+    // Floors go up one after another: the first row of a floor that names no predecessors (in the
+    // table's order) comes after every row of the floor below it (the nearest lower floor the
+    // table has), and the floor's other rows that name none come after that first one, so that a
+    // floor starts once the floor below is done with as many predecessors written as rows (each
+    // after every row below would be rows squared). Explicit predecessors replace the rule.
     void orderByFloor(ImportedRows& rows) {
         std::map<long long, std::vector<std::size_t>> floors;
         for (std::size_t i = 0; i < rows.rows.size(); ++i) floors[rows.rows[i].floor].push_back(i);
         std::vector<std::size_t> order;
         const std::vector<std::size_t>* below = nullptr;
         for (const auto& [floor, members] : floors) {
+            std::optional<std::size_t> first;
             for (const std::size_t i : members) {
-                if (!explicitAfter_[i] && below != nullptr) rows.rows[i].after = *below;
                 order.push_back(i);
+                if (explicitAfter_[i] || below == nullptr) continue;
+                if (first) {
+                    rows.rows[i].after = {*first};
+                } else {
+                    rows.rows[i].after = *below;
+                    first = i;
+                }
             }
             below = &members;
         }

@@ -287,7 +287,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-1-front, T-W-1-back, T-W-1-end, T-W-1-far-end, T-S-1-1, T-S-1-2, T-S-1-3]
+    after: [T-W-2-front]
   - id: T-W-2-end
     component: W-2-end
     robot: crane-1
@@ -295,7 +295,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-1-front, T-W-1-back, T-W-1-end, T-W-1-far-end, T-S-1-1, T-S-1-2, T-S-1-3]
+    after: [T-W-2-front]
   - id: T-W-2-far-end
     component: W-2-far-end
     robot: crane-1
@@ -303,7 +303,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-1-front, T-W-1-back, T-W-1-end, T-W-1-far-end, T-S-1-1, T-S-1-2, T-S-1-3]
+    after: [T-W-2-front]
   - id: T-S-2-1
     component: S-2-1
     robot: crane-1
@@ -343,7 +343,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-2-front, T-W-2-back, T-W-2-end, T-W-2-far-end, T-S-2-1, T-S-2-2, T-S-2-3]
+    after: [T-W-3-front]
   - id: T-W-3-end
     component: W-3-end
     robot: crane-1
@@ -351,7 +351,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-2-front, T-W-2-back, T-W-2-end, T-W-2-far-end, T-S-2-1, T-S-2-2, T-S-2-3]
+    after: [T-W-3-front]
   - id: T-W-3-far-end
     component: W-3-far-end
     robot: crane-1
@@ -359,7 +359,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-2-front, T-W-2-back, T-W-2-end, T-W-2-far-end, T-S-2-1, T-S-2-2, T-S-2-3]
+    after: [T-W-3-front]
   - id: T-S-3-1
     component: S-3-1
     robot: crane-1
@@ -399,7 +399,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-3-front, T-W-3-back, T-W-3-end, T-W-3-far-end, T-S-3-1, T-S-3-2, T-S-3-3]
+    after: [T-W-4-front]
   - id: T-W-4-end
     component: W-4-end
     robot: crane-1
@@ -407,7 +407,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-3-front, T-W-3-back, T-W-3-end, T-W-3-far-end, T-S-3-1, T-S-3-2, T-S-3-3]
+    after: [T-W-4-front]
   - id: T-W-4-far-end
     component: W-4-far-end
     robot: crane-1
@@ -415,7 +415,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-3-front, T-W-3-back, T-W-3-end, T-W-3-far-end, T-S-3-1, T-S-3-2, T-S-3-3]
+    after: [T-W-4-front]
   - id: T-S-4-1
     component: S-4-1
     robot: crane-1

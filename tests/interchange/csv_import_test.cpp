@@ -89,15 +89,18 @@ TEST(ComponentRows, FloorsGoUpInOrderAndEachComesAfterTheFloorBelow) {
                             "U1,w,2,1000,1000,1000,100,0,0,0,0,bay,,\n"
                             "L1,w,1,1000,1000,1000,100,0,0,0,0,bay,,\n"
                             "U2,w,2,1000,1000,1000,100,0,0,0,0,bay,,L2\n"
-                            "L2,w,1,1000,1000,1000,100,0,0,0,0,bay,,\n",
+                            "L2,w,1,1000,1000,1000,100,0,0,0,0,bay,,\n"
+                            "U3,w,2,1000,1000,1000,100,0,0,0,0,bay,,\n",
                         d);
     ASSERT_FALSE(d.hasErrors()) << d.formatAll();
     std::vector<std::string> order;
     for (const ImportedRow& row : r.rows) order.push_back(row.id);
-    EXPECT_EQ(order, (std::vector<std::string>{"L1", "L2", "U1", "U2"}));
+    EXPECT_EQ(order, (std::vector<std::string>{"L1", "L2", "U1", "U2", "U3"}));
     EXPECT_TRUE(r.rows[0].after.empty());
-    EXPECT_EQ(r.rows[2].after, (std::vector<std::size_t>{0, 1})) << "U1 names none: after every row of floor 1";
+    EXPECT_TRUE(r.rows[1].after.empty()) << "the lowest floor has no floor below";
+    EXPECT_EQ(r.rows[2].after, (std::vector<std::size_t>{0, 1})) << "U1, the floor's first that names none: after every row of floor 1";
     EXPECT_EQ(r.rows[3].after, (std::vector<std::size_t>{1})) << "U2 names its own";
+    EXPECT_EQ(r.rows[4].after, (std::vector<std::size_t>{2})) << "U3 names none: after the floor's first, U1 (so after floor 1 too)";
 }
 
 TEST(ComponentRows, BadRowsAreLocatedAtTheirCell) {
