@@ -44,6 +44,7 @@ int runImport(const ImportOptions& options) {
         complain("rubicon import: --units: {}\n", printable(e.what()));
         return kExitBadInput;
     }
+    if (!imported.warnings.all().empty()) err(imported.warnings.formatAll());
     if (const auto input = inputSet(read.paths()).sameFileAs(options.csv.output))
         throw io::OutputError(
             fmt::format("the plan (-o) '{}' is an input of this command (the same file as '{}'); rubicon never writes over its inputs",

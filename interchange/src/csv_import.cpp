@@ -99,17 +99,18 @@ CsvImport importCsv(const CsvImportOptions& options) {
     // Checked as `rubicon validate` would check the file, read from where it will be.
     const std::string planPath = (sources.planFolder / options.output.filename()).string();
     const auto source = std::make_shared<const SourceText>(SourceText{planPath, written.text});
+    Diagnostics warnings;
     try {
         Diagnostics syntax;
         const std::optional<text::YamlFile> file = text::YamlFile::parse(source, syntax);
         if (!file) throw InputError(syntax);
-        scenes::loadTaskPlan(*file);
+        warnings = relocated(scenes::loadTaskPlan(*file).warnings, written, planPath);
     } catch (const InputError& e) {
         throw InputError(relocated(e.diagnostics(), written, planPath));
     }
     std::set<long long> floors;
     for (const ImportedRow& row : rows.rows) floors.insert(row.floor);
-    return {std::move(written.text), rows.rows.size(), floors.size()};
+    return {std::move(written.text), rows.rows.size(), floors.size(), std::move(warnings)};
 }
 
 }  // namespace rubicon::interchange

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include "rubicon/engine/diagnostics.hpp"
+
 namespace rubicon::interchange {
 
 struct CsvImportOptions {
@@ -20,6 +22,9 @@ struct CsvImportOptions {
 struct CsvImport {
     std::string plan;  // the YAML text
     std::size_t components = 0, floors = 0;
+    // What checking the plan found worth saying but not wrong (a mesh simplified), told where it
+    // came from as errors are.
+    Diagnostics warnings;
 };
 
 // Throws InputError (every problem, located) or std::invalid_argument (an option's value).
