@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
         return outputFailed() ? kExitBadInput : kExitOk;
     }
     if (*completionCommand) {
-        out(bashCompletion(app, choices, {{"help", commandNames(app)}, {"completion", {"bash"}}, {"import", {"csv"}}}));
+        out(bashCompletion(app, choices, {{"help", commandNames(app)}, {"completion", {"bash"}}}));
         return outputFailed() ? kExitBadInput : kExitOk;
     }
     const int status = [&]() -> int {
