@@ -26,6 +26,8 @@ add_library(rubicon_scenes
   src/building_robots.cpp
   src/simulation.cpp
   src/feasibility.cpp
+  src/lift_thresholds.cpp
+  src/lifts.cpp
   src/report.cpp
   src/run_writer.cpp
   src/trace.cpp

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "lifts.hpp"
 #include "plan_world.hpp"
 #include "rubicon/engine/units.hpp"
 
@@ -32,20 +33,6 @@ double metres(double m) { return rounded(m, 1e3); }
 double money(double c) { return rounded(c, 1e2); }
 
 ordered_json timeOrNull(double t) { return std::isfinite(t) ? ordered_json(seconds(t)) : ordered_json(nullptr); }
-
-// A task's lift (docs/cli.md, "lift"): kg to the gram, metres to the millimetre, the share of
-// the chart used at the worse of the two points to 1e-4 (null where the chart gives nothing).
-ordered_json liftJson(const std::optional<detail::LiftFigures>& lift) {
-    if (!lift) return nullptr;
-    const double worst = std::min(lift->pickUpCapacity, lift->setDownCapacity);
-    const double share = std::max(lift->mass / lift->pickUpCapacity, lift->mass / lift->setDownCapacity);
-    return {{"mass_kg", rounded(lift->mass, 1e3)},
-            {"pick_up_radius_m", metres(lift->pickUpRadius)},
-            {"pick_up_capacity_kg", rounded(lift->pickUpCapacity, 1e3)},
-            {"set_down_radius_m", metres(lift->setDownRadius)},
-            {"set_down_capacity_kg", rounded(lift->setDownCapacity, 1e3)},
-            {"chart_share", worst > 0.0 ? ordered_json(rounded(share, 1e4)) : ordered_json(nullptr)}};
-}
 
 std::string hours(double s) { return fmt::format("{:.2f} h", s / 3600.0); }
 
@@ -138,7 +125,7 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
             task["placement_error_mm"] = rounded(1000.0 * t.positionError, 1e3);
             task["placement_error_deg"] = rounded(t.angleError / units::degree, 1e4);
         }
-        task["lift"] = liftJson(detail::liftFigures(plan, spec));
+        task["lift"] = detail::liftJson(plan, spec, t, result.motionSimulated);
         ordered_json phases = ordered_json::array();
         for (const behaviours::PhaseRun& p : t.phases) {
             ordered_json phase{{"phase", std::string(behaviours::name(p.phase))},
@@ -206,6 +193,7 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
     for (const TaskOutcome& t : result.tasks)
         if (!t.feasible) rejections.push_back({{"task", t.id}, {"reason_code", std::string(code(t.rejection))}, {"reason", t.reason}});
     report["rejections"] = std::move(rejections);
+    report["lifts"] = detail::liftsJson(plan, result);
     if (result.motionSimulated)
         report["collision"] = {{"steps_checked", result.collision.stepsChecked},
                                {"steps_valid", result.collision.stepsValid},
@@ -270,6 +258,7 @@ std::string summaryText(const TaskPlan& plan, const SimulationResult& result) {
     } else {
         out += "feasibility only: no motion was simulated (rubicon simulate finds collision-free motion)\n";
     }
+    out += detail::liftSummary(plan, result);
     out += fmt::format("rejected: {} of {} task{}\n", result.rejected, result.tasks.size(), result.tasks.size() == 1 ? "" : "s");
     for (const TaskOutcome& t : result.tasks)
         if (!t.feasible) out += fmt::format("  {}: {}: {}\n", t.id, code(t.rejection), printable(t.reason));

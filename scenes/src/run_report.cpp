@@ -59,6 +59,35 @@ double numberOr(const ordered_json& j, const char* key, double otherwise) {
 
 }  // namespace
 
+namespace {
+
+// The figures of a lift that later reports added (docs/cli.md, "lift"); absent in older ones.
+void readLiftShares(const ordered_json& l, RunLift& lift) {
+    auto number = [&](const char* key) {
+        return l.contains(key) && !l.at(key).is_null() ? std::optional<double>(l.at(key).get<double>()) : std::nullopt;
+    };
+    lift.pickUpShare = number("pick_up_share");
+    lift.setDownShare = number("set_down_share");
+    lift.pathWorstRadius = number("path_worst_radius_m");
+    lift.pathWorstCapacity = number("path_worst_capacity_kg");
+    lift.pathWorstShare = number("path_worst_share");
+    if (l.contains("flag")) lift.flag = l.at("flag").get<std::string>();
+}
+
+RunLiftSettings readLiftSettings(const ordered_json& l) {
+    RunLiftSettings settings;
+    settings.warning = l.at("warning").get<double>();
+    settings.critical = l.at("critical").get<double>();
+    for (const ordered_json& c : l.at("charts")) {
+        RunLoadChart chart{c.at("robot").get<std::string>(), c.at("max_kg").get<double>(), {}};
+        for (const ordered_json& p : c.at("chart")) chart.points.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+        settings.charts.push_back(std::move(chart));
+    }
+    return settings;
+}
+
+}  // namespace
+
 RunReport readRunReport(const fs::path& reportJson) {
     const auto source = readText(reportJson);
     ordered_json j;
@@ -99,12 +128,15 @@ RunReport readRunReport(const fs::path& reportJson) {
             if (t.contains("lift") && !t.at("lift").is_null()) {
                 const ordered_json& l = t.at("lift");
                 const ordered_json& share = l.at("chart_share");
-                task.lift = RunLift{l.at("mass_kg").get<double>(),
-                                    l.at("pick_up_radius_m").get<double>(),
-                                    l.at("pick_up_capacity_kg").get<double>(),
-                                    l.at("set_down_radius_m").get<double>(),
-                                    l.at("set_down_capacity_kg").get<double>(),
-                                    share.is_null() ? std::nullopt : std::optional<double>(share.get<double>())};
+                RunLift lift;
+                lift.mass = l.at("mass_kg").get<double>();
+                lift.pickUpRadius = l.at("pick_up_radius_m").get<double>();
+                lift.pickUpCapacity = l.at("pick_up_capacity_kg").get<double>();
+                lift.setDownRadius = l.at("set_down_radius_m").get<double>();
+                lift.setDownCapacity = l.at("set_down_capacity_kg").get<double>();
+                if (!share.is_null()) lift.chartShare = share.get<double>();
+                task.lift = lift;
+                readLiftShares(l, *task.lift);
             }
             run.tasks.push_back(std::move(task));
         }
@@ -117,6 +149,7 @@ RunReport readRunReport(const fs::path& reportJson) {
         run.feasible = totals.at("feasible").get<std::size_t>();
         run.rejected = totals.at("rejected").get<std::size_t>();
         for (const auto& [agent, cost] : totals.at("cost_by_agent").items()) run.costByAgent.emplace_back(agent, cost.get<double>());
+        if (j.contains("lifts")) run.lifts = readLiftSettings(j.at("lifts"));
         return run;
     } catch (const nlohmann::json::exception& e) {
         fault(source, 0, fmt::format("not a rubicon report: {}", e.what()));

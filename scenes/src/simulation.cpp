@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "lifts.hpp"
 #include "plan_world.hpp"
 #include "rubicon/scenes/trace.hpp"
 
@@ -386,6 +387,7 @@ private:
             };
         hooks.attached = [this, t](double time) {
             componentObstacle_[plan_.tasks[t].component].reset();  // the execution removed it from the world
+            detail::noteCarriedLift(result_.tasks[t], w_.world, w_.robots[plan_.tasks[t].robot]);
             event(time, ReplayEventKind::component_attached, t, componentBody(t));
         };
         hooks.released = [this, t](double time) {
@@ -409,6 +411,7 @@ private:
     void recordStep(std::size_t task, std::size_t robot, const CommittedStep& step) {
         TaskOutcome& out = result_.tasks[task];
         ++out.steps;
+        detail::noteCarriedLift(out, w_.world, w_.robots[robot]);
         const Eigen::Vector3d tool = toolPosition(robot);
         out.distance += (tool - lastTool_[robot]).norm();
         lastTool_[robot] = tool;

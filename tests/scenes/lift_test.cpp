@@ -71,4 +71,15 @@ TEST(Lift, TheReportReadsBackWithItsLift) {
     EXPECT_DOUBLE_EQ(panel.lift->setDownCapacity, 16000.0);
     ASSERT_TRUE(panel.lift->chartShare);
     EXPECT_DOUBLE_EQ(*panel.lift->chartShare, 0.3645);  // 5832 / 16000
+    // The trolley never ran out beyond the chart's flat 16 t (to 20 m) with the panel on the hook.
+    ASSERT_TRUE(panel.lift->pathWorstCapacity);
+    EXPECT_DOUBLE_EQ(*panel.lift->pathWorstCapacity, 16000.0);
+    EXPECT_LE(*panel.lift->pathWorstRadius, 20.0);
+    EXPECT_EQ(panel.lift->pathWorstShare, 0.3645);
+    EXPECT_EQ(panel.lift->flag, "none");
+    EXPECT_DOUBLE_EQ(report.lifts.warning, 0.75);
+    EXPECT_DOUBLE_EQ(report.lifts.critical, 0.9);
+    ASSERT_EQ(report.lifts.charts.size(), 1u);
+    EXPECT_EQ(report.lifts.charts[0].robot, "crane");
+    EXPECT_EQ(report.lifts.charts[0].points.back(), (std::pair<double, double>{50.0, 6400.0}));
 }

@@ -160,6 +160,7 @@ def _plan_changes():
          lambda p: p.__setitem__("keep_out", {"zone": {"box": [1, 1, 1], "active": "sometimes"}}), "'active' can only be 'always'"),
         ("a planner budget of text",
          set_in(lambda p: p["agents"]["crane"], "planner", {"algorithm": "RRT", "budget": "many"}), "a planner's budget"),
+        ("a lift threshold as a plain number", lambda p: p.__setitem__("lifts", {"warning": 0.75}), "must be a percentage"),
         ("no tasks", remove(lambda p: p, "tasks"), "needs 'tasks'"),
     ]
 

@@ -25,7 +25,26 @@ struct RunLift {
     double mass = 0.0;
     double pickUpRadius = 0.0, pickUpCapacity = 0.0;
     double setDownRadius = 0.0, setDownCapacity = 0.0;
-    std::optional<double> chartShare;  // of the worse of the two; none where the chart gives nothing
+    std::optional<double> chartShare;  // the largest of the shares below; none where the chart gives nothing
+    // The share at each point (none: beyond the chart), and the committed path's worst point
+    // (none in reports that predate it, or where the load was never carried).
+    std::optional<double> pickUpShare, setDownShare;
+    std::optional<double> pathWorstRadius, pathWorstCapacity, pathWorstShare;
+    std::string flag;  // "none", "warning", "critical"; "" in reports that predate it
+};
+
+// A robot's load chart as the report gives it: capacity (kg) against radius (m).
+struct RunLoadChart {
+    std::string robot;
+    double maximumMass = 0.0;
+    std::vector<std::pair<double, double>> points;
+};
+
+// The report's `lifts` block: the plan's thresholds (fractions) and the charts lifts were
+// measured against.
+struct RunLiftSettings {
+    double warning = 0.75, critical = 0.90;
+    std::vector<RunLoadChart> charts;
 };
 
 struct RunTask {
@@ -48,6 +67,7 @@ struct RunReport {
     double makespan = 0.0, cost = 0.0, distance = 0.0, waited = 0.0;
     long long steps = 0;
     std::size_t feasible = 0, rejected = 0;
+    RunLiftSettings lifts;
 };
 
 // Reads a `rubicon simulate` report. Throws InputError (file:line:column) for a file that is

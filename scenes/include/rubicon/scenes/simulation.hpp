@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,13 @@ struct KeepOutEncounter {
     std::size_t refusedSteps = 0;
 };
 
+// A point of a lift where the robot carried its load: the tool's radius (m) and the load chart's
+// capacity there (kg).
+struct CarriedLiftPoint {
+    double radius = 0.0;
+    double capacity = 0.0;
+};
+
 struct TaskOutcome {
     std::size_t task = 0;
     std::string id;
@@ -54,6 +62,9 @@ struct TaskOutcome {
     double positionError = 0.0, angleError = 0.0;  // of a placed component, metres and radians
     std::vector<behaviours::PhaseRun> phases;
     std::vector<behaviours::CommittedStep> trajectory;  // when SimulationOptions::keepTrajectories
+    // The committed configuration, while the load was carried, where it took the largest share of
+    // the robot's load chart (robots with a chart; none in a feasibility check).
+    std::optional<CarriedLiftPoint> worstCarried;
     double duration() const { return end - start; }
 };
 

@@ -91,6 +91,13 @@ struct TaskSpec {
     SourceLocation where;
 };
 
+// The shares of a crane's load chart above which a lift is flagged (docs/task-plans.md, "lifts"):
+// fractions, 0.75 for 75 %.
+struct LiftThresholds {
+    double warning = 0.75;
+    double critical = 0.90;
+};
+
 struct TaskPlan {
     std::string name;
     std::filesystem::path file;
@@ -106,6 +113,7 @@ struct TaskPlan {
     std::vector<std::size_t> robotPriority;
     double waitLimit = 600.0;       // seconds a step may wait for another robot or a zone
     std::uint64_t plannerSeed = 1;  // the searches' seed (each task and phase mixes in its own)
+    LiftThresholds lifts;
     // What loading found that is not an error (a mesh replaced by a shape that covers it), with
     // its place; for the caller to show.
     Diagnostics warnings;

@@ -1,0 +1,177 @@
+// Lift utilisation (docs/cli.md, "lift"; docs/task-plans.md, "lifts"): the share of a crane's load
+// chart at the pick-up, at the worst point of the committed path and at the set-down, checked
+// against figures worked out by hand from a chart chosen so that they are exact; the flags at the
+// plan's thresholds; and the thresholds' bad input, located.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "rubicon/scenes/report.hpp"
+#include "rubicon/scenes/simulation.hpp"
+#include "rubicon/scenes/task_plan.hpp"
+#include "test_support.hpp"
+
+using namespace rubicon;
+
+namespace {
+
+// The shipped tower crane with a chart of our own: 10 t out to 20 m, then straight down to 5 t at
+// 40 m, so 7.5 t at 30 m (capacity = 10 t - 0.25 t/m x (r - 20 m)).
+std::string craneFile() {
+    std::ifstream in(test::sourceRoot() / "robots/tower-crane.robot.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string robot = text.str();
+    const std::size_t from = robot.find("\nload:\n"), to = robot.find("\n# Inverse kinematics");
+    EXPECT_NE(from, std::string::npos);
+    EXPECT_NE(to, std::string::npos);
+    robot.replace(from, to - from, "\nload:\n  frame: tool\n  max: 10 t\n  chart:\n    - [2.5 m, 10 t]\n    - [20 m, 10 t]\n    - [40 m, 5 t]\n");
+    return test::writeFile("chart.robot.yaml", robot).string();
+}
+
+// Raise, trolley out to 30 m, slew, trolley back in, lower (carrying, to 30 cm above the set-down,
+// where the crew turns the load): a path that swings out beyond both
+// of its ends (each at 20 m).
+std::string swingOutScript() {
+    return test::writeFile("swing-out.motion",
+                           "units length m;\n"
+                           "chain { move_to (z, max(z, 2 + goal(z))) };\n"
+                           "chain { move_to (x, 30) };\n"
+                           "chain { move_to (θ, goal(θ)) };\n"
+                           "chain { move_to (x, goal(x)) };\n"
+                           "which { transport: chain { move_to (z, 0.3 + goal(z)) }; default: chain { move_to (z, goal(z)) }; };\n")
+        .string();
+}
+
+// A 6 t block picked up at 20 m and set down at 20 m on the other side of the crane.
+std::string planText(const std::string& lifts) {
+    return fmt::format(R"yaml(plan: swing-out
+{}site:
+  ground: {{size: [100, 100]}}
+components:
+  B-1:
+    kind: block
+    box: [1, 1, 1]
+    mass: 6 t
+    delivery: "translate(20, 0, 0.5)"
+    placement: "translate(0, 20, 0.5)"
+    hold: "translate(0, 0, 0.5)"
+agents:
+  crane:
+    robot: {}
+    behaviour: {}
+    initial: {{theta: 0, x: 20, z: 10}}
+tasks:
+  - {{id: T-1, component: B-1, robot: crane}}
+)yaml",
+                       lifts, craneFile(), swingOutScript());
+}
+
+scenes::TaskPlan planWith(const std::string& lifts) { return scenes::loadTaskPlan(test::writeFile("swing-out.plan.yaml", planText(lifts))); }
+
+nlohmann::json liftOf(const scenes::TaskPlan& plan, const scenes::SimulationResult& result) {
+    return nlohmann::json::parse(scenes::reportJson(plan, result)).at("tasks").at(0).at("lift");
+}
+
+// Every error as "line:column: message".
+std::vector<std::string> errorsOf(const std::string& lifts) {
+    try {
+        planWith(lifts);
+    } catch (const InputError& e) {
+        std::vector<std::string> out;
+        for (const Diagnostic& d : e.diagnostics().all())
+            if (d.severity == Severity::error) out.push_back(fmt::format("{}:{}: {}", d.where.line, d.where.column, d.message));
+        return out;
+    }
+    return {};
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string all;
+    for (const std::string& l : lines) all += l + "\n";
+    return all;
+}
+
+}  // namespace
+
+TEST(LiftUtilisation, TheSharesAtThePickUpTheWorstPointOfThePathAndTheSetDown) {
+    const scenes::TaskPlan plan = planWith("");
+    const scenes::SimulationResult result = scenes::simulate(plan);
+    ASSERT_TRUE(result.tasks.at(0).feasible) << result.tasks.at(0).reason;
+    const nlohmann::json lift = liftOf(plan, result);
+    EXPECT_DOUBLE_EQ(lift.at("mass_kg").get<double>(), 6000.0);
+    EXPECT_DOUBLE_EQ(lift.at("pick_up_radius_m").get<double>(), 20.0);
+    EXPECT_DOUBLE_EQ(lift.at("pick_up_capacity_kg").get<double>(), 10000.0);
+    EXPECT_DOUBLE_EQ(lift.at("pick_up_share").get<double>(), 0.6);  // 6 t of 10 t
+    // The trolley ran out to 30 m with the block on the hook: 7.5 t there, 6 / 7.5 = 0.8.
+    EXPECT_DOUBLE_EQ(lift.at("path_worst_radius_m").get<double>(), 30.0);
+    EXPECT_DOUBLE_EQ(lift.at("path_worst_capacity_kg").get<double>(), 7500.0);
+    EXPECT_DOUBLE_EQ(lift.at("path_worst_share").get<double>(), 0.8);
+    EXPECT_DOUBLE_EQ(lift.at("set_down_radius_m").get<double>(), 20.0);
+    EXPECT_DOUBLE_EQ(lift.at("set_down_share").get<double>(), 0.6);
+    EXPECT_DOUBLE_EQ(lift.at("chart_share").get<double>(), 0.8);
+    EXPECT_EQ(lift.at("flag"), "warning");  // above the default 75 %, not above 90 %
+}
+
+TEST(LiftUtilisation, ACheckKnowsOnlyTheTwoEnds) {
+    const scenes::TaskPlan plan = planWith("");
+    const nlohmann::json lift = liftOf(plan, scenes::checkFeasibility(plan));
+    EXPECT_TRUE(lift.at("path_worst_radius_m").is_null());
+    EXPECT_TRUE(lift.at("path_worst_share").is_null());
+    EXPECT_DOUBLE_EQ(lift.at("chart_share").get<double>(), 0.6);
+    EXPECT_EQ(lift.at("flag"), "none");
+}
+
+TEST(LiftUtilisation, FlagsAtTheThresholds) {
+    scenes::TaskPlan plan = planWith("");
+    const scenes::SimulationResult result = scenes::simulate(plan);
+    ASSERT_TRUE(result.tasks.at(0).feasible) << result.tasks.at(0).reason;
+    // A share exactly on a line is not over it.
+    plan.lifts = {0.8, 0.9};
+    EXPECT_EQ(liftOf(plan, result).at("flag"), "none");
+    plan.lifts = {0.7999, 0.9};
+    EXPECT_EQ(liftOf(plan, result).at("flag"), "warning");
+    plan.lifts = {0.7, 0.8};
+    EXPECT_EQ(liftOf(plan, result).at("flag"), "warning");
+    plan.lifts = {0.7, 0.7999};
+    EXPECT_EQ(liftOf(plan, result).at("flag"), "critical");
+    const nlohmann::json lifts = nlohmann::json::parse(scenes::reportJson(plan, result)).at("lifts");
+    EXPECT_EQ(lifts.at("lifts"), 1);
+    EXPECT_EQ(lifts.at("criticals"), 1);
+    EXPECT_EQ(lifts.at("warnings"), 0);
+    EXPECT_EQ(lifts.at("charts").at(0).at("chart"), nlohmann::json::parse("[[2.5, 10000.0], [20.0, 10000.0], [40.0, 5000.0]]"));
+    const std::string summary = scenes::summaryText(plan, result);
+    EXPECT_NE(summary.find("lifts: 1 against a load chart, the highest 80.0% (T-1); over the warning line (70%): 0, over the critical line (80%): 1"),
+              std::string::npos)
+        << summary;
+    EXPECT_NE(summary.find("  T-1: critical: 80.0% of the chart on the way (30.0 m); pick-up 60.0%, on the way 80.0%, set-down 60.0%"),
+              std::string::npos)
+        << summary;
+}
+
+TEST(LiftUtilisation, ThePlanSetsTheThresholds) {
+    const scenes::TaskPlan plan = planWith("lifts: {warning: 50 %, critical: 87.5%}\n");
+    EXPECT_DOUBLE_EQ(plan.lifts.warning, 0.5);
+    EXPECT_DOUBLE_EQ(plan.lifts.critical, 0.875);
+    EXPECT_EQ(liftOf(plan, scenes::checkFeasibility(plan)).at("flag"), "warning");  // 0.6 at both ends
+    const scenes::TaskPlan one = planWith("lifts: {critical: 95 %}\n");
+    EXPECT_DOUBLE_EQ(one.lifts.warning, 0.75);
+    EXPECT_DOUBLE_EQ(one.lifts.critical, 0.95);
+}
+
+TEST(LiftUtilisation, BadThresholdsAreLocated) {
+    // The plan's second line holds `lifts`: "lifts: {warning: " is 17 characters.
+    EXPECT_EQ(joined(errorsOf("lifts: {warning: 0.75}\n")), "2:18: 'lifts.warning' must be a percentage, like 75 %; found '0.75'\n");
+    EXPECT_EQ(joined(errorsOf("lifts: {warning: 75 t}\n")), "2:18: 'lifts.warning' must be a percentage, like 75 %; found '75 t'\n");
+    EXPECT_EQ(joined(errorsOf("lifts: {warning: 120 %}\n")), "2:18: 'lifts.warning' must be above 0 % and at most 100 %; found 120 %\n");
+    EXPECT_EQ(joined(errorsOf("lifts: {warning: 95 %, critical: 90 %}\n")),
+              "2:18: 'lifts.warning' (95 %) is above 'lifts.critical' (90 %): a lift is a warning before it is critical\n");
+    EXPECT_EQ(joined(errorsOf("lifts: {critical: 60 %}\n")),
+              "2:19: 'lifts.warning' (75 %) is above 'lifts.critical' (60 %): a lift is a warning before it is critical\n");
+    const std::vector<std::string> unknown = errorsOf("lifts: {warn: 80 %}\n");
+    ASSERT_EQ(unknown.size(), 1u);
+    EXPECT_TRUE(unknown[0].starts_with("2:9: ")) << unknown[0];
+}
