@@ -19,6 +19,7 @@ add_library(rubicon_render
   src/viewer_data.cpp
   src/viewer.cpp
   src/report_html.cpp
+  src/report_lifts.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
 )
 add_library(rubicon::render ALIAS rubicon_render)

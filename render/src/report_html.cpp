@@ -9,6 +9,7 @@
 #include <system_error>
 #include <tuple>
 
+#include "report_lifts.hpp"
 #include "rubicon/render/render_error.hpp"
 #include "rubicon/render/viewer.hpp"
 #include "rubicon/scenes/run_folder.hpp"
@@ -200,6 +201,8 @@ std::string reportHtml(const fs::path& run) {
         html += "</tbody>\n</table>\n";
     }
     html += "</section>\n";
+
+    html += liftsSectionHtml(r);
 
     // Every task.
     html +=

@@ -256,6 +256,25 @@ ordered_json traceData(const scenes::RunTrace& trace, const viewer::RunReport& r
     return {{"scripts", std::move(scripts)}, {"moves", std::move(sorted)}};
 }
 
+// A task's lift as report.json has it (docs/cli.md, "lift"), for the pick panel and the colouring
+// by share; null where it has none.
+ordered_json liftData(const std::optional<scenes::RunLift>& lift) {
+    if (!lift) return nullptr;
+    auto orNull = [](const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(nullptr); };
+    return {{"mass_kg", lift->mass},
+            {"pick_up_radius_m", lift->pickUpRadius},
+            {"pick_up_capacity_kg", lift->pickUpCapacity},
+            {"pick_up_share", orNull(lift->pickUpShare)},
+            {"path_worst_radius_m", orNull(lift->pathWorstRadius)},
+            {"path_worst_capacity_kg", orNull(lift->pathWorstCapacity)},
+            {"path_worst_share", orNull(lift->pathWorstShare)},
+            {"set_down_radius_m", lift->setDownRadius},
+            {"set_down_capacity_kg", lift->setDownCapacity},
+            {"set_down_share", orNull(lift->setDownShare)},
+            {"chart_share", orNull(lift->chartShare)},
+            {"flag", lift->flag}};
+}
+
 }  // namespace
 
 std::string viewerData(const fs::path& run, const ViewerOptions& options, ViewerSummary* summary) {
@@ -407,20 +426,14 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
         task["steps"] = t.steps;
         task["waited"] = t.waited;
         task["movedBy"] = viewer::movedBy(t);
-        if (t.lift)
-            task["lift"] = {{"mass_kg", t.lift->mass},
-                            {"pick_up_radius_m", t.lift->pickUpRadius},
-                            {"pick_up_capacity_kg", t.lift->pickUpCapacity},
-                            {"set_down_radius_m", t.lift->setDownRadius},
-                            {"set_down_capacity_kg", t.lift->setDownCapacity},
-                            {"chart_share", t.lift->chartShare ? ordered_json(*t.lift->chartShare) : ordered_json(nullptr)}};
-        else task["lift"] = nullptr;
+        task["lift"] = liftData(t.lift);
         ordered_json phases = ordered_json::array();
         for (const viewer::RunPhase& p : t.phases) phases.push_back({p.name, p.start, p.end, p.movedBy, p.plannedSteps});
         task["phases"] = std::move(phases);
         tasks.push_back(std::move(task));
     }
     data["tasks"] = std::move(tasks);
+    data["lifts"] = {{"warning", report.lifts.warning}, {"critical", report.lifts.critical}};
     if (folder.hasTrace()) data["trace"] = traceData(scenes::readTrace(folder), report);
     ordered_json agents = ordered_json::array();
     for (const auto& [agent, cost] : report.costByAgent) agents.push_back({{"id", agent}, {"cost", cost}});

@@ -6,6 +6,8 @@ import { clock, costAt, decode, grouped, statusAt } from './tracks.js';
 
 const speeds = [1, 2, 5, 10, 20, 30, 60, 120, 300, 600, 1200, 1800, 3600, 7200];
 const fastFactor = 10;  // fast play: ten times the chosen speed, without the robots
+// Colouring by lift share: the bands of report.json's lift.flag, and the components no lift measured.
+const liftColours = { none: '#59a14f', warning: '#f0a202', critical: '#d62728', unmeasured: '#a9adb2' };
 
 function $(id) { return document.getElementById(id); }
 
@@ -33,6 +35,7 @@ class Viewer {
     this.measuring = false;
     this.measurePoints = [];
     this.followedTask = -1;
+    this.colourBy = 'state';  // or 'lift'
 
     this.scene = new SiteScene($('canvas-host'), data);
     this.buildBehaviour();
@@ -273,6 +276,7 @@ class Viewer {
     $('reset-view').addEventListener('click', () => this.setCamera('overview'));
     $('camera').addEventListener('change', (e) => this.setCamera(e.target.value));
     $('planned').addEventListener('change', (e) => this.scene.setPlanned(e.target.checked));
+    $('colour-by').addEventListener('change', (e) => this.setColourBy(e.target.value));
     $('measure').addEventListener('click', () => this.setMeasuring(!this.measuring));
     this.scene.controls.addEventListener('start', () => { if (this.scene.cameraMode === 'free') $('camera').value = 'free'; });
 
@@ -467,12 +471,43 @@ class Viewer {
     this.showRunning();
   }
 
+  // Components coloured by the largest share of the load chart a lift of theirs used, in the
+  // bands of the plan's flags (report.json's lift.flag; docs/viewer.md, "Colours"), or by state.
+  setColourBy(mode) {
+    $('colour-by').value = mode;
+    this.colourBy = mode;
+    let colours = null;
+    if (mode === 'lift') {
+      const rank = { none: 1, warning: 2, critical: 3 };
+      const worst = new Map();
+      for (const t of this.data.tasks)
+        if (t.body >= 0 && t.lift && (rank[t.lift.flag] || 0) > (worst.get(t.body) || 0)) worst.set(t.body, rank[t.lift.flag] || 0);
+      colours = new Map();
+      for (const b of this.data.bodies)
+        if (b.kind === 'component' && b.componentKind !== 'ground') colours.set(b.index, liftColours[['unmeasured', 'none', 'warning', 'critical'][worst.get(b.index) || 0]]);
+    }
+    this.scene.setColourOverride(colours);
+    this.buildLegend();
+  }
+
   buildLegend() {
     const legend = $('legend');
+    legend.replaceChildren();
     const entry = (colour, label, ghost = false) =>
       legend.append(element('div', { class: 'entry' }, element('span', { class: ghost ? 'swatch ghost' : 'swatch', style: `background:${colour}` }), label));
     legend.append(element('h3', { textContent: 'components' }));
     entry(stateColours.planned, 'planned', true);
+    if (this.colourBy === 'lift') {
+      const { warning, critical } = this.data.lifts || { warning: 0.75, critical: 0.9 };
+      const pct = (v) => `${+(100 * v).toFixed(2)}%`;
+      entry(stateColours.selected, 'selected');
+      legend.append(element('h3', { textContent: 'largest share of the load chart' }));
+      entry(liftColours.none, `up to ${pct(warning)}`);
+      entry(liftColours.warning, `warning: above ${pct(warning)}`);
+      entry(liftColours.critical, `critical: above ${pct(critical)}`);
+      entry(liftColours.unmeasured, 'no load chart');
+      return;
+    }
     entry(stateColours.progress, 'in progress');
     entry(stateColours.selected, 'selected');
     const seen = new Map();
@@ -507,9 +542,12 @@ class Viewer {
       if (!t.lift) return;
       const tonnes = (kg) => `${(kg / 1000).toFixed(2)} t`;
       row('load', tonnes(t.lift.mass_kg));
+      const share = (s) => (s === null || s === undefined ? 'beyond the chart' : `${(100 * s).toFixed(0)}%`);
       row('pick-up', `${t.lift.pick_up_radius_m.toFixed(2)} m radius, chart ${tonnes(t.lift.pick_up_capacity_kg)}`);
+      if (t.lift.path_worst_radius_m !== null && t.lift.path_worst_radius_m !== undefined)
+        row('worst on the way', `${t.lift.path_worst_radius_m.toFixed(2)} m radius, chart ${tonnes(t.lift.path_worst_capacity_kg)}, ${share(t.lift.path_worst_share)}`);
       row('set-down', `${t.lift.set_down_radius_m.toFixed(2)} m radius, chart ${tonnes(t.lift.set_down_capacity_kg)}`);
-      row('chart used', t.lift.chart_share === null ? 'beyond the chart' : `${(100 * t.lift.chart_share).toFixed(0)}%`);
+      row('chart used', `${share(t.lift.chart_share)}${t.lift.flag && t.lift.flag !== 'none' ? ` (${t.lift.flag})` : ''}`);
     };
     if (t.feasible) {
       row('time', `${clock(t.start)} – ${clock(t.end)} (${clock(t.end - t.start)})`);
@@ -615,6 +653,10 @@ function start() {
     componentShown: (name) => Boolean(bodyOf(name).drawnVisible) || Boolean(bodyOf(name).drawnGhost),
     camera: () => ({ position: viewer.scene.camera.position.toArray(), target: viewer.scene.controls.target.toArray() }),
     gridShown: () => viewer.scene.grid.visible,
+    colourBy: () => viewer.colourBy,
+    setColourBy: (mode) => viewer.setColourBy(mode),
+    drawnColour: (name) => viewer.scene.drawnColour(bodyOf(name)),
+    legend: () => [...document.querySelectorAll('#legend .entry')].map((e) => e.textContent),
     selectedTask: () => (viewer.selected >= 0 ? viewer.data.tasks[viewer.selected].id : null),
     // What the behaviour panel shows now (null without a trace): the move on screen and the lines marked.
     behaviour: () => {

@@ -269,12 +269,35 @@ export class SiteScene {
     this.dirty = true;
   }
 
-  // A component's colour: selected, in progress, or its own.
+  // A colouring mode (main.js: components by their lift's share of the load chart): a Map from
+  // body index to a CSS colour that replaces the component's own and its in-progress colour (the
+  // selection still shows); null: back to the state colours.
+  setColourOverride(colours) {
+    this.overrideColours = colours ? new Map([...colours].map(([i, c]) => [i, new THREE.Color(c)])) : null;
+    for (const body of this.data.bodies) {
+      if (body.kind !== 'component') continue;
+      body.drawnState = undefined;
+      this.paint(body);
+    }
+    this.dirty = true;
+  }
+
+  // The colour a body's first piece is drawn in now, as #rrggbb.
+  drawnColour(body) {
+    const slot = body.slots[0];
+    if (!slot || !slot.group.instanced.instanceColor) return null;
+    const c = new THREE.Color();
+    slot.group.instanced.getColorAt(slot.index, c);
+    return `#${c.getHexString()}`;
+  }
+
+  // A component's colour: selected, in progress, or its own (or the colouring mode's).
   paint(body) {
     const state = body.index === this.highlighted ? 'selected' : body.kind === 'component' ? statusAt(body, this.time) : 'site';
     if (state === body.drawnState) return;
     body.drawnState = state;
-    const colour = state === 'selected' ? highlight : state === 'progress' ? inProgress : body.baseColour;
+    const override = this.overrideColours && this.overrideColours.get(body.index);
+    const colour = state === 'selected' ? highlight : override && state !== 'site' ? override : state === 'progress' ? inProgress : body.baseColour;
     for (const slot of body.slots) {
       slot.group.instanced.setColorAt(slot.index, colour);
       slot.group.instanced.instanceColor.needsUpdate = true;
