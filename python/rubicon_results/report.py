@@ -76,7 +76,15 @@ class Lift:
     pick_up_capacity_kg: float
     set_down_radius_m: float
     set_down_capacity_kg: float
-    chart_share: Optional[float]  # the mass over the smaller capacity; None where that is 0
+    chart_share: Optional[float]  # the largest of the shares below; None where a point is beyond the chart
+    # Each point's share (None: beyond the chart), the committed path's worst point (None in a check
+    # and in reports that predate it), and the share's flag against the plan's lines.
+    pick_up_share: Optional[float] = None
+    path_worst_radius_m: Optional[float] = None
+    path_worst_capacity_kg: Optional[float] = None
+    path_worst_share: Optional[float] = None
+    set_down_share: Optional[float] = None
+    flag: Optional[str] = None  # none, warning, critical
 
 
 @dataclass
@@ -175,7 +183,8 @@ def _lift(l):
     if l is None:
         return None
     return Lift(l["mass_kg"], l["pick_up_radius_m"], l["pick_up_capacity_kg"], l["set_down_radius_m"], l["set_down_capacity_kg"],
-                l["chart_share"])
+                l["chart_share"], l.get("pick_up_share"), l.get("path_worst_radius_m"), l.get("path_worst_capacity_kg"),
+                l.get("path_worst_share"), l.get("set_down_share"), l.get("flag"))
 
 
 def report_from_json(document, name="report.json"):

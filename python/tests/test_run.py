@@ -89,6 +89,8 @@ class RunTest(unittest.TestCase):
         self.assertEqual(panel.lift.mass_kg, lift["mass_kg"])
         self.assertEqual(panel.lift.set_down_radius_m, lift["set_down_radius_m"])
         self.assertEqual(panel.lift.chart_share, lift["chart_share"])
+        self.assertEqual(panel.lift.path_worst_share, lift["path_worst_share"])
+        self.assertEqual(panel.lift.flag, "none")
 
     def test_a_report_of_another_format_is_refused_saying_which(self):
         path = self.copy("report.json", lambda t: t.replace('"rubicon report 1"', '"rubicon report 2"'))

@@ -141,10 +141,10 @@ std::string liftSummary(const TaskPlan& plan, const SimulationResult& result) {
         const std::string_view flag = liftFlag(s->largest, plan.lifts);
         if (flag == "none") continue;
         (flag == "critical" ? criticals : warnings) += 1;
-        flagged +=
-            fmt::format("  {}: {}: {} of the chart {} ({:.1f} m); pick-up {}, {}set-down {}\n", printable(t.id), flag, percent(s->largest), s->where,
-                        s->whereRadius, percent(s->pickUp),
-                        s->onTheWay && result.motionSimulated ? fmt::format("on the way {}, ", percent(s->way)) : std::string(), percent(s->setDown));
+        const std::string largest = s->largest ? fmt::format("{} of the chart", percent(s->largest)) : std::string("beyond the chart");
+        const std::string way = s->onTheWay && result.motionSimulated ? fmt::format("on the way {}, ", percent(s->way)) : std::string();
+        flagged += fmt::format("  {}: {}: {} {} ({:.1f} m); pick-up {}, {}set-down {}\n", printable(t.id), flag, largest, s->where, s->whereRadius,
+                               percent(s->pickUp), way, percent(s->setDown));
     }
     if (lifts == 0) return {};
     return fmt::format(

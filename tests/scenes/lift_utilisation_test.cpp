@@ -47,7 +47,7 @@ std::string swingOutScript() {
 }
 
 // A 6 t block picked up at 20 m and set down at 20 m on the other side of the crane.
-std::string planText(const std::string& lifts) {
+std::string planText(const std::string& lifts, const std::string& delivery) {
     return fmt::format(R"yaml(plan: swing-out
 {}site:
   ground: {{size: [100, 100]}}
@@ -56,7 +56,7 @@ components:
     kind: block
     box: [1, 1, 1]
     mass: 6 t
-    delivery: "translate(20, 0, 0.5)"
+    delivery: "{}"
     placement: "translate(0, 20, 0.5)"
     hold: "translate(0, 0, 0.5)"
 agents:
@@ -67,10 +67,12 @@ agents:
 tasks:
   - {{id: T-1, component: B-1, robot: crane}}
 )yaml",
-                       lifts, craneFile(), swingOutScript());
+                       lifts, delivery, craneFile(), swingOutScript());
 }
 
-scenes::TaskPlan planWith(const std::string& lifts) { return scenes::loadTaskPlan(test::writeFile("swing-out.plan.yaml", planText(lifts))); }
+scenes::TaskPlan planWith(const std::string& lifts, const std::string& delivery = "translate(20, 0, 0.5)") {
+    return scenes::loadTaskPlan(test::writeFile("swing-out.plan.yaml", planText(lifts, delivery)));
+}
 
 nlohmann::json liftOf(const scenes::TaskPlan& plan, const scenes::SimulationResult& result) {
     return nlohmann::json::parse(scenes::reportJson(plan, result)).at("tasks").at(0).at("lift");
@@ -174,4 +176,20 @@ TEST(LiftUtilisation, BadThresholdsAreLocated) {
     const std::vector<std::string> unknown = errorsOf("lifts: {warn: 80 %}\n");
     ASSERT_EQ(unknown.size(), 1u);
     EXPECT_TRUE(unknown[0].starts_with("2:9: ")) << unknown[0];
+}
+
+TEST(LiftUtilisation, ALiftBeyondTheChartIsCritical) {
+    // Delivered at 45 m, beyond the chart's last point (40 m): no capacity there, so no share.
+    const scenes::TaskPlan plan = planWith("", "translate(45, 0, 0.5)");
+    const scenes::SimulationResult result = scenes::checkFeasibility(plan);
+    const nlohmann::json lift = liftOf(plan, result);
+    EXPECT_DOUBLE_EQ(lift.at("pick_up_capacity_kg").get<double>(), 0.0);
+    EXPECT_TRUE(lift.at("pick_up_share").is_null());
+    EXPECT_DOUBLE_EQ(lift.at("set_down_share").get<double>(), 0.6);
+    EXPECT_TRUE(lift.at("chart_share").is_null());
+    EXPECT_EQ(lift.at("flag"), "critical");
+    const std::string summary = scenes::summaryText(plan, result);
+    EXPECT_NE(summary.find("  T-1: critical: beyond the chart at the pick-up (45.0 m); pick-up beyond the chart, set-down 60.0%\n"),
+              std::string::npos)
+        << summary;
 }

@@ -400,5 +400,32 @@ TEST(ReportHtml, SaysWhoMovedEachRobotTask) {
     EXPECT_NE(paper.find("every step from the scripts"), std::string::npos);
 }
 
+TEST(ReportHtml, ListsEveryLiftWithItsSharesAndChartsThemAgainstRadius) {
+    const std::string html = render::reportHtml(test::paperPanelRun());
+    ASSERT_NE(html.find("<section id=\"lifts\">"), std::string::npos);
+    EXPECT_NE(html.find("0 over the warning line (75%), 0 over the critical line (90%)"), std::string::npos);
+    // The panel: 5.832 t, picked up at 18.0 m and set down at 19.7 m, both in the chart's flat
+    // 16 t: 5832 / 16000 = 0.3645 at each end, and no farther out on the way (36.4%: 36.45 is a
+    // hair under it as a double).
+    EXPECT_NE(html.find("<td class=\"n\">5.83 t</td><td class=\"n\">18.0 m · 16.00 t · 36.4%</td>"), std::string::npos);
+    EXPECT_NE(html.find("<td class=\"n\">19.7 m · 16.00 t · 36.4%</td><td class=\"n\"><strong>36.4%</strong></td>"), std::string::npos);
+    // The chart: both threshold lines, the crane's load chart, a mark for each lift.
+    EXPECT_NE(html.find("class=\"threshold warning\""), std::string::npos);
+    EXPECT_NE(html.find("class=\"threshold critical\""), std::string::npos);
+    EXPECT_NE(html.find("<polyline class=\"load-chart\""), std::string::npos);
+    EXPECT_NE(html.find("<g class=\"lift\" data-task=\"T-standing\">"), std::string::npos);
+    EXPECT_NE(html.find("<g class=\"lift\" data-task=\"T-panel\">"), std::string::npos);
+}
+
+TEST(ViewerData, EachLiftHasItsFlagAndThePlansLines) {
+    const json data = parseData(render::viewerData(test::paperPanelRun(), {}));
+    EXPECT_DOUBLE_EQ(data.at("lifts").at("warning").get<double>(), 0.75);
+    EXPECT_DOUBLE_EQ(data.at("lifts").at("critical").get<double>(), 0.9);
+    const json& lift = data.at("tasks").at(1).at("lift");
+    EXPECT_EQ(lift.at("flag"), "none");
+    EXPECT_DOUBLE_EQ(lift.at("path_worst_capacity_kg").get<double>(), 16000.0);
+    EXPECT_DOUBLE_EQ(lift.at("chart_share").get<double>(), 0.3645);
+}
+
 }  // namespace
 }  // namespace rubicon
