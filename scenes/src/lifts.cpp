@@ -147,10 +147,9 @@ std::string liftSummary(const TaskPlan& plan, const SimulationResult& result) {
                                percent(s->pickUp), way, percent(s->setDown));
     }
     if (lifts == 0) return {};
-    return fmt::format(
-               "lifts: {} against a load chart, the highest {} ({}); over the warning line ({:.0f}%): {}, over the critical line ({:.0f}%): {}\n",
-               lifts, percent(highestShare), printable(plan.tasks[*highest].id), 100.0 * plan.lifts.warning, warnings, 100.0 * plan.lifts.critical,
-               criticals) +
+    return fmt::format("lifts: {} against a load chart, the highest {} ({}); over the warning line ({:g}%): {}, over the critical line ({:g}%): {}\n",
+                       lifts, percent(highestShare), printable(plan.tasks[*highest].id), 100.0 * plan.lifts.warning, warnings,
+                       100.0 * plan.lifts.critical, criticals) +
         flagged;
 }
 

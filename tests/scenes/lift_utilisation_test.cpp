@@ -146,8 +146,9 @@ TEST(LiftUtilisation, FlagsAtTheThresholds) {
     EXPECT_EQ(lifts.at("warnings"), 0);
     EXPECT_EQ(lifts.at("charts").at(0).at("chart"), nlohmann::json::parse("[[2.5, 10000.0], [20.0, 10000.0], [40.0, 5000.0]]"));
     const std::string summary = scenes::summaryText(plan, result);
-    EXPECT_NE(summary.find("lifts: 1 against a load chart, the highest 80.0% (T-1); over the warning line (70%): 0, over the critical line (80%): 1"),
-              std::string::npos)
+    EXPECT_NE(
+        summary.find("lifts: 1 against a load chart, the highest 80.0% (T-1); over the warning line (70%): 0, over the critical line (79.99%): 1"),
+        std::string::npos)
         << summary;
     EXPECT_NE(summary.find("  T-1: critical: 80.0% of the chart on the way (30.0 m); pick-up 60.0%, on the way 80.0%, set-down 60.0%"),
               std::string::npos)
@@ -158,7 +159,10 @@ TEST(LiftUtilisation, ThePlanSetsTheThresholds) {
     const scenes::TaskPlan plan = planWith("lifts: {warning: 50 %, critical: 87.5%}\n");
     EXPECT_DOUBLE_EQ(plan.lifts.warning, 0.5);
     EXPECT_DOUBLE_EQ(plan.lifts.critical, 0.875);
-    EXPECT_EQ(liftOf(plan, scenes::checkFeasibility(plan)).at("flag"), "warning");  // 0.6 at both ends
+    const scenes::SimulationResult check = scenes::checkFeasibility(plan);
+    EXPECT_EQ(liftOf(plan, check).at("flag"), "warning");  // 0.6 at both ends
+    const std::string summary = scenes::summaryText(plan, check);
+    EXPECT_NE(summary.find("over the warning line (50%): 1, over the critical line (87.5%): 0"), std::string::npos) << summary;
     const scenes::TaskPlan one = planWith("lifts: {critical: 95 %}\n");
     EXPECT_DOUBLE_EQ(one.lifts.warning, 0.75);
     EXPECT_DOUBLE_EQ(one.lifts.critical, 0.95);
