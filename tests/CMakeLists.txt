@@ -63,6 +63,7 @@ rubicon_test(scenes_tests
   scenes/trace_test.cpp
   scenes/replay_audit_test.cpp
   scenes/lift_test.cpp
+  scenes/lift_utilisation_test.cpp
 )
 # The audit's tests run the rubicon command on a doctored run folder too.
 set_property(SOURCE scenes/replay_audit_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS RUBICON_PROGRAM="$<TARGET_FILE:rubicon>")
@@ -134,6 +135,8 @@ add_test(NAME viewer_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURC
 add_test(NAME viewer_gltf_validator_tests
   COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/gltf_validator_test.js ${viewer_test_arguments} --building yes)
 add_test(NAME viewer_tools_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/tools_test.js ${viewer_test_arguments})
+add_test(NAME viewer_lift_colour_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/lift_colour_test.js ${viewer_test_arguments})
+set_tests_properties(viewer_lift_colour_browser_tests PROPERTIES TIMEOUT 300)
 set_tests_properties(viewer_browser_tests viewer_gltf_validator_tests viewer_tools_browser_tests PROPERTIES TIMEOUT 600)
 
 # The machine interfaces (docs/schemas/, docs/python.md): the JSON Schemas against the loaders and
