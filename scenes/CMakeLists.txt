@@ -22,6 +22,7 @@ add_library(rubicon_scenes
   src/site.cpp
   src/step_script.cpp
   src/task_plan.cpp
+  src/plan_schedule.cpp
   src/building.cpp
   src/building_robots.cpp
   src/simulation.cpp
@@ -35,4 +36,4 @@ add_library(rubicon::scenes ALIAS rubicon_scenes)
 target_include_directories(rubicon_scenes PUBLIC include)
 target_link_libraries(rubicon_scenes
   PUBLIC rubicon::engine rubicon::text rubicon::robots rubicon::behaviours rubicon::runs
-  PRIVATE nlohmann_json::nlohmann_json rubicon_warnings)
+  PRIVATE nlohmann_json::nlohmann_json rubicon::schedules rubicon_warnings)

@@ -99,6 +99,14 @@ ordered_json stoppedBy(const behaviours::Reason& why) {
 
 std::string stoppedByJson(const behaviours::Reason& why) { return stoppedBy(why).dump(); }
 
+// A task's predecessors with their lags, for `rubicon export` (docs/schedules.md, "Export").
+static ordered_json afterJson(const TaskPlan& plan, const TaskSpec& spec) {
+    ordered_json after = ordered_json::array();
+    for (std::size_t k = 0; k < spec.predecessors.size(); ++k)
+        after.push_back({{"task", plan.tasks[spec.predecessors[k]].id}, {"lag_s", seconds(spec.lagAfter(k))}});
+    return after;
+}
+
 std::string reportJson(const TaskPlan& plan, const SimulationResult& result, const std::string& runId) {
     ordered_json report;
     report["format"] = "rubicon report 1";
@@ -117,6 +125,7 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
         task["component"] = t.component.empty() ? ordered_json(nullptr) : ordered_json(t.component);
         task["agent"] = t.agents.empty() ? ordered_json(nullptr) : ordered_json(t.agents.front());
         task["crew"] = spec.crew ? ordered_json(plan.crews[*spec.crew].id) : ordered_json(nullptr);
+        task["after"] = afterJson(plan, spec);
         task["start_s"] = timeOrNull(t.start);
         task["end_s"] = timeOrNull(t.end);
         task["duration_s"] = timeOrNull(t.end - t.start);

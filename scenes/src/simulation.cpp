@@ -110,6 +110,7 @@ public:
             // Only an ending or a rejection can let another task start.
             while (schedulingChanged_) {
                 schedulingChanged_ = false;
+                lagEnds_ = std::numeric_limits<double>::infinity();
                 startReadyTasks(now);
             }
             // The earliest next event: a robot's next action or a crew's work ending.
@@ -137,6 +138,13 @@ public:
                     robotEvent = false;
                     completion = true;
                 }
+            // The end of a lag lets a task start (nothing else happens then).
+            if (lagEnds_ < next && lagEnds_ > now) {
+                now = lagEnds_;
+                lagEnds_ = std::numeric_limits<double>::infinity();
+                schedulingChanged_ = true;
+                continue;
+            }
             if (!std::isfinite(next)) break;
             if (options_.checkpoint && (++actions_ & 255u) == 0) options_.checkpoint();
             now = std::max(now, next);
@@ -218,9 +226,16 @@ private:
             if (status_[t] != Status::pending) continue;
             const TaskSpec& task = plan_.tasks[t];
             bool predecessorRejected = false, predecessorsDone = true;
-            for (std::size_t p : task.predecessors) {
+            for (std::size_t k = 0; k < task.predecessors.size(); ++k) {
+                const std::size_t p = task.predecessors[k];
                 predecessorRejected = predecessorRejected || status_[p] == Status::rejected;
                 predecessorsDone = predecessorsDone && status_[p] == Status::done;
+                // A lag: it starts no earlier than the predecessor's end plus the lag, and the
+                // loop wakes then to look again.
+                if (status_[p] == Status::done && result_.tasks[p].end + task.lagAfter(k) > now) {
+                    predecessorsDone = false;
+                    lagEnds_ = std::min(lagEnds_, result_.tasks[p].end + task.lagAfter(k));
+                }
             }
             if (predecessorRejected) {
                 std::size_t first = 0;
@@ -689,7 +704,8 @@ private:
     std::vector<ReplayFrame> unsent_;  // replay frames not yet in time order for certain
     std::size_t finished_ = 0;
     std::uint64_t actions_ = 0;
-    bool schedulingChanged_ = true;  // a task ended or was rejected since tasks were last started
+    bool schedulingChanged_ = true;                             // a task ended or was rejected since tasks were last started
+    double lagEnds_ = std::numeric_limits<double>::infinity();  // the earliest end of a lag a pending task waits for
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <queue>
 #include <tuple>
 
+#include "plan_schedule.hpp"
 #include "plan_world.hpp"
 #include "rubicon/robots/mesh_import.hpp"
 #include "rubicon/robots/robot_file.hpp"
@@ -56,6 +57,8 @@ public:
         std::optional<YAML::Node> zones = root.optional("keep_out");
         if (auto n = root.required("tasks")) readTasks(*n, plan);
         if (zones) readZones(*zones, plan);
+        std::optional<YAML::Node> schedule = root.optional("schedule");
+        if (schedule && !d_.hasErrors()) detail::applySchedule(file_, *schedule, defaults_, plan, d_);
         root.finish();
         if (!d_.hasErrors()) checkPlan(plan);
         if (!d_.hasErrors()) checkStartStates(plan);
@@ -639,7 +642,7 @@ private:
             d_.error(at(node), "'tasks' must be a list of tasks, each with an id");
             return;
         }
-        std::vector<std::vector<std::pair<std::string, SourceLocation>>> after;
+        std::vector<std::vector<detail::AfterEntry>> after;
         for (const YAML::Node& item : node) {
             MapReader f(file_, item, "a task", d_);
             if (!f.valid()) continue;
@@ -713,15 +716,14 @@ private:
                 }
                 duration("duration", task.duration);
             }
-            std::vector<std::pair<std::string, SourceLocation>> predecessors;
+            std::vector<detail::AfterEntry> predecessors;
             if (auto n = f.optional("after")) {
                 if (!n->IsSequence()) {
-                    d_.error(at(*n), "'after' is a list of task ids, like [T-1, T-2]");
+                    d_.error(at(*n), "'after' is a list of task ids, like [T-1, T-2], or of {task: T-1, lag: 2 h}");
                     ok = false;
                 } else {
                     for (const YAML::Node& p : *n)
-                        if (p.IsScalar()) predecessors.emplace_back(p.Scalar(), at(p));
-                        else d_.error(at(p), "'after' lists task ids");
+                        if (auto entry = detail::readAfterEntry(file_, p, defaults_, d_)) predecessors.push_back(std::move(*entry));
                 }
             }
             f.finish();
@@ -735,7 +737,7 @@ private:
         }
         // Predecessors may name tasks listed later.
         for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
-            for (const auto& [name, where] : after[t]) {
+            for (const auto& [name, where, lag] : after[t]) {
                 auto it = taskIndex_.find(name);
                 if (it == taskIndex_.end()) {
                     if (std::find(brokenTasks_.begin(), brokenTasks_.end(), name) == brokenTasks_.end())
@@ -747,6 +749,7 @@ private:
                     continue;
                 }
                 plan.tasks[t].predecessors.push_back(it->second);
+                plan.tasks[t].predecessorLags.push_back(lag);
             }
         }
     }

@@ -37,7 +37,8 @@ struct RunTask {
     double cost = 0.0, distance = 0.0, waited = 0.0;
     long long steps = 0;
     std::vector<RunPhase> phases;
-    std::optional<RunLift> lift;  // robots with a load chart; none in reports that predate it
+    std::vector<std::pair<std::string, double>> after;  // predecessors' ids and lags (s); none in reports before schedules
+    std::optional<RunLift> lift;                        // robots with a load chart; none in reports that predate it
 };
 
 struct RunReport {

@@ -88,6 +88,10 @@ struct TaskSpec {
     // A crew task: work of a fixed duration (grouting, welding, inspection).
     double duration = 0.0;
     std::vector<std::size_t> predecessors;
+    // Seconds after each predecessor's end before the task may start (`after: [{task, lag}]`, or
+    // the schedule's lags); where shorter than `predecessors`, the rest are 0.
+    std::vector<double> predecessorLags;
+    double lagAfter(std::size_t k) const { return k < predecessorLags.size() ? predecessorLags[k] : 0.0; }
     SourceLocation where;
 };
 
