@@ -9,6 +9,7 @@ add_executable(rubicon
   src/generate_command.cpp
   src/progress_bar.cpp
   src/render_command.cpp
+  src/schedule_export.cpp
   src/view_command.cpp
   src/explain_command.cpp
   src/audit_command.cpp
@@ -18,7 +19,7 @@ add_executable(rubicon
   src/completion.cpp
 )
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::text rubicon::robots rubicon::behaviours rubicon::scenes rubicon::render CLI11::CLI11 nlohmann_json::nlohmann_json rubicon_warnings)
+target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::text rubicon::robots rubicon::behaviours rubicon::scenes rubicon::schedules rubicon::render CLI11::CLI11 nlohmann_json::nlohmann_json rubicon_warnings)
 target_compile_definitions(rubicon PRIVATE RUBICON_VERSION="${PROJECT_VERSION}")
 # generate-building names the shipped robots and behaviours relative to the plan it writes; only the
 # file that finds them knows the source tree, so that a clone elsewhere compiles the rest to the

@@ -130,9 +130,15 @@ int main(int argc, char** argv) {
 
     ExportCommandOptions exportOptions;
     bool exportFast = false;
-    CLI::App* exportCommand = app.add_subcommand("export", "export a simulated run as glTF 2.0 (.glb) with its animation");
+    CLI::App* exportCommand =
+        app.add_subcommand("export", "export a simulated run: as glTF 2.0 (.glb) with its animation, or its schedule as MS Project XML and CSV");
     exportCommand->add_option("run", exportOptions.run, "the folder `rubicon simulate` wrote")->required()->check(CLI::ExistingDirectory);
-    exportCommand->add_option("--gltf", exportOptions.gltf, "the .glb file to write")->required();
+    exportCommand->add_option("--gltf", exportOptions.gltf, "the .glb file to write");
+    exportCommand->add_option("--msproject", exportOptions.schedule.msproject, "write the simulated schedule as MS Project XML (MSPDI) to this file");
+    exportCommand->add_option("--csv", exportOptions.schedule.csv, "write the simulated schedule as CSV to this file");
+    exportCommand->add_option(
+        "--start", exportOptions.schedule.start,
+        fmt::format("with --msproject or --csv: the date and time the schedule starts, YYYY-MM-DDThh:mm (default {})", kDefaultExportStart));
     exportCommand->add_option("--speed", exportOptions.gltfOptions.speed, "simulated seconds a second of animation")->capture_default_str();
     exportCommand->add_flag("--fast", exportFast, "without the robots");
 

@@ -90,14 +90,22 @@ int runRender(const RenderCommandOptions& options) {
 }
 
 int runExport(const ExportCommandOptions& options) {
+    if (options.gltf.empty() && !options.schedule.wanted()) {
+        complain("rubicon export: nothing to export; give --gltf FILE.glb, --msproject FILE.xml or --csv FILE.csv\n");
+        return kExitBadInput;
+    }
     const scenes::RunFolder run = scenes::RunFolder::open(options.run);
     io::OutputTransaction outputs(inputSet(run.files()), options.force);
-    const fs::path staged = outputs.file({options.gltf, "the glTF file (--gltf)", isGlb});
-    const render::GltfSummary summary = render::exportGltf(options.run, staged, options.gltfOptions);
+    std::string said;
+    if (options.schedule.wanted()) said += exportSchedule(options.run, options.schedule, outputs);
+    if (!options.gltf.empty()) {
+        const fs::path staged = outputs.file({options.gltf, "the glTF file (--gltf)", isGlb});
+        const render::GltfSummary summary = render::exportGltf(options.run, staged, options.gltfOptions);
+        said += fmt::format("wrote {}: {} nodes, {} meshes, {} animated with {} keyframes, {:.1f} s of animation\n", printable(options.gltf.string()),
+                            summary.nodes, summary.meshes, summary.channels, summary.keys, summary.duration);
+    }
     outputs.commit();
-    if (!options.quiet)
-        say("wrote {}: {} nodes, {} meshes, {} animated with {} keyframes, {:.1f} s of animation\n", printable(options.gltf.string()), summary.nodes,
-            summary.meshes, summary.channels, summary.keys, summary.duration);
+    if (!options.quiet) out(said);
     return kExitOk;
 }
 

@@ -7,6 +7,7 @@
 
 #include "rubicon/render/gltf_export.hpp"
 #include "rubicon/render/sequence.hpp"
+#include "schedule_export.hpp"
 
 namespace rubicon::cli {
 
@@ -50,11 +51,12 @@ struct ExportCommandOptions {
     std::filesystem::path run;   // the folder `rubicon simulate` wrote
     std::filesystem::path gltf;  // --gltf FILE.glb
     render::GltfOptions gltfOptions;
+    ScheduleExportOptions schedule;  // --msproject, --csv, --start
     bool quiet = false;
     bool force = false;
 };
 
-// rubicon export RUN --gltf FILE.glb (docs/rendering.md).
+// rubicon export RUN --gltf FILE.glb (docs/rendering.md) --msproject FILE.xml --csv FILE.csv (docs/schedules.md).
 int runExport(const ExportCommandOptions& options);
 
 }  // namespace rubicon::cli
