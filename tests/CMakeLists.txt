@@ -71,6 +71,11 @@ rubicon_test(render_tests
 )
 target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp nlohmann_json::nlohmann_json)
 
+rubicon_test(schedules_tests
+  schedules/schedule_test.cpp
+)
+target_link_libraries(schedules_tests PRIVATE rubicon::schedules)
+
 rubicon_test(building_tests
   scenes/building_test.cpp
 )
