@@ -101,6 +101,7 @@ add_dependencies(reliability_tests rubicon)
 # The command-line program, run as a user would.
 add_test(NAME code_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
+add_test(NAME schedule_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schedule_cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 add_test(NAME render_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 # `cmake --install` into a fresh prefix: the installed program on an installed plan, and a project
 # of its own built against the CMake package (docs/building.md).
