@@ -313,3 +313,20 @@ TEST(PlanSchedule, MsProjectInPlanSimulateOutAndInAgainKeepsTasksAndLinks) {
               std::string::npos)
         << csv;
 }
+
+// A robot task linked by its component: the paper's panel goes up no earlier than 10 minutes
+// after the standing wall, as the schedule says (its own `after` has no lag).
+TEST(PlanSchedule, RobotTasksAreLinkedByTheirComponents) {
+    std::ifstream in(test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string root = test::sourceRoot().string();
+    for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, root + "/");
+    text.replace(text.find("tasks:"), 6, "schedule: {file: panel.xml, link: {by: name, pattern: \"Place {component}\"}}\ntasks:");
+    test::writeFile("panel.xml", project(task(1, "Place W-standing") + task(2, "Deliver") + task(3, "Place W-panel", link(1, 1, 100) + link(2))));
+    const scenes::TaskPlan plan = scenes::loadTaskPlan(test::writeFile("panel.plan.yaml", text));
+    ASSERT_EQ(plan.tasks[1].predecessors, std::vector<std::size_t>{0});
+    EXPECT_EQ(plan.tasks[1].predecessorLags, std::vector<double>{600.0});
+    const scenes::SimulationResult r = scenes::simulate(plan);
+    ASSERT_TRUE(outcome(r, "T-panel").feasible) << outcome(r, "T-panel").reason;
+    EXPECT_DOUBLE_EQ(outcome(r, "T-panel").start, outcome(r, "T-standing").end + 600.0);
+}
