@@ -2,6 +2,7 @@
 // assignments and custom fields, each problem located at its line and the task's UID.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <memory>
@@ -46,7 +47,11 @@ constexpr long long kText1FieldId = 188743731;
 
 class Reader {
 public:
-    Reader(const std::string& text, const fs::path& path) : source_(std::make_shared<SourceText>(SourceText{path.string(), text})) {}
+    Reader(const std::string& text, const fs::path& path) : source_(std::make_shared<SourceText>(SourceText{path.string(), text})) {
+        lineStarts_.push_back(0);
+        for (std::size_t i = 0; i < text.size(); ++i)
+            if (text[i] == '\n') lineStarts_.push_back(i + 1);
+    }
 
     Schedule read() {
         Schedule schedule;
@@ -98,16 +103,16 @@ private:
     }
     static std::string text(const pugi::xml_node& parent, std::string_view name) { return child(parent, name).child_value(); }
 
+    // By the offsets of the lines' starts, found once: a file of thousands of tasks has a place
+    // for each, and each must not cost a pass over the file.
     SourceLocation locate(std::ptrdiff_t offset) const {
         SourceLocation where;
         where.source = source_;
         const std::string& t = source_->text;
         const std::size_t end = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(offset, 0)), t.size());
-        std::uint32_t line = 1;
-        std::size_t lineStart = 0;
-        for (std::size_t i = 0; i < end; ++i)
-            if (t[i] == '\n') ++line, lineStart = i + 1;
-        where.line = line;
+        const auto next = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), end);
+        const std::size_t lineStart = *(next - 1);
+        where.line = static_cast<std::uint32_t>(next - lineStarts_.begin());
         where.column = codePointCount(std::string_view(t).substr(lineStart, end - lineStart)) + 1;
         return where;
     }
@@ -229,6 +234,8 @@ private:
     }
 
     void readResources(const pugi::xml_node& project, Schedule& schedule) {
+        std::map<long long, std::size_t> taskAt;
+        for (std::size_t i = 0; i < schedule.tasks.size(); ++i) taskAt.emplace(schedule.tasks[i].uid, i);
         for (const pugi::xml_node& n : children(child(project, "Resources"), "Resource")) {
             const pugi::xml_node uid = child(n, "UID");
             if (!uid) continue;
@@ -244,21 +251,23 @@ private:
             if (!t || !r) continue;
             ++schedule.assignments;
             if (*r < 0) continue;  // MS Project's "unassigned" resource (UID -65535)
-            for (ScheduleTask& task : schedule.tasks)
-                if (task.uid == *t) task.resources.push_back(*r);
+            if (auto it = taskAt.find(*t); it != taskAt.end()) schedule.tasks[it->second].resources.push_back(*r);
         }
     }
 
     void checkLinks(const Schedule& schedule) {
+        std::set<long long> uids;
+        for (const ScheduleTask& task : schedule.tasks) uids.insert(task.uid);
         for (const ScheduleTask& task : schedule.tasks)
             for (const ScheduleLink& link : task.predecessors) {
                 if (link.predecessorUid == task.uid) d_.error(link.where, fmt::format("{} is linked to itself", task.label()));
-                else if (!schedule.task(link.predecessorUid))
+                else if (!uids.count(link.predecessorUid))
                     d_.error(link.where, fmt::format("{}: its predecessor UID {} is no task of the file", task.label(), link.predecessorUid));
             }
     }
 
     std::shared_ptr<const SourceText> source_;
+    std::vector<std::size_t> lineStarts_;
     Diagnostics d_;
     std::map<long long, std::pair<std::string, std::string>> fieldNames_;  // name, alias
 };
