@@ -232,7 +232,7 @@ private:
                 predecessorsDone = predecessorsDone && status_[p] == Status::done;
                 // A lag: it starts no earlier than the predecessor's end plus the lag, and the
                 // loop wakes then to look again.
-                if (status_[p] == Status::done && result_.tasks[p].end + task.lagAfter(k) > now) {
+                if (status_[p] == Status::done && task.lagAfter(k) > 0.0 && result_.tasks[p].end + task.lagAfter(k) > now) {
                     predecessorsDone = false;
                     lagEnds_ = std::min(lagEnds_, result_.tasks[p].end + task.lagAfter(k));
                 }
