@@ -97,9 +97,10 @@ int runExport(const ExportCommandOptions& options) {
     const scenes::RunFolder run = scenes::RunFolder::open(options.run);
     io::OutputTransaction outputs(inputSet(run.files()), options.force);
     std::string said;
+    fs::path staged;  // every target is declared before any work
+    if (!options.gltf.empty()) staged = outputs.file({options.gltf, "the glTF file (--gltf)", isGlb});
     if (options.schedule.wanted()) said += exportSchedule(options.run, options.schedule, outputs);
     if (!options.gltf.empty()) {
-        const fs::path staged = outputs.file({options.gltf, "the glTF file (--gltf)", isGlb});
         const render::GltfSummary summary = render::exportGltf(options.run, staged, options.gltfOptions);
         said += fmt::format("wrote {}: {} nodes, {} meshes, {} animated with {} keyframes, {:.1f} s of animation\n", printable(options.gltf.string()),
                             summary.nodes, summary.meshes, summary.channels, summary.keys, summary.duration);

@@ -20,8 +20,8 @@ struct ScheduleExportOptions {
 // place to take it from.
 inline constexpr const char* kDefaultExportStart = "2027-01-04T08:00";
 
-// Checks the options (ArgumentError), declares the outputs to `outputs` and writes them staged;
-// returns the lines to print. Call before outputs.commit().
+// Checks the options (ArgumentError), declares the outputs to `outputs`, then reads the run's
+// report and writes them staged; returns the lines to print. Call before outputs.commit().
 std::string exportSchedule(const std::filesystem::path& run, const ScheduleExportOptions& options, io::OutputTransaction& outputs);
 
 }  // namespace rubicon::cli
