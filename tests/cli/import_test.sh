@@ -2,13 +2,8 @@
 # `rubicon import csv` as a user runs it (docs/import.md): the shipped example's round trip
 # (CSV -> plan -> validate -> simulate), the same bytes twice, and bad tables: each a located
 # error, exit 2, nothing written (no new file; an existing plan unchanged).
-set -u
-rubicon=$1
-root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# shellcheck source=tests/cli/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 example=$root/scenes/import-example
 
 # The round trip: the plan validates, and is built with nothing rejected (exit 0).
