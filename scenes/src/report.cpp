@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "calendar_report.hpp"
 #include "plan_world.hpp"
 #include "rubicon/engine/units.hpp"
 
@@ -120,6 +121,7 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
         task["start_s"] = timeOrNull(t.start);
         task["end_s"] = timeOrNull(t.end);
         task["duration_s"] = timeOrNull(t.end - t.start);
+        detail::addTaskDates(result, t, task);
         task["steps"] = t.steps;
         task["distance_m"] = metres(t.distance);
         task["waited_s"] = seconds(t.waited);
@@ -201,6 +203,7 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
     totals["distance_m"] = metres(distance);
     totals["waited_s"] = seconds(waited);
     report["totals"] = std::move(totals);
+    detail::addRunDates(result, report);
 
     ordered_json rejections = ordered_json::array();
     for (const TaskOutcome& t : result.tasks)
@@ -215,10 +218,10 @@ std::string reportJson(const TaskPlan& plan, const SimulationResult& result, con
 }
 
 std::string timelineCsv(const SimulationResult& result) {
-    std::string csv = "task,agent,activity,start_s,end_s,duration_s,detail\n";
+    std::string csv = "task,agent,activity,start_s,end_s,duration_s,detail" + detail::timelineDateColumns(result) + "\n";
     for (const TimelineRow& row : result.timeline)
-        csv += fmt::format("{},{},{},{:.3f},{:.3f},{:.3f},{}\n", csvField(row.task), csvField(row.agent), csvField(row.activity), row.start, row.end,
-                           row.end - row.start, csvField(row.detail));
+        csv += fmt::format("{},{},{},{:.3f},{:.3f},{:.3f},{}{}\n", csvField(row.task), csvField(row.agent), csvField(row.activity), row.start,
+                           row.end, row.end - row.start, csvField(row.detail), detail::timelineDates(result, row));
     return csv;
 }
 
@@ -231,6 +234,7 @@ std::string summaryText(const TaskPlan& plan, const SimulationResult& result) {
                                   plan.tasks.size() - robotTasks, plan.tasks.size() - robotTasks == 1 ? "" : "s");
     if (result.motionSimulated) {
         out += fmt::format("makespan: {} ({:.0f} s)\n", hours(result.makespan), result.makespan);
+        out += detail::summaryDates(result);
         out += fmt::format("cost: {} {}\n", grouped(result.totalCost), currency);
         for (const RobotAgent& r : plan.robots)
             out += fmt::format("  {}: {} {}\n", r.id, grouped(result.costByAgent.count(r.id) ? result.costByAgent.at(r.id) : 0.0), currency);

@@ -83,6 +83,7 @@ public:
           lastTool_(plan.robots.size()), underWay_(plan.robots.size()) {
         result_.plan = plan.name;
         result_.currency = plan.currency;
+        result_.calendar = plan.calendar;
         result_.tasks.resize(plan.tasks.size());
         for (std::size_t t = 0; t < plan.tasks.size(); ++t) result_.tasks[t] = detail::blankOutcome(plan, t);
         for (std::size_t r = 0; r < plan.robots.size(); ++r) lastTool_[r] = toolPosition(r);
@@ -137,11 +138,17 @@ public:
                     robotEvent = false;
                     completion = true;
                 }
+            // Tasks ready outside working time start when it begins (docs/task-plans.md, "calendar").
+            const bool shiftStarts = wakeAt_ < next;
+            if (shiftStarts) next = wakeAt_;
             if (!std::isfinite(next)) break;
             if (options_.checkpoint && (++actions_ & 255u) == 0) options_.checkpoint();
             now = std::max(now, next);
             flushFrames(now);
-            if (robotEvent) advanceRobot(which);
+            if (shiftStarts) {
+                wakeAt_ = std::numeric_limits<double>::infinity();
+                schedulingChanged_ = true;
+            } else if (robotEvent) advanceRobot(which);
             else if (completion) complete(which);
             else endCrewWork(which);
         }
@@ -214,6 +221,7 @@ private:
     // waits only on running ones: no file order can leave a task never started.
     void startReadyTasks(double now) {
         std::vector<bool> robotClaimed(plan_.robots.size(), false), crewClaimed(plan_.crews.size(), false);
+        const bool workingNow = !plan_.calendar || plan_.calendar->working(now);
         for (std::size_t t : startOrder_) {
             if (status_[t] != Status::pending) continue;
             const TaskSpec& task = plan_.tasks[t];
@@ -232,7 +240,8 @@ private:
             const bool isRobot = task.kind == TaskSpec::Kind::robot;
             const bool robotFree = !isRobot || (!robotBusy_[task.robot] && !robotClaimed[task.robot]);
             const bool crewFree = !task.crew || (!crewBusy_[*task.crew] && !crewClaimed[*task.crew]);
-            if (predecessorsDone && robotFree && crewFree) {
+            if (predecessorsDone && robotFree && crewFree && !workingNow) wakeAt_ = std::min(wakeAt_, plan_.calendar->nextWorking(now));
+            else if (predecessorsDone && robotFree && crewFree) {
                 if (isRobot) startRobotTask(t, now);
                 else startCrewTask(t, now);
                 continue;
@@ -288,7 +297,8 @@ private:
         crewBusy_[*task.crew] = true;
         result_.tasks[t].start = now;
         setZones(t, true);
-        crewWork_.push_back({t, now, now + task.duration});
+        // A crew's work is counted in working time: it pauses over breaks, nights and holidays.
+        crewWork_.push_back({t, now, plan_.calendar ? plan_.calendar->afterWorkingTime(now, task.duration) : now + task.duration});
         if (options_.trace) options_.trace->taskStarted(t, now);
         event(now, ReplayEventKind::task_started, t, kNoBody);
     }
@@ -305,7 +315,10 @@ private:
         const CrewAgent& crew = plan_.crews[*task.crew];
         out.cost = crew.hourlyCost() * task.duration / 3600.0;
         result_.costByAgent[crew.id] += out.cost;
-        result_.timeline.push_back({task.id, crew.id, "work", work.start, work.end, {}});
+        if (!plan_.calendar) result_.timeline.push_back({task.id, crew.id, "work", work.start, work.end, {}});
+        else
+            for (const auto& [from, to] : plan_.calendar->workingStretches(work.start, work.end))
+                result_.timeline.push_back({task.id, crew.id, "work", from, to, {}});
         event(work.end, ReplayEventKind::task_ended, work.task, kNoBody);
         if (options_.trace) options_.trace->taskEnded(out);
         progress(work.end);
@@ -555,6 +568,8 @@ private:
         setZones(t, false);
         // Costs: the robot and its crew are engaged for the whole task, waiting included.
         const double hours = (out.end - out.start) / 3600.0;
+        // Overtime: a lift in hand is finished, never left on the hook at a shift's end.
+        if (plan_.calendar) out.overtime = (out.end - out.start) - plan_.calendar->workingTimeBetween(out.start, out.end);
         const RobotAgent& robot = plan_.robots[task.robot];
         out.cost = robot.hourlyCost * hours;
         result_.costByAgent[robot.id] += robot.hourlyCost * hours;
@@ -689,7 +704,8 @@ private:
     std::vector<ReplayFrame> unsent_;  // replay frames not yet in time order for certain
     std::size_t finished_ = 0;
     std::uint64_t actions_ = 0;
-    bool schedulingChanged_ = true;  // a task ended or was rejected since tasks were last started
+    bool schedulingChanged_ = true;                            // a task ended or was rejected since tasks were last started
+    double wakeAt_ = std::numeric_limits<double>::infinity();  // when working time begins for a task that is ready
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <queue>
 #include <tuple>
 
+#include "calendar_plan.hpp"
 #include "plan_world.hpp"
 #include "rubicon/robots/mesh_import.hpp"
 #include "rubicon/robots/robot_file.hpp"
@@ -48,6 +49,7 @@ public:
         if (auto n = root.optional("planner_seed")) {
             if (auto seed = count(*n, "'planner_seed'", 0, std::numeric_limits<std::int64_t>::max())) plan.plannerSeed = *seed;
         }
+        if (auto n = root.optional("calendar")) plan.calendar = detail::readCalendar(file_, *n, d_);
         if (auto n = root.required("site")) readSite(*n, plan);
         if (auto n = root.required("components")) readComponents(*n, plan);
         if (auto n = root.required("agents")) readAgents(*n, plan);

@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,7 @@ struct TaskOutcome {
     double waited = 0.0;                    // seconds waiting for other robots and closing keep-out zones
     std::vector<KeepOutEncounter> keepOut;  // by zone name
     double cost = 0.0;                      // in the plan's currency
+    double overtime = 0.0;                  // seconds of a robot task outside working time (a plan's calendar): overtime
     bool feasible = true;
     Rejection rejection = Rejection::none;
     std::string reason;
@@ -75,7 +77,8 @@ struct SimulationResult {
     std::map<std::string, double> costByAgent;
     double totalCost = 0.0;
     std::size_t rejected = 0;
-    std::vector<TimelineRow> timeline;  // by start time
+    std::vector<TimelineRow> timeline;        // by start time
+    std::optional<WorkingCalendar> calendar;  // the plan's: the outputs give dates where it has one
     ReplayHeader replayHeader;
     std::vector<ReplayFrame> replay;               // by time (empty when a ReplaySink took them)
     engine::CollisionWorld::Statistics collision;  // sweeps done and their like

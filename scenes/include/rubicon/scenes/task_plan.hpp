@@ -13,6 +13,7 @@
 #include "rubicon/behaviours/program.hpp"
 #include "rubicon/engine/collision_world.hpp"
 #include "rubicon/engine/diagnostics.hpp"
+#include "rubicon/scenes/calendar.hpp"
 #include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::scenes {
@@ -106,6 +107,8 @@ struct TaskPlan {
     std::vector<std::size_t> robotPriority;
     double waitLimit = 600.0;       // seconds a step may wait for another robot or a zone
     std::uint64_t plannerSeed = 1;  // the searches' seed (each task and phase mixes in its own)
+    // When work happens (docs/task-plans.md, "calendar"); none: always, and outputs carry no dates.
+    std::optional<WorkingCalendar> calendar;
     // What loading found that is not an error (a mesh replaced by a shape that covers it), with
     // its place; for the caller to show.
     Diagnostics warnings;
