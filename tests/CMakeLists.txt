@@ -56,6 +56,7 @@ rubicon_test(scenes_tests
   scenes/trace_test.cpp
   scenes/replay_audit_test.cpp
   scenes/lift_test.cpp
+  scenes/calendar_test.cpp
 )
 # The audit's tests run the rubicon command on a doctored run folder too.
 set_property(SOURCE scenes/replay_audit_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS RUBICON_PROGRAM="$<TARGET_FILE:rubicon>")
