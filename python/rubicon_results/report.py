@@ -102,6 +102,10 @@ class Task:
     placement_error_mm: Optional[float] = None
     placement_error_deg: Optional[float] = None
     lift: Optional[Lift] = None  # None for crews, robots without a load chart, unreachable targets
+    # Where the plan has a calendar (docs/cli.md, "Dates"): ISO 8601 with offset, and the seconds outside working time
+    start: Optional[str] = None
+    end: Optional[str] = None
+    overtime_s: Optional[float] = None
 
 
 @dataclass
@@ -116,6 +120,21 @@ class Totals:
     steps: int
     distance_m: float
     waited_s: float
+    # Where the plan has a calendar (docs/cli.md, "Dates"); None otherwise
+    start: Optional[str] = None
+    end: Optional[str] = None
+    makespan_working_days: Optional[float] = None
+    overtime_s: Optional[float] = None
+
+
+@dataclass
+class Calendar:
+    """The plan's working calendar (docs/task-plans.md, "calendar"), as report.json gives it."""
+    start: str  # second 0, ISO 8601 with offset
+    time_zone: str
+    hours: Dict[str, List[str]]  # mon .. sun: "HH:MM-HH:MM" spans, breaks taken out
+    breaks: List[str]
+    holidays: List[str]
 
 
 @dataclass
@@ -144,6 +163,7 @@ class Report:
     totals: Totals
     rejections: List[Rejection]
     collision: Optional[Collision]  # None in a `check` report
+    calendar: Optional[Calendar] = None  # None where the plan has none
 
     def task(self, task_id):
         """The task of that id (KeyError if there is none)."""
@@ -168,7 +188,13 @@ def _task(t):
                 feasible=t["feasible"], reason_code=t["reason_code"], reason=t["reason"], phases=[_phase(p) for p in t["phases"]],
                 stopped_by=[StoppedBy(s["what"], s["at"], s.get("command"), s.get("parameter"), s.get("hit")) for s in t.get("stopped_by", [])],
                 placement_error_mm=t.get("placement_error_mm"), placement_error_deg=t.get("placement_error_deg"),
-                lift=_lift(t.get("lift")))
+                lift=_lift(t.get("lift")), start=t.get("start"), end=t.get("end"), overtime_s=t.get("overtime_s"))
+
+
+def _calendar(c):
+    if c is None:
+        return None
+    return Calendar(c["start"], c["time_zone"], {day: list(spans) for day, spans in c["hours"].items()}, list(c["breaks"]), list(c["holidays"]))
 
 
 def _lift(l):
@@ -194,10 +220,12 @@ def report_from_json(document, name="report.json"):
             tasks=[_task(t) for t in document["tasks"]],
             totals=Totals(tasks=totals["tasks"], feasible=totals["feasible"], rejected=totals["rejected"], makespan_s=totals["makespan_s"],
                           makespan_h=totals["makespan_h"], cost=totals["cost"], cost_by_agent=dict(totals["cost_by_agent"]), steps=totals["steps"],
-                          distance_m=totals["distance_m"], waited_s=totals["waited_s"]),
+                          distance_m=totals["distance_m"], waited_s=totals["waited_s"], start=totals.get("start"), end=totals.get("end"),
+                          makespan_working_days=totals.get("makespan_working_days"), overtime_s=totals.get("overtime_s")),
             rejections=[Rejection(r["task"], r["reason_code"], r["reason"]) for r in document["rejections"]],
             collision=Collision(collision["steps_checked"], collision["steps_valid"], collision["sweeps"], collision["contact_tests"])
-            if collision is not None else None)
+            if collision is not None else None,
+            calendar=_calendar(document.get("calendar")))
     except KeyError as missing:
         raise FormatError(f"{name}: not a rubicon report: key {missing} is missing") from None
     except (TypeError, AttributeError) as error:

@@ -143,6 +143,10 @@ std::string reportHtml(const fs::path& run) {
     html += card("Moved by search", fmt::format("{} task{}", searched, searched == 1 ? "" : "s"),
                  searched ? fmt::format("{} steps found by the planner", grouped(static_cast<double>(plannedSteps))) : "every step from the scripts");
     html += card("Tool travel", length(r.distance), fmt::format("waiting {}", clock(r.waited)));
+    if (r.calendar)  // the plan's calendar (docs/cli.md, "Dates")
+        html += card("Working days", fmt::format("{:.2f}", r.workingDays),
+                     escapeHtml(fmt::format("{} to {} · overtime {}", r.calendar->displayTime(r.firstStart), r.calendar->displayTime(r.lastEnd),
+                                            clock(r.overtime))));
     html += "</section>\n";
 
     // The schedule.

@@ -247,6 +247,9 @@ public:
                                                    report_.tasks.size() == 1 ? "" : "s")};
         if (!agents.empty()) lines.push_back(fmt::format("placed by {}", agents));
         lines.push_back(fmt::format("process time {} to {}", clockText(0.0), clockText(report_.makespan)));
+        if (report_.calendar)
+            lines.push_back(
+                fmt::format("{} to {}", report_.calendar->displayTime(report_.firstStart), report_.calendar->displayTime(report_.lastEnd)));
         lines.push_back("");
         lines.push_back("simulated by rubicon");
         return lines;
@@ -292,7 +295,8 @@ private:
 
     std::vector<std::string> overlay(const ReplayPlayer& player, double time) const {
         std::vector<std::string> lines;
-        lines.push_back(fmt::format("{}   process time {}", report_.plan, clockText(time)));
+        lines.push_back(fmt::format("{}   process time {}{}", report_.plan, clockText(time),
+                                    report_.calendar ? "   " + report_.calendar->displayTime(time) : std::string()));
         lines.push_back(progressText(player.placedCount(), components_));
         std::size_t shown = 0;
         for (std::uint32_t t : player.runningTasks()) {

@@ -277,6 +277,8 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
     data["currency"] = report.currency;
     data["makespan"] = report.makespan;
     data["end"] = static_cast<double>(std::max(replay.endMs, toMs(report.makespan))) / 1000.0;
+    // The browser turns a second into a date itself (Intl, the same IANA zones): docs/viewer.md.
+    if (report.calendar) data["calendar"] = {{"start_utc_s", report.calendar->startUtc}, {"time_zone", report.calendar->timeZone}};
     data["tolerance"] = {{"position_m", options.positionTolerance}, {"angle_deg", options.angleTolerance}, {"hold_after_s", options.holdAfter}};
     data["units"] = {{"time", "ms"}, {"position", "mm"}, {"quaternion", 1e-4}, {"normal", 1e-3}};
 

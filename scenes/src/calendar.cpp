@@ -180,4 +180,21 @@ std::string WorkingCalendar::isoTime(double t) const {
     return fmt::format("{}{}{:02}:{:02}", date::format("%FT%T", local), offset < 0 ? '-' : '+', magnitude / 3600, magnitude % 3600 / 60);
 }
 
+std::string WorkingCalendar::displayTime(double t) const {
+    const date::sys_seconds at{seconds{startUtc + std::llround(t)}};
+    const date::sys_info info = zoneNamed(timeZone)->get_info(at);
+    const date::local_seconds local{at.time_since_epoch() + info.offset};
+    return fmt::format("{} {}", date::format("%a %F %H:%M", local), info.abbrev);
+}
+
+void WorkingCalendar::setStartFromIsoWithOffset(const std::string& iso) {
+    std::int32_t day = 0;
+    int time = 0, s = 0, oh = 0, om = 0;
+    if (iso.size() != 25 || !parseIsoDate(iso.substr(0, 10), day) || !clockTime(iso, 11, time) || !digits(iso, 17, 2, s) ||
+        (iso[19] != '+' && iso[19] != '-') || !digits(iso, 20, 2, oh) || !digits(iso, 23, 2, om))
+        throw std::invalid_argument(fmt::format("'{}' is not a date and time with an offset, like 2027-04-30T16:50:00+02:00", iso));
+    const std::int64_t offset = (iso[19] == '-' ? -1 : 1) * (oh * 3600 + om * 60);
+    startUtc = std::int64_t{day} * 86400 + time + s - offset;
+}
+
 }  // namespace rubicon::scenes

@@ -117,6 +117,7 @@ SimulationResult checkFeasibility(const TaskPlan& plan) {
     SimulationResult result;
     result.plan = plan.name;
     result.currency = plan.currency;
+    result.calendar = plan.calendar;
     result.motionSimulated = false;
     // In the order the simulation offers tasks their agents (startOrder): each after its
     // predecessors, the plan's order breaking ties; so check and simulate agree on what can start.

@@ -3,11 +3,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "rubicon/engine/diagnostics.hpp"
 
@@ -45,6 +48,42 @@ std::shared_ptr<const SourceText> readText(const fs::path& path) {
     Diagnostics d;
     d.error(SourceLocation{source, line, column, 1}, message);
     throw InputError(std::move(d));
+}
+
+// The calendar block of a report (docs/cli.md, "Dates"), back as the calendar that wrote it.
+void readCalendar(const std::shared_ptr<const SourceText>& source, const ordered_json& json, const ordered_json& totals, RunReport& run) {
+    constexpr std::array<const char*, 7> days{"mon", "tue", "wed", "thu", "fri", "sat", "sun"};
+    const auto spans = [&](const ordered_json& list) {
+        std::vector<DaySpan> out;
+        for (const auto& item : list) {
+            DaySpan span;
+            if (!parseDaySpan(item.get<std::string>(), span))
+                fault(source, 0, fmt::format("not a rubicon report: '{}' is not a span of a day", item.dump()));
+            out.push_back(span);
+        }
+        return out;
+    };
+    WorkingCalendar calendar;
+    const std::string start = json.at("start").get<std::string>();
+    calendar.start = start.substr(0, 19);
+    calendar.timeZone = json.at("time_zone").get<std::string>();
+    for (std::size_t i = 0; i < days.size(); ++i) calendar.week[i] = spans(json.at("hours").at(days[i]));
+    calendar.breaks = spans(json.at("breaks"));
+    calendar.holidays = json.at("holidays").get<std::vector<std::string>>();
+    try {
+        calendar.prepare();
+        calendar.setStartFromIsoWithOffset(start);
+    } catch (const std::invalid_argument& e) {
+        fault(source, 0, fmt::format("not a rubicon report: its calendar: {}", e.what()));
+    }
+    run.calendar = std::move(calendar);
+    run.firstStart = run.tasks.empty() ? 0.0 : run.tasks.front().start;
+    for (const RunTask& t : run.tasks) {
+        run.firstStart = std::min(run.firstStart, t.start);
+        run.lastEnd = std::max(run.lastEnd, t.end);
+    }
+    if (totals.contains("makespan_working_days")) run.workingDays = totals.at("makespan_working_days").get<double>();
+    if (totals.contains("overtime_s")) run.overtime = totals.at("overtime_s").get<double>();
 }
 
 std::string textOr(const ordered_json& j, const char* key) {
@@ -117,6 +156,7 @@ RunReport readRunReport(const fs::path& reportJson) {
         run.feasible = totals.at("feasible").get<std::size_t>();
         run.rejected = totals.at("rejected").get<std::size_t>();
         for (const auto& [agent, cost] : totals.at("cost_by_agent").items()) run.costByAgent.emplace_back(agent, cost.get<double>());
+        if (j.contains("calendar")) readCalendar(source, j.at("calendar"), totals, run);
         return run;
     } catch (const nlohmann::json::exception& e) {
         fault(source, 0, fmt::format("not a rubicon report: {}", e.what()));

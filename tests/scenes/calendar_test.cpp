@@ -10,6 +10,7 @@
 
 #include "rubicon/scenes/calendar.hpp"
 #include "rubicon/scenes/report.hpp"
+#include "rubicon/scenes/run_report.hpp"
 #include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/task_plan.hpp"
 #include "test_support.hpp"
@@ -182,4 +183,24 @@ TEST(Calendar, BadCalendarsAreLocatedErrors) {
         EXPECT_NE(errors.find(c.where), std::string::npos) << c.calendar << "\n" << errors;
         EXPECT_NE(errors.find(c.what), std::string::npos) << c.calendar << "\n" << errors;
     }
+}
+
+TEST(Calendar, ReadersGetTheCalendarBackFromReportJson) {
+    const scenes::TaskPlan plan = load(crewPlan(kStandardWeek + "  breaks: [\"10:00-10:15\"]\n",
+                                                "  - {id: A, crew: crew-a, duration: 1 h}\n"
+                                                "  - {id: B, crew: crew-b, duration: 30 min, after: [A]}\n"));
+    const scenes::SimulationResult r = scenes::simulate(plan);
+    const auto file = test::writeFile("report.json", scenes::reportJson(plan, r));
+    const scenes::RunReport back = scenes::readRunReport(file);
+    ASSERT_TRUE(back.calendar);
+    // The same dates for any second of the run, across the weekend, the holiday and the break.
+    for (const double t : {0.0, kHour, 88.0 * kHour, 90.1 * kHour, 200.0 * kHour}) EXPECT_EQ(back.calendar->isoTime(t), r.calendar->isoTime(t));
+    EXPECT_EQ(back.calendar->working(90.1 * kHour), r.calendar->working(90.1 * kHour));
+    EXPECT_EQ(back.calendar->displayTime(88.0 * kHour), "Tue 2027-05-04 08:00 CEST");
+    EXPECT_DOUBLE_EQ(back.workingDays, 0.1935);  // 1.5 h of a 7.75-hour day, to 1e-4
+    EXPECT_DOUBLE_EQ(back.firstStart, 0.0);
+    EXPECT_DOUBLE_EQ(back.lastEnd, 88.5 * kHour);
+    // A report without a calendar gives none.
+    const scenes::TaskPlan plain = load(crewPlan("", "  - {id: A, crew: crew-a, duration: 1 h}\n"));
+    EXPECT_FALSE(scenes::readRunReport(test::writeFile("plain.json", scenes::reportJson(plain, scenes::simulate(plain)))).calendar);
 }

@@ -2,7 +2,7 @@
 // Gantt chart and the running cost, all kept at one process time. docs/viewer.md describes the
 // controls and `window.rubiconViewer`, the small API the browser tests drive it with.
 import { SiteScene, stateColours } from './scene.js';
-import { clock, costAt, decode, grouped, statusAt } from './tracks.js';
+import { clock, costAt, dateOf, decode, grouped, statusAt } from './tracks.js';
 
 const speeds = [1, 2, 5, 10, 20, 30, 60, 120, 300, 600, 1200, 1800, 3600, 7200];
 const fastFactor = 10;  // fast play: ten times the chosen speed, without the robots
@@ -122,7 +122,7 @@ class Viewer {
   }
 
   showTime() {
-    $('time').textContent = clock(this.time);
+    $('time').textContent = this.data.calendar ? `${clock(this.time)} · ${dateOf(this.data, this.time)}` : clock(this.time);
     const scrubber = $('scrubber');
     if (!this.scrubbing) scrubber.value = String(this.time);
     scrubber.style.setProperty('--progress', `${(100 * this.time) / this.end}%`);

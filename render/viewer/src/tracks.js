@@ -143,6 +143,18 @@ export function clock(seconds) {
   return `${h}:${String(m).padStart(2, '0')}:${String(r).padStart(2, '0')}`;
 }
 
+// The local date and time of a run's second, "Fri 2027-04-30 16:50 CEST", where the plan has a
+// calendar (data.calendar: second 0 in UTC, and the zone); '' otherwise.
+export function dateOf(data, seconds) {
+  if (!data.calendar) return '';
+  const format = new Intl.DateTimeFormat('en-GB', {
+    timeZone: data.calendar.time_zone, weekday: 'short', year: 'numeric', month: '2-digit', day: '2-digit',
+    hour: '2-digit', minute: '2-digit', hourCycle: 'h23', timeZoneName: 'short',
+  });
+  const parts = Object.fromEntries(format.formatToParts(new Date((data.calendar.start_utc_s + seconds) * 1000)).map((p) => [p.type, p.value]));
+  return `${parts.weekday} ${parts.year}-${parts.month}-${parts.day} ${parts.hour}:${parts.minute} ${parts.timeZoneName}`;
+}
+
 // 12345.6 -> "12,346"
 export function grouped(amount) {
   return Math.round(amount).toLocaleString('en-US');

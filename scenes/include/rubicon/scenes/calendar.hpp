@@ -46,6 +46,11 @@ struct WorkingCalendar {
     double workingDays(double a, double b) const;
     // t as ISO 8601 local time with the zone's offset then, to the second: 2027-04-05T08:00:00+02:00.
     std::string isoTime(double t) const;
+    // t for people, to the minute, with the weekday and the zone's abbreviation: Fri 2027-04-30 16:50 CEST.
+    std::string displayTime(double t) const;
+    // Second 0 given as an ISO 8601 time with its offset (report.json's calendar.start), which
+    // settles a local time the clocks pass twice; after prepare().
+    void setStartFromIsoWithOffset(const std::string& iso);
 
 private:
     std::vector<std::int32_t> holidayDays_;  // days since 1970-01-01, sorted

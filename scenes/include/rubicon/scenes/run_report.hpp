@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "rubicon/scenes/calendar.hpp"
+
 namespace rubicon::scenes {
 
 struct RunPhase {
@@ -48,6 +50,11 @@ struct RunReport {
     double makespan = 0.0, cost = 0.0, distance = 0.0, waited = 0.0;
     long long steps = 0;
     std::size_t feasible = 0, rejected = 0;
+    // Where the plan had a calendar (docs/cli.md, "Dates"): the dates of the run's seconds, and the
+    // makespan in working days and the overtime.
+    std::optional<WorkingCalendar> calendar;
+    double workingDays = 0.0, overtime = 0.0;
+    double firstStart = 0.0, lastEnd = 0.0;  // seconds: the span the dates of the totals give
 };
 
 // Reads a `rubicon simulate` report. Throws InputError (file:line:column) for a file that is
