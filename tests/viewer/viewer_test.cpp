@@ -400,5 +400,16 @@ TEST(ReportHtml, SaysWhoMovedEachRobotTask) {
     EXPECT_NE(paper.find("every step from the scripts"), std::string::npos);
 }
 
+TEST(ReportHtml, APlanWithACalendarShowsItsDatesInTheReportAndTheViewer) {
+    const fs::path run = simulated("scenes/calendar/panel-shift.plan.yaml", "panel-shift");
+    EXPECT_NE(render::reportHtml(run).find("Fri 2027-04-30 16:50 CEST to Tue 2027-05-04 13:15 CEST · overtime 0:10:12"), std::string::npos);
+    const json data = parseData(render::viewerData(run));
+    EXPECT_EQ(data.at("calendar").at("time_zone"), "Europe/Paris");
+    EXPECT_EQ(data.at("calendar").at("start_utc_s"), 1809096600);  // 2027-04-30T14:50:00Z, 16:50 in Paris
+    // A run without a calendar shows none.
+    EXPECT_FALSE(parseData(render::viewerData(test::paperPanelRun())).contains("calendar"));
+    EXPECT_EQ(render::reportHtml(test::paperPanelRun()).find("Working days"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rubicon
