@@ -32,7 +32,10 @@ schedules::ExportedSchedule exported(const scenes::RunReport& report) {
 }  // namespace
 
 std::string exportSchedule(const std::filesystem::path& run, const ScheduleExportOptions& options, io::OutputTransaction& outputs) {
-    const std::string startText = options.start.empty() ? std::string(kDefaultExportStart) : options.start;
+    const scenes::RunReport report = scenes::readRunReport(run / "report.json");
+    // A run on a calendar starts at the calendar's start (to the minute), unless --start says otherwise.
+    const std::string defaultStart = report.calendar ? report.calendar->start.substr(0, 16) : std::string(kDefaultExportStart);
+    const std::string startText = options.start.empty() ? defaultStart : options.start;
     const std::optional<long long> start = schedules::parseStartDate(startText);
     if (!start)
         throw ArgumentError(
@@ -40,7 +43,7 @@ std::string exportSchedule(const std::filesystem::path& run, const ScheduleExpor
     std::filesystem::path xml, csv;
     if (!options.msproject.empty()) xml = outputs.file({options.msproject, "the MS Project XML file (--msproject)", isExportedMsProject, true});
     if (!options.csv.empty()) csv = outputs.file({options.csv, "the schedule's CSV file (--csv)", isExportedCsv, true});
-    const schedules::ExportedSchedule schedule = exported(scenes::readRunReport(run / "report.json"));
+    const schedules::ExportedSchedule schedule = exported(report);
     std::string said;
     if (!xml.empty()) {
         outputs.write(xml, schedules::writeMsProject(schedule, *start));

@@ -11,13 +11,12 @@ namespace rubicon::cli {
 
 struct ScheduleExportOptions {
     std::filesystem::path msproject, csv;  // empty: not asked for
-    std::string start;                     // --start; empty: the default (kDefaultExportStart)
+    std::string start;                     // --start; empty: the calendar's start, or kDefaultExportStart
     bool wanted() const { return !msproject.empty() || !csv.empty(); }
 };
 
-// Where the exported schedule starts when --start is not given. When report.json carries the
-// plan's calendar (its start date and time), that is to be the default instead: this is the one
-// place to take it from.
+// Where the exported schedule starts when --start is not given and the run has no calendar (one
+// that has starts at its calendar's start).
 inline constexpr const char* kDefaultExportStart = "2027-01-04T08:00";
 
 // Checks the options (ArgumentError), declares the outputs to `outputs`, then reads the run's

@@ -10,6 +10,7 @@
 #include <queue>
 #include <tuple>
 
+#include "calendar_plan.hpp"
 #include "lifts.hpp"
 #include "plan_schedule.hpp"
 #include "plan_world.hpp"
@@ -51,6 +52,7 @@ public:
             if (auto seed = count(*n, "'planner_seed'", 0, std::numeric_limits<std::int64_t>::max())) plan.plannerSeed = *seed;
         }
         if (auto n = root.optional("lifts")) plan.lifts = detail::readLiftThresholds(file_, *n, d_);
+        if (auto n = root.optional("calendar")) plan.calendar = detail::readCalendar(file_, *n, d_);
         if (auto n = root.required("site")) readSite(*n, plan);
         if (auto n = root.required("components")) readComponents(*n, plan);
         if (auto n = root.required("agents")) readAgents(*n, plan);

@@ -67,5 +67,12 @@ echo "not ours" >"$work/theirs.csv"
 [ $? -eq 2 ] || fail "export over a file of another kind should exit 2"
 [ "$(cat "$work/theirs.csv")" = "not ours" ] || fail "export replaced a file of another kind"
 
+# A run on a calendar is exported from the calendar's start, not from the default date.
+"$rubicon" simulate "$root/scenes/calendar/panel-shift.plan.yaml" -o "$work/shift" --no-replay -q >"$work/out" 2>&1 ||
+  fail "simulate on a calendar: $(cat "$work/out")"
+"$rubicon" export "$work/shift" --csv "$work/shift.csv" >"$work/out" 2>&1 || fail "export of a run on a calendar: $(cat "$work/out")"
+grep -q "^T-standing,robot,.*,0.000,.*,2027-04-30T16:50:00," "$work/shift.csv" ||
+  fail "a run on a calendar starts at the calendar's start: $(head -2 "$work/shift.csv")"
+
 [ "$failures" -eq 0 ] && echo "schedule command-line tests passed"
 exit $((failures > 0))
