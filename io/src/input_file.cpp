@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string errnoText(int code) { return std::strerror(code); }
+std::string systemErrorText(int code) { return std::strerror(code); }
 
 // A file descriptor that closes itself.
 struct Descriptor {
@@ -70,14 +70,14 @@ void requireRegularFile(const fs::path& path, std::uint64_t limit) {
     struct stat st;
     if (::stat(path.c_str(), &st) != 0) {
         const int code = errno;
-        throw InputFault(code == ENOENT ? std::string("no such file") : fmt::format("cannot read it: {}", errnoText(code)));
+        throw InputFault(code == ENOENT ? std::string("no such file") : fmt::format("cannot read it: {}", systemErrorText(code)));
     }
     if (!S_ISREG(st.st_mode)) {
         if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) throw InputFault("is a pipe or a device; this input is read from a regular file only");
         throw InputFault(kindRefused(st.st_mode));
     }
     if (static_cast<std::uint64_t>(st.st_size) > limit) tooLarge(limit, true, static_cast<std::uint64_t>(st.st_size));
-    if (::access(path.c_str(), R_OK) != 0) throw InputFault(fmt::format("cannot read it: {}", errnoText(errno)));
+    if (::access(path.c_str(), R_OK) != 0) throw InputFault(fmt::format("cannot read it: {}", systemErrorText(errno)));
 }
 
 std::string readInput(const fs::path& path, std::uint64_t limit) {
@@ -89,7 +89,7 @@ std::string readBookkeeping(const fs::path& path, std::uint64_t limit) {
     struct stat st;
     if (::stat(path.c_str(), &st) != 0) {
         const int code = errno;
-        throw InputFault(code == ENOENT ? std::string("no such file") : fmt::format("cannot read it: {}", errnoText(code)));
+        throw InputFault(code == ENOENT ? std::string("no such file") : fmt::format("cannot read it: {}", systemErrorText(code)));
     }
     const bool regular = S_ISREG(st.st_mode);
     const bool stream = S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode);
@@ -99,7 +99,7 @@ std::string readBookkeeping(const fs::path& path, std::uint64_t limit) {
     Descriptor file;
     // Not blocking, so that opening a FIFO with no writer returns at once.
     file.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (stream ? O_NONBLOCK : 0));
-    if (file.fd < 0) throw InputFault(fmt::format("cannot open it for reading: {}", errnoText(errno)));
+    if (file.fd < 0) throw InputFault(fmt::format("cannot open it for reading: {}", systemErrorText(errno)));
 
     std::string bytes;
     if (regular) bytes.reserve(static_cast<std::size_t>(st.st_size));
@@ -118,7 +118,7 @@ std::string readBookkeeping(const fs::path& path, std::uint64_t limit) {
                     checkInterrupted();
                     continue;
                 }
-                throw InputFault(fmt::format("cannot read it: {}", errnoText(errno)));
+                throw InputFault(fmt::format("cannot read it: {}", systemErrorText(errno)));
             }
             if (ready == 0) continue;  // the idle check above ends it
         }
@@ -129,7 +129,7 @@ std::string readBookkeeping(const fs::path& path, std::uint64_t limit) {
                 continue;
             }
             if (errno == EAGAIN || errno == EWOULDBLOCK) continue;
-            throw InputFault(fmt::format("cannot read it: {}", errnoText(errno)));
+            throw InputFault(fmt::format("cannot read it: {}", systemErrorText(errno)));
         }
         if (got == 0) break;
         if (bytes.size() + static_cast<std::size_t>(got) > limit) tooLarge(limit, false, 0);

@@ -33,10 +33,10 @@ namespace {
 // million-vertex mesh there takes minutes: the first run of the suite checks them, and the
 // instrumented one gives inputs past the bounds of what is printed a fifth as big.
 #define SKIP_WHEN_INSTRUMENTED() GTEST_SKIP() << "sizes at their bounds are checked by the uninstrumented run"
-constexpr int kShrink = 5;
+constexpr int kInputShrink = 5;
 #else
 #define SKIP_WHEN_INSTRUMENTED() (void)0
-constexpr int kShrink = 1;
+constexpr int kInputShrink = 1;
 #endif
 
 std::string firstError(const test::ProcessResult& r) {
@@ -295,7 +295,7 @@ TEST(Bounds, AnErrorOnALongLineQuotesAWindowOfIt) {
     // A 20 MB line where a number belongs: the message quotes what it found, cut; the line is
     // quoted around its place only.
     std::string plan = test::goodPlan();
-    plan.replace(plan.find("hourly_cost: 25000"), 18, "hourly_cost: " + std::string((20 << 20) / kShrink, 'x'));
+    plan.replace(plan.find("hourly_cost: 25000"), 18, "hourly_cost: " + std::string((20 << 20) / kInputShrink, 'x'));
     test::writeBytes(work / "long.plan.yaml", plan);
     const auto r = validate(work / "long.plan.yaml");
     EXPECT_EQ(r.status, 2);
@@ -305,7 +305,7 @@ TEST(Bounds, AnErrorOnALongLineQuotesAWindowOfIt) {
     EXPECT_NE(r.err.find("more characters)"), std::string::npos) << r.err.substr(0, 3000);
     EXPECT_NE(r.err.find("   22 |     hourly_cost: xxx"), std::string::npos) << r.err.substr(0, 3000);
     // A syntax error at the end of a 20 MB line: the window is where the error is.
-    plan = test::goodPlan() + "oops: " + std::string((20 << 20) / kShrink, 'y') + ": 1\n";
+    plan = test::goodPlan() + "oops: " + std::string((20 << 20) / kInputShrink, 'y') + ": 1\n";
     test::writeBytes(work / "syntax.plan.yaml", plan);
     const auto syntax = validate(work / "syntax.plan.yaml");
     EXPECT_EQ(syntax.status, 2);
@@ -318,7 +318,7 @@ TEST(Bounds, OfAHundredThousandErrorsTheFirstFiftyArePrintedAndTheRestCounted) {
     const fs::path work = test::temporaryFolder();
     std::string plan = test::goodPlan();
     std::string tasks;
-    const int errors = 100000 / kShrink;
+    const int errors = 100000 / kInputShrink;
     for (int i = 0; i < errors; ++i) tasks += fmt::format("  - {{id: X-{}, component: nothing, robot: crane}}\n", i);
     plan += tasks;
     test::writeBytes(work / "many.plan.yaml", plan);
