@@ -7,30 +7,22 @@
 #include <map>
 #include <numbers>
 
+#include "decimal_text.hpp"
 #include "rubicon/text/expression.hpp"
 
 namespace rubicon::interchange {
 
 namespace {
 
+using detail::decimalText;
+
 // Lengths in plans lie within this of the site's origin (docs/task-plans.md, "Conventions").
 constexpr double kMaxLength = 10000.0;
 constexpr double kMaxDuration = 365.0 * 86400.0;
 
-// Enough digits for a tenth of a millimetre, and no more: `3000 mm` is `3`, not `3.0000000000000004`.
-std::string number(double value, int decimals = 4) {
-    std::string s = fmt::format("{:.{}f}", value, decimals);
-    if (s.find('.') != std::string::npos) {
-        while (s.back() == '0') s.pop_back();
-        if (s.back() == '.') s.pop_back();
-    }
-    if (s == "-0") s = "0";
-    return s;
-}
-
 std::string poseText(double x, double y, double z, double yaw) {
-    std::string s = fmt::format("translate({}, {}, {})", number(x), number(y), number(z));
-    const std::string degrees = number(yaw * 180.0 / std::numbers::pi);
+    std::string s = fmt::format("translate({}, {}, {})", decimalText(x), decimalText(y), decimalText(z));
+    const std::string degrees = decimalText(yaw * 180.0 / std::numbers::pi);
     if (degrees != "0") s += fmt::format(" * rotate_z({})", degrees);
     return s;
 }
@@ -123,7 +115,7 @@ private:
             item.verbatim[static_cast<int>(RowPart::hold)] = true;
         } else if (item.box) {
             // Precast pieces are lifted by anchors cast into their top face.
-            item.hold = fmt::format("translate(0, 0, {})", number((*item.box)[2] / 2.0));
+            item.hold = fmt::format("translate(0, 0, {})", decimalText((*item.box)[2] / 2.0));
         }
         if (auto colour = row.text("colour")) {
             if (isColour(*colour)) item.colour = *colour;

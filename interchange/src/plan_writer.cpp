@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include "decimal_text.hpp"
 
 namespace rubicon::interchange {
 
@@ -11,15 +12,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string number(double value, int decimals) {
-    std::string s = fmt::format("{:.{}f}", value, decimals);
-    if (s.find('.') != std::string::npos) {
-        while (s.back() == '0') s.pop_back();
-        if (s.back() == '.') s.pop_back();
-    }
-    if (s == "-0") s = "0";
-    return s;
-}
+using detail::decimalText;
 
 // A YAML double-quoted scalar: whatever the cell held, it stays one string.
 std::string yamlQuoted(std::string_view s) {
@@ -68,11 +61,11 @@ private:
 
 std::string durationText(double seconds) {
     const double rounded = std::round(seconds * 1000.0) / 1000.0;
-    if (rounded != 0.0 && std::fmod(rounded, 60.0) == 0.0) return fmt::format("{} min", number(rounded / 60.0, 0));
-    return fmt::format("{} s", number(rounded, 3));
+    if (rounded != 0.0 && std::fmod(rounded, 60.0) == 0.0) return fmt::format("{} min", decimalText(rounded / 60.0, 0));
+    return fmt::format("{} s", decimalText(rounded, 3));
 }
 
-std::string massText(double kilograms) { return fmt::format("{} t", number(kilograms / 1000.0, 4)); }
+std::string massText(double kilograms) { return fmt::format("{} t", decimalText(kilograms / 1000.0, 4)); }
 
 WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
     WrittenPlan plan;
@@ -90,13 +83,14 @@ WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
         const SourceLocation& at = row.origins[static_cast<int>(RowPart::row)];
         w.lines(fmt::format("  {}:\n    kind: {}\n", row.id, isPlanId(row.kind) ? row.kind : yamlQuoted(row.kind)), at);
         if (row.box)
-            w.lines(fmt::format("    box: [{}, {}, {}]\n", number((*row.box)[0], 4), number((*row.box)[1], 4), number((*row.box)[2], 4)),
-                    row.origins[static_cast<int>(RowPart::shape)]);
+            w.lines(
+                fmt::format("    box: [{}, {}, {}]\n", decimalText((*row.box)[0], 4), decimalText((*row.box)[1], 4), decimalText((*row.box)[2], 4)),
+                row.origins[static_cast<int>(RowPart::shape)]);
         else
             w.lines(fmt::format("    mesh: {{file: {}}}\n", yamlQuoted(rebased(*row.mesh, sources.tableFolder, sources.planFolder))),
                     row.origins[static_cast<int>(RowPart::shape)]);
         if (row.mass) w.lines(fmt::format("    mass: {}\n", massText(*row.mass)), at);
-        else w.lines(fmt::format("    density: {} kg/m3\n", number(*row.density, 3)), at);
+        else w.lines(fmt::format("    density: {} kg/m3\n", decimalText(*row.density, 3)), at);
         w.lines(fmt::format("    delivery: {}\n", yamlQuoted(row.delivery)), row.origins[static_cast<int>(RowPart::delivery)],
                 row.verbatim[static_cast<int>(RowPart::delivery)]);
         w.lines(fmt::format("    placement: {}\n", yamlQuoted(row.placement)), row.origins[static_cast<int>(RowPart::placement)],

@@ -8,16 +8,14 @@
 #include <cmath>
 #include <optional>
 
+#include "viewer_charts.hpp"
+
 namespace rubicon::render {
 
 namespace {
 
 using viewer::escapeHtml;
-
-std::string n(double v) {
-    const double r = std::round(v * 100.0) / 100.0;
-    return fmt::format("{:.2f}", r == 0.0 ? 0.0 : r);
-}
+using viewer::svgNumber;
 
 std::string percent(const std::optional<double>& share) { return share ? fmt::format("{:.1f}%", 100.0 * *share) : "beyond the chart"; }
 
@@ -50,28 +48,29 @@ std::string liftChartSvg(const viewer::RunReport& run) {
 
     std::string svg = fmt::format(
         R"(<svg xmlns="http://www.w3.org/2000/svg" class="lift-chart" viewBox="0 0 {} {}" role="img" aria-label="Share of the load chart used by each lift against radius" font-family="system-ui, -apple-system, 'Segoe UI', Roboto, 'DejaVu Sans', sans-serif">)",
-        n(width), n(height));
+        svgNumber(width), svgNumber(height));
     // Grid: shares every 10 %, radii every 10 m.
     for (int s = 0; s <= static_cast<int>(std::lround(maxShare * 10.0)); ++s) {
         const double share = s / 10.0;
         svg += fmt::format(
             R"(<line x1="{}" x2="{}" y1="{}" y2="{}" stroke="#e3e7eb"/><text x="{}" y="{}" font-size="10" fill="#5b6570" text-anchor="end">{}%</text>)",
-            n(left), n(width - right), n(y(share)), n(y(share)), n(left - 6), n(y(share) + 3), s * 10);
+            svgNumber(left), svgNumber(width - right), svgNumber(y(share)), svgNumber(y(share)), svgNumber(left - 6), svgNumber(y(share) + 3),
+            s * 10);
     }
     for (int r = 0; r <= static_cast<int>(maxRadius); r += 10)
         svg += fmt::format(
             R"(<line x1="{0}" x2="{0}" y1="{1}" y2="{2}" stroke="#eef1f4"/><text x="{0}" y="{3}" font-size="10" fill="#5b6570" text-anchor="middle">{4} m</text>)",
-            n(x(r)), n(top), n(bottom), n(bottom + 14), r);
+            svgNumber(x(r)), svgNumber(top), svgNumber(bottom), svgNumber(bottom + 14), r);
     for (int q = 0; q <= 4; ++q)
-        svg += fmt::format(R"(<text x="{}" y="{}" font-size="10" fill="#8a6d3b">{:g} t</text>)", n(width - right + 6),
-                           n(yCapacity(topCapacity * q / 4.0) + 3), topCapacity * q / 4.0 / 1000.0);
-    svg += fmt::format(R"(<text x="{}" y="{}" font-size="11" fill="#27313b" text-anchor="middle">radius</text>)", n((left + width - right) / 2),
-                       n(bottom + 32));
+        svg += fmt::format(R"(<text x="{}" y="{}" font-size="10" fill="#8a6d3b">{:g} t</text>)", svgNumber(width - right + 6),
+                           svgNumber(yCapacity(topCapacity * q / 4.0) + 3), topCapacity * q / 4.0 / 1000.0);
+    svg += fmt::format(R"(<text x="{}" y="{}" font-size="11" fill="#27313b" text-anchor="middle">radius</text>)",
+                       svgNumber((left + width - right) / 2), svgNumber(bottom + 32));
     // The load charts' curves, against the capacity axis.
     for (const scenes::RunLoadChart& c : run.lifts.charts) {
         std::string points;
-        for (const auto& [radius, capacity] : c.points) points += fmt::format("{},{} ", n(x(radius)), n(yCapacity(capacity)));
-        if (!c.points.empty()) points += fmt::format("{},{}", n(x(c.points.back().first)), n(yCapacity(0.0)));
+        for (const auto& [radius, capacity] : c.points) points += fmt::format("{},{} ", svgNumber(x(radius)), svgNumber(yCapacity(capacity)));
+        if (!c.points.empty()) points += fmt::format("{},{}", svgNumber(x(c.points.back().first)), svgNumber(yCapacity(0.0)));
         svg += fmt::format(
             R"(<polyline class="load-chart" points="{}" fill="none" stroke="#8a6d3b" stroke-width="1.5" stroke-dasharray="5 3"><title>{} load chart</title></polyline>)",
             points, escapeHtml(c.robot));
@@ -81,7 +80,7 @@ std::string liftChartSvg(const viewer::RunReport& run) {
          {std::tuple{run.lifts.warning, "warning", "#e08a00"}, std::tuple{run.lifts.critical, "critical", "#c0262d"}})
         svg += fmt::format(
             R"(<line class="threshold {1}" x1="{2}" x2="{3}" y1="{0}" y2="{0}" stroke="{4}" stroke-width="1.5"/><text x="{3}" y="{5}" font-size="10" fill="{4}" text-anchor="end">{1} {6:g}%</text>)",
-            n(y(line)), name, n(left), n(width - right), colour, n(y(line) - 4), 100.0 * line);
+            svgNumber(y(line)), name, svgNumber(left), svgNumber(width - right), colour, svgNumber(y(line) - 4), 100.0 * line);
     // Each lift: pick-up, the path's worst point, set-down, joined in that order.
     for (const viewer::RunTask& t : run.tasks) {
         if (!t.lift) continue;
@@ -92,11 +91,12 @@ std::string liftChartSvg(const viewer::RunReport& run) {
         if (l.pathWorstRadius && l.pathWorstShare) points.emplace_back(*l.pathWorstRadius, *l.pathWorstShare);
         if (l.setDownShare) points.emplace_back(l.setDownRadius, *l.setDownShare);
         std::string line;
-        for (const auto& [r, s] : points) line += fmt::format("{},{} ", n(x(r)), n(y(s)));
+        for (const auto& [r, s] : points) line += fmt::format("{},{} ", svgNumber(x(r)), svgNumber(y(s)));
         svg += fmt::format(
             R"(<g class="lift" data-task="{}"><title>{} · {} · {}</title><polyline points="{}" fill="none" stroke="{}" stroke-opacity="0.5"/>)",
             escapeHtml(t.id), escapeHtml(t.id), percent(l.chartShare), escapeHtml(l.flag), line, colour);
-        for (const auto& [r, s] : points) svg += fmt::format(R"(<circle cx="{}" cy="{}" r="3.5" fill="{}"/>)", n(x(r)), n(y(s)), colour);
+        for (const auto& [r, s] : points)
+            svg += fmt::format(R"(<circle cx="{}" cy="{}" r="3.5" fill="{}"/>)", svgNumber(x(r)), svgNumber(y(s)), colour);
         svg += "</g>";
     }
     svg += "</svg>";

@@ -21,12 +21,6 @@ constexpr std::array<const char*, 10> palette = {"#4e79a7", "#f28e2b", "#59a14f"
                                                  "#edc948", "#9c755f", "#ff9da7", "#bab0ac", "#e15759"};
 constexpr const char* rejectedColour = "#c0262d";
 
-// Numbers in the SVG: two decimals, no "-0.00".
-std::string n(double v) {
-    const double r = std::round(v * 100.0) / 100.0;
-    return fmt::format("{:.2f}", r == 0.0 ? 0.0 : r);
-}
-
 struct Axis {
     ChartLayout layout;
     double end = 1.0;  // seconds: the makespan (1 when nothing took time)
@@ -62,9 +56,10 @@ std::string timeGrid(const Axis& axis, double y0, double y1, double labelY) {
         const double t = i * step;
         if (t > axis.end * (1.0 + engine::tolerance::kWhole)) break;
         const double x = axis.x(t);
-        svg += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#d5d9de" stroke-width="1"/>)", n(x), n(y0), n(y1));
-        svg +=
-            fmt::format(R"(<text x="{}" y="{}" text-anchor="middle" font-size="11" fill="#5b6570">{}</text>)", n(x), n(labelY), tickLabel(t, step));
+        svg += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#d5d9de" stroke-width="1"/>)", svgNumber(x), svgNumber(y0),
+                           svgNumber(y1));
+        svg += fmt::format(R"(<text x="{}" y="{}" text-anchor="middle" font-size="11" fill="#5b6570">{}</text>)", svgNumber(x), svgNumber(labelY),
+                           tickLabel(t, step));
     }
     return svg + "</g>";
 }
@@ -72,7 +67,8 @@ std::string timeGrid(const Axis& axis, double y0, double y1, double labelY) {
 std::string rootAttributes(const Axis& axis, double height, const char* cls, const char* label) {
     return fmt::format(
         R"(<svg xmlns="http://www.w3.org/2000/svg" class="{}" viewBox="0 0 {} {}" role="img" aria-label="{}" data-left="{}" data-right="{}" data-width="{}" data-end="{}" font-family="system-ui, -apple-system, 'Segoe UI', Roboto, 'DejaVu Sans', sans-serif">)",
-        cls, n(axis.layout.width), n(height), label, n(axis.layout.left), n(axis.layout.right), n(axis.layout.width), axis.end);
+        cls, svgNumber(axis.layout.width), svgNumber(height), label, svgNumber(axis.layout.left), svgNumber(axis.layout.right),
+        svgNumber(axis.layout.width), axis.end);
 }
 
 std::string taskTitle(const RunReport& run, const RunTask& t) {
@@ -112,12 +108,12 @@ std::string ganttSvg(const RunReport& run, bool links, const ChartLayout& layout
     // Rows: a band each, the agent's name at the left.
     for (std::size_t i = 0; i < agents.size(); ++i) {
         const double y = top + rowHeight * static_cast<double>(i);
-        svg += fmt::format(R"(<rect x="0" y="{}" width="{}" height="{}" fill="{}"/>)", n(y), n(layout.width), n(rowHeight),
+        svg += fmt::format(R"(<rect x="0" y="{}" width="{}" height="{}" fill="{}"/>)", svgNumber(y), svgNumber(layout.width), svgNumber(rowHeight),
                            i % 2 == 0 ? "#f5f7f9" : "#ffffff");
         std::string label = agents[i];
         const auto fits = static_cast<std::size_t>(std::max((layout.left - 12.0) / 7.0, 4.0));  // characters of 12 px text
         if (label.size() > fits) label = label.substr(0, fits - 1) + "…";
-        svg += fmt::format(R"(<text x="8" y="{}" font-size="12" font-weight="600" fill="#27313b">{}</text>)", n(y + rowHeight / 2 + 4),
+        svg += fmt::format(R"(<text x="8" y="{}" font-size="12" font-weight="600" fill="#27313b">{}</text>)", svgNumber(y + rowHeight / 2 + 4),
                            escapeHtml(label));
     }
     svg += timeGrid(axis, top, rowsBottom, rowsBottom + 15.0);
@@ -137,34 +133,34 @@ std::string ganttSvg(const RunReport& run, bool links, const ChartLayout& layout
             if (!t.feasible) {
                 if (x1 - x0 >= 1.0)
                     bar += fmt::format(R"~(<rect x="{}" y="{}" width="{}" height="{}" fill="url(#rejected-hatch)" stroke="{}" stroke-width="0.8"/>)~",
-                                       n(x0), n(y), n(w), n(barHeight), rejectedColour);
+                                       svgNumber(x0), svgNumber(y), svgNumber(w), svgNumber(barHeight), rejectedColour);
                 // A mark where it was rejected: a red triangle over the row.
-                bar += fmt::format(R"(<path d="M{} {}l5 -8h-10z" fill="{}" stroke="#ffffff" stroke-width="0.8"/>)", n(x1), n(y + barHeight / 2 + 4),
-                                   rejectedColour);
+                bar += fmt::format(R"(<path d="M{} {}l5 -8h-10z" fill="{}" stroke="#ffffff" stroke-width="0.8"/>)", svgNumber(x1),
+                                   svgNumber(y + barHeight / 2 + 4), rejectedColour);
                 continue;
             }
             const bool phased = agent == &t.agent && t.kind == "robot" && !t.phases.empty() && x1 - x0 >= 4.0;
             if (!phased) {
-                bar += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="{}"{}/>)", n(x0), n(y), n(w), n(barHeight), colour,
-                                   agent == &t.crew ? R"( fill-opacity="0.8")" : "");
+                bar += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="{}"{}/>)", svgNumber(x0), svgNumber(y), svgNumber(w),
+                                   svgNumber(barHeight), colour, agent == &t.crew ? R"( fill-opacity="0.8")" : "");
                 continue;
             }
             for (const RunPhase& p : t.phases) {
                 const double px0 = axis.x(p.start), px1 = axis.x(p.end);
                 if (px1 - px0 <= 0.0) continue;
-                bar += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="{}" fill-opacity="{}"/>)", n(px0), n(y), n(px1 - px0),
-                                   n(barHeight), colour, phaseOpacity(p.name));
+                bar += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="{}" fill-opacity="{}"/>)", svgNumber(px0), svgNumber(y),
+                                   svgNumber(px1 - px0), svgNumber(barHeight), colour, phaseOpacity(p.name));
             }
             // A hairline between tasks, so that back-to-back tasks read as separate bars.
-            bar += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#ffffff" stroke-width="0.6"/>)", n(x0), n(y), n(w),
-                               n(barHeight));
+            bar += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#ffffff" stroke-width="0.6"/>)", svgNumber(x0),
+                               svgNumber(y), svgNumber(w), svgNumber(barHeight));
         }
         bar += "</g>";
         svg += links ? fmt::format(R"(<a href="#task-{}">{}</a>)", escapeHtml(t.id), bar) : bar;
     }
     svg += "</g>";
     svg += fmt::format(R"(<line class="playhead" x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#d62728" stroke-width="1.5" visibility="hidden"/>)",
-                       n(axis.x(0.0)), n(top - 4), n(rowsBottom));
+                       svgNumber(axis.x(0.0)), svgNumber(top - 4), svgNumber(rowsBottom));
     return svg + "</svg>";
 }
 
@@ -223,27 +219,28 @@ std::string costCurveSvg(const RunReport& run, const ChartLayout& layout) {
     auto y = [&](double v) { return bottom - v / total * plotHeight; };
     std::string svg = rootAttributes(axis, height, "cost-curve", "Running cost over process time");
     if (layout.left >= 110.0) {  // room for a label beside the cost axis
-        svg += fmt::format(R"(<text x="8" y="{}" font-size="12" font-weight="600" fill="#27313b">cost</text>)", n(top + 12));
-        svg += fmt::format(R"(<text x="8" y="{}" font-size="11" fill="#5b6570">{}</text>)", n(top + 27), escapeHtml(run.currency));
+        svg += fmt::format(R"(<text x="8" y="{}" font-size="12" font-weight="600" fill="#27313b">cost</text>)", svgNumber(top + 12));
+        svg += fmt::format(R"(<text x="8" y="{}" font-size="11" fill="#5b6570">{}</text>)", svgNumber(top + 27), escapeHtml(run.currency));
     }
     svg += timeGrid(axis, top, bottom, bottom + 15.0);
     // Cost grid: quarters of the total.
     for (int q = 1; q <= 4; ++q) {
         const double v = total * q / 4.0;
-        svg += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="#e6e9ed" stroke-width="1"/>)", n(layout.left), n(y(v)),
-                           n(layout.width - layout.right));
-        svg += fmt::format(R"(<text x="{}" y="{}" text-anchor="end" font-size="10" fill="#5b6570">{}</text>)", n(layout.left - 4), n(y(v) + 3),
-                           grouped(v));
+        svg += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="#e6e9ed" stroke-width="1"/>)", svgNumber(layout.left),
+                           svgNumber(y(v)), svgNumber(layout.width - layout.right));
+        svg += fmt::format(R"(<text x="{}" y="{}" text-anchor="end" font-size="10" fill="#5b6570">{}</text>)", svgNumber(layout.left - 4),
+                           svgNumber(y(v) + 3), grouped(v));
     }
     std::string points;
-    for (std::size_t i = 0; i < times.size(); ++i) points += fmt::format("{}{},{}", i ? " " : "", n(axis.x(times[i])), n(y(values[i])));
-    svg += fmt::format(R"(<polygon points="{} {},{} {},{}" fill="#4e79a7" fill-opacity="0.14"/>)", points, n(axis.x(times.back())), n(bottom),
-                       n(axis.x(0.0)), n(bottom));
+    for (std::size_t i = 0; i < times.size(); ++i)
+        points += fmt::format("{}{},{}", i ? " " : "", svgNumber(axis.x(times[i])), svgNumber(y(values[i])));
+    svg += fmt::format(R"(<polygon points="{} {},{} {},{}" fill="#4e79a7" fill-opacity="0.14"/>)", points, svgNumber(axis.x(times.back())),
+                       svgNumber(bottom), svgNumber(axis.x(0.0)), svgNumber(bottom));
     svg += fmt::format(R"(<polyline points="{}" fill="none" stroke="#2f5d8a" stroke-width="1.8" stroke-linejoin="round"/>)", points);
-    svg += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="#9aa3ad" stroke-width="1"/>)", n(layout.left), n(bottom),
-                       n(layout.width - layout.right));
+    svg += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="#9aa3ad" stroke-width="1"/>)", svgNumber(layout.left), svgNumber(bottom),
+                       svgNumber(layout.width - layout.right));
     svg += fmt::format(R"(<line class="playhead" x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#d62728" stroke-width="1.5" visibility="hidden"/>)",
-                       n(axis.x(0.0)), n(top - 4), n(bottom));
+                       svgNumber(axis.x(0.0)), svgNumber(top - 4), svgNumber(bottom));
     return svg + "</svg>";
 }
 
@@ -255,20 +252,26 @@ std::string costByAgentSvg(const RunReport& run) {
     const double height = rowHeight * static_cast<double>(std::max<std::size_t>(run.costByAgent.size(), 1)) + 8.0;
     std::string svg = fmt::format(
         R"(<svg xmlns="http://www.w3.org/2000/svg" class="cost-by-agent" viewBox="0 0 {} {}" role="img" aria-label="Cost by agent" font-family="system-ui, -apple-system, 'Segoe UI', Roboto, 'DejaVu Sans', sans-serif">)",
-        n(width), n(height));
+        svgNumber(width), svgNumber(height));
     const double total = std::max(run.cost, kLeastCost);
     for (std::size_t i = 0; i < run.costByAgent.size(); ++i) {
         const auto& [agent, cost] = run.costByAgent[i];
         const double y = 4.0 + rowHeight * static_cast<double>(i);
         const double w = cost / most * (width - left - right);
-        svg += fmt::format(R"(<text x="{}" y="{}" text-anchor="end" font-size="12" font-weight="600" fill="#27313b">{}</text>)", n(left - 10),
-                           n(y + rowHeight / 2 + 4), escapeHtml(agent));
-        svg += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" rx="2" fill="{}"/>)", n(left), n(y + (rowHeight - barHeight) / 2),
-                           n(std::max(w, 0.5)), n(barHeight), palette[i % palette.size()]);
-        svg += fmt::format(R"(<text x="{}" y="{}" font-size="12" fill="#27313b">{} {} ({:.1f}%)</text>)", n(left + w + 8), n(y + rowHeight / 2 + 4),
-                           grouped(cost), escapeHtml(run.currency), 100.0 * cost / total);
+        svg += fmt::format(R"(<text x="{}" y="{}" text-anchor="end" font-size="12" font-weight="600" fill="#27313b">{}</text>)", svgNumber(left - 10),
+                           svgNumber(y + rowHeight / 2 + 4), escapeHtml(agent));
+        svg +=
+            fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" rx="2" fill="{}"/>)", svgNumber(left),
+                        svgNumber(y + (rowHeight - barHeight) / 2), svgNumber(std::max(w, 0.5)), svgNumber(barHeight), palette[i % palette.size()]);
+        svg += fmt::format(R"(<text x="{}" y="{}" font-size="12" fill="#27313b">{} {} ({:.1f}%)</text>)", svgNumber(left + w + 8),
+                           svgNumber(y + rowHeight / 2 + 4), grouped(cost), escapeHtml(run.currency), 100.0 * cost / total);
     }
     return svg + "</svg>";
+}
+
+std::string svgNumber(double v) {
+    const double r = std::round(v * 100.0) / 100.0;
+    return fmt::format("{:.2f}", r == 0.0 ? 0.0 : r);
 }
 
 }  // namespace rubicon::render::viewer

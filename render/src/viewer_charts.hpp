@@ -32,4 +32,7 @@ std::string costByAgentSvg(const RunReport& run);
 // The running cost at a time (what the curve shows).
 double costAt(const RunReport& run, double time);
 
+// A number in an SVG: two decimals, no "-0.00".
+std::string svgNumber(double v);
+
 }  // namespace rubicon::render::viewer

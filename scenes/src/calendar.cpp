@@ -15,7 +15,7 @@ namespace rubicon::scenes {
 
 namespace {
 
-using std::chrono::seconds;
+using Seconds = std::chrono::seconds;
 
 const date::time_zone* zoneNamed(const std::string& name) {
     try {
@@ -71,7 +71,7 @@ void WorkingCalendar::prepare() {
     if ((start.size() != 16 && !hasSeconds) || !parseIsoDate(start.substr(0, 10), day) || (start[10] != 'T' && start[10] != ' ') ||
         !clockTime(start, 11, time) || time >= 24 * 3600 || (hasSeconds && (start[16] != ':' || !digits(start, 17, 2, s) || s > 59)))
         throw std::invalid_argument(fmt::format("'{}' is not a local date and time: write it as 2027-04-05T08:00", start));
-    const date::local_seconds local = date::local_days{date::days{day}} + seconds{time + s};
+    const date::local_seconds local = date::local_days{date::days{day}} + Seconds{time + s};
     // A time a daylight-saving change skips is taken as the change itself.
     startUtc = zone->to_sys(local, date::choose::earliest).time_since_epoch().count();
     start = date::format("%FT%T", local);
@@ -85,7 +85,7 @@ void WorkingCalendar::prepare() {
 }
 
 std::int32_t WorkingCalendar::localDay(double t) const {
-    const date::sys_seconds at{seconds{startUtc + std::llround(std::floor(t))}};
+    const date::sys_seconds at{Seconds{startUtc + std::llround(std::floor(t))}};
     const auto local = zoneNamed(timeZone)->to_local(at);
     return static_cast<std::int32_t>(date::floor<date::days>(local).time_since_epoch().count());
 }
@@ -97,8 +97,8 @@ std::vector<std::pair<double, double>> WorkingCalendar::stretchesOfDay(std::int3
     const unsigned mondayFirst = (date::weekday{local}.c_encoding() + 6u) % 7u;
     const date::time_zone* zone = zoneNamed(timeZone);
     for (const DaySpan& span : week[mondayFirst]) {
-        const auto from = zone->to_sys(local + seconds{span.from}, date::choose::earliest).time_since_epoch().count();
-        const auto to = zone->to_sys(local + seconds{span.to}, date::choose::earliest).time_since_epoch().count();
+        const auto from = zone->to_sys(local + Seconds{span.from}, date::choose::earliest).time_since_epoch().count();
+        const auto to = zone->to_sys(local + Seconds{span.to}, date::choose::earliest).time_since_epoch().count();
         if (to > from) out.emplace_back(static_cast<double>(from - startUtc), static_cast<double>(to - startUtc));
     }
     return out;
@@ -172,7 +172,7 @@ double WorkingCalendar::workingDays(double a, double b) const {
 }
 
 std::string WorkingCalendar::isoTime(double t) const {
-    const date::sys_seconds at{seconds{startUtc + std::llround(t)}};
+    const date::sys_seconds at{Seconds{startUtc + std::llround(t)}};
     const date::sys_info info = zoneNamed(timeZone)->get_info(at);
     const long long offset = info.offset.count();
     const long long magnitude = offset < 0 ? -offset : offset;
@@ -181,7 +181,7 @@ std::string WorkingCalendar::isoTime(double t) const {
 }
 
 std::string WorkingCalendar::displayTime(double t) const {
-    const date::sys_seconds at{seconds{startUtc + std::llround(t)}};
+    const date::sys_seconds at{Seconds{startUtc + std::llround(t)}};
     const date::sys_info info = zoneNamed(timeZone)->get_info(at);
     const date::local_seconds local{at.time_since_epoch() + info.offset};
     return fmt::format("{} {}", date::format("%a %F %H:%M", local), info.abbrev);

@@ -1,5 +1,6 @@
 // Dates in report.json, timeline.csv and the summary, from the plan's calendar.
 #include "calendar_report.hpp"
+#include "report_numbers.hpp"
 
 #include <fmt/format.h>
 
@@ -12,11 +13,6 @@ namespace rubicon::scenes::detail {
 namespace {
 
 using nlohmann::ordered_json;
-
-double rounded(double value, double perUnit) {
-    const double r = std::round(value * perUnit) / perUnit;
-    return r == 0.0 ? 0.0 : r;
-}
 
 std::string spanText(const DaySpan& span) {
     return fmt::format("{:02}:{:02}-{:02}:{:02}", span.from / 3600, span.from % 3600 / 60, span.to / 3600, span.to % 3600 / 60);

@@ -17,7 +17,7 @@ namespace rubicon::scenes {
 
 namespace {
 
-std::string seconds(double s) { return fmt::format("{:.1f} s", s); }
+std::string secondsText(double s) { return fmt::format("{:.1f} s", s); }
 
 struct Row {
     std::string phase, at, command, from, steps, refused;
@@ -112,7 +112,7 @@ std::string explainTask(const RunFolder& run, std::string_view task) {
     std::string out = fmt::format("{}: ", task);
     if (!t.component.empty()) out += fmt::format("{} by {}{}", t.component, t.robot, t.crew.empty() ? "" : " with " + t.crew);
     else if (!t.crew.empty()) out += fmt::format("work of {}", t.crew);
-    out += fmt::format(", {} to {}", seconds(t.start), seconds(t.end));
+    out += fmt::format(", {} to {}", secondsText(t.start), secondsText(t.end));
     if (t.ended) {
         if (t.feasible) out += t.component.empty() ? ": done" : ": placed";
         else out += fmt::format(": rejected, {}: {}", t.reasonCode, t.reason);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "report_numbers.hpp"
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/kinematics.hpp"
 
@@ -14,11 +15,6 @@ namespace rubicon::scenes::detail {
 namespace {
 
 using nlohmann::ordered_json;
-
-double rounded(double value, double perUnit) {
-    const double r = std::round(value * perUnit) / perUnit;
-    return r == 0.0 ? 0.0 : r;
-}
 
 // A share as report.json writes it (to 1e-4): what the flags are decided on, so that a share the
 // report shows as 0.75 is never flagged above a 75 % line.

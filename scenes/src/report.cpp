@@ -13,6 +13,7 @@
 #include "calendar_report.hpp"
 #include "lifts.hpp"
 #include "plan_world.hpp"
+#include "report_numbers.hpp"
 #include "rubicon/engine/units.hpp"
 
 namespace rubicon::scenes {
@@ -21,14 +22,7 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// Figures rounded to what they mean (milliseconds, millimetres, a hundredth of the currency), so
-// that a report reads well and a difference in the last bit of a double does not show.
-// `perUnit` is a power of ten: dividing by it gives the double nearest the decimal, which prints
-// as that decimal.
-double rounded(double value, double perUnit) {
-    const double r = std::round(value * perUnit) / perUnit;
-    return r == 0.0 ? 0.0 : r;  // no "-0"
-}
+using detail::rounded;
 double seconds(double s) { return rounded(s, 1e3); }
 double metres(double m) { return rounded(m, 1e3); }
 double money(double c) { return rounded(c, 1e2); }

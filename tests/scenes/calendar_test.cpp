@@ -13,6 +13,7 @@
 #include "rubicon/scenes/run_report.hpp"
 #include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/task_plan.hpp"
+#include "scenes.hpp"
 #include "test_support.hpp"
 
 using namespace rubicon;
@@ -29,7 +30,7 @@ std::string crewPlan(const std::string& calendar, const std::string& tasks) {
 
 scenes::TaskPlan load(const std::string& text) { return scenes::loadTaskPlan(test::writeFile("calendar.plan.yaml", text)); }
 
-std::string errorsOf(const std::string& text) {
+std::string calendarErrors(const std::string& text) {
     try {
         load(text);
     } catch (const InputError& e) {
@@ -39,12 +40,6 @@ std::string errorsOf(const std::string& text) {
 }
 
 const std::string kStandardWeek = "calendar:\n  start: 2027-04-30T16:00\n  time_zone: Europe/Paris\n  holidays: [2027-05-03]\n";
-
-const scenes::TaskOutcome& outcome(const scenes::SimulationResult& r, const std::string& id) {
-    for (const scenes::TaskOutcome& t : r.tasks)
-        if (t.id == id) return t;
-    throw std::runtime_error("no task " + id);
-}
 
 constexpr double kHour = 3600.0;
 
@@ -71,7 +66,7 @@ TEST(Calendar, CrewWorkPausesAtTheShiftsEndOverTheWeekendAndTheHolidayAndForABre
     const std::string calendar = kStandardWeek + "  breaks: [\"10:00-10:15\"]\n";
     const scenes::TaskPlan plan = load(crewPlan(calendar, "  - {id: G, crew: crew-a, duration: 3 h}\n"));
     const scenes::SimulationResult r = scenes::simulate(plan);
-    const scenes::TaskOutcome& g = outcome(r, "G");
+    const scenes::TaskOutcome& g = test::taskOutcome(r, "G");
     EXPECT_DOUBLE_EQ(g.start, 0.0);
     // One hour on Friday, then Tuesday 08:00-10:00: the break after it is not needed.
     EXPECT_DOUBLE_EQ(g.end, 88.0 * kHour + 2.0 * kHour);
@@ -85,7 +80,7 @@ TEST(Calendar, CrewWorkPausesAtTheShiftsEndOverTheWeekendAndTheHolidayAndForABre
 
     const scenes::SimulationResult longer = scenes::simulate(load(crewPlan(calendar, "  - {id: G, crew: crew-a, duration: 3.5 h}\n")));
     // Half an hour more: Tuesday 08:00-10:00, the break, 10:15-10:45.
-    EXPECT_EQ(longer.calendar->isoTime(outcome(longer, "G").end), "2027-05-04T10:45:00+02:00");
+    EXPECT_EQ(longer.calendar->isoTime(test::taskOutcome(longer, "G").end), "2027-05-04T10:45:00+02:00");
 }
 
 TEST(Calendar, NothingStartsOutsideWorkingTimeATaskReadyAfterTheShiftWaitsForTheNextWorkingDay) {
@@ -94,8 +89,8 @@ TEST(Calendar, NothingStartsOutsideWorkingTimeATaskReadyAfterTheShiftWaitsForThe
                                                 "  - {id: B, crew: crew-b, duration: 30 min, after: [A]}\n"));
     const scenes::SimulationResult r = scenes::simulate(plan);
     // A ends at 17:00 on Friday; B is ready then, and starts on Tuesday at 08:00.
-    EXPECT_DOUBLE_EQ(outcome(r, "A").end, kHour);
-    EXPECT_EQ(r.calendar->isoTime(outcome(r, "B").start), "2027-05-04T08:00:00+02:00");
+    EXPECT_DOUBLE_EQ(test::taskOutcome(r, "A").end, kHour);
+    EXPECT_EQ(r.calendar->isoTime(test::taskOutcome(r, "B").start), "2027-05-04T08:00:00+02:00");
     EXPECT_DOUBLE_EQ(r.makespan, 88.5 * kHour);
 }
 
@@ -104,7 +99,7 @@ TEST(Calendar, ADaylightSavingChangeMovesTheWorkingHoursInRunSeconds) {
     // 08:00 local is 63 hours, not 64.
     const std::string calendar = "calendar:\n  start: 2027-03-26T16:00\n  time_zone: Europe/Paris\n";
     const scenes::SimulationResult r = scenes::simulate(load(crewPlan(calendar, "  - {id: G, crew: crew-a, duration: 2 h}\n")));
-    const scenes::TaskOutcome& g = outcome(r, "G");
+    const scenes::TaskOutcome& g = test::taskOutcome(r, "G");
     EXPECT_DOUBLE_EQ(g.end, 63.0 * kHour + kHour);
     EXPECT_EQ(r.calendar->isoTime(g.start), "2027-03-26T16:00:00+01:00");
     EXPECT_EQ(r.calendar->isoTime(g.end), "2027-03-29T09:00:00+02:00");
@@ -117,15 +112,15 @@ TEST(Calendar, ALiftInHandAtTheShiftsEndFinishesAsOvertimeAndTheNextWaitsForTheN
     options.recordReplay = false;
     const scenes::SimulationResult r = scenes::simulate(plan, options);
     const scenes::WorkingCalendar& calendar = *r.calendar;
-    const scenes::TaskOutcome& panel = outcome(r, "T-panel");
+    const scenes::TaskOutcome& panel = test::taskOutcome(r, "T-panel");
     ASSERT_TRUE(panel.feasible) << panel.reason;
     EXPECT_TRUE(calendar.working(panel.start));
     EXPECT_FALSE(calendar.working(panel.end));
     EXPECT_GT(panel.overtime, 0.0);
     EXPECT_DOUBLE_EQ(panel.overtime, panel.end - calendar.endOfWorking(panel.start));
-    EXPECT_DOUBLE_EQ(outcome(r, "T-standing").overtime, 0.0);
+    EXPECT_DOUBLE_EQ(test::taskOutcome(r, "T-standing").overtime, 0.0);
     // The grouting after it is ready after the shift: it waits for Tuesday (Monday is a holiday).
-    EXPECT_EQ(calendar.isoTime(outcome(r, "G-panel").start), "2027-05-04T08:00:00+02:00");
+    EXPECT_EQ(calendar.isoTime(test::taskOutcome(r, "G-panel").start), "2027-05-04T08:00:00+02:00");
 }
 
 TEST(Calendar, TheOutputsCarryDatesAndTheMakespanInWorkingDays) {
@@ -179,7 +174,7 @@ TEST(Calendar, BadCalendarsAreLocatedErrors) {
         {"calendar:\n  start: 2027-04-05T08:00\n  hours: {monday: []}\n", "calendar.plan.yaml:4:11", "unknown key 'monday'"},
     };
     for (const Case& c : cases) {
-        const std::string errors = errorsOf(crewPlan(c.calendar, task));
+        const std::string errors = calendarErrors(crewPlan(c.calendar, task));
         EXPECT_NE(errors.find(c.where), std::string::npos) << c.calendar << "\n" << errors;
         EXPECT_NE(errors.find(c.what), std::string::npos) << c.calendar << "\n" << errors;
     }

@@ -79,7 +79,7 @@ nlohmann::json liftOf(const scenes::TaskPlan& plan, const scenes::SimulationResu
 }
 
 // Every error as "line:column: message".
-std::vector<std::string> errorsOf(const std::string& lifts) {
+std::vector<std::string> thresholdErrors(const std::string& lifts) {
     try {
         planWith(lifts);
     } catch (const InputError& e) {
@@ -170,14 +170,14 @@ TEST(LiftUtilisation, ThePlanSetsTheThresholds) {
 
 TEST(LiftUtilisation, BadThresholdsAreLocated) {
     // The plan's second line holds `lifts`: "lifts: {warning: " is 17 characters.
-    EXPECT_EQ(joined(errorsOf("lifts: {warning: 0.75}\n")), "2:18: 'lifts.warning' must be a percentage, like 75 %; found '0.75'\n");
-    EXPECT_EQ(joined(errorsOf("lifts: {warning: 75 t}\n")), "2:18: 'lifts.warning' must be a percentage, like 75 %; found '75 t'\n");
-    EXPECT_EQ(joined(errorsOf("lifts: {warning: 120 %}\n")), "2:18: 'lifts.warning' must be above 0 % and at most 100 %; found 120 %\n");
-    EXPECT_EQ(joined(errorsOf("lifts: {warning: 95 %, critical: 90 %}\n")),
+    EXPECT_EQ(joined(thresholdErrors("lifts: {warning: 0.75}\n")), "2:18: 'lifts.warning' must be a percentage, like 75 %; found '0.75'\n");
+    EXPECT_EQ(joined(thresholdErrors("lifts: {warning: 75 t}\n")), "2:18: 'lifts.warning' must be a percentage, like 75 %; found '75 t'\n");
+    EXPECT_EQ(joined(thresholdErrors("lifts: {warning: 120 %}\n")), "2:18: 'lifts.warning' must be above 0 % and at most 100 %; found 120 %\n");
+    EXPECT_EQ(joined(thresholdErrors("lifts: {warning: 95 %, critical: 90 %}\n")),
               "2:18: 'lifts.warning' (95 %) is above 'lifts.critical' (90 %): a lift is a warning before it is critical\n");
-    EXPECT_EQ(joined(errorsOf("lifts: {critical: 60 %}\n")),
+    EXPECT_EQ(joined(thresholdErrors("lifts: {critical: 60 %}\n")),
               "2:19: 'lifts.warning' (75 %) is above 'lifts.critical' (60 %): a lift is a warning before it is critical\n");
-    const std::vector<std::string> unknown = errorsOf("lifts: {warn: 80 %}\n");
+    const std::vector<std::string> unknown = thresholdErrors("lifts: {warn: 80 %}\n");
     ASSERT_EQ(unknown.size(), 1u);
     EXPECT_TRUE(unknown[0].starts_with("2:9: ")) << unknown[0];
 }

@@ -35,12 +35,6 @@ namespace {
 
 scenes::TaskPlan shippedPlan(const std::string& relative) { return scenes::loadTaskPlan(test::sourceRoot() / relative); }
 
-const scenes::TaskOutcome& outcome(const scenes::SimulationResult& r, const std::string& id) {
-    for (const auto& t : r.tasks)
-        if (t.id == id) return t;
-    throw std::out_of_range("no task " + id);
-}
-
 // The paper's panel plan as text, its robot and behaviour files named by absolute path, for a test
 // to change and write elsewhere.
 std::string paperPanelText() {
@@ -62,9 +56,9 @@ std::string replayBytes(const scenes::TaskPlan& plan, const scenes::SimulationRe
 TEST(Simulation, ThePaperPanelIsPlacedAfterTheStandingWall) {
     const auto plan = shippedPlan("scenes/paper-panel/panel.plan.yaml");
     const auto r = scenes::simulate(plan);
-    ASSERT_EQ(r.rejected, 0u) << outcome(r, "T-panel").reason;
-    const auto& standing = outcome(r, "T-standing");
-    const auto& panel = outcome(r, "T-panel");
+    ASSERT_EQ(r.rejected, 0u) << test::taskOutcome(r, "T-panel").reason;
+    const auto& standing = test::taskOutcome(r, "T-standing");
+    const auto& panel = test::taskOutcome(r, "T-panel");
     EXPECT_LT(panel.positionError, 1e-3);
     EXPECT_LT(panel.angleError, 0.01 * units::degree);
     // One crane: the panel's task starts when the standing wall's ends.
@@ -93,9 +87,9 @@ TEST(Simulation, ThePaperPanelIsPlacedAfterTheStandingWall) {
 TEST(Simulation, AgentsWorkInParallelAndARobotWaitsForAnother) {
     const auto plan = scenes::loadTaskPlan(test::sourceRoot() / "tests/data/plans/two-tow-motors.plan.yaml");
     const auto r = scenes::simulate(plan);
-    ASSERT_EQ(r.rejected, 0u) << outcome(r, "T-1").reason << outcome(r, "T-2").reason;
-    const auto& first = outcome(r, "T-1");
-    const auto& second = outcome(r, "T-2");
+    ASSERT_EQ(r.rejected, 0u) << test::taskOutcome(r, "T-1").reason << test::taskOutcome(r, "T-2").reason;
+    const auto& first = test::taskOutcome(r, "T-1");
+    const auto& second = test::taskOutcome(r, "T-2");
     EXPECT_EQ(first.start, 0.0);
     EXPECT_EQ(second.start, 0.0);
     // tow-2 stands across tow-1's way while its pallet is strapped: tow-1 waits, and goes on
@@ -135,7 +129,7 @@ TEST(Simulation, AWaitThatReachesTheLimitGivesUpOnThatRobotForTheRestOfThePhase)
     auto plan = scenes::loadTaskPlan(test::sourceRoot() / "tests/data/plans/two-tow-motors.plan.yaml");
     plan.waitLimit = 5.0;
     const auto r = scenes::simulate(plan);
-    const auto& first = outcome(r, "T-1");
+    const auto& first = test::taskOutcome(r, "T-1");
     bool gaveUp = false;
     for (const auto& phase : first.phases) {
         double waitedForTow2 = 0.0;
@@ -155,9 +149,9 @@ TEST(Simulation, KeepOutZonesMakeLoadsWaitOrGoRound) {
     const auto plan = shippedPlan("scenes/keep-out/keep-out.plan.yaml");
     const auto r = scenes::simulate(plan);
     ASSERT_EQ(r.rejected, 0u);
-    const auto& grouting = outcome(r, "G-foundation");
-    const auto& panel = outcome(r, "T-panel");
-    const auto& pallet = outcome(r, "T-pallet");
+    const auto& grouting = test::taskOutcome(r, "G-foundation");
+    const auto& panel = test::taskOutcome(r, "T-panel");
+    const auto& pallet = test::taskOutcome(r, "T-pallet");
     // The crane reaches the grouting zone with its panel and waits until the crew is done.
     ASSERT_EQ(panel.keepOut.size(), 1u);
     EXPECT_EQ(panel.keepOut[0].zone, "grouting");
@@ -193,7 +187,7 @@ TEST(Simulation, EveryReasonForRejectingATask) {
         SCOPED_TRACE(c.plan);
         const auto plan = shippedPlan(c.plan);
         const auto r = scenes::simulate(plan);
-        const auto& task = outcome(r, c.task);
+        const auto& task = test::taskOutcome(r, c.task);
         EXPECT_FALSE(task.feasible);
         EXPECT_EQ(task.rejection, c.why) << task.reason;
         EXPECT_NE(task.reason.find(c.words), std::string::npos) << task.reason;
@@ -223,7 +217,7 @@ TEST(Simulation, TasksThatWaitOnEachOtherAreRejectedAsNeverStarted) {
 
 TEST(Simulation, TheBlockedBehaviourSaysWhereAndWhy) {
     const auto r = scenes::simulate(shippedPlan("scenes/infeasible/no-collision-free-motion.plan.yaml"));
-    const std::string& reason = outcome(r, "T-covered").reason;
+    const std::string& reason = test::taskOutcome(r, "T-covered").reason;
     EXPECT_NE(reason.find("canopy"), std::string::npos) << reason;
     EXPECT_NE(reason.find("chain failed"), std::string::npos) << reason;
     // report.json says the same as data: each command of the chain, where it is and what it hit.
@@ -254,7 +248,7 @@ TEST(Simulation, TheFeasibilityCheckFindsWhatNeedsNoMotion) {
         SCOPED_TRACE(c.plan);
         const auto r = scenes::checkFeasibility(shippedPlan(c.plan));
         EXPECT_FALSE(r.motionSimulated);
-        EXPECT_EQ(outcome(r, c.task).rejection, c.why);
+        EXPECT_EQ(test::taskOutcome(r, c.task).rejection, c.why);
     }
     // Motion it does not try: the covered panel passes the check and fails only in simulation.
     const auto covered = scenes::checkFeasibility(shippedPlan("scenes/infeasible/no-collision-free-motion.plan.yaml"));
@@ -375,7 +369,7 @@ TEST(Simulation, ATaskListedBeforeItsPredecessorOnTheSameCraneStillRuns) {
     const auto r = scenes::simulate(swapped);
     EXPECT_EQ(r.rejected, 0u) << r.tasks[0].reason;
     EXPECT_DOUBLE_EQ(r.makespan, original.makespan);
-    EXPECT_DOUBLE_EQ(outcome(r, "T-panel").start, outcome(original, "T-panel").start);
+    EXPECT_DOUBLE_EQ(test::taskOutcome(r, "T-panel").start, test::taskOutcome(original, "T-panel").start);
     // check agrees: nothing it would refuse, in the same order.
     EXPECT_EQ(scenes::checkFeasibility(swapped).rejected, 0u);
 }
@@ -401,13 +395,13 @@ TEST(Simulation, ARejectedTaskThatSetItsComponentDownLeavesNothingBehind) {
     const auto plan = scenes::loadTaskPlan(test::writeFile("home-in-the-truck.plan.yaml", text));
     scenes::SimulationOptions options;
     const auto r = scenes::simulate(plan, options);
-    const auto& standing = outcome(r, "T-standing");
+    const auto& standing = test::taskOutcome(r, "T-standing");
     ASSERT_FALSE(standing.feasible);
     EXPECT_EQ(standing.rejection, Rejection::no_collision_free_motion) << standing.reason;
     ASSERT_FALSE(standing.phases.empty());
     EXPECT_EQ(standing.phases.back().phase, behaviours::Phase::returning) << "it failed on its way home, after setting down";
     // The next panel for that place is set down there too (and fails only on its own way home).
-    const auto& again = outcome(r, "T-again");
+    const auto& again = test::taskOutcome(r, "T-again");
     EXPECT_NE(again.rejection, Rejection::placement_occupied) << again.reason;
     ASSERT_FALSE(again.phases.empty());
     EXPECT_EQ(again.phases.back().phase, behaviours::Phase::returning) << again.reason;
@@ -617,12 +611,12 @@ TEST(Simulation, ACraneNeverSlewsItsLoadIntoASectorItsPlanForbids) {
     options.keepTrajectories = true;
     options.recordReplay = false;
     const auto r = scenes::simulate(plan, options);
-    const auto& standing = outcome(r, "T-standing");
+    const auto& standing = test::taskOutcome(r, "T-standing");
     EXPECT_TRUE(standing.feasible) << standing.reason;
     std::size_t planned = 0;
     for (const auto& phase : standing.phases) planned += phase.run.planned;
     EXPECT_GT(planned, 0u) << "the planner took it the long way round";
-    const auto& panel = outcome(r, "T-panel");
+    const auto& panel = test::taskOutcome(r, "T-panel");
     EXPECT_FALSE(panel.feasible);
     EXPECT_NE(panel.reason.find("slewing sector 1 of crane (100 deg to 130 deg, with a load)"), std::string::npos) << panel.reason;
     // Replayed: between the crew's connect and disconnect, the tool's bearing from the mast never

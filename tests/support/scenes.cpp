@@ -1,5 +1,7 @@
 #include "scenes.hpp"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include "rubicon/engine/units.hpp"
@@ -67,6 +69,12 @@ behaviours::PickAndPlaceTask auditedJob(const scenes::TaskPlan& plan, std::size_
     job.pickPose = spec.pick.value_or(c.delivery);
     job.placePose = spec.place.value_or(c.placement);
     return job;
+}
+
+const scenes::TaskOutcome& taskOutcome(const scenes::SimulationResult& result, const std::string& id) {
+    for (const scenes::TaskOutcome& t : result.tasks)
+        if (t.id == id) return t;
+    throw std::out_of_range("no task " + id);
 }
 
 }  // namespace rubicon::test

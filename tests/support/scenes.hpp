@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "rubicon/behaviours/runner.hpp"
+#include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/task_plan.hpp"
 #include "test_support.hpp"
 
@@ -29,6 +30,9 @@ struct Run {
     std::size_t steps;
 };
 std::vector<Run> runsOf(const behaviours::TaskRun& run);
+
+// The outcome of the task `id` in a simulation's result; throws std::out_of_range if it has none.
+const scenes::TaskOutcome& taskOutcome(const scenes::SimulationResult& result, const std::string& id);
 std::string describe(const std::vector<Run>& runs);
 
 }  // namespace rubicon::test
