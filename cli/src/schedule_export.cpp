@@ -5,6 +5,7 @@
 #include "render_command.hpp"
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/scenes/run_report.hpp"
+#include "rubicon/schedules/run_schedule.hpp"
 #include "rubicon/schedules/schedule_writer.hpp"
 
 namespace rubicon::cli {
@@ -16,18 +17,6 @@ bool isExportedMsProject(std::string_view b) {
     return end != std::string_view::npos && b.substr(end + 1).starts_with(schedules::kMsProjectComment);
 }
 bool isExportedCsv(std::string_view b) { return b.starts_with(schedules::kScheduleCsvHeader); }
-
-schedules::ExportedSchedule exported(const scenes::RunReport& report) {
-    schedules::ExportedSchedule s;
-    s.plan = report.plan;
-    for (const auto& [agent, cost] : report.costByAgent) s.agents.push_back(agent);
-    for (const scenes::RunTask& t : report.tasks) {
-        schedules::ExportedTask task{t.id, t.kind, t.agent, t.crew, t.component, t.start, t.end, t.feasible, t.reasonCode, {}};
-        for (const auto& [id, lag] : t.after) task.after.push_back({id, lag});
-        s.tasks.push_back(std::move(task));
-    }
-    return s;
-}
 
 }  // namespace
 
@@ -43,7 +32,7 @@ std::string exportSchedule(const std::filesystem::path& run, const ScheduleExpor
     std::filesystem::path xml, csv;
     if (!options.msproject.empty()) xml = outputs.file({options.msproject, "the MS Project XML file (--msproject)", isExportedMsProject, true});
     if (!options.csv.empty()) csv = outputs.file({options.csv, "the schedule's CSV file (--csv)", isExportedCsv, true});
-    const schedules::ExportedSchedule schedule = exported(report);
+    const schedules::ExportedSchedule schedule = schedules::scheduleOfRun(report);
     std::string said;
     if (!xml.empty()) {
         outputs.write(xml, schedules::writeMsProject(schedule, *start));

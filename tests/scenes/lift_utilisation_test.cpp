@@ -12,6 +12,7 @@
 #include "rubicon/scenes/report.hpp"
 #include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/task_plan.hpp"
+#include "scenes.hpp"
 #include "test_support.hpp"
 
 using namespace rubicon;
@@ -83,10 +84,7 @@ std::vector<std::string> thresholdErrors(const std::string& lifts) {
     try {
         planWith(lifts);
     } catch (const InputError& e) {
-        std::vector<std::string> out;
-        for (const Diagnostic& d : e.diagnostics().all())
-            if (d.severity == Severity::error) out.push_back(fmt::format("{}:{}: {}", d.where.line, d.where.column, d.message));
-        return out;
+        return test::errorLines(e);
     }
     return {};
 }

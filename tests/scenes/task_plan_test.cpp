@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "rubicon/scenes/task_plan.hpp"
+#include "scenes.hpp"
 #include "test_support.hpp"
 
 using namespace rubicon;
@@ -80,10 +81,7 @@ std::vector<std::string> errorsOf(const std::string& text) {
     try {
         load(text);
     } catch (const InputError& e) {
-        std::vector<std::string> out;
-        for (const Diagnostic& d : e.diagnostics().all())
-            if (d.severity == Severity::error) out.push_back(fmt::format("{}:{}: {}", d.where.line, d.where.column, d.message));
-        return out;
+        return test::errorLines(e);
     }
     return {};
 }

@@ -9,6 +9,7 @@
 #include "rubicon/scenes/run_report.hpp"
 #include "rubicon/scenes/simulation.hpp"
 #include "rubicon/scenes/task_plan.hpp"
+#include "rubicon/schedules/run_schedule.hpp"
 #include "rubicon/schedules/schedule.hpp"
 #include "rubicon/schedules/schedule_link.hpp"
 #include "rubicon/schedules/schedule_writer.hpp"
@@ -270,14 +271,7 @@ TEST(PlanSchedule, MsProjectInPlanSimulateOutAndInAgainKeepsTasksAndLinks) {
     const scenes::TaskPlan plan = crewPlan("schedule: {file: erection.xml, link: {by: name, pattern: \"Do {task}\"}}\n");
     const fs::path run = test::writeRunFolder(plan, test::temporaryFolder() / "run", false);
     const scenes::RunReport report = scenes::readRunReport(run / "report.json");
-    schedules::ExportedSchedule out;
-    out.plan = report.plan;
-    for (const auto& [agent, cost] : report.costByAgent) out.agents.push_back(agent);
-    for (const scenes::RunTask& t : report.tasks) {
-        schedules::ExportedTask task{t.id, t.kind, t.agent, t.crew, t.component, t.start, t.end, t.feasible, t.reasonCode, {}};
-        for (const auto& [id, lag] : t.after) task.after.push_back({id, lag});
-        out.tasks.push_back(task);
-    }
+    const schedules::ExportedSchedule out = schedules::scheduleOfRun(report);
     const std::optional<long long> start = schedules::parseStartDate("2027-01-04T08:00");
     ASSERT_TRUE(start);
     const std::string xml = schedules::writeMsProject(out, *start);

@@ -77,4 +77,11 @@ const scenes::TaskOutcome& taskOutcome(const scenes::SimulationResult& result, c
     throw std::out_of_range("no task " + id);
 }
 
+std::vector<std::string> errorLines(const InputError& e) {
+    std::vector<std::string> out;
+    for (const Diagnostic& d : e.diagnostics().all())
+        if (d.severity == Severity::error) out.push_back(fmt::format("{}:{}: {}", d.where.line, d.where.column, d.message));
+    return out;
+}
+
 }  // namespace rubicon::test

@@ -31,6 +31,9 @@ struct Run {
 };
 std::vector<Run> runsOf(const behaviours::TaskRun& run);
 
+// The errors of `e`, each as "line:column: message" (warnings left out).
+std::vector<std::string> errorLines(const InputError& e);
+
 // The outcome of the task `id` in a simulation's result; throws std::out_of_range if it has none.
 const scenes::TaskOutcome& taskOutcome(const scenes::SimulationResult& result, const std::string& id);
 std::string describe(const std::vector<Run>& runs);
