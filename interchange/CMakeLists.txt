@@ -6,6 +6,8 @@ add_library(rubicon_interchange
   src/csv_reader.cpp
   src/csv_columns.cpp
   src/component_rows.cpp
+  src/row_places.cpp
+  src/row_tasks.cpp
   src/plan_writer.cpp
   src/csv_import.cpp
 )

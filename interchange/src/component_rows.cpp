@@ -8,6 +8,9 @@
 #include <numbers>
 
 #include "decimal_text.hpp"
+#include "row_places.hpp"
+#include "row_tasks.hpp"
+#include "rubicon/engine/units.hpp"
 #include "rubicon/text/expression.hpp"
 
 namespace rubicon::interchange {
@@ -15,17 +18,9 @@ namespace rubicon::interchange {
 namespace {
 
 using detail::decimalText;
-
-// Lengths in plans lie within this of the site's origin (docs/task-plans.md, "Conventions").
-constexpr double kMaxLength = 10000.0;
-constexpr double kMaxDuration = 365.0 * 86400.0;
-
-std::string poseText(double x, double y, double z, double yaw) {
-    std::string s = fmt::format("translate({}, {}, {})", decimalText(x), decimalText(y), decimalText(z));
-    const std::string degrees = decimalText(yaw * 180.0 / std::numbers::pi);
-    if (degrees != "0") s += fmt::format(" * rotate_z({})", degrees);
-    return s;
-}
+using detail::kMaxDuration;
+using detail::kMaxLength;
+using detail::poseText;
 
 bool isColour(std::string_view s) {
     return s.size() == 7 && s[0] == '#' && std::all_of(s.begin() + 1, s.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
@@ -80,8 +75,7 @@ public:
         }
         checkUnique(
             result, [](const ImportedRow& r) { return r.id; }, "component id", RowPart::row);
-        checkUnique(
-            result, [](const ImportedRow& r) { return r.task; }, "task id", RowPart::row);
+        checkUniqueTasks(result);
         linkPredecessors(result, afterTexts, afterPlaces, afterQuoted);
         if (!d_.hasErrors()) checkCycles(result);
         if (!d_.hasErrors()) orderByFloor(result);
@@ -107,7 +101,7 @@ private:
         readShape(row, item);
         readMass(row, item);
         readPlacement(row, item);
-        readTask(row, item);
+        detail::readRowTasks(row, context_, placedAt_, item);
         readDelivery(row, item);
         if (auto hold = row.text("hold")) {
             item.hold = *hold;
@@ -123,7 +117,6 @@ private:
         }
         if (auto floor = row.integer("floor")) item.floor = *floor;
         else if (!row.text("floor")) row.error("floor", "the floor is empty; expected a whole number (0 the ground floor)");
-        readTask(row, item);
         return item;
     }
 
@@ -137,8 +130,11 @@ private:
         }
         if (mesh) {
             item.mesh = *mesh;
+            readMeshReading(row, item);
             return;
         }
+        for (const char* column : {"mesh_units", "mesh_scale", "mesh_up"})
+            if (row.text(column)) row.error(column, "given, but the row's shape is a box, not a mesh");
         std::array<double, 3> size{};
         bool ok = true;
         for (int axis = 0; axis < 3; ++axis) {
@@ -155,6 +151,25 @@ private:
             }
         }
         if (ok) item.box = size;
+    }
+
+    // A mesh's units, scale and up axis, as `mesh: {file, units, scale, up}` of a plan reads them
+    // (docs/robot-files.md): files from CAD tools are often in millimetres, or y-up (glTF).
+    void readMeshReading(const RowReader& row, ImportedRow& item) {
+        item.origins[static_cast<int>(RowPart::mesh)] = row.where("mesh");
+        if (auto name = row.text("mesh_units")) {
+            const std::optional<units::Unit> unit = units::findUnit(*name);
+            if (!unit || unit->dimension != units::length) row.error("mesh_units", fmt::format("'{}' is not a unit of length (mm, cm, m)", *name));
+            else item.meshReading.units = *name;
+        }
+        if (const std::optional<double> scale = row.number("mesh_scale")) {
+            if (*scale <= 0.0 || *scale > 1e6) row.error("mesh_scale", "a mesh's scale must be more than 0 and at most 1000000");
+            else item.meshReading.scale = *scale;
+        }
+        if (auto up = row.text("mesh_up")) {
+            if (*up != "y" && *up != "z") row.error("mesh_up", fmt::format("'{}' is not an up axis; expected 'y' or 'z'", *up));
+            else item.meshReading.up = *up;
+        }
     }
 
     void readMass(const RowReader& row, ImportedRow& item) {
@@ -202,82 +217,19 @@ private:
         if (!ok) return;
         const double yaw = row.number("yaw").value_or(0.0);
         item.placement = poseText(at[0], at[1], at[2], yaw);
-        placedAt_ = {at[0], at[1], yaw};
+        placedAt_ = detail::PlacedAt{at[0], at[1], yaw};
     }
 
     void readDelivery(const RowReader& row, ImportedRow& item) {
         item.origins[static_cast<int>(RowPart::delivery)] = row.textStart("delivery");
-        const std::optional<std::string> text = row.text("delivery");
-        if (!text) {
+        if (!row.text("delivery")) {
             row.error("delivery", "the delivery is empty: give a pose, or the name of a delivery area");
             return;
         }
-        // A word alone is the name of an area; a pose is a transform (`translate(...)`).
-        if (!isPlanId(*text)) {
-            item.delivery = *text;
-            item.verbatim[static_cast<int>(RowPart::delivery)] = true;
-            return;
+        if (const std::optional<detail::CellPose> pose = detail::poseOfCell(row, "delivery", item, placedAt_, context_)) {
+            item.delivery = pose->pose;
+            item.verbatim[static_cast<int>(RowPart::delivery)] = pose->verbatim;
         }
-        const auto area = std::find_if(context_.areas.begin(), context_.areas.end(), [&](const DeliveryArea& a) { return a.name == *text; });
-        if (area == context_.areas.end()) {
-            std::vector<std::string> names;
-            for (const DeliveryArea& a : context_.areas) names.push_back(a.name);
-            row.error("delivery",
-                      context_.areas.empty() ? fmt::format("'{}' names a delivery area, but none are given (--delivery-areas FILE)", *text)
-                                             : fmt::format("unknown delivery area '{}'; {}", *text, text::suggestion(*text, names)));
-            return;
-        }
-        // A box stands on the area's surface; a mesh's own frame is put there.
-        const double lift = item.box ? (*item.box)[2] / 2.0 : 0.0;
-        item.delivery = poseText(area->x, area->y, area->z + lift, area->yaw ? *area->yaw : yawForTheSlew(item, *area));
-    }
-
-    // The yaw on the area that the slew from the area to the place turns into the placement's
-    // yaw. A placement given as a transform text has no centre and yaw known here: the area's
-    // heading, 0, is kept.
-    double yawForTheSlew(const ImportedRow& item, const DeliveryArea& area) const {
-        const auto robot = std::find_if(context_.robots.begin(), context_.robots.end(), [&](const RobotBase& r) { return r.id == item.robot; });
-        if (!placedAt_ || robot == context_.robots.end()) return 0.0;
-        const auto [x, y, yaw] = *placedAt_;
-        const double slewAtPick = std::atan2(area.y - robot->y, area.x - robot->x), slewAtPlace = std::atan2(y - robot->y, x - robot->x);
-        double turned = yaw - slewAtPlace + slewAtPick;
-        while (turned > std::numbers::pi) turned -= 2.0 * std::numbers::pi;
-        while (turned <= -std::numbers::pi) turned += 2.0 * std::numbers::pi;
-        return turned;
-    }
-
-    void readTask(const RowReader& row, ImportedRow& item) {
-        item.task = row.text("task").value_or("T-" + item.id);
-        if (row.text("task") && !isPlanId(item.task))
-            row.error("task", fmt::format("'{}' is not an id: use letters, digits, '-', '_' and '.'", item.task));
-        std::vector<std::string> robots;
-        for (const RobotBase& r : context_.robots) robots.push_back(r.id);
-        if (auto robot = row.text("robot")) {
-            if (std::find(robots.begin(), robots.end(), *robot) == robots.end())
-                row.error("robot", fmt::format("the base plan has no robot '{}'; {}", *robot, text::suggestion(*robot, robots)));
-            item.robot = *robot;
-        } else if (robots.size() == 1) {
-            item.robot = robots.front();
-        } else {
-            row.error("robot",
-                      context_.robots.empty() ? std::string("the base plan has no robot to place the component")
-                                              : fmt::format("the base plan has {} robots; name one in a 'robot' column", context_.robots.size()));
-        }
-        if (auto crew = row.text("crew")) {
-            if (std::find(context_.crews.begin(), context_.crews.end(), *crew) == context_.crews.end())
-                row.error("crew", fmt::format("the base plan has no crew '{}'; {}", *crew, text::suggestion(*crew, context_.crews)));
-            item.crew = *crew;
-        } else if (context_.crews.size() == 1) {
-            item.crew = context_.crews.front();
-        }
-        for (auto [column, field] :
-             {std::pair{"connect", &item.connect}, std::pair{"align", &item.align}, std::pair{"disconnect", &item.disconnect}}) {
-            if (const std::optional<double> value = row.number(column)) {
-                if (*value < 0.0 || *value > kMaxDuration) row.error(column, "a crew step takes from 0 to 365 days");
-                else *field = *value;
-            }
-        }
-        item.origins[static_cast<int>(RowPart::after)] = row.where("after");
     }
 
     template <typename Key>
@@ -293,22 +245,48 @@ private:
         }
     }
 
+    // Every task id once, whichever task of whichever row has it.
+    void checkUniqueTasks(const ImportedRows& rows) {
+        std::map<std::string, const ImportedRow*> seen;
+        for (const ImportedRow& row : rows.rows) {
+            for (const auto& [role, part] :
+                 {std::pair{TaskRole::stage, RowPart::stage}, std::pair{TaskRole::lift, RowPart::row}, std::pair{TaskRole::work, RowPart::work}}) {
+                if ((role == TaskRole::stage && !row.stage) || (role == TaskRole::work && !row.work)) continue;
+                const std::string& name = row.taskOf(role);
+                if (name.empty()) continue;
+                const auto [it, added] = seen.emplace(name, &row);
+                if (!added)
+                    d_.error(row.origin(part), fmt::format("row {}: duplicate task id '{}' (row {} has it already)", row.row, name, it->second->row));
+            }
+        }
+    }
+
+    // `after` names components (their lift: the component in place) or tasks of the table (a
+    // staged pick-up, crew work).
     void linkPredecessors(ImportedRows& rows, const std::vector<std::string>& texts, const std::vector<SourceLocation>& places,
                           const std::vector<bool>& quoted) {
-        std::map<std::string, std::size_t> byId;
-        std::vector<std::string> ids;
+        std::map<std::string, Predecessor> byName;
+        std::vector<std::string> names;
         for (std::size_t i = 0; i < rows.rows.size(); ++i) {
-            byId.emplace(rows.rows[i].id, i);
-            ids.push_back(rows.rows[i].id);
+            const ImportedRow& row = rows.rows[i];
+            byName.emplace(row.id, Predecessor{i, TaskRole::lift});
+            names.push_back(row.id);
+            for (const TaskRole role : {TaskRole::stage, TaskRole::lift, TaskRole::work}) {
+                if ((role == TaskRole::stage && !row.stage) || (role == TaskRole::work && !row.work)) continue;
+                byName.emplace(row.taskOf(role), Predecessor{i, role});  // a component of the same name comes first
+                names.push_back(row.taskOf(role));
+            }
         }
         for (std::size_t i = 0; i < rows.rows.size(); ++i) {
             ImportedRow& row = rows.rows[i];
             for (const auto& [name, offset] : listItems(texts[i])) {
                 const SourceLocation where = places[i].shifted(offset + (quoted[i] ? 1 : 0), codePointCount(name));
-                const auto it = byId.find(name);
-                if (it == byId.end())
-                    d_.error(where, fmt::format("row {}, column 'after': unknown component '{}'; {}", row.row, name, text::suggestion(name, ids)));
-                else if (it->second == i) d_.error(where, fmt::format("row {}, column 'after': '{}' cannot come after itself", row.row, name));
+                const auto it = byName.find(name);
+                if (it == byName.end())
+                    d_.error(where,
+                             fmt::format("row {}, column 'after': unknown component or task '{}'; {}", row.row, name, text::suggestion(name, names)));
+                else if (it->second.row == i)
+                    d_.error(where, fmt::format("row {}, column 'after': '{}' is this row's own; a row cannot come after itself", row.row, name));
                 else if (std::find(row.after.begin(), row.after.end(), it->second) == row.after.end()) row.after.push_back(it->second);
             }
             explicitAfter_.push_back(!texts[i].empty());
@@ -329,7 +307,7 @@ private:
             while (!stack.empty()) {
                 auto& [node, next] = stack.back();
                 if (next < rows.rows[node].after.size()) {
-                    const std::size_t to = rows.rows[node].after[next++];
+                    const std::size_t to = rows.rows[node].after[next++].row;
                     if (state[to] == 1) {
                         reportCycle(rows, path, to);
                         return;
@@ -360,35 +338,41 @@ private:
     }
 
     // Floors go up one after another: the first row of a floor that names no predecessors (in the
-    // table's order) comes after every row of the floor below it (the nearest lower floor the
-    // table has), and the floor's other rows that name none come after that first one, so that a
+    // table's order) comes after every task of the floor below it (the nearest lower floor the
+    // table has), and the floor's other rows that name none come after that first one's lift, so that a
     // floor starts once the floor below is done with as many predecessors written as rows (each
     // after every row below would be rows squared). Explicit predecessors replace the rule.
     void orderByFloor(ImportedRows& rows) {
         std::map<long long, std::vector<std::size_t>> floors;
         for (std::size_t i = 0; i < rows.rows.size(); ++i) floors[rows.rows[i].floor].push_back(i);
         std::vector<std::size_t> order;
-        const std::vector<std::size_t>* below = nullptr;
+        // Every task of the floor below: its lifts, and its crew work (the grout under a wall
+        // carries the floor above).
+        std::vector<Predecessor> below;
         for (const auto& [floor, members] : floors) {
             std::optional<std::size_t> first;
             for (const std::size_t i : members) {
                 order.push_back(i);
-                if (explicitAfter_[i] || below == nullptr) continue;
+                if (explicitAfter_[i] || below.empty()) continue;
                 if (first) {
-                    rows.rows[i].after = {*first};
+                    rows.rows[i].after = {Predecessor{*first, TaskRole::lift}};
                 } else {
-                    rows.rows[i].after = *below;
+                    rows.rows[i].after = below;
                     first = i;
                 }
             }
-            below = &members;
+            below.clear();
+            for (const std::size_t i : members) {
+                below.push_back({i, TaskRole::lift});
+                if (rows.rows[i].work) below.push_back({i, TaskRole::work});
+            }
         }
         std::vector<std::size_t> newIndex(rows.rows.size());
         for (std::size_t k = 0; k < order.size(); ++k) newIndex[order[k]] = k;
         std::vector<ImportedRow> sorted;
         for (const std::size_t i : order) {
             ImportedRow row = std::move(rows.rows[i]);
-            for (std::size_t& p : row.after) p = newIndex[p];
+            for (Predecessor& p : row.after) p.row = newIndex[p.row];
             sorted.push_back(std::move(row));
         }
         rows.rows = std::move(sorted);
@@ -398,7 +382,7 @@ private:
     const RowContext& context_;
     Diagnostics& d_;
     std::vector<bool> explicitAfter_;
-    std::optional<std::array<double, 3>> placedAt_;  // the row's placement as x, y, yaw, when given so
+    std::optional<detail::PlacedAt> placedAt_;  // the row's placement, when given as x, y, z and yaw
 };
 
 }  // namespace
@@ -410,13 +394,15 @@ bool isPlanId(std::string_view id) {
 
 const std::vector<ColumnSpec>& componentColumns() {
     static const std::vector<ColumnSpec> columns = {
-        {"id", Quantity::text},        {"kind", Quantity::text},     {"size_x", Quantity::length},   {"size_y", Quantity::length},
-        {"size_z", Quantity::length},  {"mesh", Quantity::text},     {"mass", Quantity::mass},       {"density", Quantity::density},
-        {"x", Quantity::length},       {"y", Quantity::length},      {"z", Quantity::length},        {"yaw", Quantity::angle},
-        {"placement", Quantity::text}, {"delivery", Quantity::text}, {"hold", Quantity::text},       {"colour", Quantity::text},
-        {"floor", Quantity::integer},  {"task", Quantity::text},     {"robot", Quantity::text},      {"crew", Quantity::text},
-        {"connect", Quantity::time},   {"align", Quantity::time},    {"disconnect", Quantity::time}, {"after", Quantity::text},
-        {"notes", Quantity::text},
+        {"id", Quantity::text},         {"kind", Quantity::text},       {"size_x", Quantity::length},     {"size_y", Quantity::length},
+        {"size_z", Quantity::length},   {"mesh", Quantity::text},       {"mass", Quantity::mass},         {"density", Quantity::density},
+        {"x", Quantity::length},        {"y", Quantity::length},        {"z", Quantity::length},          {"yaw", Quantity::angle},
+        {"placement", Quantity::text},  {"delivery", Quantity::text},   {"hold", Quantity::text},         {"colour", Quantity::text},
+        {"floor", Quantity::integer},   {"task", Quantity::text},       {"robot", Quantity::text},        {"crew", Quantity::text},
+        {"connect", Quantity::time},    {"align", Quantity::time},      {"disconnect", Quantity::time},   {"after", Quantity::text},
+        {"notes", Quantity::text},      {"mesh_units", Quantity::text}, {"mesh_scale", Quantity::number}, {"mesh_up", Quantity::text},
+        {"task_hold", Quantity::text},  {"stage", Quantity::text},      {"stage_task", Quantity::text},   {"stage_robot", Quantity::text},
+        {"stage_hold", Quantity::text}, {"work", Quantity::text},       {"work_crew", Quantity::text},    {"work_duration", Quantity::time},
     };
     return columns;
 }

@@ -37,6 +37,7 @@ std::string_view describe(Quantity q) {
     switch (q) {
         case Quantity::text: return "text";
         case Quantity::integer: return "a whole number";
+        case Quantity::number: return "a plain number";
         case Quantity::length: return "a length";
         case Quantity::angle: return "an angle";
         case Quantity::time: return "a duration";
@@ -125,7 +126,7 @@ Columns::Columns(const CsvRecord& header, const std::vector<ColumnSpec>& specs, 
         Column column{i, spec, defaults.factor(spec->quantity), cell.where};
         if (!unit.empty()) {
             const UnitName* known = findUnitName(unit);
-            if (spec->quantity == Quantity::text || spec->quantity == Quantity::integer) {
+            if (spec->quantity == Quantity::text || spec->quantity == Quantity::integer || spec->quantity == Quantity::number) {
                 d.error(cell.where, fmt::format("column '{}' holds {} and takes no unit ('{}')", spec->name, describe(spec->quantity), unit));
                 continue;
             }
@@ -195,7 +196,9 @@ std::optional<double> RowReader::number(std::string_view column) const {
         const Column* c = columns_.find(column);
         error(column,
               fmt::format("'{}' is not a number; expected {}{}", *t, describe(c->spec->quantity),
-                          c->spec->quantity == Quantity::text ? "" : " as a plain number (its unit is in the header)"));
+                          c->spec->quantity == Quantity::text || c->spec->quantity == Quantity::number
+                              ? ""
+                              : " as a plain number (its unit is in the header)"));
         return std::nullopt;
     }
     return value * columns_.find(column)->toSi;

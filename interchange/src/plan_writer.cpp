@@ -57,6 +57,57 @@ private:
     WrittenPlan& plan_;
 };
 
+// `, units: mm, scale: 2, up: y`: what the table gives of them.
+std::string meshReadingText(const MeshReading& reading) {
+    std::string text;
+    if (reading.units) text += fmt::format(", units: {}", yamlQuoted(*reading.units));
+    if (reading.scale) text += fmt::format(", scale: {}", decimalText(*reading.scale, 6));
+    if (reading.up) text += fmt::format(", up: {}", *reading.up);
+    return text;
+}
+
+std::string predecessorsText(const ImportedRows& rows, const std::vector<Predecessor>& after) {
+    std::string text;
+    for (const Predecessor& p : after) text += (text.empty() ? "" : ", ") + rows.rows[p.row].taskOf(p.role);
+    return text;
+}
+
+void writeTasks(Writer& w, const ImportedRows& rows, const ImportedRow& row) {
+    const SourceLocation& at = row.origin(RowPart::row);
+    auto pose = [&](std::string_view key, const std::string& value, RowPart part) {
+        w.lines(fmt::format("    {}: {}\n", key, yamlQuoted(value)), row.origin(part), row.verbatim[static_cast<std::size_t>(part)]);
+    };
+    auto crewSteps = [&](bool align) {
+        if (row.crew) w.lines(fmt::format("    crew: {}\n", *row.crew), at);
+        if (row.connect > 0.0) w.lines(fmt::format("    connect: {}\n", durationText(row.connect)), at);
+        if (align && row.align > 0.0) w.lines(fmt::format("    align: {}\n", durationText(row.align)), at);
+        if (row.disconnect > 0.0) w.lines(fmt::format("    disconnect: {}\n", durationText(row.disconnect)), at);
+    };
+    const std::string after = predecessorsText(rows, row.after);
+    if (row.stage) {
+        // Set down where it is staged, as it came off the truck: the crew rigs and unrigs it, and
+        // turns it only at its own lift.
+        const SourceLocation& stageAt = row.origin(RowPart::stage);
+        w.lines(fmt::format("  - id: {}\n    component: {}\n    robot: {}\n", row.stage->task, row.id, row.stage->robot), stageAt);
+        crewSteps(false);
+        pose("place", row.stage->place, RowPart::stage);
+        if (row.stage->hold) pose("hold", *row.stage->hold, RowPart::stageHold);
+        w.lines("    final: false\n", stageAt);
+        if (!after.empty()) w.lines(fmt::format("    after: [{}]\n", after), row.origin(RowPart::after));
+    }
+    w.lines(fmt::format("  - id: {}\n    component: {}\n    robot: {}\n", row.task, row.id, row.robot), at);
+    crewSteps(true);
+    if (row.taskHold) pose("hold", *row.taskHold, RowPart::taskHold);
+    const std::string liftAfter = row.stage ? (after.empty() ? row.stage->task : after + ", " + row.stage->task) : after;
+    if (!liftAfter.empty()) w.lines(fmt::format("    after: [{}]\n", liftAfter), row.origin(RowPart::after));
+    if (row.work) {
+        const SourceLocation& workAt = row.origin(RowPart::work);
+        w.lines(fmt::format("  - id: {}\n    crew: {}\n    duration: {}\n    after: [{}]\n", row.work->task, row.work->crew,
+                            durationText(row.work->duration), row.task),
+                workAt);
+    }
+}
+
 }  // namespace
 
 std::string durationText(double seconds) {
@@ -87,7 +138,8 @@ WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
                 fmt::format("    box: [{}, {}, {}]\n", decimalText((*row.box)[0], 4), decimalText((*row.box)[1], 4), decimalText((*row.box)[2], 4)),
                 row.origins[static_cast<int>(RowPart::shape)]);
         else
-            w.lines(fmt::format("    mesh: {{file: {}}}\n", yamlQuoted(rebased(*row.mesh, sources.tableFolder, sources.planFolder))),
+            w.lines(fmt::format("    mesh: {{file: {}{}}}\n", yamlQuoted(rebased(*row.mesh, sources.tableFolder, sources.planFolder)),
+                                meshReadingText(row.meshReading)),
                     row.origins[static_cast<int>(RowPart::shape)]);
         if (row.mass) w.lines(fmt::format("    mass: {}\n", massText(*row.mass)), at);
         else w.lines(fmt::format("    density: {} kg/m3\n", decimalText(*row.density, 3)), at);
@@ -114,19 +166,7 @@ WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
         if (const YAML::Node value = root[key]) w.node(key, value, base.locate(value));
     }
     w.lines("tasks:\n");
-    for (const ImportedRow& row : rows.rows) {
-        const SourceLocation& at = row.origins[static_cast<int>(RowPart::row)];
-        w.lines(fmt::format("  - id: {}\n    component: {}\n    robot: {}\n", row.task, row.id, row.robot), at);
-        if (row.crew) w.lines(fmt::format("    crew: {}\n", *row.crew), at);
-        if (row.connect > 0.0) w.lines(fmt::format("    connect: {}\n", durationText(row.connect)), at);
-        if (row.align > 0.0) w.lines(fmt::format("    align: {}\n", durationText(row.align)), at);
-        if (row.disconnect > 0.0) w.lines(fmt::format("    disconnect: {}\n", durationText(row.disconnect)), at);
-        if (!row.after.empty()) {
-            std::string after;
-            for (const std::size_t p : row.after) after += (after.empty() ? "" : ", ") + rows.rows[p].task;
-            w.lines(fmt::format("    after: [{}]\n", after), row.origins[static_cast<int>(RowPart::after)]);
-        }
-    }
+    for (const ImportedRow& row : rows.rows) writeTasks(w, rows, row);
     return plan;
 }
 

@@ -60,7 +60,7 @@ ${good/,10,-8,/,10 m,-8,}
 " "number.csv:2:26: error: row 2, column 'x': '10 m' is not a number; expected a length as a plain number (its unit is in the header)"
 bad predecessor "$header
 ${good}B
-" "predecessor.csv:2:61: error: row 2, column 'after': unknown component 'B'"
+" "predecessor.csv:2:61: error: row 2, column 'after': unknown component or task 'B'"
 bad cycle "$header
 ${good}B
 B${good:1}A

@@ -40,6 +40,16 @@ std::string errorsOf(const std::string& csv) {
     return d.formatAll();
 }
 
+// The rows a row's lift comes after (each predecessor's lift).
+std::vector<std::size_t> liftsBefore(const ImportedRow& row) {
+    std::vector<std::size_t> out;
+    for (const Predecessor& p : row.after) {
+        EXPECT_EQ(p.role, TaskRole::lift);
+        out.push_back(p.row);
+    }
+    return out;
+}
+
 const std::string kHeader = "id,kind,floor,size_x_mm,size_y_mm,size_z_mm,mass_kg,x_mm,y_mm,z_mm,yaw_deg,delivery,connect_s,after\n";
 
 TEST(ComponentRows, UnitsInTheHeaderAreConvertedToSi) {
@@ -98,9 +108,9 @@ TEST(ComponentRows, FloorsGoUpInOrderAndEachComesAfterTheFloorBelow) {
     EXPECT_EQ(order, (std::vector<std::string>{"L1", "L2", "U1", "U2", "U3"}));
     EXPECT_TRUE(r.rows[0].after.empty());
     EXPECT_TRUE(r.rows[1].after.empty()) << "the lowest floor has no floor below";
-    EXPECT_EQ(r.rows[2].after, (std::vector<std::size_t>{0, 1})) << "U1, the floor's first that names none: after every row of floor 1";
-    EXPECT_EQ(r.rows[3].after, (std::vector<std::size_t>{1})) << "U2 names its own";
-    EXPECT_EQ(r.rows[4].after, (std::vector<std::size_t>{2})) << "U3 names none: after the floor's first, U1 (so after floor 1 too)";
+    EXPECT_EQ(liftsBefore(r.rows[2]), (std::vector<std::size_t>{0, 1})) << "U1, the floor's first that names none: after every row of floor 1";
+    EXPECT_EQ(liftsBefore(r.rows[3]), (std::vector<std::size_t>{1})) << "U2 names its own";
+    EXPECT_EQ(liftsBefore(r.rows[4]), (std::vector<std::size_t>{2})) << "U3 names none: after the floor's first, U1 (so after floor 1 too)";
 }
 
 TEST(ComponentRows, BadRowsAreLocatedAtTheirCell) {
@@ -110,8 +120,9 @@ TEST(ComponentRows, BadRowsAreLocatedAtTheirCell) {
     EXPECT_NE(errorsOf(kHeader + "A,w,1,1,1,1,1,0,0,0,0,bay,,\nA,w,1,1,1,1,1,5,0,0,0,bay,,\n")
                   .find("c.csv:3:1: error: row 3: duplicate component id 'A' (row 2 has it already)"),
               std::string::npos);
-    EXPECT_NE(errorsOf(kHeader + "A,w,1,1,1,1,1,0,0,0,0,bay,,\"B; Z\"\n").find("c.csv:2:29: error: row 2, column 'after': unknown component 'B'"),
-              std::string::npos)
+    EXPECT_NE(
+        errorsOf(kHeader + "A,w,1,1,1,1,1,0,0,0,0,bay,,\"B; Z\"\n").find("c.csv:2:29: error: row 2, column 'after': unknown component or task 'B'"),
+        std::string::npos)
         << errorsOf(kHeader + "A,w,1,1,1,1,1,0,0,0,0,bay,,\"B; Z\"\n");
     const std::string cycle = errorsOf(kHeader + "A,w,1,1,1,1,1,0,0,0,0,bay,,B\nB,w,1,1,1,1,1,0,0,0,0,bay,,A\n");
     EXPECT_NE(

@@ -38,26 +38,65 @@ struct RowContext {
     std::vector<DeliveryArea> areas;
 };
 
+// Which part of a row an origin is for.
+enum class RowPart : std::uint8_t { row, shape, placement, delivery, hold, after, mesh, stage, stageHold, taskHold, work, count };
+
+// The tasks one row makes: the lift that places it, a lift before it that sets it down elsewhere
+// first (a staged pick-up), and crew work after it (grouting).
+enum class TaskRole : std::uint8_t { stage, lift, work };
+
+// A task of a row that a task comes after.
+struct Predecessor {
+    std::size_t row = 0;  // an index into ImportedRows::rows
+    TaskRole role = TaskRole::lift;
+    bool operator==(const Predecessor&) const = default;
+};
+
+// The lift that sets the component down somewhere first (a laydown area), not as its placement;
+// the row's own lift then picks it up there.
+struct StagedPick {
+    std::string task, robot;
+    std::string place;  // a pose
+    std::optional<std::string> hold;
+};
+
+// Crew work on the component once it is placed (grouting, bolting).
+struct CrewWork {
+    std::string task, crew;
+    double duration = 0.0;  // seconds
+};
+
+// A mesh's reading, as `mesh: {file, units, scale, up}` of a plan.
+struct MeshReading {
+    std::optional<std::string> units, up;
+    std::optional<double> scale;
+};
+
 struct ImportedRow {
     std::size_t row = 0;  // the record's number in the file (1 is the header)
     SourceLocation where;
     std::string id, kind;
     std::optional<std::array<double, 3>> box;  // metres
     std::optional<std::string> mesh;           // as the table names it (relative to the table)
-    std::optional<double> mass, density;       // kg, kg/m3
-    std::string placement, delivery;           // poses, in the transform language
+    MeshReading meshReading;
+    std::optional<double> mass, density;  // kg, kg/m3
+    std::string placement, delivery;      // poses, in the transform language
     std::optional<std::string> hold, colour;
     long long floor = 0;
     std::string task, robot;
     std::optional<std::string> crew;
     double connect = 0.0, align = 0.0, disconnect = 0.0;  // seconds
-    std::vector<std::size_t> after;                       // rows (indices into ImportedRows::rows) whose tasks come first
-    std::array<SourceLocation, 6> origins;                // where each part came from, for messages about the written plan
-    std::array<bool, 6> verbatim{};                       // the part is its cell's text as written (a pose)
+    std::optional<std::string> taskHold;                  // the lift's own hold, over the component's
+    std::optional<StagedPick> stage;
+    std::optional<CrewWork> work;
+    std::vector<Predecessor> after;  // the tasks the row's lift (and its stage) come after
+    static constexpr std::size_t kParts = static_cast<std::size_t>(RowPart::count);
+    std::array<SourceLocation, kParts> origins;  // where each part came from, for messages about the written plan
+    std::array<bool, kParts> verbatim{};         // the part is its cell's text as written (a pose)
+    const SourceLocation& origin(RowPart part) const { return origins[static_cast<std::size_t>(part)]; }
+    // The id of the row's task in that role.
+    const std::string& taskOf(TaskRole role) const { return role == TaskRole::stage ? stage->task : role == TaskRole::work ? work->task : task; }
 };
-
-// Which part of a row an origin is for.
-enum class RowPart : std::uint8_t { row, shape, placement, delivery, hold, after };
 
 struct ImportedRows {
     std::vector<ImportedRow> rows;  // in the plan's order: by floor, then as the table lists them

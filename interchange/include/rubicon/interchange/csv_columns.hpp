@@ -13,8 +13,8 @@
 
 namespace rubicon::interchange {
 
-// What a column holds: the quantities carry a unit, the rest none.
-enum class Quantity : std::uint8_t { text, integer, length, angle, time, mass, density };
+// What a column holds: the quantities carry a unit, the rest (a plain number, a scale) none.
+enum class Quantity : std::uint8_t { text, integer, number, length, angle, time, mass, density };
 
 struct ColumnSpec {
     std::string_view name;
