@@ -83,6 +83,7 @@ target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp nlohma
 rubicon_test(interchange_tests
   interchange/csv_reader_test.cpp
   interchange/csv_import_test.cpp
+  interchange/csv_task_columns_test.cpp
 )
 target_link_libraries(interchange_tests PRIVATE rubicon::interchange)
 

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "import_files.hpp"
 #include "rubicon/interchange/component_rows.hpp"
 #include "rubicon/interchange/csv_import.hpp"
 #include "rubicon/interchange/csv_reader.hpp"
@@ -142,12 +143,7 @@ TEST(ComponentRows, BadRowsAreLocatedAtTheirCell) {
         std::string::npos);
 }
 
-std::string fileText(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::fileText;
 
 CsvImportOptions example(const fs::path& output) {
     const fs::path folder = test::sourceRoot() / "scenes" / "import-example";
@@ -169,14 +165,7 @@ TEST(CsvImport, TheShippedExampleRoundTripsToAPlanThatIsBuilt) {
     EXPECT_EQ(result.rejected, 0u);
 }
 
-// The example's base plan in `folder`, naming the shipped robot files by absolute paths.
-fs::path baseIn(const fs::path& folder) {
-    const fs::path base = folder / "base.plan.yaml";
-    std::string baseText = fileText(test::sourceRoot() / "scenes" / "import-example" / "base.plan.yaml");
-    for (std::size_t at; (at = baseText.find("../../")) != std::string::npos;) baseText.replace(at, 6, test::sourceRoot().string() + "/");
-    std::ofstream(base) << baseText;
-    return base;
-}
+fs::path baseIn(const fs::path& folder) { return test::exampleBaseIn(folder); }
 
 // A mesh is named from the table's folder; the plan names it from its own.
 TEST(CsvImport, AMeshIsNamedRelativeToThePlan) {
