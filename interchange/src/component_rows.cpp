@@ -76,6 +76,7 @@ public:
         checkUnique(
             result, [](const ImportedRow& r) { return r.id; }, "component id", RowPart::row);
         checkUniqueTasks(result);
+        result.baseTasks = context_.baseTasks;
         linkPredecessors(result, afterTexts, afterPlaces, afterQuoted);
         if (!d_.hasErrors()) checkCycles(result);
         if (!d_.hasErrors()) orderByFloor(result);
@@ -245,18 +246,26 @@ private:
         }
     }
 
-    // Every task id once, whichever task of whichever row has it.
+    // Every task id once, whichever task of whichever row (or the base plan) has it; every
+    // component id too, the base plan's beside the table's.
     void checkUniqueTasks(const ImportedRows& rows) {
         std::map<std::string, const ImportedRow*> seen;
+        for (const ImportedRow& row : rows.rows)
+            if (std::find(context_.baseComponents.begin(), context_.baseComponents.end(), row.id) != context_.baseComponents.end())
+                d_.error(row.origin(RowPart::row),
+                         fmt::format("row {}: duplicate component id '{}' (the base plan has it already)", row.row, row.id));
+        for (const std::string& task : context_.baseTasks) seen.emplace(task, nullptr);
         for (const ImportedRow& row : rows.rows) {
-            for (const auto& [role, part] :
-                 {std::pair{TaskRole::stage, RowPart::stage}, std::pair{TaskRole::lift, RowPart::row}, std::pair{TaskRole::work, RowPart::work}}) {
+            for (const auto& [role, part] : {std::pair{TaskRole::stage, RowPart::stageTask}, std::pair{TaskRole::lift, RowPart::task},
+                                             std::pair{TaskRole::work, RowPart::work}}) {
                 if ((role == TaskRole::stage && !row.stage) || (role == TaskRole::work && !row.work)) continue;
                 const std::string& name = row.taskOf(role);
                 if (name.empty()) continue;
                 const auto [it, added] = seen.emplace(name, &row);
                 if (!added)
-                    d_.error(row.origin(part), fmt::format("row {}: duplicate task id '{}' (row {} has it already)", row.row, name, it->second->row));
+                    d_.error(row.origin(part),
+                             fmt::format("row {}: duplicate task id '{}' ({} has it already)", row.row, name,
+                                         it->second ? fmt::format("row {}", it->second->row) : std::string("the base plan")));
             }
         }
     }
@@ -277,6 +286,10 @@ private:
                 names.push_back(row.taskOf(role));
             }
         }
+        for (std::size_t b = 0; b < context_.baseTasks.size(); ++b) {
+            byName.emplace(context_.baseTasks[b], Predecessor{b, TaskRole::base});
+            names.push_back(context_.baseTasks[b]);
+        }
         for (std::size_t i = 0; i < rows.rows.size(); ++i) {
             ImportedRow& row = rows.rows[i];
             for (const auto& [name, offset] : listItems(texts[i])) {
@@ -285,7 +298,7 @@ private:
                 if (it == byName.end())
                     d_.error(where,
                              fmt::format("row {}, column 'after': unknown component or task '{}'; {}", row.row, name, text::suggestion(name, names)));
-                else if (it->second.row == i)
+                else if (it->second.role != TaskRole::base && it->second.row == i)
                     d_.error(where, fmt::format("row {}, column 'after': '{}' is this row's own; a row cannot come after itself", row.row, name));
                 else if (std::find(row.after.begin(), row.after.end(), it->second) == row.after.end()) row.after.push_back(it->second);
             }
@@ -307,7 +320,9 @@ private:
             while (!stack.empty()) {
                 auto& [node, next] = stack.back();
                 if (next < rows.rows[node].after.size()) {
-                    const std::size_t to = rows.rows[node].after[next++].row;
+                    const Predecessor& p = rows.rows[node].after[next++];
+                    if (p.role == TaskRole::base) continue;  // the base plan's tasks come after none of the table's
+                    const std::size_t to = p.row;
                     if (state[to] == 1) {
                         reportCycle(rows, path, to);
                         return;
@@ -372,7 +387,8 @@ private:
         std::vector<ImportedRow> sorted;
         for (const std::size_t i : order) {
             ImportedRow row = std::move(rows.rows[i]);
-            for (Predecessor& p : row.after) p.row = newIndex[p.row];
+            for (Predecessor& p : row.after)
+                if (p.role != TaskRole::base) p.row = newIndex[p.row];
             sorted.push_back(std::move(row));
         }
         rows.rows = std::move(sorted);

@@ -62,14 +62,8 @@ CsvImport importCsv(const CsvImportOptions& options) {
     const std::optional<text::YamlFile> base = text::YamlFile::load(options.base, d);
     if (!base) throw InputError(d);
     const scenes::TaskPlan basePlan = scenes::loadTaskPlan(*base);
-    for (const char* key : {"components", "tasks", "units"}) {
-        const YAML::Node value = base->root()[key];
-        if (!value) continue;
-        if (std::string(key) == "units")
-            d.error(base->locate(value), "a base plan for `import csv` may not change the units of bare numbers: write its numbers with their units");
-        else if (value.size() > 0)
-            d.error(base->locate(value), fmt::format("a base plan's {} are not imported: leave '{}' empty, and give them in the table", key, key));
-    }
+    if (const YAML::Node baseUnits = base->root()["units"])
+        d.error(base->locate(baseUnits), "a base plan for `import csv` may not change the units of bare numbers: write its numbers with their units");
     if (d.hasErrors()) throw InputError(d);
 
     RowContext context;
@@ -77,6 +71,8 @@ CsvImport importCsv(const CsvImportOptions& options) {
     for (const scenes::RobotAgent& robot : basePlan.robots)
         context.robots.push_back({robot.id, robot.placement.translation().x(), robot.placement.translation().y()});
     for (const scenes::CrewAgent& crew : basePlan.crews) context.crews.push_back(crew.id);
+    for (const scenes::ComponentSpec& component : basePlan.components) context.baseComponents.push_back(component.id);
+    for (const scenes::TaskSpec& task : basePlan.tasks) context.baseTasks.push_back(task.id);
     if (!options.deliveryAreas.empty()) {
         const CsvTable areas = readTable(options.deliveryAreas, d);
         context.areas = readDeliveryAreas(areas, units, d);

@@ -52,6 +52,18 @@ public:
         e << YAML::BeginMap << YAML::Key << std::string(key) << YAML::Value << value << YAML::EndMap;
         lines(std::string(e.c_str()) + "\n", origin);
     }
+    // The entries of a base plan's map or list under `key:` written already, in block style, so
+    // that the table's entries may follow them; each line from the base's node.
+    void entries(std::string_view key, const YAML::Node& value, const SourceLocation& origin) {
+        if (!value || value.size() == 0) return;
+        YAML::Node copy = YAML::Clone(value);
+        copy.SetStyle(YAML::EmitterStyle::Block);
+        YAML::Emitter e;
+        e.SetIndent(2);
+        e << YAML::BeginMap << YAML::Key << std::string(key) << YAML::Value << copy << YAML::EndMap;
+        const std::string text = e.c_str();
+        lines(text.substr(text.find('\n') + 1) + "\n", origin);
+    }
 
 private:
     WrittenPlan& plan_;
@@ -68,7 +80,7 @@ std::string meshReadingText(const MeshReading& reading) {
 
 std::string predecessorsText(const ImportedRows& rows, const std::vector<Predecessor>& after) {
     std::string text;
-    for (const Predecessor& p : after) text += (text.empty() ? "" : ", ") + rows.rows[p.row].taskOf(p.role);
+    for (const Predecessor& p : after) text += (text.empty() ? "" : ", ") + rows.taskOf(p);
     return text;
 }
 
@@ -130,6 +142,17 @@ WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
         if (const YAML::Node value = root[key]) w.node(key, value, base.locate(value));
     }
     w.lines("components:\n");
+    // The base plan's own components and tasks come first, as it has them; mesh files named
+    // from the plan's folder.
+    if (YAML::Node components = root["components"]; components && components.IsMap()) {
+        YAML::Node copy = YAML::Clone(components);
+        for (auto entry : copy) {
+            YAML::Node mesh = entry.second["mesh"];
+            if (mesh && mesh.IsMap() && mesh["file"] && mesh["file"].IsScalar())
+                mesh["file"] = rebased(mesh["file"].Scalar(), sources.baseFolder, sources.planFolder);
+        }
+        w.entries("components", copy, base.locate(components));
+    }
     for (const ImportedRow& row : rows.rows) {
         const SourceLocation& at = row.origins[static_cast<int>(RowPart::row)];
         w.lines(fmt::format("  {}:\n    kind: {}\n", row.id, isPlanId(row.kind) ? row.kind : yamlQuoted(row.kind)), at);
@@ -166,6 +189,7 @@ WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
         if (const YAML::Node value = root[key]) w.node(key, value, base.locate(value));
     }
     w.lines("tasks:\n");
+    w.entries("tasks", root["tasks"], base.locate(root["tasks"]));
     for (const ImportedRow& row : rows.rows) writeTasks(w, rows, row);
     return plan;
 }

@@ -72,6 +72,7 @@ void readStage(const RowReader& row, const RowContext& context, const std::optio
     stage.place = place->pose;
     setOrigin(item, RowPart::stage, row.textStart("stage"), place->verbatim);
     stage.task = idOf(row, "stage_task").value_or(item.task + "-stage");
+    setOrigin(item, RowPart::stageTask, row.where(row.text("stage_task") ? "stage_task" : "stage"));
     stage.robot = robotOf(row, "stage_robot", context, item.robot);
     if (auto hold = row.text("stage_hold")) {
         stage.hold = *hold;
@@ -100,6 +101,7 @@ void readWork(const RowReader& row, const RowContext& context, ImportedRow& item
 
 void readRowTasks(const RowReader& row, const RowContext& context, const std::optional<PlacedAt>& placed, ImportedRow& item) {
     item.task = idOf(row, "task").value_or("T-" + item.id);
+    setOrigin(item, RowPart::task, row.where("task"));
     item.robot = robotOf(row, "robot", context, {});
     item.crew = crewOf(row, "crew", context);
     if (!item.crew && context.crews.size() == 1) item.crew = context.crews.front();

@@ -262,3 +262,70 @@ TEST(CsvTaskColumns, BadCellsAreLocatedErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// The example's base plan with components and tasks of its own: a pallet the crane sets down and
+// a crew's preparation of the first floor (in flow style, as a hand may write it).
+fs::path baseWithTasks(const fs::path& folder) {
+    fs::create_directories(folder / "meshes");
+    writeYUpBox(folder / "meshes" / "box.obj");
+    const fs::path base = test::exampleBaseIn(folder);
+    std::string text = test::fileText(base);
+    text.replace(text.find("components: {}"), 14,
+                 "components:\n  P-1:\n    kind: pallet\n    mesh: {file: meshes/box.obj, units: mm, up: y}\n    mass: 200\n"
+                 "    delivery: \"translate(3, -20, 1.2)\"\n    placement: \"translate(12, -12, 0)\"\n    hold: \"translate(0, 0, 1)\"\n");
+    text.replace(text.find("tasks: []"), 9, "tasks: [{id: T-P-1, component: P-1, robot: crane-1}, {id: setup, crew: crew-a, duration: 10 min}]");
+    std::ofstream(base) << text;
+    return base;
+}
+
+TEST(CsvBaseTasks, ThePlanKeepsTheBasePlansTasksAndRowsMayComeAfterThem) {
+    const fs::path folder = test::temporaryFolder();
+    fs::create_directories(folder / "plans");
+    std::ofstream(folder / "c.csv") << kBoxColumns << ",after\nA,wall_panel,1," << kWall << ",\"setup; T-P-1\"\n";
+    const fs::path planFile = folder / "plans" / "out.plan.yaml";
+    const CsvImport imported = importCsv({folder / "c.csv", baseWithTasks(folder), {}, planFile, ""});
+    EXPECT_NE(imported.plan.find("components:\n  P-1:\n    kind: pallet\n    mesh: {file: ../meshes/box.obj, units: mm, up: y}\n"), std::string::npos)
+        << "the base's components first, their meshes named from the plan\n"
+        << imported.plan;
+    EXPECT_NE(imported.plan.find("tasks:\n  - {id: T-P-1, component: P-1, robot: crane-1}\n  - {id: setup, crew: crew-a, duration: 10 min}\n"
+                                 "  - id: T-A\n"),
+              std::string::npos)
+        << imported.plan;
+    std::ofstream(planFile, std::ios::binary) << imported.plan;
+    const scenes::TaskPlan plan = scenes::loadTaskPlan(planFile);
+    EXPECT_EQ(predecessorsOf(plan, "T-A"), (std::vector<std::string>{"setup", "T-P-1"}));
+    const scenes::SimulationResult result = scenes::simulate(plan);
+    EXPECT_EQ(result.rejected, 0u);
+    EXPECT_GE(test::taskOutcome(result, "T-A").start, test::taskOutcome(result, "setup").end);
+    EXPECT_GE(test::taskOutcome(result, "T-A").start, test::taskOutcome(result, "T-P-1").end);
+}
+
+TEST(CsvBaseTasks, IdsTheBasePlanHasAndTasksItLacksAreLocatedErrors) {
+    auto errors = [](const std::string& csv) {
+        const fs::path folder = test::temporaryFolder();
+        std::ofstream(folder / "c.csv") << csv;
+        try {
+            importCsv({folder / "c.csv", baseWithTasks(folder), {}, folder / "out.plan.yaml", ""});
+        } catch (const InputError& e) {
+            EXPECT_FALSE(fs::exists(folder / "out.plan.yaml"));
+            return e.diagnostics().formatAll();
+        }
+        return std::string("no error");
+    };
+    const std::string header = kBoxColumns + ",task,after\n";
+    EXPECT_NE(
+        errors(header + "P-1,w,1," + kWall + ",,\n").find("c.csv:2:1: error: row 2: duplicate component id 'P-1' (the base plan has it already)"),
+        std::string::npos);
+    EXPECT_NE(
+        errors(header + "A,w,1," + kWall + ",setup,\n").find("c.csv:2:52: error: row 2: duplicate task id 'setup' (the base plan has it already)"),
+        std::string::npos)
+        << errors(header + "A,w,1," + kWall + ",setup,\n");
+    EXPECT_NE(errors(header + "A,w,1," + kWall + ",,set-up\n")
+                  .find("c.csv:2:53: error: row 2, column 'after': unknown component or task 'set-up'; did you mean 'setup'?"),
+              std::string::npos)
+        << errors(header + "A,w,1," + kWall + ",,set-up\n");
+}
+
+}  // namespace

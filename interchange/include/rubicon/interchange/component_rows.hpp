@@ -30,24 +30,27 @@ struct RobotBase {
     double x = 0.0, y = 0.0;
 };
 
-// What the rows may name: the base plan's agents, and the delivery areas.
+// What the rows may name: the base plan's agents, its tasks (which the plan keeps, with its
+// components), and the delivery areas.
 struct RowContext {
     ImportUnits units;
     std::vector<RobotBase> robots;
     std::vector<std::string> crews;
     std::vector<DeliveryArea> areas;
+    std::vector<std::string> baseComponents, baseTasks;
 };
 
 // Which part of a row an origin is for.
-enum class RowPart : std::uint8_t { row, shape, placement, delivery, hold, after, mesh, stage, stageHold, taskHold, work, count };
+enum class RowPart : std::uint8_t { row, shape, placement, delivery, hold, after, mesh, task, stage, stageTask, stageHold, taskHold, work, count };
 
 // The tasks one row makes: the lift that places it, a lift before it that sets it down elsewhere
 // first (a staged pick-up), and crew work after it (grouting).
-enum class TaskRole : std::uint8_t { stage, lift, work };
+// `base`: a task of the base plan, which rows may come after.
+enum class TaskRole : std::uint8_t { stage, lift, work, base };
 
 // A task of a row that a task comes after.
 struct Predecessor {
-    std::size_t row = 0;  // an index into ImportedRows::rows
+    std::size_t row = 0;  // an index into ImportedRows::rows (into ImportedRows::baseTasks for a base plan's task)
     TaskRole role = TaskRole::lift;
     bool operator==(const Predecessor&) const = default;
 };
@@ -100,6 +103,9 @@ struct ImportedRow {
 
 struct ImportedRows {
     std::vector<ImportedRow> rows;  // in the plan's order: by floor, then as the table lists them
+    std::vector<std::string> baseTasks;
+    // The id of a predecessor's task.
+    const std::string& taskOf(const Predecessor& p) const { return p.role == TaskRole::base ? baseTasks[p.row] : rows[p.row].taskOf(p.role); }
 };
 
 // The columns a components table may have.
