@@ -72,6 +72,46 @@ bad transform "$header
 ${good/1.7)/1.7) * rotat_z(9)}
 " "transform.csv:2:62: error: unknown transform 'rotat_z'"
 
+# The task and mesh columns (docs/import.md, "Tasks"): a wall staged on a laydown area and grouted,
+# a y-up mesh in millimetres held at its top; the plan validates and is built with nothing rejected.
+printf 'name,x_m,y_m,z_m,yaw_deg\ntruck-1,3,-20,1.2,\nlaydown,12,-10,0,0\n' >"$work/areas.csv"
+# A box of 1000 x 1000 x 200 mm, its height along the file's y, its frame at its base.
+{
+  for v in "-500 0 -100" "-500 0 100" "-500 1000 -100" "-500 1000 100" "500 0 -100" "500 0 100" "500 1000 -100" "500 1000 100"; do echo "v $v"; done
+  printf 'f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n'
+} >"$work/box.obj"
+cat >"$work/tasks.csv" <<'CSV'
+id,kind,floor,size_x_m,size_y_m,size_z_m,mesh,mesh_units,mesh_scale,mesh_up,mass_t,x_m,y_m,z_m,delivery,stage,stage_hold,task_hold,work,work_duration_min
+A,wall_panel,1,1,0.2,1,,,,,1,10,-8,0.5,truck-1,laydown,"translate(0, 0, 1.5)",,grout,30
+M,bracket,1,,,,box.obj,mm,1,y,0.4,12,-8,0,"translate(3, -20, 1.2)",,,"translate(0, 0, 1)",,
+CSV
+"$rubicon" import csv "$work/tasks.csv" --base "$work/base.plan.yaml" --delivery-areas "$work/areas.csv" -o "$work/tasks.plan.yaml" -q \
+  >"$work/out" 2>&1 || fail "import of the task columns: $(cat "$work/out")"
+for line in '  - id: T-A-stage' '    place: "translate(12, -10, 0.5)"' '    hold: "translate(0, 0, 1.5)"' \
+  '    final: false' '    after: [T-A-stage]' '  - id: T-A-grout' '    duration: 30 min' '    after: [T-A]' \
+  '    mesh: {file: "box.obj", units: "mm", scale: 1, up: y}' '    hold: "translate(0, 0, 1)"'; do
+  grep -qxF -- "$line" "$work/tasks.plan.yaml" || fail "the task columns' plan has no line '$line': $(cat "$work/tasks.plan.yaml")"
+done
+"$rubicon" validate "$work/tasks.plan.yaml" >"$work/out" 2>&1 || fail "validate of the task columns' plan: $(cat "$work/out")"
+"$rubicon" simulate "$work/tasks.plan.yaml" -o "$work/tasks-run" -q >"$work/out" 2>&1 || fail "simulate of the task columns' plan: $(cat "$work/out")"
+grep -q "^rejected: 0 of 4 tasks" "$work/tasks-run/summary.txt" || fail "the task columns' summary: $(cat "$work/tasks-run/summary.txt")"
+# Their bad cells.
+bad stage "${header},stage
+${good},dock
+" "stage.csv:2:62: error: row 2, column 'stage': 'dock' names a delivery area, but none are given (--delivery-areas FILE)"
+bad stage-robot "${header},stage,stage_robot
+${good},\"translate(12, -10, 0.5)\",crane-9
+" "stage-robot.csv:2:88: error: row 2, column 'stage_robot': the base plan has no robot 'crane-9'; did you mean 'crane-1'?"
+bad task-hold "${header},task_hold
+${good},\"translat(0, 0, 1)\"
+" "task-hold.csv:2:63: error: unknown transform 'translat'"
+bad work "${header},work
+${good},grout
+" "work.csv:2:62: error: row 2, column 'work': crew work needs its duration in 'work_duration'"
+bad mesh-up "id,kind,floor,mesh,mesh_up,mass_t,x_m,y_m,z_m,delivery
+M,bracket,1,box.obj,x,1,12,-8,0,\"translate(3, -20, 1.2)\"
+" "mesh-up.csv:2:21: error: row 2, column 'mesh_up': 'x' is not an up axis; expected 'y' or 'z'"
+
 # A plan that is not one import wrote is not replaced without --force.
 "$rubicon" import csv "$work/good.csv" --base "$work/base.plan.yaml" -o "$work/mine.plan.yaml" >"$work/out" 2>&1
 [ $? -eq 2 ] || fail "import over a file of the user's is not refused"
