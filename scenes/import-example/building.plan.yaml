@@ -272,6 +272,10 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [T-W-1-end, T-W-1-far-end]
+  - id: T-S-1-3-grout
+    crew: crew-a
+    duration: 60 min
+    after: [T-S-1-3]
   - id: T-W-2-front
     component: W-2-front
     robot: crane-1
@@ -279,7 +283,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-1-front, T-W-1-back, T-W-1-end, T-W-1-far-end, T-S-1-1, T-S-1-2, T-S-1-3]
+    after: [T-W-1-front, T-W-1-back, T-W-1-end, T-W-1-far-end, T-S-1-1, T-S-1-2, T-S-1-3, T-S-1-3-grout]
   - id: T-W-2-back
     component: W-2-back
     robot: crane-1
@@ -328,6 +332,10 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [T-W-2-end, T-W-2-far-end]
+  - id: T-S-2-3-grout
+    crew: crew-a
+    duration: 60 min
+    after: [T-S-2-3]
   - id: T-W-3-front
     component: W-3-front
     robot: crane-1
@@ -335,7 +343,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-2-front, T-W-2-back, T-W-2-end, T-W-2-far-end, T-S-2-1, T-S-2-2, T-S-2-3]
+    after: [T-W-2-front, T-W-2-back, T-W-2-end, T-W-2-far-end, T-S-2-1, T-S-2-2, T-S-2-3, T-S-2-3-grout]
   - id: T-W-3-back
     component: W-3-back
     robot: crane-1
@@ -384,6 +392,10 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [T-W-3-end, T-W-3-far-end]
+  - id: T-S-3-3-grout
+    crew: crew-a
+    duration: 60 min
+    after: [T-S-3-3]
   - id: T-W-4-front
     component: W-4-front
     robot: crane-1
@@ -391,7 +403,7 @@ tasks:
     connect: 3 min
     align: 2 min
     disconnect: 4 min
-    after: [T-W-3-front, T-W-3-back, T-W-3-end, T-W-3-far-end, T-S-3-1, T-S-3-2, T-S-3-3]
+    after: [T-W-3-front, T-W-3-back, T-W-3-end, T-W-3-far-end, T-S-3-1, T-S-3-2, T-S-3-3, T-S-3-3-grout]
   - id: T-W-4-back
     component: W-4-back
     robot: crane-1
@@ -440,3 +452,7 @@ tasks:
     align: 1 min
     disconnect: 3 min
     after: [T-W-4-end, T-W-4-far-end]
+  - id: T-S-4-3-grout
+    crew: crew-a
+    duration: 60 min
+    after: [T-S-4-3]

@@ -13,7 +13,7 @@ grep -qx "wrote $work/plans/building.plan.yaml: 28 components and their tasks on
 # Written in another folder than the example, it names the robot files from there.
 "$rubicon" validate "$work/plans/building.plan.yaml" >"$work/out" 2>&1 || fail "validate of the imported plan: $(cat "$work/out")"
 "$rubicon" simulate "$work/plans/building.plan.yaml" -o "$work/run" -q >"$work/out" 2>&1 || fail "simulate of the imported plan: $(cat "$work/out")"
-grep -q "^rejected: 0 of 28 tasks" "$work/run/summary.txt" || fail "imported plan's summary: $(cat "$work/run/summary.txt")"
+grep -q "^rejected: 0 of 32 tasks" "$work/run/summary.txt" || fail "imported plan's summary: $(cat "$work/run/summary.txt")"
 # The same inputs, the same bytes (the plans are in folders of the same depth); again over its own
 # earlier plan, which it may replace.
 "$rubicon" import csv "$example/components.csv" --base "$example/base.plan.yaml" --delivery-areas "$example/delivery-areas.csv" \

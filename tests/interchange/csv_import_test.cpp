@@ -160,7 +160,7 @@ TEST(CsvImport, TheShippedExampleRoundTripsToAPlanThatIsBuilt) {
     EXPECT_EQ(first.components, 28u);
     EXPECT_EQ(first.floors, 4u);
     const scenes::TaskPlan plan = scenes::loadTaskPlan(shipped);
-    EXPECT_EQ(plan.tasks.size(), 28u);
+    EXPECT_EQ(plan.tasks.size(), 32u) << "28 lifts, and the grouting of each floor's slab joints";
     const scenes::SimulationResult result = scenes::simulate(plan);
     EXPECT_EQ(result.rejected, 0u);
 }
