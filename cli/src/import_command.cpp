@@ -19,7 +19,7 @@ CLI::App* addImportCommand(CLI::App& app, ChoiceOptions& choices, ImportOptions&
     CLI::App* command = app.add_subcommand("import", "write a task plan from another program's file: a CSV table of components (docs/import.md)");
     choices.add<std::string>(command, "format", options.format, {{"csv", "csv"}}, "the file's format", "")->required();
     command->add_option("file", options.csv.table, "the table of components (docs/import.md)")->required();
-    command->add_option("--base", options.csv.base, "the plan whose site, agents and keep-out zones the plan takes")->required();
+    command->add_option("--base", options.csv.base, "the plan whose site, agents, keep-out zones, components and tasks the plan takes")->required();
     command->add_option("-o,--out", options.csv.output, "the plan file to write")->required();
     command->add_option("--delivery-areas", options.csv.deliveryAreas, "a CSV table of named delivery areas (name,x,y,z,yaw) the rows may name");
     command->add_option("--units", options.csv.units, "units of the columns whose header gives none, e.g. mm,t,min (default: m,deg,s,kg,kg_m3)");
