@@ -275,6 +275,7 @@ fs::path baseWithTasks(const fs::path& folder) {
     text.replace(text.find("components: {}"), 14,
                  "components:\n  P-1:\n    kind: pallet\n    mesh: {file: meshes/box.obj, units: mm, up: y}\n    mass: 200\n"
                  "    delivery: \"translate(3, -20, 1.2)\"\n    placement: \"translate(12, -12, 0)\"\n    hold: \"translate(0, 0, 1)\"\n");
+    text.replace(text.find("keep_out:\n") + 10, 0, "  setting-out-zone: {box: [6, 6, 4], pose: \"translate(3, 3, 2)\", during: [setup]}\n");
     text.replace(text.find("tasks: []"), 9, "tasks: [{id: T-P-1, component: P-1, robot: crane-1}, {id: setup, crew: crew-a, duration: 10 min}]");
     std::ofstream(base) << text;
     return base;
@@ -296,6 +297,9 @@ TEST(CsvBaseTasks, ThePlanKeepsTheBasePlansTasksAndRowsMayComeAfterThem) {
     std::ofstream(planFile, std::ios::binary) << imported.plan;
     const scenes::TaskPlan plan = scenes::loadTaskPlan(planFile);
     EXPECT_EQ(predecessorsOf(plan, "T-A"), (std::vector<std::string>{"setup", "T-P-1"}));
+    const auto zone = std::find_if(plan.zones.begin(), plan.zones.end(), [](const scenes::KeepOutZone& z) { return z.id == "setting-out-zone"; });
+    ASSERT_NE(zone, plan.zones.end());
+    EXPECT_EQ(zone->duringTasks, std::vector<std::size_t>{taskIndex(plan, "setup")}) << "a zone of the base plan during a task of its own";
     const scenes::SimulationResult result = scenes::simulate(plan);
     EXPECT_EQ(result.rejected, 0u);
     EXPECT_GE(test::taskOutcome(result, "T-A").start, test::taskOutcome(result, "setup").end);
