@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numbers>
 
 #include "decimal_text.hpp"
 #include "row_places.hpp"
@@ -18,7 +17,6 @@ namespace rubicon::interchange {
 namespace {
 
 using detail::decimalText;
-using detail::kMaxDuration;
 using detail::kMaxLength;
 using detail::poseText;
 
@@ -75,7 +73,7 @@ public:
         }
         checkUnique(
             result, [](const ImportedRow& r) { return r.id; }, "component id", RowPart::row);
-        checkUniqueTasks(result);
+        checkUniqueIds(result);
         result.baseTasks = context_.baseTasks;
         linkPredecessors(result, afterTexts, afterPlaces, afterQuoted);
         if (!d_.hasErrors()) checkCycles(result);
@@ -248,7 +246,7 @@ private:
 
     // Every task id once, whichever task of whichever row (or the base plan) has it; every
     // component id too, the base plan's beside the table's.
-    void checkUniqueTasks(const ImportedRows& rows) {
+    void checkUniqueIds(const ImportedRows& rows) {
         std::map<std::string, const ImportedRow*> seen;
         for (const ImportedRow& row : rows.rows)
             if (std::find(context_.baseComponents.begin(), context_.baseComponents.end(), row.id) != context_.baseComponents.end())
@@ -270,19 +268,22 @@ private:
         }
     }
 
-    // `after` names components (their lift: the component in place) or tasks of the table (a
-    // staged pick-up, crew work).
+    // `after` names components (their lift: the component in place), tasks of the table (a
+    // staged pick-up, crew work) or tasks of the base plan.
     void linkPredecessors(ImportedRows& rows, const std::vector<std::string>& texts, const std::vector<SourceLocation>& places,
                           const std::vector<bool>& quoted) {
         std::map<std::string, Predecessor> byName;
         std::vector<std::string> names;
         for (std::size_t i = 0; i < rows.rows.size(); ++i) {
+            byName.emplace(rows.rows[i].id, Predecessor{i, TaskRole::lift});
+            names.push_back(rows.rows[i].id);
+        }
+        // A task of the same name as a component is not found by it: the component comes first.
+        for (std::size_t i = 0; i < rows.rows.size(); ++i) {
             const ImportedRow& row = rows.rows[i];
-            byName.emplace(row.id, Predecessor{i, TaskRole::lift});
-            names.push_back(row.id);
             for (const TaskRole role : {TaskRole::stage, TaskRole::lift, TaskRole::work}) {
                 if ((role == TaskRole::stage && !row.stage) || (role == TaskRole::work && !row.work)) continue;
-                byName.emplace(row.taskOf(role), Predecessor{i, role});  // a component of the same name comes first
+                byName.emplace(row.taskOf(role), Predecessor{i, role});
                 names.push_back(row.taskOf(role));
             }
         }

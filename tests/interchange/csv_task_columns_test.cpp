@@ -119,6 +119,19 @@ TEST(CsvTaskColumns, AStageMayBeADeliveryAreaAndAnotherRobotsTaskOfItsOwnName) {
     EXPECT_EQ(rows.rows[0].stage->robot, "tow-1");
 }
 
+// `after: B` where B is a component and another row's task too: the component.
+TEST(CsvTaskColumns, ANameOfAComponentAndOfATaskMeansTheComponent) {
+    RowContext context;
+    context.robots = {{"crane-1", 0.0, 0.0}};
+    Diagnostics d;
+    const std::string csv = kBoxColumns + ",task,after\n" + "A,w,0," + kWall + ",B,\n" + "B,w,0," + kWall + ",,\n" + "C,w,0," + kWall + ",,B\n";
+    const ImportedRows rows = readComponentRows(readCsv(std::make_shared<const SourceText>(SourceText{"c.csv", csv}), d), context, d);
+    ASSERT_FALSE(d.hasErrors()) << d.formatAll();
+    ASSERT_EQ(rows.rows.size(), 3u);
+    EXPECT_EQ(rows.rows[2].after, (std::vector<Predecessor>{{1, TaskRole::lift}})) << "B's lift (T-B), not row A's task named B";
+    EXPECT_EQ(rows.taskOf(rows.rows[2].after[0]), "T-B");
+}
+
 TEST(CsvTaskColumns, CrewWorkFollowsThePlacementAndTheFloorAboveWaitsForIt) {
     const Imported imported =
         importTable(kBoxColumns +
