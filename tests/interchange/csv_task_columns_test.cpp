@@ -75,8 +75,10 @@ const std::string kWall = "1,0.2,1,1,10,-8,0.5,\"translate(3, -20, 1.7)\"";
 const std::string kBoxColumns = "id,kind,floor,size_x,size_y,size_z,mass_t,x,y,z,delivery";
 
 TEST(CsvTaskColumns, AStagedPickUpIsSetDownFirstThenLiftedFromThere) {
+    // B, on A, is staged at the same place once A has left it: a stage comes after what its lift does.
     const Imported imported = importTable(kBoxColumns + ",stage,stage_hold,connect_s,disconnect_s\nA,wall_panel,1," + kWall +
-                                          ",\"translate(12, -14, 0.5)\",\"translate(0, 0, 1.5)\",30,20\n");
+                                          ",\"translate(12, -14, 0.5)\",\"translate(0, 0, 1.5)\",30,20\n" +
+                                          "B,wall_panel,2,1,0.2,1,1,10,-8,1.5,\"translate(3, -20, 1.7)\",\"translate(12, -14, 0.5)\",,,\n");
     EXPECT_NE(imported.import.plan.find("  - id: T-A-stage\n    component: A\n    robot: crane-1\n    crew: crew-a\n    connect: 30 s\n"
                                         "    disconnect: 20 s\n    place: \"translate(12, -14, 0.5)\"\n    hold: \"translate(0, 0, 1.5)\"\n"
                                         "    final: false\n  - id: T-A\n    component: A\n    robot: crane-1\n    crew: crew-a\n"
@@ -90,6 +92,8 @@ TEST(CsvTaskColumns, AStagedPickUpIsSetDownFirstThenLiftedFromThere) {
     EXPECT_NEAR(stage.hold->translation().z(), 1.5, 1e-12) << "the stage's own hold: the hook 1 m above the top, on slings";
     EXPECT_FALSE(imported.plan.tasks[taskIndex(imported.plan, "T-A")].hold) << "the lift keeps the component's hold";
     EXPECT_EQ(predecessorsOf(imported.plan, "T-A"), std::vector<std::string>{"T-A-stage"});
+    EXPECT_EQ(predecessorsOf(imported.plan, "T-B-stage"), std::vector<std::string>{"T-A"}) << "the floor below, as its lift";
+    EXPECT_EQ(predecessorsOf(imported.plan, "T-B"), (std::vector<std::string>{"T-A", "T-B-stage"}));
 
     const scenes::SimulationResult result = scenes::simulate(imported.plan);
     EXPECT_EQ(result.rejected, 0u);
@@ -98,6 +102,7 @@ TEST(CsvTaskColumns, AStagedPickUpIsSetDownFirstThenLiftedFromThere) {
     EXPECT_LE(staged.end, lift.start);
     EXPECT_LT(staged.positionError, 0.05) << "set down at the stage";
     EXPECT_LT(lift.positionError, 0.05) << "placed from the stage";
+    EXPECT_GE(test::taskOutcome(result, "T-B-stage").start, lift.end);
 }
 
 TEST(CsvTaskColumns, AStageMayBeADeliveryAreaAndAnotherRobotsTaskOfItsOwnName) {
