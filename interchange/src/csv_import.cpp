@@ -64,6 +64,11 @@ CsvImport importCsv(const CsvImportOptions& options) {
     const scenes::TaskPlan basePlan = scenes::loadTaskPlan(*base);
     if (const YAML::Node baseUnits = base->root()["units"])
         d.error(base->locate(baseUnits), "a base plan for `import csv` may not change the units of bare numbers: write its numbers with their units");
+    // Not dropped without a word: a schedule links tasks by their components' ids, which are the table's.
+    if (const YAML::Node schedule = base->root()["schedule"])
+        d.error(base->locate(schedule),
+                "a base plan's schedule is not imported (the table's tasks it would link are not in the base plan): give the "
+                "table's 'after' instead, or add the schedule to the plan written (docs/import.md)");
     if (d.hasErrors()) throw InputError(d);
 
     RowContext context;

@@ -138,7 +138,7 @@ WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
     w.lines(fmt::format("{} from {} and {} (docs/import.md)\n", kImportedPlanHeading, sources.tableName, sources.baseName));
     // The base plan's own keys, in the order of the format's documentation; its components and
     // tasks are the table's.
-    for (const char* key : {"plan", "description", "currency", "planner_seed", "wait_limit", "site"}) {
+    for (const char* key : {"plan", "description", "currency", "planner_seed", "wait_limit", "calendar", "site"}) {
         if (const YAML::Node value = root[key]) w.node(key, value, base.locate(value));
     }
     w.lines("components:\n");
@@ -185,7 +185,7 @@ WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
         }
         w.node("agents", copy, base.locate(agents));
     }
-    for (const char* key : {"keep_out", "priority"}) {
+    for (const char* key : {"keep_out", "priority", "lifts"}) {
         if (const YAML::Node value = root[key]) w.node(key, value, base.locate(value));
     }
     w.lines("tasks:\n");

@@ -351,3 +351,43 @@ TEST(CsvBaseTasks, IdsTheBasePlanHasAndTasksItLacksAreLocatedErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// A base plan's calendar and lift lines are the plan's; its schedule, which would link the table's
+// tasks, is refused rather than lost.
+TEST(CsvBaseTasks, TheBasePlansCalendarAndLiftLinesAreKeptAndItsScheduleRefused) {
+    const fs::path folder = test::temporaryFolder();
+    const fs::path base = test::exampleBaseIn(folder);
+    std::string text = test::fileText(base);
+    text.replace(text.find("site:"), 0,
+                 "calendar:\n  start: 2027-05-03T08:00\n  time_zone: Europe/Paris\n  hours: {weekdays: [\"08:00-12:00\", \"13:00-17:00\"]}\n"
+                 "lifts: {warning: 60 %, critical: 80 %}\n");
+    std::ofstream(base) << text;
+    std::ofstream(folder / "c.csv") << kBoxColumns << "\nA,wall_panel,1," << kWall << "\n";
+    const fs::path planFile = folder / "out.plan.yaml";
+    const CsvImport imported = importCsv({folder / "c.csv", base, {}, planFile, ""});
+    std::ofstream(planFile, std::ios::binary) << imported.plan;
+    const scenes::TaskPlan plan = scenes::loadTaskPlan(planFile);
+    EXPECT_TRUE(plan.calendar.has_value()) << imported.plan;
+    EXPECT_DOUBLE_EQ(plan.lifts.warning, 0.6);
+    EXPECT_DOUBLE_EQ(plan.lifts.critical, 0.8);
+    EXPECT_EQ(scenes::simulate(plan).rejected, 0u);
+
+    fs::copy_file(test::sourceRoot() / "tests" / "data" / "schedules" / "erection.xml", folder / "erection.xml");
+    // A schedule of the base plan's own crew tasks, which it validates with.
+    text = test::fileText(base);
+    text.replace(text.find("tasks: []"), 9, "tasks: [{id: G-1, crew: crew-a, duration: 1 h}, {id: G-2, crew: crew-a, duration: 1 h}]");
+    std::ofstream(base) << text << "schedule: {file: erection.xml, link: {by: name, pattern: \"Do {task}\"}}\n";
+    ASSERT_NO_THROW(scenes::loadTaskPlan(base)) << "a base plan that validates";
+    try {
+        importCsv({folder / "c.csv", base, {}, folder / "again.plan.yaml", ""});
+        FAIL() << "a base plan's schedule was dropped without a word";
+    } catch (const InputError& e) {
+        const std::string errors = e.diagnostics().formatAll();
+        EXPECT_NE(errors.find("base.plan.yaml:"), std::string::npos) << errors;
+        EXPECT_NE(errors.find("error: a base plan's schedule is not imported"), std::string::npos) << errors;
+    }
+}
+
+}  // namespace
