@@ -65,7 +65,6 @@ void refuseWithout(const RowReader& row, std::string_view owner, std::initialize
 
 void readStage(const RowReader& row, const RowContext& context, const std::optional<PlacedAt>& placed, ImportedRow& item) {
     refuseWithout(row, "stage", {"stage_task", "stage_robot", "stage_hold"});
-    setOrigin(item, RowPart::stage, row.textStart("stage"));
     const std::optional<CellPose> place = poseOfCell(row, "stage", item, placed, context);
     if (!place) return;
     StagedPick stage;
