@@ -635,9 +635,11 @@ void PickAndPlaceExecution::next() {
         case Stage::transport: {
             // The crew turns the hanging load about the hook to its final orientation, a step at a
             // time, each turn swept like any other motion.
+            // The turn is about the hook, in the tool's frame: an off-centre load swings about the
+            // hook with it, so the hook stays over the load's hold point and the placement's goal
+            // is where transport took the hook.
             const Eigen::Matrix3d wanted = tool().linear().transpose() * task_.placePose.linear();
-            turnFrom_ = world_.load(robot_)->toolToObject.linear();
-            const Eigen::Matrix3d turn = turnFrom_.transpose() * wanted;  // about the tool's Z if only the yaw differs
+            const Eigen::Matrix3d turn = wanted * world_.load(robot_)->toolToObject.linear().transpose();
             if ((turn.col(2) - Eigen::Vector3d::UnitZ()).norm() > engine::tolerance::kSameDirection) {
                 fail("the crew can only turn a hanging load about the hook's vertical axis, and its placement needs it tilted");
                 return;
@@ -722,8 +724,7 @@ void PickAndPlaceExecution::advance() {
                 return;
             }
             ++turnDone_;
-            engine::Pose target = turnStart_;
-            target.linear() = turnFrom_ * Eigen::AngleAxisd(turnAngle_ * turnDone_ / turnSteps_, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            const engine::Pose target = engine::Pose(Eigen::AngleAxisd(turnAngle_ * turnDone_ / turnSteps_, Eigen::Vector3d::UnitZ())) * turnStart_;
             engine::StepVerdict verdict = world_.checkLoadTurn(robot_, target, {});
             auto tell = [&](Decision decision, const engine::StepVerdict* why, std::string_view waitingFor, double duration) {
                 if (!options_.trace) return;

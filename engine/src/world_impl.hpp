@@ -128,12 +128,17 @@ struct CollisionWorld::Impl {
     void rebuildLoadPieces(RobotSlot& robot);
 };
 
-// T_O part of the way through a crew's turn of the load: the offset's origin on a straight line,
-// its orientation by slerp (a crew turning a hanging load about the hook).
+// T_O part of the way through a crew's turn of the load. The crew turns a hanging load about the
+// hook, so the turn is a rotation about the tool's origin: an off-centre load's origin follows the
+// arc about the hook, not the chord. What is left of the translation (nothing for an exact turn
+// about the hook) is taken on a straight line.
 inline Pose loadTurnOffset(const Pose& from, const Pose& to, double fraction) {
+    const Eigen::Quaterniond whole(Eigen::Matrix3d(to.linear() * from.linear().transpose()));
+    const Eigen::Matrix3d part = Eigen::Quaterniond::Identity().slerp(fraction, whole).toRotationMatrix();
+    const Eigen::Vector3d residual = to.translation() - whole.toRotationMatrix() * from.translation();
     Pose p = Pose::Identity();
-    p.linear() = Eigen::Quaterniond(from.linear()).slerp(fraction, Eigen::Quaterniond(to.linear())).toRotationMatrix();
-    p.translation() = (1.0 - fraction) * from.translation() + fraction * to.translation();
+    p.linear() = part * from.linear();
+    p.translation() = part * from.translation() + fraction * residual;
     return p;
 }
 

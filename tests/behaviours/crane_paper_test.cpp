@@ -126,6 +126,34 @@ TEST(CranePaperScript, CarriesAPanelOverAWallAsThePaperFiguresShow) {
     EXPECT_GT(report.samples, 1000u);
 }
 
+// Lifting anchors off the panel's centre line (a panel with a door opening, say): the crew turns
+// the hanging panel about the hook, so the hook stays over the anchors, the placing phase's goal is
+// where transport left the hook, and the panel is set down at its placement.
+TEST(CranePaperScript, APanelHeldOffItsCentreIsTurnedAboutTheHookAndSetDownAtItsPlacement) {
+    CraneScene s;
+    s.add(CraneScene::boxAt("slab", {7, 7, 1}, at(18, 8, 0.5), engine::ObstacleKind::component));
+    s.placeCrane();
+    auto task = panelOverTheWall();
+    task.holdPoint = at(1.2, 0, 1.35);
+    const auto run = s.run(task);
+    ASSERT_TRUE(run.success) << run.reason;
+    SCOPED_TRACE(test::describe(test::runsOf(run)));
+
+    std::size_t turns = 0;
+    for (const auto& step : run.trajectory) {
+        if (step.kind != behaviours::CommittedStep::Kind::load_turn) continue;
+        ++turns;
+        const Eigen::Vector3d hookInLoad = step.turnTo.inverse(Eigen::Isometry).translation();
+        EXPECT_LT((hookInLoad - task.holdPoint.translation()).norm(), 1e-9) << "the hook left the anchors during the turn";
+    }
+    EXPECT_GT(turns, 0u) << "the panel needs turning: it is picked up at 146 degrees and placed at 0";
+    for (std::size_t line : linesOf(test::runsOf(run), Phase::placing)) EXPECT_EQ(line, 27u) << "placing only lowers";
+    EXPECT_LT(run.positionError, 1e-3);
+    EXPECT_LT(run.angleError, 0.01 * units::degree);
+    const auto report = engine::audit(s.obstacles, behaviours::auditTrack(s.world, s.id, run, task));
+    EXPECT_TRUE(report.clean()) << report.findings.size() << " penetrations";
+}
+
 TEST(CranePaperScript, RaisesWhileABlockStandsOnTheTrolleysRadialPath) {
     CraneScene s;
     const double angle = std::atan2(8.5, 19.5) / units::degree;  // the placement's direction

@@ -286,7 +286,6 @@ private:
     int turnSteps_ = 0, turnDone_ = 0;
     double turnAngle_ = 0.0;
     engine::Pose turnStart_ = engine::Pose::Identity();
-    Eigen::Matrix3d turnFrom_ = Eigen::Matrix3d::Identity();
 };
 
 // Runs a whole pick-and-place; on success the component is left in the world as an obstacle.
