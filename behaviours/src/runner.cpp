@@ -622,7 +622,7 @@ void PickAndPlaceExecution::next() {
                 world_.removeObstacle(*task_.standing);
                 task_.standing.reset();
             }
-            engine::CarriedLoad load{task_.component, task_.pieces, tool().inverse(Eigen::Isometry) * task_.pickPose, task_.mass};
+            engine::CarriedLoad load{task_.component, task_.pieces, tool().inverse(Eigen::Isometry) * task_.pickPose, task_.mass + task_.riggingMass};
             world_.attachLoad(robot_, load);
             if (hooks_.attached) hooks_.attached(time_);
             // Transport: above the placement with the load as it hangs now; it lifts the load off
@@ -804,7 +804,7 @@ engine::AuditTrack auditTrack(const engine::CollisionWorld& world, engine::Robot
                     engine::computeFramePoses(world.model(robot), world.placement(robot), s.from, frames);
                     offset = frames[world.model(robot).load()->frame].inverse(Eigen::Isometry) * task.pickPose;
                 }
-                track.loads.push_back(engine::CarriedLoad{task.component, task.pieces, offset, task.mass});
+                track.loads.push_back(engine::CarriedLoad{task.component, task.pieces, offset, task.mass + task.riggingMass});
             }
             carrying = true;
             a.load = static_cast<int>(track.loads.size()) - 1;

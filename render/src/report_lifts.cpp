@@ -133,9 +133,10 @@ std::string liftsSectionHtml(const viewer::RunReport& run) {
         if (!t.lift) continue;
         const scenes::RunLift& l = *t.lift;
         html += fmt::format(
-            "<tr class=\"lift-{}\"><td><a href=\"#task-{}\">{}</a></td><td>{}</td><td class=\"n\">{:.2f} t</td><td class=\"n\">{}</td><td "
+            "<tr class=\"lift-{}\"><td><a href=\"#task-{}\">{}</a></td><td>{}</td><td class=\"n\">{:.2f} t{}</td><td class=\"n\">{}</td><td "
             "class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\"><strong>{}</strong></td><td><span style=\"color:{}\">{}</span></td></tr>\n",
-            escapeHtml(l.flag.empty() ? "none" : l.flag), escapeHtml(t.id), escapeHtml(t.id), escapeHtml(t.agent), l.mass / 1000.0,
+            escapeHtml(l.flag.empty() ? "none" : l.flag), escapeHtml(t.id), escapeHtml(t.id), escapeHtml(t.agent), l.load / 1000.0,
+            l.riggingMass > 0.0 ? fmt::format(" <small>({:.2f} t rigging)</small>", l.riggingMass / 1000.0) : std::string(),
             point(l.pickUpRadius, l.pickUpCapacity, l.pickUpShare),
             l.pathWorstRadius && l.pathWorstCapacity ? point(*l.pathWorstRadius, *l.pathWorstCapacity, l.pathWorstShare) : std::string("–"),
             point(l.setDownRadius, l.setDownCapacity, l.setDownShare), percent(l.chartShare), flagColour(l.flag), escapeHtml(l.flag));

@@ -262,6 +262,8 @@ ordered_json liftData(const std::optional<scenes::RunLift>& lift) {
     if (!lift) return nullptr;
     auto orNull = [](const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(nullptr); };
     return {{"mass_kg", lift->mass},
+            {"rigging_mass_kg", lift->riggingMass},
+            {"load_kg", lift->load},
             {"pick_up_radius_m", lift->pickUpRadius},
             {"pick_up_capacity_kg", lift->pickUpCapacity},
             {"pick_up_share", orNull(lift->pickUpShare)},

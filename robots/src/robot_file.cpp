@@ -438,6 +438,18 @@ void RobotLoader::readLoad(const YAML::Node& node) {
     } else {
         ok = false;
     }
+    if (std::optional<YAML::Node> rigging = map.optional("rigging")) {
+        std::optional<double> m = text::readQuantity(file, *rigging, units::mass, defaults, "load.rigging", d, &constants);
+        if (m && (*m < 0.0 || (load.maximumMass > 0.0 && *m >= load.maximumMass))) {
+            d.error(
+                file.locate(*rigging),
+                fmt::format("load.rigging (hook block, slings) must be at least 0 and below load.max ({:g} kg); got {:g} kg", load.maximumMass, *m));
+            ok = false;
+        } else if (m) {
+            load.riggingMass = *m + 0.0;
+        }
+        ok = ok && m;
+    }
     if (std::optional<YAML::Node> chart = map.optional("chart")) {
         if (!chart->IsSequence() || chart->size() == 0) {
             d.error(file.locate(*chart), "load.chart must be a list of [radius, capacity] pairs, like [[2.5 m, 16 t], [50 m, 6 t]]");

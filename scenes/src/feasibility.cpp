@@ -52,7 +52,15 @@ std::optional<LiftFigures> liftFigures(const TaskPlan& plan, const TaskSpec& tas
     const std::optional<double> pickUp = radiusAt(poses.pick), setDown = radiusAt(poses.place);
     if (!pickUp || !setDown) return std::nullopt;
     const engine::LoadSpec& load = *model.load();
-    return LiftFigures{plan.components[task.component].mass, *pickUp, load.capacityAt(*pickUp), *setDown, load.capacityAt(*setDown)};
+    const double component = plan.components[task.component].mass, rigging = riggingMass(plan, task);
+    return LiftFigures{component, rigging, component + rigging, *pickUp, load.capacityAt(*pickUp), *setDown, load.capacityAt(*setDown)};
+}
+
+double riggingMass(const TaskPlan& plan, const TaskSpec& task) {
+    if (task.kind != TaskSpec::Kind::robot) return 0.0;
+    if (task.rigging) return *task.rigging;
+    const engine::RobotModel& model = *plan.robots[task.robot].model;
+    return model.load() ? model.load()->riggingMass : 0.0;
 }
 
 TaskOutcome blankOutcome(const TaskPlan& plan, std::size_t t) {
@@ -85,6 +93,7 @@ PreCheck checkBeforeMotion(const TaskPlan& plan, const TaskSpec& task, const eng
     const engine::RobotModel& model = world.model(robot);
     const TaskPoses poses = posesOf(plan, task);
     const engine::LoadSpec& load = *model.load();
+    const double rigging = riggingMass(plan, task);
     std::vector<engine::Pose> frames(model.frames().size());
     for (const auto& [what, pose] : {std::pair{"pick-up", poses.pick}, std::pair{"placement", poses.place}}) {
         const engine::Pose toolTarget = pose * poses.hold;
@@ -96,10 +105,11 @@ PreCheck checkBeforeMotion(const TaskPlan& plan, const TaskSpec& task, const eng
         engine::computeFramePoses(model, world.placement(robot), goal.values, frames);
         const double radius = engine::toolRadius(frames);
         const double capacity = load.capacityAt(radius);
-        if (component.mass > capacity + engine::tolerance::kMass)
+        if (component.mass + rigging > capacity + engine::tolerance::kMass)
             return {Rejection::over_capacity,
-                    fmt::format("'{}' ({:.2f} t) is over the capacity of '{}' at its {}: {:.2f} t at {:.1f} m radius", component.id,
-                                component.mass / 1000.0, world.robotName(robot), what, capacity / 1000.0, radius)};
+                    fmt::format("'{}' ({:.2f} t{}) is over the capacity of '{}' at its {}: {:.2f} t at {:.1f} m radius", component.id,
+                                (component.mass + rigging) / 1000.0, rigging > 0.0 ? fmt::format(" with {:.2f} t of rigging", rigging / 1000.0) : "",
+                                world.robotName(robot), what, capacity / 1000.0, radius)};
     }
     const double tolerance = world.settings().restingTolerance;
     const auto overlaps = world.obstacleOverlaps(componentObstacle(component, poses.place), tolerance);

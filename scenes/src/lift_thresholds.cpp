@@ -1,4 +1,5 @@
-// The plan's `lifts` key: the shares of the load chart that flag a lift (docs/task-plans.md).
+// The plan's keys about lifts (docs/task-plans.md): `lifts`, the shares of the load chart that
+// flag a lift, and a task's own `rigging`.
 #include <fmt/format.h>
 
 #include <charconv>
@@ -34,6 +35,18 @@ std::optional<double> readPercentage(const text::YamlFile& file, const YAML::Nod
 }
 
 }  // namespace
+
+bool readTaskRigging(const text::YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults, std::optional<double>& rigging,
+                     Diagnostics& d) {
+    const std::optional<double> mass = text::readQuantity(file, node, units::mass, defaults, "'rigging'", d);
+    if (!mass) return false;
+    if (*mass < 0.0) {
+        d.error(file.locate(node), fmt::format("'rigging' (what hangs from the hook with the component) must not be negative; got {:g} kg", *mass));
+        return false;
+    }
+    rigging = *mass + 0.0;
+    return true;
+}
 
 LiftThresholds readLiftThresholds(const text::YamlFile& file, const YAML::Node& node, Diagnostics& d) {
     LiftThresholds lines;

@@ -82,7 +82,9 @@ ordered_json liftJson(const TaskPlan& plan, const TaskSpec& task, const TaskOutc
     const std::optional<LiftShares> s = sharesOf(plan, task, outcome);
     if (!s) return nullptr;
     const bool way = motionSimulated && s->onTheWay;
-    return {{"mass_kg", rounded(s->figures.mass, 1e3)},
+    return {{"mass_kg", rounded(s->figures.componentMass, 1e3)},
+            {"rigging_mass_kg", rounded(s->figures.riggingMass, 1e3)},
+            {"load_kg", rounded(s->figures.mass, 1e3)},
             {"pick_up_radius_m", rounded(s->figures.pickUpRadius, 1e3)},
             {"pick_up_capacity_kg", rounded(s->figures.pickUpCapacity, 1e3)},
             {"pick_up_share", shareJson(s->pickUp)},
@@ -139,8 +141,12 @@ std::string liftSummary(const TaskPlan& plan, const SimulationResult& result) {
         (flag == "critical" ? criticals : warnings) += 1;
         const std::string largest = s->largest ? fmt::format("{} of the chart", percent(s->largest)) : std::string("beyond the chart");
         const std::string way = s->onTheWay && result.motionSimulated ? fmt::format("on the way {}, ", percent(s->way)) : std::string();
-        flagged += fmt::format("  {}: {}: {} {} ({:.1f} m); pick-up {}, {}set-down {}\n", printable(t.id), flag, largest, s->where, s->whereRadius,
-                               percent(s->pickUp), way, percent(s->setDown));
+        // The rigging is said where there is some: what the shares are of is then not the component alone.
+        const std::string rigging = s->figures.riggingMass > 0.0
+            ? fmt::format("; load {:.2f} t with {:.2f} t of rigging", s->figures.mass / 1000.0, s->figures.riggingMass / 1000.0)
+            : std::string();
+        flagged += fmt::format("  {}: {}: {} {} ({:.1f} m); pick-up {}, {}set-down {}{}\n", printable(t.id), flag, largest, s->where, s->whereRadius,
+                               percent(s->pickUp), way, percent(s->setDown), rigging);
     }
     if (lifts == 0) return {};
     return fmt::format("lifts: {} against a load chart, the highest {} ({}); over the warning line ({:g}%): {}, over the critical line ({:g}%): {}\n",

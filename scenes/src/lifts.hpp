@@ -17,6 +17,12 @@ namespace rubicon::scenes::detail {
 // warning line not above the critical one. Either may be left out (its default stays).
 LiftThresholds readLiftThresholds(const text::YamlFile& file, const YAML::Node& node, Diagnostics& diagnostics);
 
+// A robot task's `rigging: 1.2 t`: the mass hung from the tool with its component on this lift
+// (a spreader beam for long panels), instead of its robot's load.rigging; at least 0. False
+// (with the error in `d`) where it is not a mass.
+bool readTaskRigging(const text::YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults, std::optional<double>& rigging,
+                     Diagnostics& d);
+
 // Where the robot's tool is now, if it carries a load and has a load chart: the largest share of
 // the chart its carried load has taken so far in `out` is kept (TaskOutcome::worstCarried).
 void noteCarriedLift(TaskOutcome& out, const engine::CollisionWorld& world, engine::RobotId robot);

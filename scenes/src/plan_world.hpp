@@ -35,15 +35,20 @@ struct PreCheck {
 PreCheck checkBeforeMotion(const TaskPlan& plan, const TaskSpec& task, const engine::CollisionWorld& world, engine::RobotId robot);
 
 // A robot task's lift against its robot's load chart (docs/cli.md, "lift"): the component's mass
-// and, at the pick-up and at the set-down, the radius the robot's tool is at (its goal there, from
+// with the rigging's and, at the pick-up and at the set-down, the radius the robot's tool is at (its goal there, from
 // the robot's initial configuration) and the chart's capacity at it. Nullopt for a crew task, a
 // robot without a load chart, and a target the robot cannot reach.
 struct LiftFigures {
-    double mass = 0.0;  // kg
+    double componentMass = 0.0, riggingMass = 0.0;  // kg
+    double mass = 0.0;                              // kg: the load the chart is read for, the two together
     double pickUpRadius = 0.0, pickUpCapacity = 0.0;
     double setDownRadius = 0.0, setDownCapacity = 0.0;
 };
 std::optional<LiftFigures> liftFigures(const TaskPlan& plan, const TaskSpec& task);
+
+// What hangs from a robot task's tool besides its component (kg): the task's `rigging`, else its
+// robot's load.rigging (docs/robot-files.md, "Loads and load charts").
+double riggingMass(const TaskPlan& plan, const TaskSpec& task);
 
 // A task's outcome before anything is known: its id, component and agents.
 TaskOutcome blankOutcome(const TaskPlan& plan, std::size_t task);

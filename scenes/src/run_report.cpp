@@ -171,6 +171,8 @@ RunReport readRunReport(const fs::path& reportJson) {
                 const ordered_json& share = l.at("chart_share");
                 RunLift lift;
                 lift.mass = l.at("mass_kg").get<double>();
+                lift.riggingMass = numberOr(l, "rigging_mass_kg", 0.0);
+                lift.load = numberOr(l, "load_kg", lift.mass + lift.riggingMass);
                 lift.pickUpRadius = l.at("pick_up_radius_m").get<double>();
                 lift.pickUpCapacity = l.at("pick_up_capacity_kg").get<double>();
                 lift.setDownRadius = l.at("set_down_radius_m").get<double>();

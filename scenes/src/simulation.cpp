@@ -383,6 +383,7 @@ private:
         job.component = component.id;
         job.pieces = component.pieces;
         job.mass = component.mass;
+        job.riggingMass = detail::riggingMass(plan_, task);
         job.pickPose = poses.pick;
         job.placePose = poses.place;
         job.holdPoint = poses.hold;

@@ -703,6 +703,7 @@ private:
                 optionalPose("place", task.place);
                 optionalPose("hold", task.hold);
                 if (auto n = f.optional("final")) task.final = text::readBool(file_, *n, "'final'", d_).value_or(true);
+                if (auto n = f.optional("rigging")) ok = detail::readTaskRigging(file_, *n, defaults_, task.rigging, d_) && ok;
                 if (auto n = f.optional("duration")) d_.error(at(*n), "a robot task's duration comes from its motion; 'duration' is for crew tasks");
             } else {
                 task.kind = TaskSpec::Kind::crew;

@@ -165,6 +165,7 @@ struct PickAndPlaceTask {
     std::string component;
     std::vector<engine::ShapePiece> pieces;             // its shape in its own frame
     double mass = 0.0;                                  // kg
+    double riggingMass = 0.0;                           // kg: lifted with it, never placed (hook block, slings)
     engine::Pose pickPose = engine::Pose::Identity();   // where it is picked up (its frame, U_O)
     engine::Pose placePose = engine::Pose::Identity();  // where it is placed
     // Where the tool takes hold of it, in its own frame: the hook above a panel's lifting

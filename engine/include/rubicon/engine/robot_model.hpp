@@ -106,6 +106,9 @@ struct LoadSpec {
     std::size_t frame = 1;              // the frame the load hangs from or sits on (normally the tool)
     double maximumMass = 0.0;           // kg
     std::vector<LoadChartPoint> chart;  // sorted by radius; empty: maximumMass everywhere
+    // Hook block, slings, spreader (kg): hung from the tool with every load, so counted in what
+    // each lift takes of the chart; a task plan may give a lift its own (docs/robot-files.md).
+    double riggingMass = 0.0;
     SourceLocation where;
 
     // Capacity in kg at the given radius: linear between chart points, 0 beyond the chart,

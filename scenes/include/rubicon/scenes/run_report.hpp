@@ -24,7 +24,9 @@ struct RunPhase {
 
 // A robot task's lift against its robot's load chart (docs/cli.md, "lift"): kg and metres.
 struct RunLift {
-    double mass = 0.0;
+    double mass = 0.0;         // kg: the component's
+    double riggingMass = 0.0;  // kg: what hung from the hook with it (0 in reports that predate it)
+    double load = 0.0;         // kg: the two together, what the shares are of
     double pickUpRadius = 0.0, pickUpCapacity = 0.0;
     double setDownRadius = 0.0, setDownCapacity = 0.0;
     std::optional<double> chartShare;  // the largest of the shares below; none where the chart gives nothing

@@ -81,10 +81,11 @@ struct TaskSpec {
     std::size_t component = 0;
     std::size_t robot = 0;
     std::optional<std::size_t> crew;
-    std::optional<engine::Pose> pick;                                 // instead of the component's delivery pose
-    std::optional<engine::Pose> place;                                // instead of its placement pose
-    std::optional<engine::Pose> hold;                                 // instead of the component's hold point (a crane slinging a pallet)
-    bool final = true;                                                // false: the component is set down on the way (a staging area)
+    std::optional<engine::Pose> pick;   // instead of the component's delivery pose
+    std::optional<engine::Pose> place;  // instead of its placement pose
+    std::optional<engine::Pose> hold;   // instead of the component's hold point (a crane slinging a pallet)
+    bool final = true;                  // false: the component is set down on the way (a staging area)
+    std::optional<double> rigging;      // kg: this lift's rigging instead of its robot's load.rigging (a spreader for long panels)
     double connectTime = 0.0, alignTime = 0.0, disconnectTime = 0.0;  // crew steps, seconds
     // A crew task: work of a fixed duration (grouting, welding, inspection).
     double duration = 0.0;
