@@ -10,6 +10,7 @@ add_library(rubicon_schedules
   src/schedule_link.cpp
   src/schedule_writer.cpp
   src/run_schedule.cpp
+  src/schedule_resources.cpp
 )
 add_library(rubicon::schedules ALIAS rubicon_schedules)
 target_include_directories(rubicon_schedules PUBLIC include)

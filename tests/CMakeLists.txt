@@ -88,6 +88,7 @@ target_link_libraries(interchange_tests PRIVATE rubicon::interchange)
 
 rubicon_test(schedules_tests
   schedules/schedule_test.cpp
+  schedules/schedule_resources_test.cpp
 )
 target_link_libraries(schedules_tests PRIVATE rubicon::schedules)
 

@@ -3,7 +3,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "rubicon/schedules/schedule_link.hpp"
+#include "rubicon/schedules/schedule_resources.hpp"
+#include "rubicon/text/expression.hpp"
 
 namespace rubicon::scenes::detail {
 
@@ -46,6 +50,72 @@ std::optional<AfterEntry> readAfterEntry(const text::YamlFile& file, const YAML:
     return entry;
 }
 
+namespace {
+
+// `resources: {by: name}` or `resources: {by: map, agents: {"Tower crane 1": crane, "Site manager": ~}}`.
+std::optional<schedules::ResourceRule> readResourceRule(const text::YamlFile& file, const YAML::Node& node, const TaskPlan& plan, Diagnostics& d) {
+    MapReader r(file, node, "'schedule.resources'", d);
+    if (!r.valid()) return std::nullopt;
+    schedules::ResourceRule rule;
+    rule.where = file.locate(node);
+    std::optional<YAML::Node> agents = r.optional("agents");
+    bool ok = true;
+    if (auto by = r.required("by")) {
+        const std::string how = by->IsScalar() ? by->Scalar() : "";
+        if (how == "name" && !agents) {
+            rule.by = schedules::ResourceRule::By::name;
+        } else if (how == "map" && agents && agents->IsMap()) {
+            rule.by = schedules::ResourceRule::By::map;
+            std::vector<std::string> names;
+            for (const RobotAgent& a : plan.robots) names.push_back(a.id);
+            for (const CrewAgent& a : plan.crews) names.push_back(a.id);
+            for (const auto& entry : *agents) {
+                const std::string resource = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+                std::optional<std::string> agent;
+                if (!entry.second.IsNull()) {
+                    agent = text::readString(file, entry.second, "an agent id (or ~ for a resource that is no agent)", d);
+                    if (!agent) {
+                        ok = false;
+                        continue;
+                    }
+                    if (std::find(names.begin(), names.end(), *agent) == names.end()) {
+                        d.error(file.locate(entry.second),
+                                fmt::format("resource '{}' is mapped to '{}', which is no agent of the plan; {}", resource, *agent,
+                                            text::suggestion(*agent, names)));
+                        ok = false;
+                    }
+                }
+                rule.agents[resource] = agent;
+            }
+        } else {
+            d.error(file.locate(*by), "'resources' is {by: name} (a resource is the agent of its name) or {by: map, agents: {RESOURCE: AGENT}}");
+            ok = false;
+        }
+    } else {
+        ok = false;
+    }
+    r.finish();
+    if (!ok) return std::nullopt;
+    return rule;
+}
+
+// A linked task's robot and crew are those its resources choose; a task they choose none for keeps
+// the plan's. A robot task given a crew is aided by it.
+void applyAssignments(const schedules::Schedule& schedule, const std::vector<std::optional<schedules::LinkedTask>>& linked,
+                      const schedules::ResourceRule& rule, TaskPlan& plan, Diagnostics& d) {
+    schedules::PlanAgents agents;
+    for (const RobotAgent& a : plan.robots) agents.robots.push_back(a.id);
+    for (const CrewAgent& a : plan.crews) agents.crews.push_back(a.id);
+    for (const TaskSpec& t : plan.tasks) agents.crewTask.push_back(t.kind == TaskSpec::Kind::crew);
+    const std::vector<schedules::ChosenAgents> chosen = schedules::chooseAgents(schedule, linked, rule, agents, d);
+    for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
+        if (chosen[t].robot) plan.tasks[t].robot = *chosen[t].robot;
+        if (chosen[t].crew) plan.tasks[t].crew = *chosen[t].crew;
+    }
+}
+
+}  // namespace
+
 void applySchedule(const text::YamlFile& file, const YAML::Node& node, const units::DefaultUnits&, TaskPlan& plan, Diagnostics& d) {
     MapReader s(file, node, "'schedule'", d);
     if (!s.valid()) return;
@@ -80,6 +150,8 @@ void applySchedule(const text::YamlFile& file, const YAML::Node& node, const uni
     } else {
         ok = false;
     }
+    std::optional<schedules::ResourceRule> resources;
+    if (auto r = s.optional("resources")) resources = readResourceRule(file, *r, plan, d);
     s.finish();
     if (!ok || d.hasErrors()) return;
 
@@ -94,6 +166,7 @@ void applySchedule(const text::YamlFile& file, const YAML::Node& node, const uni
     for (const TaskSpec& t : plan.tasks)
         refs.push_back({t.id, t.kind == TaskSpec::Kind::robot && t.final ? plan.components[t.component].id : std::string()});
     const std::vector<std::optional<schedules::LinkedTask>> linked = schedules::linkSchedule(schedule, rule, refs, d);
+    if (resources && !d.hasErrors()) applyAssignments(schedule, linked, *resources, plan, d);
     // The schedule replaces a linked task's own `after` and a crew task's duration; a task it
     // does not link keeps what the plan says.
     for (std::size_t t = 0; t < plan.tasks.size(); ++t) {

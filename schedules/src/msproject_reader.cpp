@@ -40,6 +40,12 @@ const ScheduleTask* Schedule::task(long long uid) const {
     return nullptr;
 }
 
+const ScheduleResource* Schedule::resource(long long uid) const {
+    for (const ScheduleResource& r : resources)
+        if (r.uid == uid) return &r;
+    return nullptr;
+}
+
 namespace {
 
 // MS Project's field ids of Text1 to Text10, for files that use a field without declaring it.
@@ -251,7 +257,10 @@ private:
             if (!t || !r) continue;
             ++schedule.assignments;
             if (*r < 0) continue;  // MS Project's "unassigned" resource (UID -65535)
-            if (auto it = taskAt.find(*t); it != taskAt.end()) schedule.tasks[it->second].resources.push_back(*r);
+            if (auto it = taskAt.find(*t); it != taskAt.end()) {
+                schedule.tasks[it->second].resources.push_back(*r);
+                schedule.tasks[it->second].assignmentsWhere.push_back(at(n));
+            }
         }
     }
 

@@ -36,9 +36,10 @@ struct ScheduleTask {
     // Custom fields (ExtendedAttribute) by the field's name ("Text1") and, where the project
     // declares one, by its alias too.
     std::map<std::string, std::string> fields;
-    std::vector<long long> resources;  // UIDs of the resources assigned to it
-    SourceLocation where;              // its <Task> element
-    SourceLocation durationWhere;      // its <Duration>, or the task where it has none
+    std::vector<long long> resources;              // UIDs of the resources assigned to it
+    std::vector<SourceLocation> assignmentsWhere;  // each one's <Assignment>, in the order of `resources`
+    SourceLocation where;                          // its <Task> element
+    SourceLocation durationWhere;                  // its <Duration>, or the task where it has none
     // "task UID 12 'Place W-1'": how messages name it.
     std::string label() const;
 };
@@ -58,6 +59,8 @@ struct Schedule {
     std::size_t links() const;
     // The task with this UID, or null.
     const ScheduleTask* task(long long uid) const;
+    // The resource with this UID, or null.
+    const ScheduleResource* resource(long long uid) const;
 };
 
 // Reads an MSPDI file (at most 64 MiB); throws InputError with every problem found, each at its
