@@ -85,6 +85,10 @@ class Lift:
     path_worst_share: Optional[float] = None
     set_down_share: Optional[float] = None
     flag: Optional[str] = None  # none, warning, critical
+    # What hung from the hook with the component (0 in reports that predate it), and the two
+    # together: the load the shares are of (mass_kg in reports that predate it).
+    rigging_mass_kg: float = 0.0
+    load_kg: Optional[float] = None
 
 
 @dataclass
@@ -210,7 +214,8 @@ def _lift(l):
         return None
     return Lift(l["mass_kg"], l["pick_up_radius_m"], l["pick_up_capacity_kg"], l["set_down_radius_m"], l["set_down_capacity_kg"],
                 l["chart_share"], l.get("pick_up_share"), l.get("path_worst_radius_m"), l.get("path_worst_capacity_kg"),
-                l.get("path_worst_share"), l.get("set_down_share"), l.get("flag"))
+                l.get("path_worst_share"), l.get("set_down_share"), l.get("flag"), l.get("rigging_mass_kg", 0.0),
+                l.get("load_kg", l["mass_kg"] + l.get("rigging_mass_kg", 0.0)))
 
 
 def report_from_json(document, name="report.json"):

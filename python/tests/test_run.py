@@ -87,6 +87,8 @@ class RunTest(unittest.TestCase):
         lift = document["tasks"][1]["lift"]
         self.assertIsNotNone(panel.lift)
         self.assertEqual(panel.lift.mass_kg, lift["mass_kg"])
+        self.assertEqual(panel.lift.rigging_mass_kg, lift["rigging_mass_kg"])
+        self.assertEqual(panel.lift.load_kg, lift["load_kg"])
         self.assertEqual(panel.lift.set_down_radius_m, lift["set_down_radius_m"])
         self.assertEqual(panel.lift.chart_share, lift["chart_share"])
         self.assertEqual(panel.lift.path_worst_share, lift["path_worst_share"])

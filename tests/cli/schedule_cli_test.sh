@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Schedules from the command line (docs/schedules.md): a plan on an MS Project schedule simulated
 # and exported as MS Project XML and CSV, the export linked back into the plan; bad schedules and
-# bad exports refused (exit 2) with nothing written.
+# bad exports refused (exit 2) with nothing written; the resources choosing the agents.
 # shellcheck source=tests/cli/lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
@@ -30,6 +30,12 @@ sed -i 's/link: {by: name, pattern: "Do {task}"}/link: {by: field, field: Text1}
 "$rubicon" export "$work/run2" --csv "$work/out2.csv" --start 2027-03-01T07:30 -q >/dev/null 2>&1 || fail "export of run2"
 cmp -s "$work/out.csv" "$work/out2.csv" || fail "the schedule in again differs: $(diff "$work/out.csv" "$work/out2.csv")"
 
+# Resources choose the agents: the export's own assignments, read by name, give the same run.
+sed -i 's/link: {by: field, field: Text1}/link: {by: field, field: Text1}, resources: {by: name}/' "$plan"
+"$rubicon" simulate "$plan" -o "$work/run3" --no-replay -q >"$work/out" 2>&1 || fail "simulate with resources: $(cat "$work/out")"
+"$rubicon" export "$work/run3" --csv "$work/out3.csv" --start 2027-03-01T07:30 -q >/dev/null 2>&1 || fail "export of run3"
+cmp -s "$work/out.csv" "$work/out3.csv" || fail "the schedule's resources changed the run: $(diff "$work/out.csv" "$work/out3.csv")"
+
 # Bad schedules: located, exit 2, no run folder.
 bad() {  # name, xml, expected message (a grep pattern)
     printf '%s' "$2" >"$work/schedules/erection.xml"
@@ -54,6 +60,10 @@ $t2
 </Tasks></Project>" "error: the schedule's links form a cycle: UID 1 -> UID 2 -> UID 1"
 bad no-such-component "$head<Task><UID>1</UID><Name>G-1</Name><ExtendedAttribute><FieldID>188743731</FieldID><Value>W-9</Value></ExtendedAttribute></Task>
 </Tasks></Project>" "erection.xml:3:1: error: task UID 1 'G-1': its field Text1 names 'W-9', neither a task nor a component of the plan"
+resources='<Resources><Resource><UID>1</UID><Name>Gang Z</Name></Resource></Resources>'
+bad unknown-resource "$head$t1</Task>
+</Tasks>$resources<Assignments><Assignment><TaskUID>1</TaskUID><ResourceUID>1</ResourceUID></Assignment></Assignments></Project>" \
+  "erection.xml:4:97: error: task UID 1 'G-1': it is assigned resource 'Gang Z', and the plan has no agent 'Gang Z'"
 
 # Bad exports: nothing written.
 "$rubicon" export "$work/run" --csv "$work/never.csv" --start 2027-02-30T08:00 >"$work/out" 2>&1
