@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -425,6 +426,27 @@ TEST(ViewerData, EachLiftHasItsFlagAndThePlansLines) {
     EXPECT_EQ(lift.at("flag"), "none");
     EXPECT_DOUBLE_EQ(lift.at("path_worst_capacity_kg").get<double>(), 16000.0);
     EXPECT_DOUBLE_EQ(lift.at("chart_share").get<double>(), 0.3645);
+}
+
+// A lift with rigging (docs/robot-files.md, "Loads and load charts"): the HTML table's load and the
+// viewer's are the panel and its rigging together, the rigging said; the shares are of both.
+TEST(ReportHtml, ALiftsLoadCountsItsRigging) {
+    std::ifstream in(test::sourceRoot() / "scenes/paper-panel/panel.plan.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, test::sourceRoot().string() + "/");
+    const std::string panelTask = "disconnect: 4 min, after: [T-standing]}";
+    ASSERT_NE(text.find(panelTask), std::string::npos);
+    text.replace(text.find(panelTask), panelTask.size(), "disconnect: 4 min, after: [T-standing], rigging: 500 kg}");
+    const fs::path run = test::writeRunFolder(scenes::loadTaskPlan(test::writeFile("rigged.plan.yaml", text)), test::temporaryFolder() / "rigged");
+    // 5.832 t and 0.5 t at 18.0 m, in the chart's flat 16 t: 6332 / 16000 = 39.6 %.
+    const std::string html = render::reportHtml(run);
+    EXPECT_NE(html.find("<td class=\"n\">6.33 t <small>(0.50 t rigging)</small></td><td class=\"n\">18.0 m · 16.00 t · 39.6%</td>"),
+              std::string::npos);
+    const json data = parseData(render::viewerData(run));
+    const json& lift = data.at("tasks").at(1).at("lift");
+    EXPECT_DOUBLE_EQ(lift.at("mass_kg").get<double>(), 5832.0);
+    EXPECT_DOUBLE_EQ(lift.at("rigging_mass_kg").get<double>(), 500.0);
+    EXPECT_DOUBLE_EQ(lift.at("load_kg").get<double>(), 6332.0);
 }
 
 TEST(ReportHtml, APlanWithACalendarShowsItsDatesInTheReportAndTheViewer) {
