@@ -541,7 +541,7 @@ class Viewer {
     const liftRows = () => {
       if (!t.lift) return;
       const tonnes = (kg) => `${(kg / 1000).toFixed(2)} t`;
-      row('load', `${tonnes(t.lift.load_kg ?? t.lift.mass_kg)}${t.lift.rigging_mass_kg > 0 ? ` (${tonnes(t.lift.rigging_mass_kg)} of it rigging)` : ''}`);
+      row('load', `${tonnes(t.lift.load_kg)}${t.lift.rigging_mass_kg > 0 ? ` (${tonnes(t.lift.rigging_mass_kg)} of it rigging)` : ''}`);
       const share = (s) => (s === null || s === undefined ? 'beyond the chart' : `${(100 * s).toFixed(0)}%`);
       row('pick-up', `${t.lift.pick_up_radius_m.toFixed(2)} m radius, chart ${tonnes(t.lift.pick_up_capacity_kg)}`);
       if (t.lift.path_worst_radius_m !== null && t.lift.path_worst_radius_m !== undefined)
