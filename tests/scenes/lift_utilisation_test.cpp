@@ -261,6 +261,8 @@ TEST(LiftUtilisation, TheRiggingCountsAgainstTheCapacity) {
     EXPECT_DOUBLE_EQ(lift.at("path_worst_share").get<double>(), 1.0);
 }
 
+namespace {
+
 // Every error as "FILE:line:column: message", FILE without its folder.
 std::vector<std::string> riggingErrors(const std::string& task, const std::string& rigging) {
     std::vector<std::string> out;
@@ -274,6 +276,8 @@ std::vector<std::string> riggingErrors(const std::string& task, const std::strin
     }
     return out;
 }
+
+}  // namespace
 
 TEST(LiftUtilisation, BadRiggingIsLocated) {
     // The robot file's `load:` is its line 54: `rigging:` is the third line after it.
