@@ -26,6 +26,7 @@ public:
         const ScheduleTask& task = s_.tasks[it->second];
         // Which resource chose each agent, for the message about a second that disagrees.
         const ScheduleResource *robotFrom = nullptr, *crewFrom = nullptr;
+        SourceLocation crewWhere;
         for (std::size_t k = 0; k < task.resources.size(); ++k) {
             const SourceLocation& where = k < task.assignmentsWhere.size() ? task.assignmentsWhere[k] : task.where;
             auto r = resourceAt_.find(task.resources[k]);
@@ -57,6 +58,7 @@ public:
                 } else {
                     chosen.crew = crew->second;
                     crewFrom = &resource;
+                    crewWhere = where;
                 }
             } else {
                 // Only by name: the plan's map names agents of the plan (its loader checks them).
@@ -66,6 +68,13 @@ public:
                                      task.label(), resource.name, *agent));
             }
         }
+        // A crew aids a lift; it does not lift. A lift its resources give a crew and no robot
+        // says a crew does it, which the plan's robot doing it instead would hide.
+        if (!crewTask && chosen.crew && !chosen.robot)
+            d_.error(crewWhere,
+                     fmt::format("{}: resource '{}' is crew '{}', which cannot do a lift: a lift's resources name its robot "
+                                 "(with the crew that aids it)",
+                                 task.label(), crewFrom->name, plan_.crews[*chosen.crew]));
         return chosen;
     }
 

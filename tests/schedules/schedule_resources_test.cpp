@@ -160,13 +160,21 @@ TEST(ScheduleResources, BadAssignmentsAreLocatedWithTheTasksUid) {
     EXPECT_EQ(errors(kMap, {{"T-1", {}}, {"T-2", {}}, {"G-1", {"Gang 2", "Tower crane B"}}}, kResources),
               std::vector<std::string>{"resources.xml:16:1: task UID 3 'Do G-1': resource 'Tower crane B' is robot 'crane-b', which cannot do "
                                        "crew work (a crew task needs a crew)"});
+    // A crew alone on a lift: the schedule says a crew lifts it.
+    EXPECT_EQ(errors(kMap, {{"T-1", {"Site manager", "Gang 2"}}, {"T-2", {}}, {"G-1", {}}}, kResources),
+              std::vector<std::string>{"resources.xml:16:1: task UID 1 'Do T-1': resource 'Gang 2' is crew 'crew-b', which cannot do a lift: a "
+                                       "lift's resources name its robot (with the crew that aids it)"});
     // Two cranes, and two crews, for one lift: at the second assignment.
     EXPECT_EQ(errors(kMap, {{"T-1", {"Tower crane A", "Tower crane B"}}, {"T-2", {}}, {"G-1", {}}}, kResources),
               std::vector<std::string>{"resources.xml:16:1: task UID 1 'Do T-1': resources 'Tower crane A' and 'Tower crane B' are robots "
                                        "'crane-a' and 'crane-b'; a task has one robot"});
-    EXPECT_EQ(errors(", resources: {by: name}", {{"T-1", {}}, {"T-2", {"crew-a", "crew-b"}}, {"G-1", {}}}, {"crew-a", "crew-b"}),
-              std::vector<std::string>{"resources.xml:14:1: task UID 2 'Do T-2': resources 'crew-a' and 'crew-b' are crews 'crew-a' and "
+    EXPECT_EQ(errors(", resources: {by: name}", {{"T-1", {}}, {"T-2", {}}, {"G-1", {"crew-a", "crew-b"}}}, {"crew-a", "crew-b"}),
+              std::vector<std::string>{"resources.xml:14:1: task UID 3 'Do G-1': resources 'crew-a' and 'crew-b' are crews 'crew-a' and "
                                        "'crew-b'; a task has one crew"});
+    EXPECT_EQ(
+        errors(", resources: {by: name}", {{"T-1", {}}, {"T-2", {"crane-b", "crew-a", "crew-b"}}, {"G-1", {}}}, {"crane-b", "crew-a", "crew-b"}),
+        std::vector<std::string>{"resources.xml:16:1: task UID 2 'Do T-2': resources 'crew-a' and 'crew-b' are crews 'crew-a' and "
+                                 "'crew-b'; a task has one crew"});
     // An assignment to a resource the file does not have.
     EXPECT_EQ(errors(", resources: {by: name}", {{"T-1", {"nobody"}}, {"T-2", {}}, {"G-1", {}}}, {}),
               std::vector<std::string>{"resources.xml:11:1: task UID 1 'Do T-1': it is assigned resource UID 99, which is no resource of the file"});

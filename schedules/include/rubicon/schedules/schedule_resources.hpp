@@ -1,7 +1,8 @@
 #pragma once
 // Which agent does a linked task, from the resources the schedule assigns to it (docs/schedules.md,
 // "Resources choose the agent"): each resource is a plan agent by its name, or by the plan's map
-// from resource names to agents; a robot picks a robot task's robot, a crew picks a task's crew.
+// from resource names to agents; a robot picks a robot task's robot, a crew picks a task's crew
+// (a lift's with its robot: a crew does not lift).
 
 #include <map>
 #include <optional>
@@ -37,7 +38,8 @@ struct ChosenAgents {
 // For each plan task (the order of `linked`), the agents its schedule task's assignments choose.
 // Errors into `d`, at the assignment (file:line:column) with the task's UID: a resource the file
 // does not have, one that is no agent of the plan (by name) or not in the map, a robot assigned
-// to a crew task, and two resources that are different robots, or different crews, of one task.
+// to a crew task, a crew assigned to a lift without its robot, and two resources that are
+// different robots, or different crews, of one task.
 std::vector<ChosenAgents> chooseAgents(const Schedule& schedule, const std::vector<std::optional<LinkedTask>>& linked, const ResourceRule& rule,
                                        const PlanAgents& plan, Diagnostics& d);
 
