@@ -65,6 +65,7 @@ rubicon_test(scenes_tests
   scenes/lift_test.cpp
   scenes/lift_utilisation_test.cpp
   scenes/calendar_test.cpp
+  scenes/calendar_lag_test.cpp
 )
 # The audit's tests run the rubicon command on a doctored run folder too.
 set_property(SOURCE scenes/replay_audit_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS RUBICON_PROGRAM="$<TARGET_FILE:rubicon>")
@@ -88,6 +89,7 @@ target_link_libraries(interchange_tests PRIVATE rubicon::interchange)
 
 rubicon_test(schedules_tests
   schedules/schedule_test.cpp
+  schedules/lag_format_test.cpp
 )
 target_link_libraries(schedules_tests PRIVATE rubicon::schedules)
 

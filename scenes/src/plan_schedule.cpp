@@ -13,7 +13,7 @@ using text::MapReader;
 std::optional<AfterEntry> readAfterEntry(const text::YamlFile& file, const YAML::Node& n, const units::DefaultUnits& defaults, Diagnostics& d) {
     if (n.IsScalar()) return AfterEntry{n.Scalar(), file.locate(n), 0.0};
     if (!n.IsMap()) {
-        d.error(file.locate(n), "'after' lists task ids, or {task: ID, lag: DURATION}");
+        d.error(file.locate(n), "'after' lists task ids, or {task: ID, lag: DURATION}, or {task: ID, elapsed_lag: DURATION}");
         return std::nullopt;
     }
     MapReader f(file, n, "an 'after' entry", d);
@@ -31,7 +31,14 @@ std::optional<AfterEntry> readAfterEntry(const text::YamlFile& file, const YAML:
     } else {
         ok = false;
     }
-    if (auto lag = f.optional("lag")) {
+    const std::optional<YAML::Node> workingLag = f.optional("lag"), elapsedLag = f.optional("elapsed_lag");
+    if (workingLag && elapsedLag) {
+        d.error(file.locate(*elapsedLag), "an 'after' entry has 'lag' (working time) or 'elapsed_lag' (continuous time), not both");
+        ok = false;
+    }
+    entry.elapsed = elapsedLag.has_value();
+    const YAML::Node* lag = elapsedLag ? &*elapsedLag : workingLag ? &*workingLag : nullptr;
+    if (lag) {
         std::optional<double> seconds = text::readQuantity(file, *lag, units::time, defaults, "a lag", d);
         if (!seconds) ok = false;
         else if (*seconds < 0.0 || *seconds > kMaxDuration) {
@@ -101,9 +108,11 @@ void applySchedule(const text::YamlFile& file, const YAML::Node& node, const uni
         TaskSpec& task = plan.tasks[t];
         task.predecessors.clear();
         task.predecessorLags.clear();
+        task.predecessorLagElapsed.clear();
         for (const schedules::LinkedPredecessor& p : linked[t]->predecessors) {
             task.predecessors.push_back(p.task);
             task.predecessorLags.push_back(p.lag);
+            task.predecessorLagElapsed.push_back(p.elapsed);
         }
         if (task.kind == TaskSpec::Kind::crew) {
             if (linked[t]->duration > kMaxDuration)

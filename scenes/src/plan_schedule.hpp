@@ -13,10 +13,12 @@ namespace rubicon::scenes::detail {
 struct AfterEntry {
     std::string task;
     SourceLocation where;
-    double lag = 0.0;  // seconds after the predecessor's end
+    double lag = 0.0;      // seconds after the predecessor's end
+    bool elapsed = false;  // `elapsed_lag`: continuous time, whatever the calendar
 };
 
-// One entry of a task's `after`: a task id, or {task: ID, lag: DURATION}.
+// One entry of a task's `after`: a task id, {task: ID, lag: DURATION} (working time where the plan
+// has a calendar) or {task: ID, elapsed_lag: DURATION} (continuous time).
 std::optional<AfterEntry> readAfterEntry(const text::YamlFile& file, const YAML::Node& node, const units::DefaultUnits& defaults, Diagnostics& d);
 
 // `schedule: {file: F.xml, link: {by: name, pattern: "Place {component}"}}` or

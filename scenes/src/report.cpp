@@ -84,8 +84,11 @@ std::string stoppedByJson(const behaviours::Reason& why) { return stoppedBy(why)
 // A task's predecessors with their lags, for `rubicon export` (docs/schedules.md, "Export").
 static ordered_json afterJson(const TaskPlan& plan, const TaskSpec& spec) {
     ordered_json after = ordered_json::array();
-    for (std::size_t k = 0; k < spec.predecessors.size(); ++k)
+    for (std::size_t k = 0; k < spec.predecessors.size(); ++k) {
         after.push_back({{"task", plan.tasks[spec.predecessors[k]].id}, {"lag_s", seconds(spec.lagAfter(k))}});
+        // Only where it is so: reports of plans without elapsed lags keep their bytes.
+        if (spec.lagIsElapsed(k)) after.back()["elapsed"] = true;
+    }
     return after;
 }
 

@@ -161,7 +161,8 @@ RunReport readRunReport(const fs::path& reportJson) {
             task.waited = numberOr(t, "waited_s", 0.0);
             task.steps = t.at("steps").get<long long>();
             if (t.contains("after"))  // reports before schedules have none
-                for (const auto& a : t.at("after")) task.after.emplace_back(a.at("task").get<std::string>(), a.at("lag_s").get<double>());
+                for (const auto& a : t.at("after"))
+                    task.after.push_back({a.at("task").get<std::string>(), a.at("lag_s").get<double>(), a.value("elapsed", false)});
             for (const auto& p : t.at("phases"))
                 task.phases.push_back({p.at("phase").get<std::string>(), p.at("start_s").get<double>(), p.at("end_s").get<double>(),
                                        p.contains("moved_by") ? textOr(p, "moved_by") : std::string(),

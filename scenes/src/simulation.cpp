@@ -241,10 +241,14 @@ private:
                 predecessorRejected = predecessorRejected || status_[p] == Status::rejected;
                 predecessorsDone = predecessorsDone && status_[p] == Status::done;
                 // A lag: it starts no earlier than the predecessor's end plus the lag, and the
-                // loop wakes then to look again.
-                if (status_[p] == Status::done && task.lagAfter(k) > 0.0 && result_.tasks[p].end + task.lagAfter(k) > now) {
-                    predecessorsDone = false;
-                    lagEnds_ = std::min(lagEnds_, result_.tasks[p].end + task.lagAfter(k));
+                // loop wakes then to look again (where that is outside working time, the shift's
+                // start wakes it once more).
+                if (status_[p] == Status::done && task.lagAfter(k) > 0.0) {
+                    const double lagEnd = endOfLag(task, k, result_.tasks[p].end);
+                    if (lagEnd > now) {
+                        predecessorsDone = false;
+                        lagEnds_ = std::min(lagEnds_, lagEnd);
+                    }
                 }
             }
             if (predecessorRejected) {
@@ -267,6 +271,14 @@ private:
             if (isRobot) robotClaimed[task.robot] = true;
             if (task.crew) crewClaimed[*task.crew] = true;
         }
+    }
+
+    // When the k-th predecessor's lag, from that predecessor's end, is over: a working lag counts
+    // working time only (as crew work does), an elapsed lag every second (docs/schedules.md,
+    // "Lags in working time"); without a calendar both are continuous.
+    double endOfLag(const TaskSpec& task, std::size_t k, double predecessorEnd) const {
+        if (!plan_.calendar || task.lagIsElapsed(k)) return predecessorEnd + task.lagAfter(k);
+        return plan_.calendar->afterWorkingTime(predecessorEnd, task.lagAfter(k));
     }
 
     void setZones(std::size_t task, bool active) {

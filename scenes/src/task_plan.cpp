@@ -723,7 +723,7 @@ private:
             std::vector<detail::AfterEntry> predecessors;
             if (auto n = f.optional("after")) {
                 if (!n->IsSequence()) {
-                    d_.error(at(*n), "'after' is a list of task ids, like [T-1, T-2], or of {task: T-1, lag: 2 h}");
+                    d_.error(at(*n), "'after' is a list of task ids, like [T-1, T-2], or of {task: T-1, lag: 2 h} or {task: T-1, elapsed_lag: 7 d}");
                     ok = false;
                 } else {
                     for (const YAML::Node& p : *n)
@@ -741,7 +741,7 @@ private:
         }
         // Predecessors may name tasks listed later.
         for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
-            for (const auto& [name, where, lag] : after[t]) {
+            for (const auto& [name, where, lag, elapsed] : after[t]) {
                 auto it = taskIndex_.find(name);
                 if (it == taskIndex_.end()) {
                     if (std::find(brokenTasks_.begin(), brokenTasks_.end(), name) == brokenTasks_.end())
@@ -754,6 +754,7 @@ private:
                 }
                 plan.tasks[t].predecessors.push_back(it->second);
                 plan.tasks[t].predecessorLags.push_back(lag);
+                plan.tasks[t].predecessorLagElapsed.push_back(elapsed);
             }
         }
     }

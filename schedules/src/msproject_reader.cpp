@@ -16,6 +16,8 @@ namespace rubicon::schedules {
 
 namespace fs = std::filesystem;
 
+bool elapsedLagFormat(long long format) { return format % 2 == 0 && ((format >= 4 && format <= 12) || (format >= 36 && format <= 44)); }
+
 const char* describe(LinkType type) {
     switch (type) {
         case LinkType::finish_finish: return "finish-to-finish";
@@ -229,6 +231,9 @@ private:
                 return;
             }
             link.lag = tenths * 6.0;
+            long long formatCode = 0;
+            const auto [formatEnd, formatError] = std::from_chars(format.data(), format.data() + format.size(), formatCode);
+            link.elapsed = formatError == std::errc() && formatEnd == format.data() + format.size() && elapsedLagFormat(formatCode);
         }
         task.predecessors.push_back(link);
     }

@@ -32,14 +32,15 @@ public:
         if (d_.hasErrors()) return out;
         // For each leaf, in an order with its predecessors first: the linked tasks it must wait
         // for, each with the time from that task's end to its own start.
-        std::vector<std::map<std::size_t, double>> reached(s_.tasks.size());
+        std::vector<std::map<std::size_t, PathLag>> reached(s_.tasks.size());
         for (std::size_t t : order) {
-            std::map<std::size_t, double>& mine = reached[t];
+            std::map<std::size_t, PathLag>& mine = reached[t];
             for (const auto& [p, link] : effectivePredecessors(t)) {
                 if (!finishToStart(*link, t)) continue;
-                if (planOf_[p]) raise(mine, *planOf_[p], link->lag);
+                const PathLag own{link->lag, link->elapsed};
+                if (planOf_[p]) raise(mine, *planOf_[p], own);
                 else
-                    for (const auto& [q, after] : reached[p]) raise(mine, q, after + s_.tasks[p].duration + link->lag);
+                    for (const auto& [q, after] : reached[p]) raise(mine, q, after.then({s_.tasks[p].duration, false}).then(own));
             }
             if (!planOf_[t]) continue;
             LinkedTask linked;
@@ -47,12 +48,12 @@ public:
             linked.duration = s_.tasks[t].duration;
             linked.where = s_.tasks[t].where;
             for (const auto& [q, after] : mine) {
-                if (after < 0.0)
+                if (after.seconds < 0.0)
                     d_.error(s_.tasks[t].where,
                              fmt::format("{}: it may start {:g} s before '{}' ends (a lead); rubicon's tasks start after "
                                          "their predecessors end",
-                                         s_.tasks[t].label(), -after, tasks_[q].id));
-                linked.predecessors.push_back({q, std::max(after, 0.0) + 0.0});
+                                         s_.tasks[t].label(), -after.seconds, tasks_[q].id));
+                linked.predecessors.push_back({q, std::max(after.seconds, 0.0) + 0.0, after.elapsed});
             }
             out[*planOf_[t]] = std::move(linked);
         }
@@ -60,9 +61,24 @@ public:
     }
 
 private:
-    static void raise(std::map<std::size_t, double>& m, std::size_t task, double lag) {
+    // The time along a path of links from a linked task's end, and whether it is elapsed time:
+    // only where every part of it that takes time is (an unlinked task's duration is working time),
+    // since rubicon keeps one kind of lag for each predecessor (docs/schedules.md).
+    struct PathLag {
+        double seconds = 0.0;
+        bool elapsed = false;
+        PathLag then(const PathLag& next) const {
+            if (next.seconds == 0.0) return *this;
+            if (seconds == 0.0) return next;
+            return {seconds + next.seconds, elapsed && next.elapsed};
+        }
+    };
+
+    static void raise(std::map<std::size_t, PathLag>& m, std::size_t task, const PathLag& lag) {
         auto [it, inserted] = m.emplace(task, lag);
-        if (!inserted) it->second = std::max(it->second, lag);
+        // The longest wins; of two as long, the working one (never shorter on a calendar).
+        if (!inserted && (lag.seconds > it->second.seconds || (lag.seconds == it->second.seconds && it->second.elapsed && !lag.elapsed)))
+            it->second = lag;
     }
 
     std::string_view placeholder() const { return rule_.pattern.find("{component}") != std::string::npos ? "{component}" : "{task}"; }

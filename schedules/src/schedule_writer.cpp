@@ -1,6 +1,8 @@
 // Writing a simulated schedule as MSPDI and as CSV (docs/schedules.md, "Export").
 #include "rubicon/schedules/schedule_writer.hpp"
 
+#include "rubicon/schedules/schedule.hpp"
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -92,11 +94,11 @@ std::string writeMsProject(const ExportedSchedule& s, long long start) {
         for (const ExportedLink& link : t.after) {
             auto it = uidOf.find(link.task);
             if (it == uidOf.end()) continue;
-            // LinkLag is tenths of a minute; LagFormat 5 shows it in hours.
+            // LinkLag is tenths of a minute; LagFormat shows it in hours, working (5) or elapsed (6).
             x += fmt::format(
                 "      <PredecessorLink>\n        <PredecessorUID>{}</PredecessorUID>\n        <Type>1</Type>\n"
-                "        <LinkLag>{}</LinkLag>\n        <LagFormat>5</LagFormat>\n      </PredecessorLink>\n",
-                it->second, std::llround(link.lag / 6.0));
+                "        <LinkLag>{}</LinkLag>\n        <LagFormat>{}</LagFormat>\n      </PredecessorLink>\n",
+                it->second, std::llround(link.lag / 6.0), link.elapsed ? kLagFormatElapsedHours : kLagFormatHours);
         }
         x += fmt::format(
             "      <ExtendedAttribute><FieldID>188743731</FieldID><Value>{}</Value></ExtendedAttribute>\n"
@@ -132,7 +134,7 @@ std::string writeScheduleCsv(const ExportedSchedule& s, long long start) {
         std::string after;
         for (const ExportedLink& link : t.after) {
             if (!after.empty()) after += ';';
-            after += link.lag > 0.0 ? fmt::format("{}+{}", link.task, seconds3(link.lag)) : link.task;
+            after += link.lag > 0.0 ? fmt::format("{}+{}{}", link.task, seconds3(link.lag), link.elapsed ? ":elapsed" : "") : link.task;
         }
         out +=
             fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csvField(t.id), t.kind, csvField(t.agent), csvField(t.crew),

@@ -49,6 +49,13 @@ struct RunLiftSettings {
     std::vector<RunLoadChart> charts;
 };
 
+// A predecessor of a task, with its lag (docs/schedules.md, "Lags in `after`").
+struct RunPredecessor {
+    std::string task;
+    double lag = 0.0;      // seconds
+    bool elapsed = false;  // counted in continuous time (report.json's `elapsed: true`), not working time
+};
+
 struct RunTask {
     std::string id, kind;                // kind: "robot" or "crew"
     std::string agent, crew, component;  // "" where report.json has null
@@ -58,8 +65,8 @@ struct RunTask {
     double cost = 0.0, distance = 0.0, waited = 0.0;
     long long steps = 0;
     std::vector<RunPhase> phases;
-    std::vector<std::pair<std::string, double>> after;  // predecessors' ids and lags (s); none in reports before schedules
-    std::optional<RunLift> lift;                        // robots with a load chart; none in reports that predate it
+    std::vector<RunPredecessor> after;  // none in reports before schedules
+    std::optional<RunLift> lift;        // robots with a load chart; none in reports that predate it
 };
 
 struct RunReport {

@@ -93,6 +93,11 @@ struct TaskSpec {
     // the schedule's lags); where shorter than `predecessors`, the rest are 0.
     std::vector<double> predecessorLags;
     double lagAfter(std::size_t k) const { return k < predecessorLags.size() ? predecessorLags[k] : 0.0; }
+    // Which lags are elapsed time (`elapsed_lag`, an MSPDI LagFormat `ed`, `eh`, ...): with a
+    // calendar they count every second, concrete curing at night too; the others count working
+    // time only. Where shorter than `predecessors`, the rest are working lags.
+    std::vector<bool> predecessorLagElapsed;
+    bool lagIsElapsed(std::size_t k) const { return k < predecessorLagElapsed.size() && predecessorLagElapsed[k]; }
     SourceLocation where;
 };
 

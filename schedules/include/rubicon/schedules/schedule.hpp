@@ -19,10 +19,17 @@ namespace rubicon::schedules {
 enum class LinkType : std::uint8_t { finish_finish = 0, finish_start = 1, start_finish = 2, start_start = 3 };
 const char* describe(LinkType type);  // "finish-to-start"
 
+// MSPDI's LagFormat codes that rubicon writes: hours of working time, and elapsed hours.
+inline constexpr int kLagFormatHours = 5, kLagFormatElapsedHours = 6;
+// Whether a LagFormat is elapsed time: em 4, eh 6, ed 8, ew 10, emo 12 (and their estimated forms
+// 36 to 44, even); the working formats are m 3, h 5, d 7, w 9, mo 11 (35 to 43, odd).
+bool elapsedLagFormat(long long format);
+
 struct ScheduleLink {
     long long predecessorUid = 0;
     LinkType type = LinkType::finish_start;
-    double lag = 0.0;  // seconds (LinkLag is tenths of a minute); negative: a lead
+    double lag = 0.0;      // seconds (LinkLag is tenths of a minute); negative: a lead
+    bool elapsed = false;  // LagFormat elapsed (ed, eh, em, ew, emo): continuous time, not working time
     SourceLocation where;
 };
 

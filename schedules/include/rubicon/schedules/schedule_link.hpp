@@ -29,6 +29,7 @@ struct PlanTaskRef {
 struct LinkedPredecessor {
     std::size_t task = 0;  // index into the plan's tasks
     double lag = 0.0;      // seconds after its end
+    bool elapsed = false;  // continuous time; else working time (docs/schedules.md, "Lags in working time")
 };
 
 struct LinkedTask {

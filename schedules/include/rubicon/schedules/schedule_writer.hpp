@@ -11,8 +11,9 @@
 namespace rubicon::schedules {
 
 struct ExportedLink {
-    std::string task;  // the predecessor's id
-    double lag = 0.0;  // seconds
+    std::string task;      // the predecessor's id
+    double lag = 0.0;      // seconds
+    bool elapsed = false;  // continuous time (LagFormat eh), not working time (h)
 };
 
 struct ExportedTask {
