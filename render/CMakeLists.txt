@@ -9,6 +9,7 @@ add_library(rubicon_render
   src/scene_meshes.cpp
   src/camera.cpp
   src/text_overlay.cpp
+  src/overlay_text.cpp
   src/libav.cpp
   src/video_writer.cpp
   src/sequence.cpp

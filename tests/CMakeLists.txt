@@ -77,6 +77,7 @@ rubicon_test(render_tests
   render/sequence_test.cpp
   render/gltf_test.cpp
   render/floors_test.cpp
+  render/overlay_date_test.cpp
   render/run_fixture.cpp
 )
 target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp nlohmann_json::nlohmann_json)

@@ -19,6 +19,7 @@
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/tolerances.hpp"
 #include "rubicon/io/interrupt.hpp"
+#include "rubicon/render/overlay_text.hpp"
 #include "rubicon/scenes/floors.hpp"
 #include "run_input.hpp"
 #include "text_overlay.hpp"
@@ -236,24 +237,7 @@ public:
         }
     }
 
-    std::vector<std::string> titleLines() const {
-        std::vector<std::string> robots;
-        for (const scenes::RunTask& t : report_.tasks)
-            if (t.kind == "robot" && !t.agent.empty() && std::find(robots.begin(), robots.end(), t.agent) == robots.end()) robots.push_back(t.agent);
-        std::string agents;
-        for (const std::string& r : robots) agents += (agents.empty() ? "" : ", ") + r;
-        std::vector<std::string> lines{report_.plan, "",
-                                       fmt::format("{} component{}, {} task{}", components_, components_ == 1 ? "" : "s", report_.tasks.size(),
-                                                   report_.tasks.size() == 1 ? "" : "s")};
-        if (!agents.empty()) lines.push_back(fmt::format("placed by {}", agents));
-        lines.push_back(fmt::format("process time {} to {}", clockText(0.0), clockText(report_.makespan)));
-        if (report_.calendar)
-            lines.push_back(
-                fmt::format("{} to {}", report_.calendar->displayTime(report_.firstStart), report_.calendar->displayTime(report_.lastEnd)));
-        lines.push_back("");
-        lines.push_back("simulated by rubicon");
-        return lines;
-    }
+    std::vector<std::string> titleLines() const { return titleCardLines(report_, components_); }
 
 private:
     Camera camera(const ReplayPlayer& player) {
@@ -295,8 +279,7 @@ private:
 
     std::vector<std::string> overlay(const ReplayPlayer& player, double time) const {
         std::vector<std::string> lines;
-        lines.push_back(fmt::format("{}   process time {}{}", report_.plan, clockText(time),
-                                    report_.calendar ? "   " + report_.calendar->displayTime(time) : std::string()));
+        lines.push_back(overlayTimeLine(report_, time));
         lines.push_back(progressText(player.placedCount(), components_));
         std::size_t shown = 0;
         for (std::uint32_t t : player.runningTasks()) {
