@@ -17,6 +17,7 @@ add_library(rubicon_render
   src/glb_json.cpp
   src/viewer_run.cpp
   src/viewer_charts.cpp
+  src/calendar_axis.cpp
   src/viewer_data.cpp
   src/viewer.cpp
   src/report_html.cpp

@@ -137,8 +137,10 @@ set_tests_properties(cli_tests render_cli_tests cli_usage_tests cli_import_tests
 # The viewer and the HTML report (docs/viewer.md): the data writer and the report (GoogleTest);
 # the page in headless Chromium and the glTF export against the Khronos validator (node scripts,
 # with the npm packages the build installed for the viewer).
-rubicon_test(viewer_tests viewer/viewer_test.cpp render/run_fixture.cpp)
+rubicon_test(viewer_tests viewer/viewer_test.cpp viewer/calendar_axis_test.cpp render/run_fixture.cpp)
 target_include_directories(viewer_tests PRIVATE render)
+# The charts' calendar axis is tested apart from the page (render/src/calendar_axis.hpp).
+target_include_directories(viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 target_link_libraries(viewer_tests PRIVATE rubicon::render nlohmann_json::nlohmann_json fmt::fmt)
 set(viewer_test_arguments --rubicon $<TARGET_FILE:rubicon> --root ${PROJECT_SOURCE_DIR} --node-modules ${RUBICON_VIEWER_NODE_MODULES})
 add_test(NAME viewer_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.js ${viewer_test_arguments})

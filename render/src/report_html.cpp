@@ -151,9 +151,10 @@ std::string reportHtml(const fs::path& run) {
     html += "</section>\n";
 
     // The schedule.
-    html +=
-        "<section>\n<h2>Schedule <span class=\"sub\">every task by agent, in process time; a robot task's phases shaded on its robot's "
-        "row</span></h2>\n";
+    html += "<section>\n<h2>Schedule <span class=\"sub\">every task by agent, in " +
+        (r.calendar ? fmt::format("local time ({}), the time outside working hours shaded", escapeHtml(r.calendar->timeZone))
+                    : std::string("process time")) +
+        "; a robot task's phases shaded on its robot's row</span></h2>\n";
     html +=
         "<div class=\"legend\"><span style=\"--c:#4e79a7;--o:0.5\">to pick-up</span><span style=\"--c:#4e79a7\">transport</span>"
         "<span style=\"--c:#4e79a7;--o:0.75\">placing</span><span style=\"--c:#4e79a7;--o:0.4\">returning</span>"

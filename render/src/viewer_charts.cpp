@@ -1,5 +1,6 @@
 // The Gantt chart, the running cost and the cost by agent as SVG (viewer_charts.hpp).
 #include "viewer_charts.hpp"
+#include "calendar_axis.hpp"
 #include "rubicon/engine/tolerances.hpp"
 
 #include <fmt/format.h>
@@ -23,14 +24,17 @@ constexpr const char* rejectedColour = "#c0262d";
 
 struct Axis {
     ChartLayout layout;
-    double end = 1.0;  // seconds: the makespan (1 when nothing took time)
+    double end = 1.0;                                   // seconds: the makespan (1 when nothing took time)
+    const scenes::WorkingCalendar* calendar = nullptr;  // the run's: its axis in dates (calendar_axis.hpp)
+    // Below the plot: one row of labels, two with a calendar (the days' or months' names).
+    double height() const { return calendar ? 22.0 + kCalendarAxisExtraHeight : 22.0; }
     double x(double t) const { return layout.left + std::clamp(t / end, 0.0, 1.0) * (layout.width - layout.left - layout.right); }
 };
 
 Axis axisOf(const RunReport& run, const ChartLayout& layout) {
     double end = run.makespan;
     for (const RunTask& t : run.tasks) end = std::max(end, t.end);
-    return Axis{layout, end > 0.0 ? end : 1.0};
+    return Axis{layout, end > 0.0 ? end : 1.0, run.calendar ? &*run.calendar : nullptr};
 }
 
 // A tick step for a time axis of `end` seconds: about six to twelve ticks at round times.
@@ -50,6 +54,9 @@ std::string tickLabel(double t, double step) {
 
 // Vertical grid lines and labels at the tick times, from y0 to y1; labels at labelY.
 std::string timeGrid(const Axis& axis, double y0, double y1, double labelY) {
+    if (axis.calendar)
+        return calendarTimeGrid(
+            *axis.calendar, axis.end, [&](double t) { return axis.x(t); }, y0, y1, labelY);
     const double step = timeStep(axis.end);
     std::string svg = "<g class=\"axis\">";
     for (int i = 0;; ++i) {
@@ -99,9 +106,9 @@ std::string ganttSvg(const RunReport& run, bool links, const ChartLayout& layout
     std::map<std::string, std::size_t> row;
     for (std::size_t i = 0; i < agents.size(); ++i) row[agents[i]] = i;
 
-    constexpr double top = 8.0, rowHeight = 26.0, barHeight = 16.0, axisHeight = 22.0;
+    constexpr double top = 8.0, rowHeight = 26.0, barHeight = 16.0;
     const double rowsBottom = top + rowHeight * static_cast<double>(std::max<std::size_t>(agents.size(), 1));
-    const double height = rowsBottom + axisHeight;
+    const double height = rowsBottom + axis.height();
     std::string svg = rootAttributes(axis, height, "gantt", "Gantt chart of every task by agent");
     svg +=
         R"~(<defs><pattern id="rejected-hatch" width="6" height="6" patternUnits="userSpaceOnUse" patternTransform="rotate(45)"><rect width="6" height="6" fill="#f6d5d6"/><line x1="0" y1="0" x2="0" y2="6" stroke="#c0262d" stroke-width="3"/></pattern></defs>)~";
@@ -214,8 +221,8 @@ std::string costCurveSvg(const RunReport& run, const ChartLayout& layout) {
     }
     const double total = std::max({cost, run.cost, 1.0});
 
-    constexpr double top = 12.0, plotHeight = 130.0, axisHeight = 22.0;
-    const double bottom = top + plotHeight, height = bottom + axisHeight;
+    constexpr double top = 12.0, plotHeight = 130.0;
+    const double bottom = top + plotHeight, height = bottom + axis.height();
     auto y = [&](double v) { return bottom - v / total * plotHeight; };
     std::string svg = rootAttributes(axis, height, "cost-curve", "Running cost over process time");
     if (layout.left >= 110.0) {  // room for a label beside the cost axis

@@ -187,6 +187,17 @@ std::string WorkingCalendar::displayTime(double t) const {
     return fmt::format("{} {}", date::format("%a %F %H:%M", local), info.abbrev);
 }
 
+double WorkingCalendar::atLocalTime(std::int32_t day, int secondsOfDay) const {
+    const date::local_seconds local = date::local_days{date::days{day}} + Seconds{secondsOfDay};
+    return static_cast<double>(zoneNamed(timeZone)->to_sys(local, date::choose::earliest).time_since_epoch().count() - startUtc);
+}
+
+std::string WorkingCalendar::localText(double t, const char* format) const {
+    const date::sys_seconds at{Seconds{startUtc + std::llround(t)}};
+    const date::sys_info info = zoneNamed(timeZone)->get_info(at);
+    return date::format(format, date::local_seconds{at.time_since_epoch() + info.offset});
+}
+
 void WorkingCalendar::setStartFromIsoWithOffset(const std::string& iso) {
     std::int32_t day = 0;
     int time = 0, s = 0, oh = 0, om = 0;

@@ -48,6 +48,12 @@ struct WorkingCalendar {
     std::string isoTime(double t) const;
     // t for people, to the minute, with the weekday and the zone's abbreviation: Fri 2027-04-30 16:50 CEST.
     std::string displayTime(double t) const;
+    // For charts' time axes: the local day (days since 1970) that holds t; the run second of a
+    // local time `secondsOfDay` into local day `day` (a time the clocks skip: the change itself);
+    // t as local time in strftime's terms ("%a %d", "%H:%M").
+    std::int32_t localDayOf(double t) const { return localDay(t); }
+    double atLocalTime(std::int32_t day, int secondsOfDay) const;
+    std::string localText(double t, const char* format) const;
     // Second 0 given as an ISO 8601 time with its offset (report.json's calendar.start), which
     // settles a local time the clocks pass twice; after prepare().
     void setStartFromIsoWithOffset(const std::string& iso);
