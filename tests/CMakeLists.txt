@@ -148,7 +148,8 @@ add_test(NAME viewer_gltf_validator_tests
   COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/gltf_validator_test.js ${viewer_test_arguments} --building yes)
 add_test(NAME viewer_tools_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/tools_test.js ${viewer_test_arguments})
 add_test(NAME viewer_lift_colour_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/lift_colour_test.js ${viewer_test_arguments})
-set_tests_properties(viewer_lift_colour_browser_tests PROPERTIES TIMEOUT 300)
+add_test(NAME viewer_calendar_axis_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/calendar_axis_test.js ${viewer_test_arguments})
+set_tests_properties(viewer_lift_colour_browser_tests viewer_calendar_axis_browser_tests PROPERTIES TIMEOUT 300)
 set_tests_properties(viewer_browser_tests viewer_gltf_validator_tests viewer_tools_browser_tests PROPERTIES TIMEOUT 600)
 
 # The machine interfaces (docs/schemas/, docs/python.md): the JSON Schemas against the loaders and

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <variant>
 
+#include "calendar_axis.hpp"
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/engine/tolerances.hpp"
 #include "rubicon/engine/units.hpp"
@@ -258,6 +259,17 @@ ordered_json traceData(const scenes::RunTrace& trace, const viewer::RunReport& r
 
 // A task's lift as report.json has it (docs/cli.md, "lift"), for the pick panel and the colouring
 // by share; null where it has none.
+// A calendar run's time axis for the scrubber: ticks and periods as [seconds, label], the time
+// outside working hours as [from, to].
+ordered_json calendarAxisData(const scenes::WorkingCalendar& calendar, double end) {
+    const viewer::CalendarAxisMarks marks = viewer::calendarAxisMarks(calendar, end);
+    ordered_json axis = {{"ticks", ordered_json::array()}, {"periods", ordered_json::array()}, {"off_shift", ordered_json::array()}};
+    for (const viewer::CalendarTick& t : marks.ticks) axis["ticks"].push_back({threeDecimals(t.time), t.label});
+    for (const viewer::CalendarTick& p : marks.periods) axis["periods"].push_back({threeDecimals(p.time), p.label});
+    for (const auto& [from, to] : marks.offShift) axis["off_shift"].push_back({threeDecimals(from), threeDecimals(to)});
+    return axis;
+}
+
 ordered_json liftData(const std::optional<scenes::RunLift>& lift) {
     if (!lift) return nullptr;
     auto orNull = [](const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(nullptr); };
@@ -297,7 +309,11 @@ std::string viewerData(const fs::path& run, const ViewerOptions& options, Viewer
     data["makespan"] = report.makespan;
     data["end"] = static_cast<double>(std::max(replay.endMs, toMs(report.makespan))) / 1000.0;
     // The browser turns a second into a date itself (Intl, the same IANA zones): docs/viewer.md.
-    if (report.calendar) data["calendar"] = {{"start_utc_s", report.calendar->startUtc}, {"time_zone", report.calendar->timeZone}};
+    if (report.calendar) {
+        data["calendar"] = {{"start_utc_s", report.calendar->startUtc}, {"time_zone", report.calendar->timeZone}};
+        // The scrubber's axis: the marks of the charts' (calendar_axis.hpp), computed once here.
+        data["calendar"]["axis"] = calendarAxisData(*report.calendar, data["end"].get<double>());
+    }
     data["tolerance"] = {{"position_m", options.positionTolerance}, {"angle_deg", options.angleTolerance}, {"hold_after_s", options.holdAfter}};
     data["units"] = {{"time", "ms"}, {"position", "mm"}, {"quaternion", 1e-4}, {"normal", 1e-3}};
 

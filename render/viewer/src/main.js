@@ -288,7 +288,8 @@ class Viewer {
       this.seek(Number(scrubber.value));
       this.scrubbing = false;
     });
-    $('end').textContent = clock(this.end);
+    $('end').textContent = this.data.calendar ? `${clock(this.end)} · ${dateOf(this.data, this.end)}` : clock(this.end);
+    if (this.data.calendar && this.data.calendar.axis) this.buildCalendarAxis(scrubber, this.data.calendar.axis);
 
     window.addEventListener('keydown', (e) => {
       if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement) return;
@@ -299,6 +300,21 @@ class Viewer {
       else if (e.key === 'g') { $('grid').checked = !$('grid').checked; this.scene.setGrid($('grid').checked); }
     });
     this.setPlaying(false);
+  }
+
+  // Under the scrubber, for a run with a calendar: the charts' ticks (times of day, days or Mondays)
+  // and the time outside working hours shaded, from data.calendar.axis (docs/viewer.md).
+  buildCalendarAxis(scrubber, axis) {
+    const at = (t) => (100 * Math.min(Math.max(t, 0), this.end)) / this.end;
+    const timeline = element('div', { class: 'timeline' });
+    scrubber.replaceWith(timeline);
+    const marks = element('div', { id: 'scrubber-axis', class: 'scrubber-axis' });
+    for (const [from, to] of axis.off_shift) {
+      marks.append(element('span', { class: 'off-shift', style: `left: ${at(from)}%; width: ${at(to) - at(from)}%` }));
+    }
+    for (const [t, label] of axis.ticks) marks.append(element('span', { class: 'tick', style: `left: ${at(t)}%`, textContent: label }));
+    for (const [t, label] of axis.periods) marks.append(element('span', { class: 'period', style: `left: ${at(t)}%`, textContent: label }));
+    timeline.append(scrubber, marks);
   }
 
   buildTaskList() {
