@@ -63,10 +63,13 @@ TEST(CalendarLags, AWorkingLagOverAWeekendAndAHolidayCountsOnlyWorkingTime) {
     EXPECT_EQ(startOfB(kFridayBeforeAHoliday, "lag: 2 h"), "2027-05-04T09:30:00+02:00");
 }
 
-TEST(CalendarLags, AWorkingLagEndingAtTheLunchBreakStartsTheTaskWhenWorkResumes) {
+TEST(CalendarLags, ALagEndingOutsideWorkingTimeOrAsItBeginsStartsTheTaskWhenWorkResumes) {
     // Friday's half hour and Monday's four morning hours end at 12:00, outside working time: the
     // lag's wake-up, then the shift's, start B at 13:00.
     EXPECT_EQ(startOfB(kFriday, "lag: 4.5 h"), "2027-05-03T13:00:00+02:00");
+    // An elapsed lag that ends just as the shift begins (Friday 16:30 + 63.5 h = Monday 08:00): one
+    // wake-up, at the same instant, starts it then.
+    EXPECT_EQ(startOfB(kFriday, "elapsed_lag: 63.5 h"), "2027-05-03T08:00:00+02:00");
 }
 
 TEST(CalendarLags, AnElapsedLagCountsEverySecondAndTheTaskStartsInWorkingTime) {
