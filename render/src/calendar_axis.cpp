@@ -19,7 +19,7 @@ constexpr double kWeek = 7.0 * kDay;
 // Steps within a day that divide it, so that every day's ticks fall at the same times.
 constexpr std::array<int, 18> kTimeOfDaySteps = {1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 900, 1800, 3600, 7200, 10800, 14400, 21600, 43200};
 
-bool within(double t, double end) { return t >= -1e-6 && t <= end * (1.0 + 1e-12) + 1e-6; }
+bool onAxis(double t, double end) { return t >= -1e-6 && t <= end * (1.0 + 1e-12) + 1e-6; }
 
 void addTick(std::vector<CalendarTick>& ticks, double t, std::string label) {
     // A time the clocks pass twice (or skip) can give one instant twice.
@@ -52,13 +52,13 @@ CalendarAxisMarks calendarAxisMarks(const scenes::WorkingCalendar& calendar, dou
         const char* format = step < 60 ? "%H:%M:%S" : "%H:%M";
         for (std::int32_t day = firstDay; day <= lastDay; ++day) {
             const double dayStart = calendar.atLocalTime(day, 0);
-            if (day > firstDay && within(dayStart, end)) marks.periods.push_back({dayStart, calendar.localText(dayStart, "%a %Y-%m-%d")});
+            if (day > firstDay && onAxis(dayStart, end)) marks.periods.push_back({dayStart, calendar.localText(dayStart, "%a %Y-%m-%d")});
             // Only the steps near [0, end] (an hour's daylight-saving shift either way).
             const int from = std::max(0, static_cast<int>(std::floor((-dayStart - 3600.0) / step)));
             const int to = std::min(kDay / step - 1, static_cast<int>(std::ceil((end - dayStart + 3600.0) / step)));
             for (int k = from; k <= to; ++k) {
                 const double t = calendar.atLocalTime(day, k * step);
-                if (within(t, end)) addTick(marks.ticks, t, calendar.localText(t, format));
+                if (onAxis(t, end)) addTick(marks.ticks, t, calendar.localText(t, format));
             }
         }
         nameFirstPeriod(marks, calendar, end, "%a %Y-%m-%d");
@@ -67,7 +67,7 @@ CalendarAxisMarks calendarAxisMarks(const scenes::WorkingCalendar& calendar, dou
         const int step = end / kDay <= kMostTicks ? 1 : 2;
         for (std::int32_t day = firstDay; day <= lastDay; ++day) {
             const double t = calendar.atLocalTime(day, 0);
-            if (!within(t, end)) continue;
+            if (!onAxis(t, end)) continue;
             if (day % step == 0) addTick(marks.ticks, t, calendar.localText(t, "%a %d"));
             if (calendar.localText(t, "%d") == "01") marks.periods.push_back({t, calendar.localText(t, "%B %Y")});
         }
@@ -83,7 +83,7 @@ CalendarAxisMarks calendarAxisMarks(const scenes::WorkingCalendar& calendar, dou
         if (end / (weeks * kWeek) > kMostTicks) weeks = static_cast<int>(std::ceil(end / kWeek / kMostTicks));
         for (std::int32_t day = firstDay; day <= lastDay; ++day) {
             const double t = calendar.atLocalTime(day, 0);
-            if (!within(t, end)) continue;
+            if (!onAxis(t, end)) continue;
             // 1970-01-05 (day 4) was a Monday.
             const long long fromFirstMonday = static_cast<long long>(day) - 4;
             if (fromFirstMonday % 7 == 0 && (fromFirstMonday / 7) % weeks == 0) addTick(marks.ticks, t, calendar.localText(t, "%d %b"));

@@ -26,7 +26,7 @@ scenes::WorkingCalendar parisCalendar(const std::string& start) {
     return c;
 }
 
-std::vector<std::string> labels(const std::vector<render::viewer::CalendarTick>& ticks) {
+std::vector<std::string> tickLabels(const std::vector<render::viewer::CalendarTick>& ticks) {
     std::vector<std::string> out;
     for (const auto& t : ticks) out.push_back(t.label);
     return out;
@@ -40,10 +40,10 @@ TEST(CalendarAxis, WithinAFewHoursTheTicksAreTimesOfDayAndTheDayIsNamed) {
     const scenes::WorkingCalendar c = parisCalendar("2027-04-30T16:50");
     const render::viewer::CalendarAxisMarks marks = render::viewer::calendarAxisMarks(c, 5.0 * kAxisHour);
     // Five hours: every half hour from 17:00 (ten ticks), the first 10 minutes in.
-    EXPECT_EQ(labels(marks.ticks),
+    EXPECT_EQ(tickLabels(marks.ticks),
               (std::vector<std::string>{"17:00", "17:30", "18:00", "18:30", "19:00", "19:30", "20:00", "20:30", "21:00", "21:30"}));
     EXPECT_DOUBLE_EQ(marks.ticks.front().time, 600.0);
-    EXPECT_EQ(labels(marks.periods), std::vector<std::string>{"Fri 2027-04-30"});
+    EXPECT_EQ(tickLabels(marks.periods), std::vector<std::string>{"Fri 2027-04-30"});
     // Working time ends at 17:00: the rest is shaded.
     ASSERT_EQ(marks.offShift.size(), 1u);
     EXPECT_EQ(marks.offShift[0], std::make_pair(600.0, 5.0 * kAxisHour));
@@ -52,8 +52,8 @@ TEST(CalendarAxis, WithinAFewHoursTheTicksAreTimesOfDayAndTheDayIsNamed) {
 TEST(CalendarAxis, OverMidnightTheNextDayIsNamedWhereItBegins) {
     const scenes::WorkingCalendar c = parisCalendar("2027-04-30T16:50");
     const render::viewer::CalendarAxisMarks marks = render::viewer::calendarAxisMarks(c, 10.0 * kAxisHour);
-    EXPECT_EQ(labels(marks.ticks).front(), "17:00");
-    EXPECT_EQ(labels(marks.ticks).back(), "02:00");
+    EXPECT_EQ(tickLabels(marks.ticks).front(), "17:00");
+    EXPECT_EQ(tickLabels(marks.ticks).back(), "02:00");
     EXPECT_EQ(marks.ticks.size(), 10u);
     ASSERT_EQ(marks.periods.size(), 2u);
     EXPECT_EQ(marks.periods[1].label, "Sat 2027-05-01");
@@ -64,9 +64,9 @@ TEST(CalendarAxis, OverDaysTheTicksAreMidnightsAndOverMonthsMondays) {
     const scenes::WorkingCalendar c = parisCalendar("2027-04-30T16:50");
     // Four days (the calendar panel's run): each midnight, the new month named.
     const render::viewer::CalendarAxisMarks days = render::viewer::calendarAxisMarks(c, 88.5 * kAxisHour);
-    EXPECT_EQ(labels(days.ticks), (std::vector<std::string>{"Sat 01", "Sun 02", "Mon 03", "Tue 04"}));
+    EXPECT_EQ(tickLabels(days.ticks), (std::vector<std::string>{"Sat 01", "Sun 02", "Mon 03", "Tue 04"}));
     EXPECT_DOUBLE_EQ(days.ticks[0].time, 7.0 * kAxisHour + 600.0);
-    EXPECT_EQ(labels(days.periods), std::vector<std::string>{"May 2027"});
+    EXPECT_EQ(tickLabels(days.periods), std::vector<std::string>{"May 2027"});
     // Shaded: Friday after 17:00 to Monday 08:00, Monday's lunch, Monday 17:00 to Tuesday 08:00
     // (the run ends at 09:20 on Tuesday, in working time).
     ASSERT_EQ(days.offShift.size(), 3u);
@@ -76,16 +76,16 @@ TEST(CalendarAxis, OverDaysTheTicksAreMidnightsAndOverMonthsMondays) {
 
     // Sixty days, to Tuesday 29 June: each Monday, from 3 May; June named where it begins.
     const render::viewer::CalendarAxisMarks weeks = render::viewer::calendarAxisMarks(c, 60.0 * 24.0 * kAxisHour);
-    EXPECT_EQ(labels(weeks.ticks),
+    EXPECT_EQ(tickLabels(weeks.ticks),
               (std::vector<std::string>{"03 May", "10 May", "17 May", "24 May", "31 May", "07 Jun", "14 Jun", "21 Jun", "28 Jun"}));
-    EXPECT_EQ(labels(weeks.periods), (std::vector<std::string>{"May 2027", "June 2027"}));
+    EXPECT_EQ(tickLabels(weeks.periods), (std::vector<std::string>{"May 2027", "June 2027"}));
 }
 
 TEST(CalendarAxis, ADaylightSavingChangeSkipsTheHourItSkips) {
     // Paris goes from +01:00 to +02:00 at 02:00 on Sunday 28 March 2027.
     const scenes::WorkingCalendar c = parisCalendar("2027-03-27T20:00");
     const render::viewer::CalendarAxisMarks marks = render::viewer::calendarAxisMarks(c, 10.0 * kAxisHour);
-    EXPECT_EQ(labels(marks.ticks),
+    EXPECT_EQ(tickLabels(marks.ticks),
               (std::vector<std::string>{"20:00", "21:00", "22:00", "23:00", "00:00", "01:00", "03:00", "04:00", "05:00", "06:00", "07:00"}));
     for (std::size_t i = 0; i < marks.ticks.size(); ++i) EXPECT_DOUBLE_EQ(marks.ticks[i].time, kAxisHour * static_cast<double>(i)) << i;
 }
