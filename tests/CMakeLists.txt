@@ -65,6 +65,7 @@ rubicon_test(scenes_tests
   scenes/lift_test.cpp
   scenes/lift_utilisation_test.cpp
   scenes/calendar_test.cpp
+  scenes/calendar_lag_test.cpp
 )
 # The audit's tests run the rubicon command on a doctored run folder too.
 set_property(SOURCE scenes/replay_audit_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS RUBICON_PROGRAM="$<TARGET_FILE:rubicon>")
@@ -76,6 +77,7 @@ rubicon_test(render_tests
   render/sequence_test.cpp
   render/gltf_test.cpp
   render/floors_test.cpp
+  render/overlay_date_test.cpp
   render/run_fixture.cpp
 )
 target_link_libraries(render_tests PRIVATE rubicon::render assimp::assimp nlohmann_json::nlohmann_json)
@@ -90,6 +92,7 @@ target_link_libraries(interchange_tests PRIVATE rubicon::interchange)
 rubicon_test(schedules_tests
   schedules/schedule_test.cpp
   schedules/schedule_resources_test.cpp
+  schedules/lag_format_test.cpp
 )
 target_link_libraries(schedules_tests PRIVATE rubicon::schedules)
 
@@ -136,8 +139,10 @@ set_tests_properties(cli_tests render_cli_tests cli_usage_tests cli_import_tests
 # The viewer and the HTML report (docs/viewer.md): the data writer and the report (GoogleTest);
 # the page in headless Chromium and the glTF export against the Khronos validator (node scripts,
 # with the npm packages the build installed for the viewer).
-rubicon_test(viewer_tests viewer/viewer_test.cpp render/run_fixture.cpp)
+rubicon_test(viewer_tests viewer/viewer_test.cpp viewer/calendar_axis_test.cpp render/run_fixture.cpp)
 target_include_directories(viewer_tests PRIVATE render)
+# The charts' calendar axis is tested apart from the page (render/src/calendar_axis.hpp).
+target_include_directories(viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 target_link_libraries(viewer_tests PRIVATE rubicon::render nlohmann_json::nlohmann_json fmt::fmt)
 set(viewer_test_arguments --rubicon $<TARGET_FILE:rubicon> --root ${PROJECT_SOURCE_DIR} --node-modules ${RUBICON_VIEWER_NODE_MODULES})
 add_test(NAME viewer_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.js ${viewer_test_arguments})
@@ -145,7 +150,8 @@ add_test(NAME viewer_gltf_validator_tests
   COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/gltf_validator_test.js ${viewer_test_arguments} --building yes)
 add_test(NAME viewer_tools_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/tools_test.js ${viewer_test_arguments})
 add_test(NAME viewer_lift_colour_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/lift_colour_test.js ${viewer_test_arguments})
-set_tests_properties(viewer_lift_colour_browser_tests PROPERTIES TIMEOUT 300)
+add_test(NAME viewer_calendar_axis_browser_tests COMMAND ${RUBICON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/calendar_axis_test.js ${viewer_test_arguments})
+set_tests_properties(viewer_lift_colour_browser_tests viewer_calendar_axis_browser_tests PROPERTIES TIMEOUT 300)
 set_tests_properties(viewer_browser_tests viewer_gltf_validator_tests viewer_tools_browser_tests PROPERTIES TIMEOUT 600)
 
 # The machine interfaces (docs/schemas/, docs/python.md): the JSON Schemas against the loaders and
