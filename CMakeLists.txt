@@ -92,6 +92,10 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 # Text in the pictures' overlay, drawn from a font file.
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
+# IFC++ and Carve, the IFC reader behind `rubicon import ifc` (cmake/FindIFCPP.cmake).
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(IFCPP REQUIRED)
+
 # Bullet's extras: HACD splits non-convex meshes into convex parts.
 find_library(BULLET_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 

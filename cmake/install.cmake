@@ -85,4 +85,4 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/rubiconConfig.cmake.in
   PATH_VARS RUBICON_INSTALL_DATADIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rubiconConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rubiconConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rubiconConfigVersion.cmake
-  DESTINATION ${RUBICON_INSTALL_CMAKEDIR})
+  ${CMAKE_CURRENT_LIST_DIR}/FindIFCPP.cmake DESTINATION ${RUBICON_INSTALL_CMAKEDIR})

@@ -8,9 +8,16 @@ add_library(rubicon_interchange
   src/component_rows.cpp
   src/plan_writer.cpp
   src/csv_import.cpp
+  # `rubicon import ifc` (docs/import.md, "IFC"): IFC++ only in ifc_model.cpp.
+  src/ifc_model.cpp
+  src/ifc_step_text.cpp
+  src/ifc_side_file.cpp
+  src/ifc_densities.cpp
+  src/ifc_units.cpp
+  src/ifc_import.cpp
 )
 add_library(rubicon::interchange ALIAS rubicon_interchange)
 target_include_directories(rubicon_interchange PUBLIC include)
 target_link_libraries(rubicon_interchange
   PUBLIC rubicon::engine rubicon::text
-  PRIVATE rubicon::scenes fmt::fmt yaml-cpp rubicon_warnings)
+  PRIVATE rubicon::scenes fmt::fmt yaml-cpp IFCPP::IFCPP rubicon_warnings)

@@ -26,6 +26,7 @@ add_library(rubicon_scenes
   src/site.cpp
   src/step_script.cpp
   src/task_plan.cpp
+  src/component_source.cpp
   src/plan_schedule.cpp
   src/calendar_plan.cpp
   src/building.cpp

@@ -7,12 +7,14 @@
 #include "choice_option.hpp"
 
 #include "rubicon/interchange/csv_import.hpp"
+#include "rubicon/interchange/ifc_import.hpp"
 
 namespace rubicon::cli {
 
 struct ImportOptions {
-    std::string format;  // "csv"
-    interchange::CsvImportOptions csv;
+    std::string format;                 // "csv" or "ifc"
+    interchange::CsvImportOptions csv;  // the file, --base and -o of either format
+    interchange::IfcImportOptions ifc;  // --site, --allow-partial
     bool quiet = false;
     bool force = false;
 };
@@ -22,7 +24,8 @@ CLI::App* addImportCommand(CLI::App& app, ChoiceOptions& choices, ImportOptions&
 
 // rubicon import csv TABLE --base PLAN -o FILE: writes the task plan the table and the base plan
 // make (docs/import.md), checked as `rubicon validate` checks a plan; nothing is written if any
-// of it is wrong.
+// of it is wrong. rubicon import ifc MODEL.ifc -o FILE [--site SIDE] [--base PLAN]: the plan and
+// its mesh folder from a building model, both or neither.
 int runImport(const ImportOptions& options);
 
 }  // namespace rubicon::cli

@@ -99,6 +99,10 @@ WrittenPlan writePlan(const PlanSources& sources, const ImportedRows& rows) {
             w.lines(fmt::format("    hold: {}\n", yamlQuoted(*row.hold)), row.origins[static_cast<int>(RowPart::hold)],
                     row.verbatim[static_cast<int>(RowPart::hold)]);
         if (row.colour) w.lines(fmt::format("    colour: {}\n", yamlQuoted(*row.colour)), at);
+        if (row.source)
+            w.lines(fmt::format("    source: {{file: {}, global_id: {}, name: {}, entity: {}}}\n", yamlQuoted(row.source->file),
+                                yamlQuoted(row.source->globalId), yamlQuoted(row.source->name), yamlQuoted(row.source->entity)),
+                    at);
     }
     if (const YAML::Node agents = root["agents"]) {
         // Robot files and scripts are named relative to the plan: from the base's folder to the new plan's.

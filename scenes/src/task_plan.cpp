@@ -261,6 +261,7 @@ private:
                 else ok = false;
             }
             if (auto n = f.optional("colour")) c.colour = readColour(*n);
+            if (auto n = f.optional("source")) c.source = readComponentSource(file_, *n, d_);
             f.finish();
             if (ok && (piecesInPlan_ += c.pieces.size()) > kMaxPlanPieces) {
                 if (!reportedTooManyPieces_)

@@ -38,6 +38,11 @@ struct RowContext {
     std::vector<DeliveryArea> areas;
 };
 
+// What a component was in another program's model (an IFC element), kept in the plan's `source`.
+struct ElementSource {
+    std::string file, globalId, name, entity;
+};
+
 struct ImportedRow {
     std::size_t row = 0;  // the record's number in the file (1 is the header)
     SourceLocation where;
@@ -47,6 +52,7 @@ struct ImportedRow {
     std::optional<double> mass, density;       // kg, kg/m3
     std::string placement, delivery;           // poses, in the transform language
     std::optional<std::string> hold, colour;
+    std::optional<ElementSource> source;
     long long floor = 0;
     std::string task, robot;
     std::optional<std::string> crew;

@@ -14,6 +14,7 @@
 #include "rubicon/engine/collision_world.hpp"
 #include "rubicon/engine/diagnostics.hpp"
 #include "rubicon/scenes/calendar.hpp"
+#include "rubicon/scenes/component_source.hpp"
 #include "rubicon/text/yaml_reader.hpp"
 
 namespace rubicon::scenes {
@@ -34,6 +35,7 @@ struct ComponentSpec {
     engine::Pose placement = engine::Pose::Identity();  // where it goes in the building
     engine::Pose hold = engine::Pose::Identity();       // where the tool takes hold of it, in its frame
     engine::Colour colour;
+    ComponentSource source;  // the model element it was imported from
     SourceLocation where;
 };
 
