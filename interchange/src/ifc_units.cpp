@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 namespace rubicon::interchange::ifc {
 
@@ -40,6 +41,15 @@ std::string elementLabel(const Element& e) {
 namespace {
 
 bool isAggregateKind(const std::string& kind) { return kind == "assembly" || kind == "stair"; }
+
+// Parts that are not lift units of their own but travel with the piece they are part of: a
+// precast unit's cast-in plates, anchors and reinforcement, a steel assembly's bolts. A stair's
+// railing or a wall's covering is fitted later, by hand, and is not part of the lift.
+bool travelsWithUnit(const std::string& entity) {
+    static const std::set<std::string> classes = {"IfcBuildingElementPart", "IfcDiscreteAccessory", "IfcMechanicalFastener", "IfcFastener",
+                                                  "IfcReinforcingBar",      "IfcReinforcingMesh",   "IfcTendon",             "IfcTendonAnchor"};
+    return !unitKindOf(entity).empty() || classes.contains(entity);
+}
 
 void append(ElementMesh& to, const ElementMesh& from) {
     const auto offset = static_cast<std::uint32_t>(to.vertices.size());
@@ -114,6 +124,10 @@ UnitSet liftUnits(const Model& model, const SideFile& side, const std::unordered
             continue;
         }
         if (!selected(kind)) continue;
+        if (&unitElement != &e && !travelsWithUnit(e.entity)) {
+            ++set.otherElements;
+            continue;
+        }
         auto [at, added] = unitIndex.try_emplace(unitElement.stepId, set.units.size());
         if (added) {
             LiftUnit unit;
@@ -131,7 +145,7 @@ UnitSet liftUnits(const Model& model, const SideFile& side, const std::unordered
             for (const std::string& text : it->second) problem(unitElement, fmt::format("{} could not be tessellated: {}", who, text));
     }
     for (const LiftUnit& unit : set.units)
-        if (unit.body.triangles.empty()) problem(*unit.element, "it has no body geometry rubicon can tessellate (no closed solid)");
+        if (unit.body.triangles.empty() && !problems.contains(unit.element->stepId)) problem(*unit.element, "it has no body geometry rubicon can tessellate (no closed solid)");
 
     // Left out: what has problems, and what is not on a storey the side file names.
     std::vector<LiftUnit> kept;
