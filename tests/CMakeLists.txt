@@ -86,6 +86,12 @@ rubicon_test(interchange_tests
 )
 target_link_libraries(interchange_tests PRIVATE rubicon::interchange)
 
+# `rubicon import ifc`: apart from interchange_tests so that it alone can be built with a sanitizer
+# (IFC++ reads untrusted files); it reads the library's private ifc_model.hpp (no IFC++ in it).
+rubicon_test(ifc_import_tests ifc/ifc_import_test.cpp)
+target_include_directories(ifc_import_tests PRIVATE ${PROJECT_SOURCE_DIR}/interchange/src)
+target_link_libraries(ifc_import_tests PRIVATE rubicon::interchange fmt::fmt)
+
 rubicon_test(schedules_tests
   schedules/schedule_test.cpp
 )

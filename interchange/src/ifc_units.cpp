@@ -46,8 +46,14 @@ bool isAggregateKind(const std::string& kind) { return kind == "assembly" || kin
 // precast unit's cast-in plates, anchors and reinforcement, a steel assembly's bolts. A stair's
 // railing or a wall's covering is fitted later, by hand, and is not part of the lift.
 bool travelsWithUnit(const std::string& entity) {
-    static const std::set<std::string> classes = {"IfcBuildingElementPart", "IfcDiscreteAccessory", "IfcMechanicalFastener", "IfcFastener",
-                                                  "IfcReinforcingBar",      "IfcReinforcingMesh",   "IfcTendon",             "IfcTendonAnchor"};
+    static const std::set<std::string> classes = {"IfcBuildingElementPart",
+                                                  "IfcDiscreteAccessory",
+                                                  "IfcMechanicalFastener",
+                                                  "IfcFastener",
+                                                  "IfcReinforcingBar",
+                                                  "IfcReinforcingMesh",
+                                                  "IfcTendon",
+                                                  "IfcTendonAnchor"};
     return !unitKindOf(entity).empty() || classes.contains(entity);
 }
 
@@ -145,7 +151,8 @@ UnitSet liftUnits(const Model& model, const SideFile& side, const std::unordered
             for (const std::string& text : it->second) problem(unitElement, fmt::format("{} could not be tessellated: {}", who, text));
     }
     for (const LiftUnit& unit : set.units)
-        if (unit.body.triangles.empty() && !problems.contains(unit.element->stepId)) problem(*unit.element, "it has no body geometry rubicon can tessellate (no closed solid)");
+        if (unit.body.triangles.empty() && !problems.contains(unit.element->stepId))
+            problem(*unit.element, "it has no body geometry rubicon can tessellate (no closed solid)");
 
     // Left out: what has problems, and what is not on a storey the side file names.
     std::vector<LiftUnit> kept;
