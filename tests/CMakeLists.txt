@@ -122,6 +122,7 @@ add_dependencies(reliability_tests rubicon)
 # The command-line program, run as a user would.
 add_test(NAME code_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_import_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_ifc_import_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ifc_import_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 add_test(NAME schedule_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/schedule_cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
 add_test(NAME render_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
@@ -135,7 +136,7 @@ endif()
 add_test(NAME offline_npm_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/offline_npm_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(offline_npm_tests PROPERTIES TIMEOUT 120)
 add_test(NAME cli_usage_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_tests render_cli_tests cli_usage_tests cli_import_tests schedule_cli_tests PROPERTIES ${rubicon_test_reports_kept})
+set_tests_properties(cli_tests render_cli_tests cli_usage_tests cli_import_tests cli_ifc_import_tests schedule_cli_tests PROPERTIES ${rubicon_test_reports_kept})
 
 # The viewer and the HTML report (docs/viewer.md): the data writer and the report (GoogleTest);
 # the page in headless Chromium and the glTF export against the Khronos validator (node scripts,
