@@ -34,6 +34,7 @@ const std::vector<DensityEntry>& builtInDensities() {
                                                     {"wood", 500},
                                                     {"plywood", 600},
                                                     {"gypsum", 900},
+                                                    {"plasterboard", 900},
                                                     {"plaster", 1200},
                                                     {"insulation", 30},
                                                     {"mineral wool", 30}};

@@ -19,7 +19,7 @@ diff -r "$work/a" "$work/b" >/dev/null || fail "two imports of the same model di
 
 # The Duplex's beams and stairs (its slabs and brick walls are past any tower crane's chart):
 # imported with the party wall that is only surfaces left out, and built with nothing rejected.
-printf 'include: [beam, stair]\n' >"$work/duplex.site.yaml"
+cp "$models/beams-and-stairs.ifc-site.yaml" "$work/duplex.site.yaml"
 "$rubicon" import ifc "$models/duplex.ifc" --site "$work/duplex.site.yaml" --allow-partial -o "$work/d/duplex.plan.yaml" >"$work/out" 2>&1 ||
   fail "import of the Duplex: $(cat "$work/out")"
 grep -q "10 lift units (8 beam, 2 stair)" "$work/out" || fail "Duplex import says: $(cat "$work/out")"

@@ -193,7 +193,7 @@ class Checks:
         self.passed = 0
         schemas = root / "docs" / "schemas"
         self.validators = {}
-        for name in ("task-plan", "robot-file", "report"):
+        for name in ("task-plan", "robot-file", "report", "ifc-site"):
             schema = json.loads((schemas / f"{name}.schema.json").read_text(encoding="utf-8"))
             try:
                 jsonschema.Draft202012Validator.check_schema(schema)
@@ -263,6 +263,25 @@ class Checks:
                 self.expect(not accepted and reason in said, f"{kind}, {what}: rubicon should refuse it saying \"{reason}\"; it said: {said}")
                 self.expect(first_error(self.validators[kind], data) is not None, f"{kind}, {what}: the schema accepts it")
 
+    def ifc_side_files(self):
+        """The side files of `rubicon import ifc`: those of tests/data/ifc/ both accept (imported
+        with kinds.ifc), those of tests/data/ifc/bad/ both refuse."""
+        folder = self.root / "tests" / "data" / "ifc"
+        model = folder / "kinds.ifc"
+        for index, side in enumerate(sorted(folder.glob("**/*.ifc-site.yaml"))):
+            plan = self.work / f"ifc-{index}" / "side.plan.yaml"
+            plan.parent.mkdir(parents=True, exist_ok=True)
+            imported = subprocess.run([self.rubicon, "-q", "import", "ifc", str(model), "--site", str(side), "-o", str(plan)],
+                                      capture_output=True, text=True, errors="replace")
+            why = schema_verdict(self.validators["ifc-site"], side)
+            name = self.relative(side)
+            if "bad" in side.relative_to(folder).parts:
+                self.expect(imported.returncode == 2, f"{name}: rubicon import ifc accepts it (the test expects a refusal)")
+                self.expect(why is not None, f"{name}: rubicon refuses it, the ifc-site schema accepts it")
+            else:
+                self.expect(imported.returncode == 0, f"{name}: rubicon import ifc refuses it: {imported.stderr}")
+                self.expect(why is None, f"{name}: rubicon accepts it, the ifc-site schema refuses it: {why}")
+
     def reports(self, jobs, reports_under):
         plans = sorted({*self.root.glob("scenes/**/*.plan.yaml"), *self.root.glob("tests/data/plans/*.plan.yaml")})
 
@@ -314,6 +333,7 @@ def main():
         checks = Checks(arguments.rubicon, arguments.root.resolve(), pathlib.Path(work))
         checks.shipped_inputs(arguments.jobs)
         checks.changed_files()
+        checks.ifc_side_files()
         simulated = checks.reports(arguments.jobs, arguments.reports_under)
     for failure in checks.failures:
         print(f"FAIL: {failure}")

@@ -1,0 +1,2 @@
+# An unknown key: refused by rubicon and by the schema.
+colour: red

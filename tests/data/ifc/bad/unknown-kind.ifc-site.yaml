@@ -1,0 +1,2 @@
+# An unknown kind: refused by rubicon and by the schema.
+include: [walls]

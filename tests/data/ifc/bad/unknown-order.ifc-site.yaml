@@ -1,0 +1,2 @@
+# An order rule that does not exist.
+order: random
