@@ -268,8 +268,11 @@ IfcImport importIfc(const IfcImportOptions& options, const StageMeshes& stage) {
                                 "can name it)",
                                 ifc::elementLabel(e), unit.materials.empty() ? std::string("it names none") : "'" + unit.materials.front() + "'",
                                 ifc::kDefaultDensity));
-            row.mass = (match ? match->density : ifc::kDefaultDensity) * std::max(volume, 1e-6);
+            // A body inside out (its faces wound inward) has the same volume, negative.
+            row.mass = (match ? match->density : ifc::kDefaultDensity) * std::abs(volume);
         }
+        // Down to the plan's precision, 0.1 kg: a cast-in anchor or a bolt is lighter still, and a plan's mass is positive.
+        row.mass = std::max(*row.mass, 0.1);
         const double cx = box.centre(0), cy = box.centre(1), cz = box.centre(2) + zShift;
         row.placement = fmt::format("translate({}, {}, {})", number(cx), number(cy), number(cz));
         // Turned for the slew: the crane's slew from the area to the place brings it there unturned.
