@@ -21,3 +21,6 @@ target_include_directories(rubicon_interchange PUBLIC include)
 target_link_libraries(rubicon_interchange
   PUBLIC rubicon::engine rubicon::text
   PRIVATE rubicon::scenes fmt::fmt yaml-cpp IFCPP::IFCPP rubicon_warnings)
+# IFC++'s headers put shared_ptr, vec3 and every Ifc* class in the global namespace, and its
+# geometry converter is header-only and slow: ifc_model.cpp is compiled alone in a unity build too.
+set_source_files_properties(src/ifc_model.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
