@@ -37,7 +37,7 @@ struct Imported {
 };
 
 // Imports into a fresh folder, the meshes written where the plan's check and a later load read them.
-Imported importModel(const fs::path& model, const std::string& side = "", bool allowPartial = false) {
+Imported importModel(const fs::path& model, const std::string& side = "", bool allowPartial = false, const fs::path& base = {}) {
     Imported out;
     out.folder = test::temporaryFolder();
     IfcImportOptions options;
@@ -45,6 +45,7 @@ Imported importModel(const fs::path& model, const std::string& side = "", bool a
     options.output = out.plan = out.folder / "model.plan.yaml";
     options.shippedData = test::sourceRoot();
     options.allowPartial = allowPartial;
+    options.base = base;
     if (!side.empty()) options.site = test::writeFile("side.yaml", side);
     const fs::path meshes = out.folder / ifcMeshFolderName(options.output);
     out.result = importIfc(options, [&](const std::vector<IfcMeshFile>& files) {
@@ -203,6 +204,27 @@ TEST(IfcImport, TheSideFileOverridesDeliveryCraneDensitiesAndFilters) {
     EXPECT_NEAR(byId["M1"]->delivery.translation().z(), 1.2 + 0.1 + 1.0, 1e-9);  // on bearers, its centre half its height up
     EXPECT_NEAR(plan.robots.front().placement.translation().y(), -10.0, 1e-9);
     EXPECT_EQ(imported.result.warnings.formatAll().find("Unobtainium"), std::string::npos);
+}
+
+TEST(IfcImport, ABasePlanGivesTheSiteAndTheCrane) {
+    const fs::path base = test::sourceRoot() / "scenes/import-example/base.plan.yaml";
+    const Imported imported = importModel(data("kinds.ifc"), "", false, base);
+    const scenes::TaskPlan plan = scenes::loadTaskPlan(imported.plan);
+    const scenes::TaskPlan basePlan = scenes::loadTaskPlan(base);
+    ASSERT_EQ(plan.robots.size(), 1u);
+    EXPECT_EQ(plan.robots[0].id, "crane-1");
+    EXPECT_TRUE(plan.robots[0].placement.isApprox(basePlan.robots[0].placement));
+    EXPECT_EQ(plan.crews.size(), 1u);  // the base's crew, which no task of the model needs
+    EXPECT_EQ(plan.site.size(), basePlan.site.size());
+    EXPECT_EQ(plan.components.size(), 8u);
+    // A crane in the side file as well is an error: the base plan's is the crane.
+    try {
+        importModel(data("kinds.ifc"), "crane: {jib: 40 m}\n", false, base);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(e.diagnostics().formatAll().find("side.yaml:1:8: error: with --base the crane is the base plan's"), std::string::npos)
+            << e.diagnostics().formatAll();
+    }
 }
 
 TEST(IfcImport, TheSameModelGivesTheSameBytes) {
