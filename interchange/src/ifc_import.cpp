@@ -122,6 +122,21 @@ Diagnostics located(const Diagnostics& found, const WrittenPlan& plan, const std
     return out;
 }
 
+// The reader's message about the file, and the entity it is about: IFC++ names it in the text
+// ("#318=IfcExtrudedAreaSolid: readEntityReference: object with id 999 not found") more often
+// than it passes it.
+std::pair<int, std::string> readerMessage(const ifc::Message& m) {
+    std::string text = m.text;
+    while (!text.empty() && (std::isspace(static_cast<unsigned char>(text.back())) != 0 || text.ends_with("\\n")))
+        text.resize(text.ends_with("\\n") ? text.size() - 2 : text.size() - 1);
+    int id = m.stepId;
+    if (const std::size_t hash = text.find('#'); id == 0 && hash != std::string::npos) {
+        for (std::size_t i = hash + 1; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])) && id < 100'000'000; ++i)
+            id = id * 10 + (text[i] - '0');
+    }
+    return {id, text};
+}
+
 }  // namespace
 
 std::string ifcMeshFolderName(const fs::path& plan) {
@@ -166,7 +181,10 @@ IfcImport importIfc(const IfcImportOptions& options, const StageMeshes& stage) {
         return it != records.end() ? it->second : SourceLocation{source, 1, 1, 1};
     };
     const ifc::Model model = ifc::readModel(source->text);
-    for (const ifc::Message& m : model.errors) d.error(recordOf(m.stepId), fmt::format("{}: {}", schema, m.text));
+    for (const ifc::Message& m : model.errors) {
+        const auto [id, text] = readerMessage(m);
+        d.error(recordOf(id), fmt::format("{}: {}", schema, text));
+    }
     if (model.entities == 0) d.error(SourceLocation{source, 1, 1, 1}, "the file's DATA section has no entities");
     else if (!model.hasProject)
         d.error(SourceLocation{source, 1, 1, 1},

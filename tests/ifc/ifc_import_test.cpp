@@ -311,6 +311,13 @@ TEST(IfcImport, BadFilesAreLocatedErrors) {
     noProject.erase(project, noProject.find('\n', project) - project + 1);
     EXPECT_NE(importErrors(writeModel("np.ifc", noProject)).find("error: the model has no IfcProject"), std::string::npos);
     EXPECT_NE(importErrors(writeModel("text.ifc", "hello\n")).find("error: not an IFC file"), std::string::npos);
+    // A reference to an entity the file does not have: at the record that makes it.
+    std::string dangling = kinds;
+    const std::size_t solid = dangling.find("IFCEXTRUDEDAREASOLID(#");
+    dangling.replace(solid + 21, dangling.find(',', solid) - solid - 21, "#99999");
+    const std::string line = std::to_string(std::count(dangling.begin(), dangling.begin() + static_cast<std::ptrdiff_t>(solid), '\n') + 1);
+    EXPECT_NE(importErrors(writeModel("dangling.ifc", dangling)).find("dangling.ifc:" + line + ":1: error: IFC4: #"), std::string::npos)
+        << importErrors(writeModel("dangling.ifc", dangling));
 }
 
 TEST(IfcImport, AnElementThatIsNotASolidIsAnErrorOrWithAllowPartialLeftOut) {
