@@ -75,7 +75,7 @@ int runIfcImport(const ImportOptions& options) {
         for (const auto& [kind, count] : imported.unitsByKind)
             units += count, kinds += fmt::format("{}{} {}", kinds.empty() ? "" : ", ", count, kind);
         say("wrote {} and {}/: {} lift units ({}) and their crane tasks on {} storey{}\n", printable(ifc.output.string()),
-            printable(imported.meshFolder), units, kinds, imported.storeys, imported.storeys == 1 ? "" : "s");
+            printable((ifc.output.parent_path() / imported.meshFolder).string()), units, kinds, imported.storeys, imported.storeys == 1 ? "" : "s");
     }
     return kExitOk;
 }

@@ -7,7 +7,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 models=$root/tests/data/ifc
 
 "$rubicon" import ifc "$models/kinds.ifc" -o "$work/a/kinds.plan.yaml" >"$work/out" 2>&1 || fail "import of kinds.ifc: $(cat "$work/out")"
-grep -qx "wrote $work/a/kinds.plan.yaml and kinds.meshes/: 8 lift units (1 assembly, 1 beam, 1 column, 1 footing, 1 member, 1 slab, 1 stair, 1 wall) and their crane tasks on 2 storeys" \
+grep -qx "wrote $work/a/kinds.plan.yaml and $work/a/kinds.meshes/: 8 lift units (1 assembly, 1 beam, 1 column, 1 footing, 1 member, 1 slab, 1 stair, 1 wall) and their crane tasks on 2 storeys" \
   "$work/out" || fail "import says: $(cat "$work/out")"
 grep -q "warning: #240 IfcMember .* 'M1': no material of a known density" "$work/out" || fail "no warning for M1's material: $(cat "$work/out")"
 [ -f "$work/a/kinds.meshes/W1.obj" ] && [ -f "$work/a/kinds.meshes/rubicon-manifest.json" ] || fail "no mesh folder: $(ls -R "$work/a")"
