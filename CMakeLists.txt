@@ -104,6 +104,7 @@ add_subdirectory(schedules)
 add_subdirectory(scenes)
 add_subdirectory(render)
 add_subdirectory(interchange)
+add_subdirectory(studies)
 add_subdirectory(cli)
 include(cmake/install.cmake)
 

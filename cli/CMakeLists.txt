@@ -18,9 +18,11 @@ add_executable(rubicon
   src/usage_errors.cpp
   src/completion.cpp
   src/import_command.cpp
+  src/study_command.cpp
+  src/study_slurm.cpp
 )
 set_target_properties(rubicon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::text rubicon::robots rubicon::behaviours rubicon::scenes rubicon::schedules rubicon::render rubicon::interchange CLI11::CLI11 nlohmann_json::nlohmann_json rubicon_warnings)
+target_link_libraries(rubicon PRIVATE rubicon::engine rubicon::io rubicon::text rubicon::robots rubicon::behaviours rubicon::scenes rubicon::schedules rubicon::render rubicon::interchange rubicon::studies CLI11::CLI11 nlohmann_json::nlohmann_json rubicon_warnings)
 target_compile_definitions(rubicon PRIVATE RUBICON_VERSION="${PROJECT_VERSION}")
 # generate-building names the shipped robots and behaviours relative to the plan it writes; only the
 # file that finds them knows the source tree, so that a clone elsewhere compiles the rest to the

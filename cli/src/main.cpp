@@ -22,6 +22,7 @@
 #include "rubicon/io/output.hpp"
 #include "rubicon/render/render_error.hpp"
 #include "steps_command.hpp"
+#include "study_command.hpp"
 #include "usage_errors.hpp"
 #include "validate_command.hpp"
 #include "view_command.hpp"
@@ -178,6 +179,8 @@ int main(int argc, char** argv) {
 
     ImportOptions importOptions;
     CLI::App* importCommand = addImportCommand(app, choices, importOptions);
+    StudyOptions studyOptions;
+    CLI::App* studyCommand = addStudyCommand(app, studyOptions);
 
     std::string helpTopic;
     CLI::App* helpCommand = app.add_subcommand("help", "list the commands, or print one command's options: rubicon help simulate");
@@ -262,6 +265,11 @@ int main(int argc, char** argv) {
                 importOptions.quiet = quiet;
                 importOptions.force = force;
                 return runImport(importOptions);
+            }
+            if (*studyCommand) {
+                studyOptions.quiet = quiet;
+                studyOptions.force = force;
+                return runStudy(studyOptions);
             }
             if (*check) {
                 checkOptions.quiet = quiet;
