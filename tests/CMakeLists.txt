@@ -128,8 +128,13 @@ endif()
 # The viewer's npm packages from npm's cache without the registry, and the message without either.
 add_test(NAME offline_npm_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/offline_npm_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(offline_npm_tests PROPERTIES TIMEOUT 120)
+# rubicon study (docs/studies.md): here, and through a one-machine Slurm cluster the test starts
+# (skipped, with the reason, only where its daemons cannot start).
+add_test(NAME cli_study_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_study_slurm_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_slurm_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_study_slurm_tests PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME cli_usage_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/usage_test.sh $<TARGET_FILE:rubicon> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_tests render_cli_tests cli_usage_tests cli_import_tests schedule_cli_tests PROPERTIES ${rubicon_test_reports_kept})
+set_tests_properties(cli_tests render_cli_tests cli_usage_tests cli_import_tests schedule_cli_tests cli_study_tests cli_study_slurm_tests PROPERTIES ${rubicon_test_reports_kept})
 
 # The viewer and the HTML report (docs/viewer.md): the data writer and the report (GoogleTest);
 # the page in headless Chromium and the glTF export against the Khronos validator (node scripts,
