@@ -27,6 +27,8 @@ import tempfile
 import jsonschema
 import yaml
 
+from study_schema_checks import check_studies
+
 
 class NotDataModel(Exception):
     """A file that has no JSON data model: not YAML, duplicate keys, NaN or infinity."""
@@ -314,6 +316,7 @@ def main():
         checks = Checks(arguments.rubicon, arguments.root.resolve(), pathlib.Path(work))
         checks.shipped_inputs(arguments.jobs)
         checks.changed_files()
+        check_studies(checks)
         simulated = checks.reports(arguments.jobs, arguments.reports_under)
     for failure in checks.failures:
         print(f"FAIL: {failure}")
