@@ -8,6 +8,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "console.hpp"
@@ -124,16 +125,39 @@ std::pair<std::size_t, std::size_t> parseSlice(const std::string& text) {
     return {i, n};
 }
 
+unsigned workers(unsigned asked, std::size_t work) {
+    return std::max(1u, std::min<unsigned>(asked ? asked : std::thread::hardware_concurrency(), static_cast<unsigned>(work)));
+}
+
+// Runs job(i) for every i below `count` on `jobs` threads (this one among them).
+template <class Job>
+void inParallel(std::size_t count, unsigned jobs, Job job) {
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i = next++; i < count; i = next++) job(i);
+    };
+    std::vector<std::thread> threads;
+    for (unsigned j = 1; j < jobs; ++j) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+}
+
 // Every variant loaded by the plan loader before anything is simulated or written; an error an
 // axis value causes is told once, at the value, however many variants take it.
-void checkVariants(const VariantMaker& maker, const std::vector<Variant>& variants) {
+void checkVariants(const VariantMaker& maker, const std::vector<Variant>& variants, unsigned jobs) {
+    std::vector<std::optional<InputError>> errors(variants.size());
+    inParallel(variants.size(), workers(jobs, variants.size()), [&](std::size_t i) {
+        try {
+            (void)maker.load(variants[i]);
+        } catch (const InputError& e) {
+            errors[i] = e;
+        }
+    });
     Diagnostics all;
     std::map<std::string, bool> told;
-    for (const Variant& v : variants) {
-        try {
-            (void)maker.load(v);
-        } catch (const InputError& e) {
-            for (const Diagnostic& d : e.diagnostics().all()) {
+    for (const auto& error : errors) {
+        if (error) {
+            for (const Diagnostic& d : error->diagnostics().all()) {
                 const std::string key = d.where.describe() + d.message.substr(0, d.message.find(" (in variant "));
                 if (told.emplace(key, true).second) {
                     if (d.severity == Severity::error) all.error(d.where, d.message);
@@ -150,42 +174,29 @@ int simulateVariants(const Study& study, const VariantMaker& maker, const StudyF
                      const StudyOptions& options) {
     std::vector<std::exception_ptr> failures(pending.size());
     std::exception_ptr interrupted;
-    std::mutex loading, failing;
+    std::mutex failing;
     {
         ProgressBar bar(fmt::format("variants of {}", study.name), !options.quiet);
         bar.update(0, pending.size());
-        std::atomic<std::size_t> done{0}, next{0};
-        const unsigned jobs = std::max(
-            1u, std::min<unsigned>(options.jobs ? options.jobs : std::thread::hardware_concurrency(), static_cast<unsigned>(pending.size())));
-        auto worker = [&] {
-            for (std::size_t i = next++; i < pending.size(); i = next++) {
-                try {
-                    std::optional<scenes::TaskPlan> plan;
-                    {
-                        // The loader reads robot files and meshes through libraries not made to be
-                        // shared by threads; the simulations are each their own.
-                        const std::lock_guard lock(loading);
-                        plan.emplace(maker.load(pending[i]));
-                    }
-                    scenes::SimulationOptions simulation;
-                    simulation.recordReplay = false;
-                    simulation.checkpoint = [] { io::checkInterrupted(); };
-                    const scenes::SimulationResult result = scenes::simulate(*plan, simulation);
-                    folder.write({pending[i].id, collectFigures(study, *plan, result)});
-                    bar.update(++done, pending.size());
-                } catch (const io::Interrupted&) {
-                    const std::lock_guard lock(failing);
-                    interrupted = std::current_exception();
-                    return;
-                } catch (...) {
-                    failures[i] = std::current_exception();
-                }
+        std::atomic<std::size_t> done{0};
+        // Each variant its own plan and its own world (one Bullet world a thread).
+        inParallel(pending.size(), workers(options.jobs, pending.size()), [&](std::size_t i) {
+            try {
+                io::checkInterrupted();
+                const scenes::TaskPlan plan = maker.load(pending[i]);
+                scenes::SimulationOptions simulation;
+                simulation.recordReplay = false;
+                simulation.checkpoint = [] { io::checkInterrupted(); };
+                const scenes::SimulationResult result = scenes::simulate(plan, simulation);
+                folder.write({pending[i].id, collectFigures(study, plan, result)});
+                bar.update(++done, pending.size());
+            } catch (const io::Interrupted&) {
+                const std::lock_guard lock(failing);
+                interrupted = std::current_exception();
+            } catch (...) {
+                failures[i] = std::current_exception();
             }
-        };
-        std::vector<std::thread> threads;
-        for (unsigned j = 1; j < jobs; ++j) threads.emplace_back(worker);
-        worker();
-        for (auto& t : threads) t.join();
+        });
     }
     if (interrupted) {
         complain("rubicon study: stopped; the variants that ended are kept in {}, and a rerun does only the rest\n",
@@ -254,7 +265,7 @@ int runStudyHere(const StudyOptions& options) {
     const std::vector<Variant> variants = studyVariants(study);
     const std::vector<Variant> mine = options.slice.empty() ? variants : sliceOf(study, folder, variants, options.slice);
     if (options.slurm) requireSlurm();
-    checkVariants(maker, missingVariants(folder, mine));
+    checkVariants(maker, missingVariants(folder, mine), options.jobs);
     folder.prepare();
     if (options.slurm) return runOnSlurm(study, folder, variants, read.paths(), options);
     const std::vector<Variant> pending = missingVariants(folder, mine);

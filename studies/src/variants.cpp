@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <mutex>
 #include <random>
 #include <set>
 #include <sstream>
@@ -135,9 +136,13 @@ std::vector<Variant> studyVariants(const Study& study) {
 }
 
 struct VariantMaker::Impl {
+    explicit Impl(const Study& s) : study(s) {}
     const Study& study;
     std::shared_ptr<const text::YamlFile> base;
     std::vector<std::vector<std::string>> paths;
+    // yaml-cpp promises nothing of threads that read one document: the base plan's tree and the
+    // study's values are copied out one thread at a time; each variant's own tree is its thread's.
+    mutable std::mutex copying;
 
     // Checks that the path leads somewhere in the base plan: every segment that is there, or one
     // that is not and is near none that is (a new field, for the loader to judge).
@@ -250,6 +255,7 @@ struct VariantMaker::Impl {
     }
 
     YAML::Node tree(const Variant& variant) const {
+        const std::lock_guard lock(copying);
         YAML::Node root = YAML::Clone(base->root());
         for (std::size_t k = 0; k < study.axes.size(); ++k) assign(root, paths[k], 0, study.axes[k].values[variant.choice[k]].node);
         return root;
@@ -263,7 +269,7 @@ struct VariantMaker::Impl {
     }
 };
 
-VariantMaker::VariantMaker(const Study& study) : impl_(std::make_unique<Impl>(Impl{study, nullptr, {}})) {
+VariantMaker::VariantMaker(const Study& study) : impl_(std::make_unique<Impl>(study)) {
     Diagnostics d;
     std::optional<text::YamlFile> base = text::YamlFile::load(study.base, d);
     if (!base) throw InputError(std::move(d));
@@ -283,8 +289,9 @@ VariantMaker::VariantMaker(const Study& study) : impl_(std::make_unique<Impl>(Im
 VariantMaker::~VariantMaker() = default;
 
 std::string VariantMaker::text(const Variant& variant) const {
+    const YAML::Node tree = impl_->tree(variant);
     YAML::Emitter out;
-    out << impl_->tree(variant);
+    out << tree;
     return std::string(out.c_str()) + "\n";
 }
 

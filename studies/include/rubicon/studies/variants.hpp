@@ -38,6 +38,7 @@ public:
     VariantMaker(const VariantMaker&) = delete;
     VariantMaker& operator=(const VariantMaker&) = delete;
 
+    // Both may be called from several threads at once.
     // The variant's plan as YAML text.
     std::string text(const Variant& variant) const;
     // The variant loaded by the plan loader; throws InputError, each error that an axis's value
