@@ -85,6 +85,8 @@ rubicon_test(interchange_tests
   interchange/csv_import_test.cpp
 )
 target_link_libraries(interchange_tests PRIVATE rubicon::interchange)
+rubicon_test(studies_tests studies/study_test.cpp)
+target_link_libraries(studies_tests PRIVATE rubicon::studies fmt::fmt)
 
 rubicon_test(schedules_tests
   schedules/schedule_test.cpp

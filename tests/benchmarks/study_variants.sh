@@ -4,7 +4,7 @@
 # erection crew's size x connecting time), run here with -j 1 and -j 2 and through a one-machine
 # Slurm cluster (tests/cli/slurm_cluster.sh, root only, 2 CPUs: two array tasks at a time), each
 # as variants per minute of wall time; the scheduler's overhead per array task, from an array of
-# tasks that do nothing; and whether the three tables are the same bytes.
+# tasks that do nothing; and whether the tables are the same bytes. Needs GNU time (/usr/bin/time).
 #   tests/benchmarks/study_variants.sh [ARRAY_TASKS]
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -27,11 +27,15 @@ variants=12
 seconds() { date +%s.%N; }
 rate() { awk -v n="$variants" -v s="$1" 'BEGIN { printf "%.1f variants/min (%.1f s for %d)", n * 60 / s, s, n }'; }
 
+# CPU time as well as wall time: on a machine shared with other work the wall time says how
+# loaded it was, the CPU time what a variant costs.
 for jobs in 1 2; do
   start=$(seconds)
-  "$rubicon" study "$work/demo.study.yaml" -o "$work/j$jobs" -j "$jobs" -q
-  echo "here, -j $jobs: $(rate "$(awk -v a="$start" -v b="$(seconds)" 'BEGIN { print b - a }')")"
+  /usr/bin/time -f "%U %S" -o "$work/cpu.$jobs" "$rubicon" study "$work/demo.study.yaml" -o "$work/j$jobs" -j "$jobs" -q
+  echo "here, -j $jobs: $(rate "$(awk -v a="$start" -v b="$(seconds)" 'BEGIN { print b - a }')"),"\
+    "$(awk -v n="$variants" '{ printf "%.2f s of CPU a variant", ($1 + $2) / n }' "$work/cpu.$jobs")"
 done
+echo "load average when done: $(cut -d' ' -f1-3 /proc/loadavg)"
 cmp -s "$work/j1/study.csv" "$work/j2/study.csv" && echo "study.csv identical for -j 1 and -j 2" || echo "study.csv DIFFERS between -j 1 and -j 2"
 
 if ! slurm_cluster_start "$work/cluster" 2; then
