@@ -139,5 +139,15 @@ grep -qF "Slurm is not reachable: 'sbatch' is not on PATH" "$work/out" || fail "
 "$rubicon" study --collect "$work/mine" >"$work/out" 2>&1
 [ $? -eq 2 ] || fail "--collect of a folder of mine: not exit 2"
 
+# The command in help and in bash completion.
+"$rubicon" help >"$work/out" 2>&1
+grep -q "^  study  *[a-z]" "$work/out" || fail "rubicon help does not list study"
+"$rubicon" help study >"$work/out" 2>&1 || fail "rubicon help study exits non-zero"
+for option in --out --jobs --collect --slice --print-variant --slurm --no-wait --partition --time-limit --array-size --sbatch-arg; do
+  grep -q -- "$option" "$work/out" || fail "help study lists no $option"
+done
+"$rubicon" completion bash >"$work/out" 2>&1
+grep -q -- "--slurm --no-wait --partition --time-limit --array-size --sbatch-arg" "$work/out" || fail "completion does not know study's options"
+
 [ "$failures" -eq 0 ] || { echo "$failures failure(s)"; exit 1; }
 echo "study tests passed"
