@@ -261,7 +261,7 @@ int runStudyHere(const StudyOptions& options) {
     }
     const StudyFolder folder(options.out, study);
     // The base plan alone first: its own errors are told in its own file.
-    (void)scenes::loadTaskPlan(study.base);
+    for (const fs::path& base : study.bases) (void)scenes::loadTaskPlan(base);
     const std::vector<Variant> variants = studyVariants(study);
     const std::vector<Variant> mine = options.slice.empty() ? variants : sliceOf(study, folder, variants, options.slice);
     if (options.slurm) requireSlurm();

@@ -53,12 +53,14 @@ public:
         if (!root.valid()) return;
         if (auto n = root.required("study")) study.name = text::readString(*file_, *n, "the study's name", d_).value_or("");
         root.optional("description");
-        if (auto n = root.required("base"))
-            if (auto base = text::readString(*file_, *n, "the base plan", d_)) {
-                study.baseText = *base;
-                study.base = file_->directory() / *base;
+        const auto base = root.optional("base");
+        if (base)
+            if (auto named = text::readString(*file_, *base, "the base plan", d_)) {
+                study.baseText = *named;
+                study.base = file_->directory() / *named;
             }
         if (auto n = root.required("axes")) readAxes(*n, study, root.keyLocation("axes"));
+        readBases(study, base.has_value());
         if (auto n = root.optional("sample")) readSample(*n, study);
         if (auto n = root.optional("collect")) readCollect(*n, study);
         else
@@ -105,6 +107,27 @@ private:
             f.finish();
             study.axes.push_back(std::move(axis));
         }
+    }
+
+    // The plans the variants start from: the base plan, or each value of the axis 'base'.
+    void readBases(Study& study, bool hasBase) {
+        for (std::size_t k = 0; k < study.axes.size(); ++k) {
+            if (study.axes[k].path != kBaseAxis) continue;
+            study.baseAxis = k;
+            for (const AxisValue& v : study.axes[k].values) {
+                if (!v.node.IsScalar()) {
+                    d_.error(v.where, "a value of the axis 'base' is a plan file, relative to the study file's folder");
+                    continue;
+                }
+                study.bases.push_back(file_->directory() / v.node.Scalar());
+            }
+        }
+        if (study.baseAxis && hasBase)
+            d_.error(study.axes[*study.baseAxis].where, "the study has a 'base' and an axis 'base': give the plans on the axis alone");
+        else if (!study.baseAxis && !hasBase)
+            d_.error(file_->locate(file_->root()),
+                     "the study needs a base plan: 'base: PLAN', or an axis whose path is 'base' and whose values are plans");
+        else if (!study.baseAxis) study.bases.push_back(study.base);
     }
 
     void readSample(const YAML::Node& node, Study& study) {
@@ -193,12 +216,16 @@ Study loadStudy(const fs::path& path) {
     if (d.hasErrors()) throw InputError(std::move(d));
     io::Hasher hasher;
     hasher.part("study", study.yaml->source()->text);
-    try {
-        hasher.part("base", io::readInput(study.base, text::kMaxInputBytes));
-    } catch (const io::InputFault& e) {
-        d.error(study.yaml->locate(study.yaml->root()["base"]), fmt::format("the base plan: {}", e.what()));
-        throw InputError(std::move(d));
+    for (std::size_t b = 0; b < study.bases.size(); ++b) {
+        try {
+            hasher.part("base", io::readInput(study.bases[b], text::kMaxInputBytes));
+        } catch (const io::InputFault& e) {
+            const SourceLocation where =
+                study.baseAxis ? study.axes[*study.baseAxis].values[b].where : study.yaml->locate(study.yaml->root()["base"]);
+            d.error(where, fmt::format("the base plan '{}': {}", study.bases[b].string(), e.what()));
+        }
     }
+    if (d.hasErrors()) throw InputError(std::move(d));
     study.hash = hasher.digest();
     return study;
 }

@@ -188,7 +188,8 @@ std::string studyPage(const Study& study, const std::vector<StudyRow>& rows) {
         "th, td {{ border: 1px solid #ccc; padding: 0.2em 0.6em; text-align: right; }} th {{ background: #eee; cursor: pointer; }}\n"
         "th[data-order=up]::after {{ content: ' \\25B2'; }} th[data-order=down]::after {{ content: ' \\25BC'; }}\n</style>\n</head>\n<body>\n"
         "<h1>Study {}</h1>\n<p>{} variant{} of {} ({}), study {}.</p>\n",
-        kStudyPageGenerator, pageText(study.name), pageText(study.name), rows.size(), rows.size() == 1 ? "" : "s", pageText(study.baseText),
+        kStudyPageGenerator, pageText(study.name), pageText(study.name), rows.size(), rows.size() == 1 ? "" : "s",
+        study.baseText.empty() ? std::string("its base plans") : pageText(study.baseText),
         study.sample ? fmt::format("a sample of {} with seed {}", study.sample->count, study.sample->seed) : std::string("the full grid"),
         study.hash.hex());
     html += "<h2>Variants</h2>\n<p>Click a column's head to sort by it.</p>\n" + table(study, rows);

@@ -138,7 +138,7 @@ std::vector<Variant> studyVariants(const Study& study) {
 struct VariantMaker::Impl {
     explicit Impl(const Study& s) : study(s) {}
     const Study& study;
-    std::shared_ptr<const text::YamlFile> base;
+    std::vector<std::shared_ptr<const text::YamlFile>> bases;  // as Study::bases
     std::vector<std::vector<std::string>> paths;
     // yaml-cpp promises nothing of threads that read one document: the base plan's tree and the
     // study's values are copied out one thread at a time; each variant's own tree is its thread's.
@@ -254,10 +254,13 @@ struct VariantMaker::Impl {
         }
     }
 
+    std::size_t baseOf(const Variant& variant) const { return study.baseAxis ? variant.choice[*study.baseAxis] : 0; }
+
     YAML::Node tree(const Variant& variant) const {
         const std::lock_guard lock(copying);
-        YAML::Node root = YAML::Clone(base->root());
-        for (std::size_t k = 0; k < study.axes.size(); ++k) assign(root, paths[k], 0, study.axes[k].values[variant.choice[k]].node);
+        YAML::Node root = YAML::Clone(bases[baseOf(variant)]->root());
+        for (std::size_t k = 0; k < study.axes.size(); ++k)
+            if (k != study.baseAxis) assign(root, paths[k], 0, study.axes[k].values[variant.choice[k]].node);
         return root;
     }
 
@@ -271,17 +274,30 @@ struct VariantMaker::Impl {
 
 VariantMaker::VariantMaker(const Study& study) : impl_(std::make_unique<Impl>(study)) {
     Diagnostics d;
-    std::optional<text::YamlFile> base = text::YamlFile::load(study.base, d);
-    if (!base) throw InputError(std::move(d));
-    impl_->base = std::make_shared<const text::YamlFile>(std::move(*base));
-    for (const Axis& axis : study.axes) {
+    for (const auto& path : study.bases) {
+        std::optional<text::YamlFile> base = text::YamlFile::load(path, d);
+        if (base) impl_->bases.push_back(std::make_shared<const text::YamlFile>(std::move(*base)));
+    }
+    if (d.hasErrors()) throw InputError(std::move(d));
+    for (std::size_t k = 0; k < study.axes.size(); ++k) {
+        const Axis& axis = study.axes[k];
         impl_->paths.push_back(splitPath(axis.path));
         const auto& segments = impl_->paths.back();
+        if (k == study.baseAxis) continue;
         if (std::any_of(segments.begin(), segments.end(), [](const std::string& s) { return s.empty(); })) {
             d.error(axis.where, fmt::format("the axis path '{}' has an empty field name", axis.path));
             continue;
         }
-        impl_->check(impl_->base->root(), segments, 0, axis, d);
+        // Against every plan a variant may start from; a problem is told once for the first that has it.
+        for (const auto& base : impl_->bases) {
+            Diagnostics one;
+            impl_->check(base->root(), segments, 0, axis, one);
+            if (one.hasErrors()) {
+                for (const Diagnostic& e : one.all())
+                    d.error(e.where, impl_->bases.size() > 1 ? fmt::format("{} ({})", e.message, base->source()->path) : e.message);
+                break;
+            }
+        }
     }
     if (d.hasErrors()) throw InputError(std::move(d));
 }
@@ -298,7 +314,8 @@ std::string VariantMaker::text(const Variant& variant) const {
 scenes::TaskPlan VariantMaker::load(const Variant& variant) const {
     const Study& study = impl_->study;
     // Named after the base plan, so that the plan's relative paths are read from its folder.
-    auto source = std::make_shared<SourceText>(SourceText{study.base.string() + "#" + variantName(variant.id), text(variant)});
+    auto source =
+        std::make_shared<SourceText>(SourceText{study.bases[impl_->baseOf(variant)].string() + "#" + variantName(variant.id), text(variant)});
     Diagnostics d;
     std::optional<text::YamlFile> file = text::YamlFile::parse(source, d);
     if (!file) throw InputError(std::move(d));
@@ -306,7 +323,8 @@ scenes::TaskPlan VariantMaker::load(const Variant& variant) const {
         return scenes::loadTaskPlan(*file);
     } catch (const InputError& e) {
         std::vector<Placed> placed;
-        for (std::size_t k = 0; k < study.axes.size(); ++k) Impl::locate(*file, file->root(), impl_->paths[k], 0, k, placed);
+        for (std::size_t k = 0; k < study.axes.size(); ++k)
+            if (k != study.baseAxis) Impl::locate(*file, file->root(), impl_->paths[k], 0, k, placed);
         std::multimap<std::uint32_t, const Placed*> byLine;
         for (const Placed& p : placed)
             for (std::uint32_t line = p.keyLine; line <= p.valueLine; ++line) byLine.emplace(line, &p);

@@ -40,6 +40,15 @@ cmp -s "$work/one/study.csv" "$work/two/study.csv" || fail "the rerun's table di
 # Everything there: nothing to simulate, the table written again.
 "$rubicon" study "$example/crane-and-crew.study.yaml" -o "$work/one" -q >"$work/out" 2>&1 || fail "a rerun with nothing to do: $(cat "$work/out")"
 
+# Sequences: an axis whose values are whole plans (the generator's two orders).
+"$rubicon" study "$example/sequence.study.yaml" -o "$work/sequence" -q >"$work/out" 2>&1 || fail "the sequence study: $(cat "$work/out")"
+python3 - "$work/sequence/study.json" <<'PY' || fail "the sequence study's table: $(cat "$work/sequence/study.csv")"
+import json, sys
+rows = json.load(open(sys.argv[1]))["variants"]
+assert [r["values"]["sequence"] for r in rows] == ["building.plan.yaml"] * 2 + ["building-along.plan.yaml"] * 2
+assert rows[0]["figures"]["makespan_s"] != rows[2]["figures"]["makespan_s"]
+PY
+
 # A seeded sample: the same variants every time, as many as asked, from the grid.
 cat >"$work/sample.study.yaml" <<STUDY
 study: sample
@@ -126,7 +135,14 @@ axes:
 bad no-base "study: bad
 base: nowhere.plan.yaml
 axes:
-  - {path: agents.crew-a.crew, values: [3]}" "no-base.study.yaml:2:7: error: the base plan: "
+  - {path: agents.crew-a.crew, values: [3]}" "no-base.study.yaml:2:7: error: the base plan '$work/nowhere.plan.yaml': no such file"
+
+bad two-bases "$head
+axes:
+  - {path: base, values: [$base]}" "the study has a 'base' and an axis 'base': give the plans on the axis alone"
+bad no-base-at-all "study: bad
+axes:
+  - {path: agents.crew-a.crew, values: [3]}" "no-base-at-all.study.yaml:1:1: error: the study needs a base plan: 'base: PLAN', or an axis whose path is 'base'"
 
 # Slurm not reachable: a clear message and what to run, exit 2, nothing written.
 mkdir -p "$work/bin" && ln -s "$(command -v python3)" "$work/bin/python3"

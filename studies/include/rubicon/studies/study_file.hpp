@@ -45,8 +45,12 @@ struct Figure {
 struct Study {
     std::string name;
     std::filesystem::path file;  // the study file
-    std::filesystem::path base;  // the base plan, as the study file's folder sees it
+    std::filesystem::path base;  // the base plan, as the study file's folder sees it (none: an axis 'base' names them)
     std::string baseText;        // the base plan as the study file names it
+    // The plans variants start from: the base plan, or each value of the axis whose path is
+    // `base` (plans of other sequences, say), in its order.
+    std::vector<std::filesystem::path> bases;
+    std::optional<std::size_t> baseAxis;
     std::vector<Axis> axes;
     std::optional<Sample> sample;  // none: the full grid
     std::vector<Figure> collect;
@@ -60,6 +64,9 @@ inline constexpr std::uint64_t kMaxVariants = 100000;
 
 // The number of variants of the full grid (0 when an axis has no values; saturates).
 std::uint64_t gridSize(const Study& study);
+
+// The axis path whose values are whole base plans, not a field of one.
+inline constexpr const char* kBaseAxis = "base";
 
 // The figures rubicon knows by name (docs/studies.md, "collect").
 const std::vector<std::string>& namedFigures();
