@@ -49,6 +49,33 @@ assert [r["values"]["sequence"] for r in rows] == ["building.plan.yaml"] * 2 + [
 assert rows[0]["figures"]["makespan_s"] != rows[2]["figures"]["makespan_s"]
 PY
 
+# Stopped (SIGINT) midway: the variants that ended are kept whole, no table, exit 130; a rerun
+# does the rest and gives the table a run without a stop gives.
+cat >"$work/long.study.yaml" <<STUDY
+study: long
+base: $base
+axes:
+  - {path: agents.crew-a.crew, values: [3, 4, 5]}
+  - {path: tasks.*.align, values: [1 min, 2 min, 3 min]}
+collect: [makespan]
+STUDY
+"$rubicon" study "$work/long.study.yaml" -o "$work/long" -j 1 -q >"$work/out" 2>&1 &
+pid=$!
+for _ in $(seq 100); do [ "$(ls "$work/long/variants" 2>/dev/null | grep -c '^v')" -ge 2 ] && break; sleep 0.1; done
+kill -INT "$pid"
+wait "$pid"
+status=$?
+[ "$status" -eq 130 ] || fail "a stopped study: exit $status, expected 130: $(cat "$work/out")"
+grep -q "the variants that ended are kept in $work/long/variants, and a rerun does only the rest" "$work/out" || fail "a stopped study says: $(cat "$work/out")"
+[ ! -e "$work/long/study.csv" ] || fail "a stopped study wrote its table"
+kept=$(ls "$work/long/variants" | grep -c '^v')
+[ "$kept" -ge 2 ] && [ "$kept" -lt 9 ] || fail "a stopped study kept $kept variants"
+[ -z "$(ls -A "$work/long/variants" | grep -v '^v0')" ] || fail "a stopped study left partial files: $(ls -A "$work/long/variants")"
+"$rubicon" study "$work/long.study.yaml" -o "$work/long" -j 2 >"$work/out" 2>&1 || fail "the study after a stop: $(cat "$work/out")"
+grep -q "^$kept of 9 variants have a result already" "$work/out" || fail "the study after a stop says: $(cat "$work/out")"
+"$rubicon" study "$work/long.study.yaml" -o "$work/long-whole" -j 2 -q >/dev/null 2>&1 || fail "the study without a stop"
+cmp -s "$work/long/study.csv" "$work/long-whole/study.csv" || fail "the table after a stop differs from one without"
+
 # A seeded sample: the same variants every time, as many as asked, from the grid.
 cat >"$work/sample.study.yaml" <<STUDY
 study: sample
