@@ -74,6 +74,16 @@ int runOnSlurm(const Study& study, const StudyFolder& folder, const std::vector<
         if (!options.quiet) say("every variant has a result already; nothing to submit\n");
         return writeTables(study, folder, variants, inputs, options);
     }
+    // A job of this folder that is still queued or running would be given its variants twice.
+    if (fs::is_regular_file(slurmFolder(folder) / "job-id")) {
+        std::string earlier = io::readBookkeeping(slurmFolder(folder) / "job-id", 64);
+        earlier.erase(earlier.find_last_not_of(" \n") + 1);
+        if (!earlier.empty() && jobListed(earlier))
+            throw io::OutputError(
+                fmt::format("job {} of '{}' is still queued or running (squeue -j {}); wait for it to end, or stop it (scancel {}), "
+                            "then run the study again",
+                            earlier, printable(folder.path().string()), earlier, earlier));
+    }
     const unsigned wanted = options.slurmOptions.arraySize ? options.slurmOptions.arraySize : kDefaultArraySize;
     const auto slices = static_cast<unsigned>(std::min<std::size_t>(wanted, pending.size()));
     const fs::path here = slurmFolder(folder);

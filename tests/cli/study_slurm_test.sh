@@ -35,6 +35,13 @@ done
 grep -qF "rubicon study --collect $work/later" "$work/out" || fail "--no-wait says: $(cat "$work/out")"
 [ ! -e "$work/later/study.csv" ] || fail "--no-wait wrote the table before the job ended"
 job=$(cat "$work/later/slurm/job-id")
+# While it runs, a second submission of the same folder is refused.
+if squeue -h -j "$job" 2>/dev/null | grep -q .; then
+  "$rubicon" study "$study" -o "$work/later" --slurm >"$work/out" 2>&1
+  status=$?
+  [ "$status" -eq 2 ] || fail "a second submission while the job runs: exit $status, expected 2"
+  grep -qF "job $job of '$work/later' is still queued or running" "$work/out" || fail "a second submission says: $(cat "$work/out")"
+fi
 for _ in $(seq 120); do squeue -h -j "$job" 2>/dev/null | grep -q . || break; sleep 0.5; done
 "$rubicon" study --collect "$work/later" -q >"$work/out" 2>&1 || fail "--collect: $(cat "$work/out")"
 cmp -s "$work/local/study.csv" "$work/later/study.csv" || fail "--collect's table differs from the local run's"

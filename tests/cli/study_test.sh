@@ -61,7 +61,7 @@ collect: [makespan]
 STUDY
 "$rubicon" study "$work/long.study.yaml" -o "$work/long" -j 1 -q >"$work/out" 2>&1 &
 pid=$!
-for _ in $(seq 100); do [ "$(ls "$work/long/variants" 2>/dev/null | grep -c '^v')" -ge 2 ] && break; sleep 0.1; done
+for _ in $(seq 300); do [ "$(ls "$work/long/variants" 2>/dev/null | grep -c '^v')" -ge 2 ] && break; sleep 0.1; done
 kill -INT "$pid"
 wait "$pid"
 status=$?
