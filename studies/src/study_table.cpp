@@ -42,7 +42,7 @@ std::string studyJson(const Study& study, const std::vector<StudyRow>& rows) {
     j["format"] = kStudyJsonFormat;
     j["study"] = study.name;
     j["study_hash"] = study.hash.hex();
-    j["base"] = study.baseText;
+    j["base"] = study.baseAxis ? ordered_json(nullptr) : ordered_json(study.baseText);
     j["axes"] = ordered_json::array();
     for (const Axis& a : study.axes) {
         ordered_json axis{{"name", a.name}, {"path", a.path}, {"values", ordered_json::array()}};

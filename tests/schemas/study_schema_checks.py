@@ -1,7 +1,9 @@
-"""The study file's schema (docs/schemas/study.schema.json) against `rubicon study`'s reader.
+"""The study file's schema (docs/schemas/study.schema.json) against `rubicon study`'s reader, and
+the table's (docs/schemas/study-table.schema.json) against what it writes.
 
 Every shipped study (scenes/**/*.study.yaml) both accept; copies of one, each a change away, both
-refuse, and rubicon's message says the reason the check expects. Called from schema_test.py.
+refuse, and rubicon's message says the reason the check expects. The study.json of every shipped
+study, and of a sample of one, the table schema accepts. Called from schema_test.py.
 """
 
 import copy
@@ -38,14 +40,35 @@ def _changes():
     ]
 
 
-def check_studies(checks):
-    schema = json.loads((checks.root / "docs" / "schemas" / "study.schema.json").read_text(encoding="utf-8"))
+def _validator(checks, name):
+    schema = json.loads((checks.root / "docs" / "schemas" / f"{name}.schema.json").read_text(encoding="utf-8"))
     try:
         jsonschema.Draft202012Validator.check_schema(schema)
     except jsonschema.exceptions.SchemaError as error:
-        checks.fail(f"docs/schemas/study.schema.json is not a valid draft 2020-12 schema: {error.message}")
+        checks.fail(f"docs/schemas/{name}.schema.json is not a valid draft 2020-12 schema: {error.message}")
+        return None
+    return jsonschema.Draft202012Validator(schema)
+
+
+def _check_tables(checks, studies):
+    validator = _validator(checks, "study-table")
+    if validator is None:
         return
-    validator = jsonschema.Draft202012Validator(schema)
+    for index, path in enumerate(studies):
+        out = checks.work / f"table-{index}"
+        done = subprocess.run([checks.rubicon, "study", str(path), "-o", str(out), "-q"], capture_output=True, text=True, errors="replace")
+        checks.expect(done.returncode == 0, f"{checks.relative(path)}: rubicon study failed: {done.stderr}")
+        if done.returncode != 0:
+            continue
+        table = json.loads((out / "study.json").read_text(encoding="utf-8"))
+        error = jsonschema.exceptions.best_match(validator.iter_errors(table))
+        checks.expect(error is None, f"{checks.relative(path)}: its study.json does not match docs/schemas/study-table.schema.json: {error and error.message}")
+
+
+def check_studies(checks):
+    validator = _validator(checks, "study")
+    if validator is None:
+        return
     studies = sorted(checks.root.glob("scenes/**/*.study.yaml"))
     checks.expect(bool(studies), "no shipped study (scenes/**/*.study.yaml)")
     for path in studies:
@@ -57,6 +80,7 @@ def check_studies(checks):
         checks.expect(error is None, f"{name}: rubicon accepts it, the study schema refuses it: {error and error.message}")
     if not studies:
         return
+    _check_tables(checks, studies)
     good = yaml.safe_load(studies[0].read_text(encoding="utf-8"))
     good["base"] = str((studies[0].parent / good["base"]).resolve())  # the copies live elsewhere
     for index, (what, change, reason) in enumerate(_changes()):
