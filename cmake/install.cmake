@@ -55,7 +55,7 @@ if(RUBICON_SANITIZE OR RUBICON_FUZZ)
 endif()
 
 set(rubicon_libraries rubicon_io rubicon_engine rubicon_text rubicon_robots rubicon_behaviours rubicon_runs
-  rubicon_schedules rubicon_scenes rubicon_render rubicon_interchange)
+  rubicon_schedules rubicon_scenes rubicon_render rubicon_interchange rubicon_studies)
 
 # The libraries name their headers by their source folder; an installed library must name the
 # installed copy instead, or the export refuses a path inside the source tree.
