@@ -58,8 +58,14 @@ std::vector<Variant> missingVariants(const StudyFolder& folder, const std::vecto
     return missing;
 }
 
+TableOutputs::TableOutputs(const StudyFolder& folder, const std::vector<fs::path>& inputs, bool force) : transaction(inputSet(inputs), force) {
+    csv = transaction.file({folder.path() / "study.csv", "the table (study.csv)", isStudyCsv});
+    json = transaction.file({folder.path() / "study.json", "the table (study.json)", isStudyJson});
+    page = transaction.file({folder.path() / "study.html", "the page (study.html)", isStudyPage});
+}
+
 int writeTables(const Study& study, const StudyFolder& folder, const std::vector<Variant>& variants, const std::vector<fs::path>& inputs,
-                const StudyOptions& options) {
+                const StudyOptions& options, TableOutputs* tables) {
     std::vector<StudyRow> rows;
     std::vector<std::uint64_t> missing;
     for (const Variant& v : variants) {
@@ -91,14 +97,12 @@ int writeTables(const Study& study, const StudyFolder& folder, const std::vector
             "and it does only these\n");
         return kExitRejected;
     }
-    io::OutputTransaction outputs(inputSet(inputs), options.force);
-    const fs::path csv = outputs.file({folder.path() / "study.csv", "the table (study.csv)", isStudyCsv});
-    const fs::path json = outputs.file({folder.path() / "study.json", "the table (study.json)", isStudyJson});
-    const fs::path page = outputs.file({folder.path() / "study.html", "the page (study.html)", isStudyPage});
-    outputs.write(csv, studyCsv(study, rows));
-    outputs.write(json, studyJson(study, rows));
-    outputs.write(page, studyPage(study, rows));
-    outputs.commit();
+    std::optional<TableOutputs> declaredNow;
+    if (!tables) tables = &declaredNow.emplace(folder, inputs, options.force);
+    tables->transaction.write(tables->csv, studyCsv(study, rows));
+    tables->transaction.write(tables->json, studyJson(study, rows));
+    tables->transaction.write(tables->page, studyPage(study, rows));
+    tables->transaction.commit();
     if (!options.quiet)
         say("wrote {}: study.csv, study.json, study.html ({} variant{})\n", printable(folder.path().string()), rows.size(),
             rows.size() == 1 ? "" : "s");
@@ -240,7 +244,8 @@ int collect(const StudyOptions& options) {
     const fs::path studyFile = StudyFolder::studyFileOf(options.collect);
     const Study study = loadStudy(studyFile);
     const StudyFolder folder(options.collect, study);  // the study file must still be the one it was made with
-    return writeTables(study, folder, studyVariants(study), read.paths(), options);
+    TableOutputs tables(folder, read.paths(), options.force);
+    return writeTables(study, folder, studyVariants(study), read.paths(), options, &tables);
 }
 
 int runStudyHere(const StudyOptions& options) {
@@ -259,22 +264,29 @@ int runStudyHere(const StudyOptions& options) {
         out(maker.text(variantOf(study, id)));
         return kExitOk;
     }
-    const StudyFolder folder(options.out, study);
+    const StudyFolder folder(options.out, study, options.force);
     // The base plan alone first: its own errors are told in its own file.
     for (const fs::path& base : study.bases) (void)scenes::loadTaskPlan(base);
     const std::vector<Variant> variants = studyVariants(study);
     const std::vector<Variant> mine = options.slice.empty() ? variants : sliceOf(study, folder, variants, options.slice);
     if (options.slurm) requireSlurm();
     checkVariants(maker, missingVariants(folder, mine), options.jobs);
+    // The table's files are checked before any work where the folder is there already (where it
+    // is not, nothing in it can be an input or a device): an array task writes none.
+    std::optional<TableOutputs> tables;
+    const bool wanted = options.slice.empty() && !(options.slurm && options.noWait);
+    if (wanted && fs::exists(options.out)) tables.emplace(folder, read.paths(), options.force);
     folder.prepare();
-    if (options.slurm) return runOnSlurm(study, folder, variants, read.paths(), options);
+    if (wanted && !tables) tables.emplace(folder, read.paths(), options.force);
+    TableOutputs* declared = tables ? &*tables : nullptr;
+    if (options.slurm) return runOnSlurm(study, folder, variants, read.paths(), options, declared);
     const std::vector<Variant> pending = missingVariants(folder, mine);
     if (!options.quiet && pending.size() < mine.size())
         say("{} of {} variants have a result already in {}; running the other {}\n", mine.size() - pending.size(), mine.size(),
             printable(options.out.string()), pending.size());
     const int status = pending.empty() ? kExitOk : simulateVariants(study, maker, folder, pending, options);
     if (status != kExitOk || !options.slice.empty()) return status;
-    return writeTables(study, folder, variants, read.paths(), options);
+    return writeTables(study, folder, variants, read.paths(), options, declared);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "rubicon/io/output.hpp"
 #include "rubicon/studies/slurm.hpp"
 #include "rubicon/studies/study_file.hpp"
 #include "rubicon/studies/study_folder.hpp"
@@ -39,14 +40,21 @@ int runStudy(const StudyOptions& options);
 namespace study_detail {
 // The variants with no result in the folder.
 std::vector<studies::Variant> missingVariants(const studies::StudyFolder& folder, const std::vector<studies::Variant>& variants);
-// Writes study.csv, study.json and study.html when every variant has a result; otherwise says
-// which have none (with the array task that was to make each, where a Slurm job was) and returns 1.
+// The table's files, declared to the output policy (checked, staged) before any work.
+struct TableOutputs {
+    TableOutputs(const studies::StudyFolder& folder, const std::vector<std::filesystem::path>& inputs, bool force);
+    io::OutputTransaction transaction;
+    std::filesystem::path csv, json, page;
+};
+// Writes study.csv, study.json and study.html when every variant has a result (to `tables`, or to
+// outputs declared now); otherwise says which have none (with the array task that was to make
+// each, where a Slurm job was) and returns 1.
 int writeTables(const studies::Study& study, const studies::StudyFolder& folder, const std::vector<studies::Variant>& variants,
-                const std::vector<std::filesystem::path>& inputs, const StudyOptions& options);
+                const std::vector<std::filesystem::path>& inputs, const StudyOptions& options, TableOutputs* tables);
 // Submits the variants that have no result as a job array and, unless --no-wait, waits for it
 // and writes the table (study_slurm.cpp).
 int runOnSlurm(const studies::Study& study, const studies::StudyFolder& folder, const std::vector<studies::Variant>& variants,
-               const std::vector<std::filesystem::path>& inputs, const StudyOptions& options);
+               const std::vector<std::filesystem::path>& inputs, const StudyOptions& options, TableOutputs* tables);
 // OUT/slurm, where the job script, the list of what it runs and each array task's log go.
 std::filesystem::path slurmFolder(const studies::StudyFolder& folder);
 // The variants an array task was given, by slice, from OUT/slurm/pending.txt (empty: no job).

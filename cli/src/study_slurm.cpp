@@ -68,11 +68,11 @@ std::chrono::milliseconds pollInterval() {
 }  // namespace
 
 int runOnSlurm(const Study& study, const StudyFolder& folder, const std::vector<Variant>& variants, const std::vector<fs::path>& inputs,
-               const StudyOptions& options) {
+               const StudyOptions& options, TableOutputs* tables) {
     const std::vector<Variant> pending = missingVariants(folder, variants);
     if (pending.empty()) {
         if (!options.quiet) say("every variant has a result already; nothing to submit\n");
-        return writeTables(study, folder, variants, inputs, options);
+        return writeTables(study, folder, variants, inputs, options, tables);
     }
     // A job of this folder that is still queued or running would be given its variants twice.
     if (fs::is_regular_file(slurmFolder(folder) / "job-id")) {
@@ -136,7 +136,7 @@ int runOnSlurm(const Study& study, const StudyFolder& folder, const std::vector<
             throw;
         }
     }
-    return writeTables(study, folder, variants, inputs, options);
+    return writeTables(study, folder, variants, inputs, options, tables);
 }
 
 }  // namespace study_detail

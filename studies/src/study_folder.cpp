@@ -28,6 +28,20 @@ json readJson(const fs::path& file) {
     }
 }
 
+std::string kindOf(const fs::file_status& st) {
+    switch (st.type()) {
+        case fs::file_type::regular: return "a file";
+        case fs::file_type::character: return "a character device";
+        case fs::file_type::block: return "a block device";
+        case fs::file_type::fifo: return "a FIFO";
+        case fs::file_type::socket: return "a socket";
+        default: return "not a folder";
+    }
+}
+
+// What a writer that is still at work, or was stopped, has staged (io::stagingName).
+bool isStaged(const std::string& name) { return name.starts_with('.') && name.find(".rubicon-") != std::string::npos; }
+
 }  // namespace
 
 void writeFileWhole(const fs::path& file, const std::string& contents) {
@@ -50,16 +64,26 @@ void writeFileWhole(const fs::path& file, const std::string& contents) {
     }
 }
 
-StudyFolder::StudyFolder(fs::path folder, const Study& study) : folder_(std::move(folder)), study_(study) {
+StudyFolder::StudyFolder(fs::path folder, const Study& study, bool force) : folder_(std::move(folder)), study_(study) {
     std::error_code ec;
     const fs::file_status status = fs::status(folder_, ec);
     if (!fs::exists(status)) return;
     const std::string shown = printable(folder_.string());
-    if (!fs::is_directory(status)) throw io::OutputError(fmt::format("the results folder (-o) '{}' is not a folder", shown));
-    if (fs::is_empty(folder_, ec)) return;
+    if (!fs::is_directory(status))
+        throw io::OutputError(fmt::format("the results folder (-o) '{}' is {}; it is written as a folder", shown, kindOf(status)));
+    bool empty = true;
+    for (fs::directory_iterator it(folder_, ec), end; !ec && it != end; it.increment(ec))
+        if (!isStaged(it->path().filename().string())) empty = false;
+    if (ec) throw io::OutputError(fmt::format("cannot read the results folder (-o) '{}': {}", shown, ec.message()));
+    if (empty) return;
     const fs::path id = folder_ / kStudyIdFile;
-    if (!fs::is_regular_file(id))
-        throw io::OutputError(fmt::format("'{}' is not a study's results folder (it has no {}); give a new or empty folder", shown, kStudyIdFile));
+    if (!fs::is_regular_file(id)) {
+        if (force) return;
+        throw io::OutputError(
+            fmt::format("the results folder (-o) '{}' is not empty and was not written by rubicon (it has no {}): it is not a "
+                        "study's results folder; give a new or empty folder, or --force to write beside what is there",
+                        shown, kStudyIdFile));
+    }
     const json j = readJson(id);
     if (j.value("format", "") != kStudyIdFormat) throw io::OutputError(fmt::format("'{}' is not a study's results file", printable(id.string())));
     if (j.value("hash", "") != study.hash.hex())
@@ -81,16 +105,20 @@ fs::path StudyFolder::studyFileOf(const fs::path& folder) {
 
 void StudyFolder::prepare() const {
     std::error_code ec;
+    fs::create_directories(folder_, ec);
+    if (ec) throw io::OutputError(fmt::format("cannot make the results folder (-o) '{}': {}", printable(folder_.string()), ec.message()));
+    // The folder's identity first: another run that looks in meanwhile sees whose it is.
+    if (!fs::exists(folder_ / kStudyIdFile)) {
+        json j = json::object();
+        j["format"] = kStudyIdFormat;
+        j["study"] = study_.name;
+        j["study_file"] = fs::absolute(study_.file).lexically_normal().string();
+        j["hash"] = study_.hash.hex();
+        writeFileWhole(folder_ / kStudyIdFile, j.dump(2) + "\n");
+    }
     fs::create_directories(folder_ / kVariantsFolder, ec);
     if (ec) throw io::OutputError(fmt::format("cannot make '{}': {}", printable((folder_ / kVariantsFolder).string()), ec.message()));
     io::removeStaleStaging(folder_ / kVariantsFolder);
-    if (fs::exists(folder_ / kStudyIdFile)) return;
-    json j = json::object();
-    j["format"] = kStudyIdFormat;
-    j["study"] = study_.name;
-    j["study_file"] = fs::absolute(study_.file).lexically_normal().string();
-    j["hash"] = study_.hash.hex();
-    writeFileWhole(folder_ / kStudyIdFile, j.dump(2) + "\n");
 }
 
 fs::path StudyFolder::variantFile(std::uint64_t id) const { return folder_ / kVariantsFolder / (variantName(id) + ".json"); }

@@ -108,8 +108,26 @@ diff -r "$work/sample" "$work/sample.before" >/dev/null || fail "another study's
 mkdir -p "$work/mine" && echo "my notes" >"$work/mine/notes.txt"
 "$rubicon" study "$work/sample.study.yaml" -o "$work/mine" >"$work/out" 2>&1
 [ $? -eq 2 ] || fail "a folder of mine: not exit 2"
-grep -qF "is not a study's results folder (it has no study-id.json)" "$work/out" || fail "a folder of mine: $(cat "$work/out")"
+grep -qF "is not empty and was not written by rubicon (it has no study-id.json)" "$work/out" || fail "a folder of mine: $(cat "$work/out")"
 [ "$(ls "$work/mine")" = notes.txt ] || fail "a folder of mine was written into"
+# With --force, beside what is there; and never over another study's, even so.
+cp -r "$work/mine" "$work/mine-forced"
+"$rubicon" study "$work/sample.study.yaml" -o "$work/mine-forced" --force -q >"$work/out" 2>&1 || fail "--force into a folder of mine: $(cat "$work/out")"
+[ "$(cat "$work/mine-forced/notes.txt")" = "my notes" ] && [ -f "$work/mine-forced/study.csv" ] || fail "--force into a folder of mine: $(ls "$work/mine-forced")"
+"$rubicon" study "$work/other.study.yaml" -o "$work/sample" --force >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "another study's folder with --force: not exit 2"
+diff -r "$work/sample" "$work/sample.before" >/dev/null || fail "another study's folder was changed with --force"
+# The table's files are checked before any work: one that is the study file itself is refused.
+mkdir -p "$work/linked" && ln "$work/sample.study.yaml" "$work/linked/study.csv"
+"$rubicon" study "$work/sample.study.yaml" -o "$work/linked" --force >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "a table that is the study file: not exit 2"
+grep -qF "is an input of this command" "$work/out" || fail "a table that is the study file: $(cat "$work/out")"
+[ ! -e "$work/linked/variants" ] || fail "a table that is the study file: variants were run first"
+cmp -s "$work/linked/study.csv" "$work/sample.study.yaml" || fail "the study file was changed"
+# Not a folder.
+"$rubicon" study "$work/sample.study.yaml" -o /dev/null >"$work/out" 2>&1
+[ $? -eq 2 ] || fail "-o /dev/null: not exit 2"
+grep -qF "the results folder (-o) '/dev/null' is a character device; it is written as a folder" "$work/out" || fail "-o /dev/null: $(cat "$work/out")"
 
 # bad NAME STUDY EXPECTED: exit 2, the message, no results folder.
 bad() {

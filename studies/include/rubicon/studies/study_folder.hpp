@@ -29,9 +29,10 @@ void writeFileWhole(const std::filesystem::path& file, const std::string& conten
 class StudyFolder {
 public:
     // Checks that `folder` may hold this study's results: it does not exist, is empty, or holds
-    // this study's (its study-id.json has the study's hash). Writes nothing; throws
-    // io::OutputError with what is wrong and what to do.
-    StudyFolder(std::filesystem::path folder, const Study& study);
+    // this study's (its study-id.json has the study's hash); with `force`, also a folder that is
+    // not a study's (the results go beside what is there). Never one of another study's. Writes
+    // nothing; throws io::OutputError with what is wrong and what to do.
+    StudyFolder(std::filesystem::path folder, const Study& study, bool force = false);
 
     // The study file a results folder was made for (from its study-id.json); throws io::OutputError
     // for a folder that is not a study's.
