@@ -59,6 +59,13 @@ void PrintTo(const Output& o, std::ostream* os) { *os << o.name; }
 
 fs::path inputPlan(const Workspace& w) { return w.plan; }
 fs::path inputReport(const Workspace& w) { return w.run / "report.json"; }
+// A study of two variants of the panel's plan (docs/studies.md), beside the workspace's inputs.
+fs::path inputStudy(const Workspace& w) {
+    const fs::path study = w.root / "study-input" / "panel.study.yaml";
+    if (!fs::exists(study))
+        test::writeBytes(study, fmt::format("study: panel\nbase: {}\naxes:\n  - {{path: agents.crew.crew, values: [3, 4]}}\n", w.plan.string()));
+    return study;
+}
 
 std::vector<Output> table() {
     using Args = std::vector<std::string>;
@@ -150,6 +157,18 @@ std::vector<Output> table() {
              return Args{"generate-building", "-o", at.string(), "-q"};
          },
          {},
+         {},
+         {}},
+        {"study -o",
+         "study",
+         Shape::folder,
+         false,
+         "study.csv",
+         false,
+         [](const Workspace& w, const fs::path& at) {
+             return Args{"study", inputStudy(w).string(), "-o", at.string(), "-q"};
+         },
+         inputStudy,
          {},
          {}},
         {"import csv -o",
