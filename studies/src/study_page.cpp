@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -43,6 +44,15 @@ std::string cellText(const std::string& figure) {
     return value.is_string() ? value.get<std::string>() : value.dump();
 }
 
+// An axis value that is a plain number sorts as one ("10" after "3").
+std::string axisCell(const AxisValue& value) {
+    const std::string& text = value.text;
+    char* end = nullptr;
+    const double number = value.node.IsScalar() && !text.empty() ? std::strtod(text.c_str(), &end) : 0.0;
+    if (end && *end == '\0' && std::isfinite(number)) return fmt::format("<td data-value=\"{}\">{}</td>", pageText(text), pageText(text));
+    return fmt::format("<td>{}</td>", pageText(text));
+}
+
 std::optional<std::size_t> figureIndex(const Study& study, std::string_view name) {
     for (std::size_t f = 0; f < study.collect.size(); ++f)
         if (study.collect[f].name == name) return f;
@@ -55,8 +65,7 @@ std::string table(const Study& study, const std::vector<StudyRow>& rows) {
     html += "</tr></thead><tbody>\n";
     for (const StudyRow& row : rows) {
         html += fmt::format("<tr><td>{}</td>", variantName(row.variant.id));
-        for (std::size_t k = 0; k < study.axes.size(); ++k)
-            html += fmt::format("<td>{}</td>", pageText(study.axes[k].values[row.variant.choice[k]].text));
+        for (std::size_t k = 0; k < study.axes.size(); ++k) html += axisCell(study.axes[k].values[row.variant.choice[k]]);
         for (const std::string& figure : row.result.figures) {
             const auto number = numberOf(figure);
             html += number ? fmt::format("<td data-value=\"{}\">{}</td>", pageText(json(*number).dump()), pageText(cellText(figure)))
@@ -101,6 +110,9 @@ std::string scatter(const Study& study, const std::vector<StudyRow>& rows) {
     }
     if (x1 - x0 < 1e-9) x0 -= 0.5, x1 += 0.5;
     if (y1 - y0 < 1e-9) y0 -= 0.5, y1 += 0.5;
+    // A margin, so that no dot sits on the frame.
+    const double dx = (x1 - x0) * 0.05, dy = (y1 - y0) * 0.05;
+    x0 -= dx, x1 += dx, y0 -= dy, y1 += dy;
     const double width = 640, height = 400, left = 80, right = 20, top = 20, bottom = 50;
     auto sx = [&](double x) { return left + (x - x0) / (x1 - x0) * (width - left - right); };
     auto sy = [&](double y) { return height - bottom - (y - y0) / (y1 - y0) * (height - top - bottom); };
@@ -134,6 +146,14 @@ std::string scatter(const Study& study, const std::vector<StudyRow>& rows) {
                     onFront.size(), onFront.size() == 1 ? "" : "s");
 }
 
+// A mean as people read it: whole seconds and yen, hundredths of smaller figures, shares to 4 places.
+std::string meanText(double value) {
+    const double size = std::abs(value);
+    if (size >= 1000.0) return fmt::format("{:.0f}", value);
+    if (size >= 1.0) return fmt::format("{:.2f}", value);
+    return fmt::format("{:.4f}", value);
+}
+
 // Each figure's mean over the variants that take each value of an axis.
 std::string effects(const Study& study, const std::vector<StudyRow>& rows) {
     std::string html;
@@ -154,7 +174,7 @@ std::string effects(const Study& study, const std::vector<StudyRow>& rows) {
             }
             html += fmt::format("<tr><td>{}</td><td>{}</td>", pageText(axis.values[v].text), count);
             for (std::size_t f = 0; f < study.collect.size(); ++f)
-                html += numbers[f] ? fmt::format("<td>{:.4g}</td>", sum[f] / static_cast<double>(numbers[f])) : std::string("<td></td>");
+                html += numbers[f] ? fmt::format("<td>{}</td>", meanText(sum[f] / static_cast<double>(numbers[f]))) : std::string("<td></td>");
             html += "</tr>\n";
         }
         html += "</tbody></table>\n";
