@@ -27,6 +27,8 @@ import tempfile
 import jsonschema
 import yaml
 
+from study_schema_checks import check_studies
+
 
 class NotDataModel(Exception):
     """A file that has no JSON data model: not YAML, duplicate keys, NaN or infinity."""
@@ -334,6 +336,7 @@ def main():
         checks.shipped_inputs(arguments.jobs)
         checks.changed_files()
         checks.ifc_side_files()
+        check_studies(checks)
         simulated = checks.reports(arguments.jobs, arguments.reports_under)
     for failure in checks.failures:
         print(f"FAIL: {failure}")
