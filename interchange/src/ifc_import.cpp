@@ -320,8 +320,8 @@ IfcImport importIfc(const IfcImportOptions& options, const StageMeshes& stage) {
             if (before.storey != u.storey || before.kind != u.kind) previousStart = groupStart, groupStart = r;
         }
         if (r == groupStart && r > 0)
-            for (std::size_t p = previousStart; p < r; ++p) rows.rows[r].after.push_back(p);
-        else if (r > groupStart) rows.rows[r].after.push_back(groupStart);
+            for (std::size_t p = previousStart; p < r; ++p) rows.rows[r].after.push_back(Predecessor{p});
+        else if (r > groupStart) rows.rows[r].after.push_back(Predecessor{groupStart});
     }
 
     PlanSources sources;
