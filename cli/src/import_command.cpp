@@ -22,9 +22,10 @@ CLI::App* addImportCommand(CLI::App& app, ChoiceOptions& choices, ImportOptions&
         "import", "write a task plan from another program's file: a CSV table of components, or an IFC building model (docs/import.md)");
     choices.add<std::string>(command, "format", options.format, {{"csv", "csv"}, {"ifc", "ifc"}}, "the file's format", "")->required();
     command->add_option("file", options.csv.table, "the table of components, or the IFC model (docs/import.md)")->required();
-    command->add_option("--base", options.csv.base,
-                        "the plan whose site, agents, keep-out zones, components and tasks the plan takes (required for csv; for ifc, without it a site and a "
-                        "crane are made from the model)");
+    command->add_option(
+        "--base", options.csv.base,
+        "the plan whose site, agents, keep-out zones, components and tasks the plan takes (required for csv; for ifc, without it a site and a "
+        "crane are made from the model)");
     command->add_option("-o,--out", options.csv.output, "the plan file to write")->required();
     command->add_option("--delivery-areas", options.csv.deliveryAreas, "csv: a CSV table of named delivery areas (name,x,y,z,yaw) the rows may name");
     command->add_option("--units", options.csv.units, "csv: units of the columns whose header gives none, e.g. mm,t,min (default: m,deg,s,kg,kg_m3)");
