@@ -72,10 +72,12 @@ std::string idFromText(const std::string& text) {
     return id;
 }
 
-std::string objText(const ifc::ElementMesh& mesh, const Box& box, double zShift, const std::string& label) {
+// The mesh in the component's frame, at its box's centre. The model's vertices and the box are
+// both in the model's frame, so the site's lift (zShift) moves the placement, never the mesh.
+std::string objText(const ifc::ElementMesh& mesh, const Box& box, const std::string& label) {
     std::string out = fmt::format("# {} (rubicon import ifc): metres, Z up, the component's frame at its box's centre\n", label);
     for (const auto& v : mesh.vertices)
-        out += fmt::format("v {} {} {}\n", number(v[0] - box.centre(0)), number(v[1] - box.centre(1)), number(v[2] + zShift - box.centre(2)));
+        out += fmt::format("v {} {} {}\n", number(v[0] - box.centre(0)), number(v[1] - box.centre(1)), number(v[2] - box.centre(2)));
     for (const auto& t : mesh.triangles) out += fmt::format("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
     return out;
 }
@@ -300,7 +302,7 @@ IfcImport importIfc(const IfcImportOptions& options, const StageMeshes& stage) {
                                    number(delivery[2] + kBearerHeight + box.half(2)), decimalText(std::round(degrees * 100.0) / 100.0, 2));
         row.hold = fmt::format("translate(0, 0, {})", number(box.half(2)));
         row.mesh = ifcMeshFolderName(options.output) + "/" + id + ".obj";
-        result.meshes.push_back({id + ".obj", objText(unit.body, box, zShift, ifc::elementLabel(e))});
+        result.meshes.push_back({id + ".obj", objText(unit.body, box, ifc::elementLabel(e))});
         ++result.unitsByKind[unit.kind];
         storeysUsed.insert(unit.storey);
         top = std::max(top, box.hi[2] + zShift);

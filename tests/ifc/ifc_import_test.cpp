@@ -80,6 +80,7 @@ MeshFigures figuresOf(const std::string& obj) {
     std::string word;
     for (std::string line; std::getline(in, line);) {
         std::istringstream l(line);
+        word.clear();
         l >> word;
         if (word == "v") {
             std::array<double, 3> p{};
@@ -283,6 +284,16 @@ TEST(IfcImport, TheDuplexModelsElementsStoreysAndVolumes) {
         EXPECT_NEAR(figuresOf(obj).volume, 0.9 * 0.3 * length, 0.9 * 0.3 * length * 0.02) << e.name;
     }
     EXPECT_EQ(footings, 7);
+
+    // The model's lowest point is 1.55 m below its origin, so the site is lifted to stand it on the
+    // ground: that moves each placement, never a mesh in its component's frame (at its box's centre).
+    ASSERT_EQ(imported.result.meshes.size(), 94u);
+    for (const IfcMeshFile& mesh : imported.result.meshes) {
+        const MeshFigures m = figuresOf(mesh.text);
+        for (int i = 0; i < 3; ++i)
+            EXPECT_NEAR(m.lo[i] + m.hi[i], 0.0, 1e-3) << mesh.name << " is off its frame's centre along "
+                                                      << "xyz"[i];
+    }
 }
 
 TEST(IfcImport, ADuplexSubsetSimulatesWithNothingRejected) {
