@@ -3,6 +3,7 @@
 add_library(rubicon_engine
   src/units.cpp
   src/diagnostics.cpp
+  src/markup_text.cpp
   src/expression.cpp
   src/robot_model.cpp
   src/kinematics.cpp

@@ -35,6 +35,7 @@ rubicon_test(engine_tests
   engine/pose_audit_test.cpp
   engine/swept_volume_test.cpp
   engine/inverse_kinematics_test.cpp
+  engine/markup_text_test.cpp
 )
 rubicon_test(text_tests
   text/lexer_test.cpp

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rubicon/engine/markup_text.hpp"
+
 namespace rubicon::render::viewer {
 
 namespace fs = std::filesystem;
@@ -26,21 +28,7 @@ std::string grouped(double amount) {
     return (whole < 0 ? "-" : "") + out;
 }
 
-std::string escapeHtml(const std::string& text) {
-    std::string out;
-    out.reserve(text.size());
-    for (const char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&#39;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
+std::string escapeHtml(const std::string& text) { return markupEscaped(text); }
 
 std::string movedBy(const RunTask& task) {
     long long planned = 0;

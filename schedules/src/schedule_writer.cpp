@@ -1,6 +1,7 @@
 // Writing a simulated schedule as MSPDI and as CSV (docs/schedules.md, "Export").
 #include "rubicon/schedules/schedule_writer.hpp"
 
+#include "rubicon/engine/markup_text.hpp"
 #include "rubicon/schedules/schedule.hpp"
 
 #include <fmt/format.h>
@@ -26,19 +27,7 @@ std::string dateTime(long long epochSeconds) {
 
 std::string isoDuration(long long seconds) { return fmt::format("PT{}H{}M{}S", seconds / 3600, seconds / 60 % 60, seconds % 60); }
 
-std::string xmlEscaped(std::string_view text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
+std::string xmlEscaped(std::string_view text) { return markupEscaped(text); }
 
 std::string csvField(std::string_view text) {
     if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);

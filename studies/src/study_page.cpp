@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "rubicon/engine/markup_text.hpp"
 #include "rubicon/studies/figures.hpp"
 #include "rubicon/studies/study_table.hpp"
 
@@ -18,19 +19,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string pageText(std::string_view text) {
-    std::string s;
-    for (char c : text) {
-        switch (c) {
-            case '&': s += "&amp;"; break;
-            case '<': s += "&lt;"; break;
-            case '>': s += "&gt;"; break;
-            case '"': s += "&quot;"; break;
-            default: s += c;
-        }
-    }
-    return s;
-}
+std::string pageText(std::string_view text) { return markupEscaped(text); }
 
 std::optional<double> numberOf(const std::string& figure) {
     const json value = json::parse(figure);

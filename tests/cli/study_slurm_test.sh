@@ -31,17 +31,20 @@ done
 
 # --no-wait, then --collect; an array task's variant gone: reported by variant and task, exit 1;
 # --slurm again submits only it.
-"$rubicon" study "$study" -o "$work/later" --slurm --array-size 2 --no-wait >"$work/out" 2>&1 || fail "--no-wait: $(cat "$work/out")"
+# Submitted held (sbatch --hold), so that it is still queued, whatever the machine's speed, when
+# the same folder is submitted again; released after.
+"$rubicon" study "$study" -o "$work/later" --slurm --array-size 2 --no-wait --sbatch-arg=--hold >"$work/out" 2>&1 ||
+  fail "--no-wait: $(cat "$work/out")"
 grep -qF "rubicon study --collect $work/later" "$work/out" || fail "--no-wait says: $(cat "$work/out")"
 [ ! -e "$work/later/study.csv" ] || fail "--no-wait wrote the table before the job ended"
 job=$(cat "$work/later/slurm/job-id")
-# While it runs, a second submission of the same folder is refused.
-if squeue -h -j "$job" 2>/dev/null | grep -q .; then
-  "$rubicon" study "$study" -o "$work/later" --slurm >"$work/out" 2>&1
-  status=$?
-  [ "$status" -eq 2 ] || fail "a second submission while the job runs: exit $status, expected 2"
-  grep -qF "job $job of '$work/later' is still queued or running" "$work/out" || fail "a second submission says: $(cat "$work/out")"
-fi
+# While it is queued, a second submission of the same folder is refused.
+squeue -h -j "$job" 2>/dev/null | grep -q . || fail "the held job $job is not in the queue"
+"$rubicon" study "$study" -o "$work/later" --slurm >"$work/out" 2>&1
+status=$?
+[ "$status" -eq 2 ] || fail "a second submission while the job is queued: exit $status, expected 2"
+grep -qF "job $job of '$work/later' is still queued or running" "$work/out" || fail "a second submission says: $(cat "$work/out")"
+scontrol release "$job" || fail "scontrol release $job"
 for _ in $(seq 120); do squeue -h -j "$job" 2>/dev/null | grep -q . || break; sleep 0.5; done
 "$rubicon" study --collect "$work/later" -q >"$work/out" 2>&1 || fail "--collect: $(cat "$work/out")"
 cmp -s "$work/local/study.csv" "$work/later/study.csv" || fail "--collect's table differs from the local run's"
