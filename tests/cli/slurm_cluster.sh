@@ -13,11 +13,11 @@ slurm_cluster_why=
 slurm_cluster_stop() {
   local pid
   for pid in "${slurm_cluster_pids[@]}"; do
-    kill "$pid" 2>/dev/null
+    kill "$pid" 2>/dev/null || true
   done
   for pid in "${slurm_cluster_pids[@]}"; do
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    kill -9 "$pid" 2>/dev/null
+    kill -9 "$pid" 2>/dev/null || true
   done
   slurm_cluster_pids=()
 }
