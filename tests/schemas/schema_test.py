@@ -256,14 +256,19 @@ class Checks:
             accepted, said = rubicon_validate(self.rubicon, base)
             self.expect(accepted, f"{good_name}, rewritten, is refused by rubicon (the changes start from it): {said}")
             self.expect(first_error(self.validators[kind], good) is None, f"{good_name}: the {kind} schema refuses it")
-            for index, (what, change, reason) in enumerate(changes):
-                data = copy.deepcopy(good)
-                change(data)
-                path = self.work / f"change-{index}{suffix}"
-                path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
-                accepted, said = rubicon_validate(self.rubicon, path)
-                self.expect(not accepted and reason in said, f"{kind}, {what}: rubicon should refuse it saying \"{reason}\"; it said: {said}")
-                self.expect(first_error(self.validators[kind], data) is not None, f"{kind}, {what}: the schema accepts it")
+            self.changes_refused(kind, good, changes, suffix, rubicon_validate, self.validators[kind])
+
+    def changes_refused(self, label, good, changes, suffix, read, validator):
+        """Each change of a good file: rubicon (`read(rubicon, path)`) refuses it saying its reason,
+        and the schema refuses it too."""
+        for index, (what, change, reason) in enumerate(changes):
+            data = copy.deepcopy(good)
+            change(data)
+            path = self.work / f"change-{index}{suffix}"
+            path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+            accepted, said = read(self.rubicon, path)
+            self.expect(not accepted and reason in said, f"{label}, {what}: rubicon should refuse it saying \"{reason}\"; it said: {said}")
+            self.expect(first_error(validator, data) is not None, f"{label}, {what}: the schema accepts it")
 
     def ifc_side_files(self):
         """The side files of `rubicon import ifc`: those of tests/data/ifc/ both accept (imported

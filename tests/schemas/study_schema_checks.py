@@ -6,7 +6,6 @@ refuse, and rubicon's message says the reason the check expects. The study.json 
 study, and of a sample of one, the table schema accepts. Called from schema_test.py.
 """
 
-import copy
 import json
 import subprocess
 
@@ -83,11 +82,4 @@ def check_studies(checks):
     _check_tables(checks, studies)
     good = yaml.safe_load(studies[0].read_text(encoding="utf-8"))
     good["base"] = str((studies[0].parent / good["base"]).resolve())  # the copies live elsewhere
-    for index, (what, change, reason) in enumerate(_changes()):
-        data = copy.deepcopy(good)
-        change(data)
-        path = checks.work / f"change-{index}.study.yaml"
-        path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
-        accepted, said = _rubicon_reads(checks.rubicon, path)
-        checks.expect(not accepted and reason in said, f"study, {what}: rubicon should refuse it saying \"{reason}\"; it said: {said}")
-        checks.expect(jsonschema.exceptions.best_match(validator.iter_errors(data)) is not None, f"study, {what}: the schema accepts it")
+    checks.changes_refused("study", good, _changes(), ".study.yaml", _rubicon_reads, validator)
