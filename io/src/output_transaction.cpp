@@ -15,6 +15,7 @@
 #include <fstream>
 #include <regex>
 
+#include "rubicon/io/interrupt.hpp"
 #include "rubicon/io/output.hpp"
 
 namespace rubicon::io {
@@ -508,6 +509,10 @@ void OutputTransaction::registerDerived() {
 
 void OutputTransaction::commit() {
     if (committed_) return;
+    // A signal that came during work no loop of the command checked for (a library's long call:
+    // IFC++ reading a model, the convex split of its meshes) still stops the command here: the
+    // previous outputs stay as they were, and the caller's unwinding removes the staging.
+    checkInterrupted();
     Undo undo;
     try {
         for (const auto& folder : folders_) commitFolder(*folder, undo);

@@ -6,12 +6,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 
 #include "rubicon/io/hash.hpp"
+#include "rubicon/io/interrupt.hpp"
 #include "rubicon/io/manifest.hpp"
 #include "rubicon/io/output.hpp"
 #include "test_support.hpp"
@@ -66,6 +68,24 @@ TEST(OutputTransaction, NothingIsInPlaceUntilCommitAndNothingStaysWithoutIt) {
     ASSERT_EQ(m->files.size(), 1u);
     EXPECT_EQ(m->files[0].bytes, 1u);
     EXPECT_EQ(m->files[0].hash, io::hashBytes("a"));
+    EXPECT_FALSE(anyStaging(dir));
+}
+
+// A signal during work that no loop checked (a library's long call) still stops the command at
+// its commit: what was there stays, and nothing staged is left.
+TEST(OutputTransaction, ASignalThatCameBeforeTheCommitLeavesThePreviousOutputAsItWas) {
+    const fs::path dir = test::temporaryFolder();
+    { std::ofstream(dir / "plan.yaml") << "old\n"; }
+    io::installInterruptHandlers();
+    {
+        io::OutputTransaction t({}, true);
+        const fs::path file = t.file({dir / "plan.yaml", "the plan", anything});
+        t.write(file, "new\n");
+        std::raise(SIGTERM);
+        EXPECT_THROW(t.commit(), io::Interrupted);
+    }
+    io::clearInterruption();
+    EXPECT_EQ(read(dir / "plan.yaml"), "old\n");
     EXPECT_FALSE(anyStaging(dir));
 }
 
